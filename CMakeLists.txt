@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(plinth VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PLINTH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PLINTH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PLINTH_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(NLopt 2.7 REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Threads REQUIRED)
+
+# Warnings and sanitizers apply to plinth's own targets only (fmt's CMake style).
+add_library(plinth_warnings INTERFACE)
+target_compile_options(plinth_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(PLINTH_SANITIZE)
+  target_compile_options(plinth_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(plinth_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(objects)
+add_subdirectory(solver)
+add_subdirectory(optimizer)
+add_subdirectory(cli)
+
+if(PLINTH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PLINTH_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Benchmarks land with the performance issue; the folder keeps its place in the build.

@@ -1,0 +1,14 @@
+add_library(plinth_objects
+  src/body.cpp
+  src/ground_motion.cpp
+  src/motion_readers.cpp
+  src/generators.cpp
+  src/intensity.cpp
+  src/default_set.cpp
+  src/spec.cpp
+)
+add_library(plinth::objects ALIAS plinth_objects)
+target_include_directories(plinth_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(plinth_objects
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE plinth_warnings)

@@ -1,0 +1,63 @@
+#pragma once
+// JSON (de)serialisation and validation of the scene objects. Every error is a SpecError
+// whose message starts with the JSON path of the culprit and says what is accepted, e.g.
+// "surface.mu_k: 0.5 is larger than mu_s 0.35". Unknown keys are errors.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "plinth/objects/body.hpp"
+#include "plinth/objects/ground_motion.hpp"
+
+namespace plinth {
+
+class SpecError : public std::runtime_error {
+ public:
+  SpecError(const std::string& path, const std::string& what)
+      : std::runtime_error(path.empty() ? what : path + ": " + what), path_(path) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// Parses a JSON text; a syntax error becomes a SpecError naming the line and column.
+nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
+// Reads and parses a file (missing file, directory, unreadable: SpecError).
+nlohmann::json read_json_file(const std::filesystem::path& path);
+
+// "object": {"shape": "block", "width", "height", "mass"} or
+//           {"shape": "body", "half_width_left", "half_width_right", "cg_height", "mass",
+//            "inertia" | "radius_of_gyration", "top_height"}.
+RigidBody parse_body(const nlohmann::json& j, const std::string& path = "object");
+// "surface": {"mu_s", "mu_k" (default 0.88 mu_s), "restitution": number | "housner"}.
+Surface parse_surface(const nlohmann::json& j, const std::string& path = "surface");
+// One motion (record, inline, harmonic, pulse types, kanai_tajimi, default_set member).
+// base_dir resolves relative record paths. A "default_set" entry expands to several motions,
+// hence the vector.
+std::vector<GroundMotion> parse_motion(const nlohmann::json& j, const std::filesystem::path& base_dir,
+                                       const std::string& path = "motion");
+// The spec's "motion" (one) or "motions" (a list, or the string "default"); exactly one of them.
+std::vector<GroundMotion> parse_motions(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+
+// Helpers for the other JSON layers (cli, optimizer specs): typed field access with paths.
+namespace json_fields {
+// Throws SpecError for any key of j not in `allowed`.
+void reject_unknown_keys(const nlohmann::json& j, const std::string& path,
+                         const std::vector<std::string>& allowed);
+const nlohmann::json& require_object(const nlohmann::json& j, const std::string& path);
+double get_number(const nlohmann::json& j, const std::string& key, const std::string& path);
+double get_number_or(const nlohmann::json& j, const std::string& key, const std::string& path,
+                     double fallback);
+double get_positive(const nlohmann::json& j, const std::string& key, const std::string& path);
+bool get_bool_or(const nlohmann::json& j, const std::string& key, const std::string& path,
+                 bool fallback);
+std::string get_string(const nlohmann::json& j, const std::string& key, const std::string& path);
+std::string join(const std::string& path, const std::string& key);  // "a" + "b" -> "a.b"
+}  // namespace json_fields
+
+}  // namespace plinth

@@ -1,0 +1,8 @@
+add_library(plinth_optimizer
+  src/batch.cpp
+)
+add_library(plinth::optimizer ALIAS plinth_optimizer)
+target_include_directories(plinth_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(plinth_optimizer
+  PUBLIC plinth::solver
+  PRIVATE plinth_warnings Threads::Threads NLopt::nlopt_cxx PkgConfig::IPOPT)

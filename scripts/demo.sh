@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# The main job on built-in defaults: set up, build, and run plinth on the default example.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+exec build/cli/plinth simulate examples/seed_rocking_bp1.json "$@"

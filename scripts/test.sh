@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Every test: set up and build (Release), run the suite; then the same suite under
+# AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+
+scripts/setup.sh
+ctest --test-dir build --output-on-failure -j "$jobs"
+
+PLINTH_BUILD_DIR=build-asan scripts/setup.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPLINTH_SANITIZE=ON \
+  -DPLINTH_BUILD_BENCH=OFF
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow
+echo "test.sh: all tests passed (Release and ASan+UBSan)"

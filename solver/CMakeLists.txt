@@ -1,0 +1,8 @@
+add_library(plinth_solver
+  src/simulate.cpp
+  src/dynamics.cpp
+)
+add_library(plinth::solver ALIAS plinth_solver)
+target_include_directories(plinth_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(plinth_solver PUBLIC plinth::objects PRIVATE plinth_warnings)

@@ -1,0 +1,172 @@
+#pragma once
+// The simulator: a planar rigid body on a base with horizontal and vertical acceleration,
+// unilateral contact at its two base corners, Coulomb friction (mu_s to stick, mu_k while
+// slipping). Equations, conventions and the mode-transition table: docs/physics.md.
+//
+//   SimulationResult r = simulate(body, surface, motion, options);
+//
+// A pure function: no globals, no I/O; thread-safe.
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "plinth/objects/body.hpp"
+#include "plinth/objects/ground_motion.hpp"
+
+namespace plinth {
+
+enum class Mode { Rest, Slide, Rock, SlideRock, Flight };
+// Rock and SlideRock carry the pivot corner in State::pivot.
+const char* to_string(Mode m);
+
+enum class RockingModel {
+  Nonlinear,   // full equations (seed eq. 2.5 generalised), the default
+  Linearized,  // small-angle rocking, closed form between samples (slender bodies)
+};
+
+enum class EventKind { Slip, Stick, Reverse, Uplift, Impact, Landing, Liftoff, PivotSlip,
+                       PivotStick, Overturn, ZenoRest, EndOfMotion };
+const char* to_string(EventKind k);
+
+// The body's state relative to the base. x is the slide: the horizontal displacement of the
+// base corner the body stands (or would stand) on, from its position at t = 0; theta > 0 is
+// rotation about the right corner. y is the height of that corner above the base (flight).
+struct State {
+  double x = 0.0, x_dot = 0.0;
+  double theta = 0.0, theta_dot = 0.0;
+  double y = 0.0, y_dot = 0.0;
+};
+
+struct InitialState {
+  double theta = 0.0;      // rad, e.g. free rocking released from a tilt
+  double theta_dot = 0.0;  // rad/s
+  double x = 0.0;          // m
+  double x_dot = 0.0;      // m/s (relative to the base)
+};
+
+// A point of the body in body coordinates: origin at the base point below the CG,
+// x to the right, y up (the top-face centre of a block is {0, 2h}).
+struct BodyPoint {
+  std::string name;
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
+enum class Channel { Theta, ThetaDot, X, XDot, Y, YDot, Mode, NormalForce, FrictionForce,
+                     CgAcceleration, PointAcceleration, GroundAcceleration };
+struct HistoryRequest {
+  Channel channel = Channel::Theta;
+  int point = -1;  // index into SimulationOptions::points for PointAcceleration
+};
+
+struct SimulationOptions {
+  // Error control of the adaptive integrator (Dormand-Prince 5(4)): a step is accepted when
+  // the scaled error max_i |err_i| / (atol + rtol |y_i|) <= 1. atol in rad, m and their rates.
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  // Event times are located on the dense output to within this many seconds.
+  double event_tol_s = 1e-10;
+  // A run stops with Termination::EventCapReached after this many events (hang guard).
+  int max_events = 200000;
+  RockingModel rocking = RockingModel::Nonlinear;
+  double gravity_mps2 = kStandardGravity;
+  InitialState initial;
+
+  // |theta| at which the body counts as overturned (lying on its side for a block).
+  double overturn_angle_rad = std::numbers::pi / 2;
+  bool stop_on_overturn = true;      // end the run once overturned
+  bool stop_at_first_uplift = false;  // end at the first uplift ("does it rock at all?")
+  // After the record ends the run goes on (zero base motion) until the body rests, for at
+  // most this long, so that the residual slide and rocking decay are complete.
+  double after_motion_s = 10.0;
+  // A rocking impact sequence whose remaining duration (sum of the geometric series of
+  // half-cycles, docs/physics.md "Zeno") is below this is ended at its accumulation time.
+  double zeno_tail_s = 1e-6;
+
+  bool record_events = false;
+  std::vector<BodyPoint> points;          // points whose absolute acceleration is tracked
+  std::vector<HistoryRequest> histories;  // nothing requested costs nothing
+  double history_dt_s = 0.0;              // output grid; 0 = the motion's first sample step
+};
+
+enum class Termination {
+  EndOfMotion,       // reached the end of the record (plus the settling time)
+  Overturned,        // |theta| reached overturn_angle_rad and stop_on_overturn was set
+  FirstUplift,       // stop_at_first_uplift and the body lifted off
+  EventCapReached,   // max_events events: the result so far, with a diagnostic
+  NumericalFailure,  // e.g. step size underflow or an inconsistent contact problem
+};
+const char* to_string(Termination t);
+
+struct Event {
+  double time_s = 0.0;
+  EventKind kind = EventKind::Impact;
+  Mode before = Mode::Rest, after = Mode::Rest;
+  Corner pivot_before = Corner::Right, pivot_after = Corner::Right;
+  State state;
+};
+
+struct History {
+  std::vector<std::string> names;        // column names, "t" first
+  std::vector<std::vector<double>> columns;  // columns[i][k], same length each
+};
+
+struct ModeTimes {
+  double rest = 0.0, slide = 0.0, rock = 0.0, slide_rock = 0.0, flight = 0.0;
+};
+
+struct EnergyReport {
+  // Work done on the body by the base's inertial load (relative frame), dissipated by friction
+  // and at impacts, and the final mechanical energy (kinetic + potential, relative to rest).
+  double input_j = 0.0, friction_j = 0.0, impact_j = 0.0, final_j = 0.0;
+  double initial_j = 0.0;
+  // initial + input - friction - impact - final: zero up to the integration tolerance.
+  double balance_error_j = 0.0;
+};
+
+struct ToleranceReport {
+  double rtol = 0.0, atol = 0.0, event_tol_s = 0.0, zeno_tail_s = 0.0;
+  RockingModel rocking = RockingModel::Nonlinear;
+  int steps = 0;              // accepted integrator steps
+  int rejected_steps = 0;
+  int rhs_evaluations = 0;
+};
+
+struct SimulationResult {
+  Termination termination = Termination::EndOfMotion;
+  std::string message;
+
+  double max_abs_theta = 0.0;
+  double max_theta_over_alpha = 0.0;  // max |theta| / alpha of the pivot corner
+  bool overturned = false;
+  double overturn_time_s = NAN;
+  double max_abs_slide = 0.0;
+  double residual_slide = 0.0;  // x at the end
+  double slide_path = 0.0;      // total distance slid (integral of |x_dot|)
+  int impacts = 0;
+  ModeTimes time_in_mode;
+  Mode first_mode = Mode::Rest;  // the mode it first left rest into
+  double first_slip_time_s = NAN;
+  double first_uplift_time_s = NAN;
+  double peak_abs_acceleration_mps2 = 0.0;  // horizontal, absolute, at the CG
+  std::vector<double> peak_point_acceleration_mps2;  // per SimulationOptions::points
+  EnergyReport energy;
+  ToleranceReport tolerances;
+  double end_time_s = 0.0;
+  State final_state;
+  Mode final_mode = Mode::Rest;
+
+  std::vector<Event> events;  // only with record_events
+  History history;            // only with histories requested
+};
+
+// Throws std::invalid_argument for invalid inputs (body, surface, motion, options).
+SimulationResult simulate(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
+                          const SimulationOptions& options = {});
+
+// Throws std::invalid_argument naming the option when options are out of range.
+void validate(const SimulationOptions& options);
+
+}  // namespace plinth

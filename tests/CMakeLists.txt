@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real records are read in place from the shared folder; tests skip when it is absent.
+set(PLINTH_RECORDS_DIR "${PROJECT_SOURCE_DIR}/../shared/records" CACHE PATH "Folder of real records")
+
+function(plinth_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE plinth::cli plinth::optimizer plinth::solver plinth::objects
+                                        GTest::gtest_main GTest::gmock plinth_warnings)
+  target_compile_definitions(${name} PRIVATE
+    PLINTH_RECORDS_DIR="${PLINTH_RECORDS_DIR}"
+    PLINTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PLINTH_BINARY="$<TARGET_FILE:plinth>")
+  add_dependencies(${name} plinth)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB objects_tests CONFIGURE_DEPENDS objects/*.cpp)
+file(GLOB solver_tests CONFIGURE_DEPENDS solver/*.cpp)
+file(GLOB optimizer_tests CONFIGURE_DEPENDS optimizer/*.cpp)
+file(GLOB cli_tests CONFIGURE_DEPENDS cli/*.cpp)
+if(objects_tests)
+  plinth_test(test_objects ${objects_tests})
+endif()
+if(solver_tests)
+  plinth_test(test_solver ${solver_tests})
+endif()
+if(optimizer_tests)
+  plinth_test(test_optimizer ${optimizer_tests})
+endif()
+if(cli_tests)
+  plinth_test(test_cli ${cli_tests})
+endif()
