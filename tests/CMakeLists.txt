@@ -4,15 +4,15 @@ include(GoogleTest)
 # Real records are read in place from the shared folder; tests skip when it is absent.
 set(PLINTH_RECORDS_DIR "${PROJECT_SOURCE_DIR}/../shared/records" CACHE PATH "Folder of real records")
 
-function(plinth_test name)
+# plinth_test(<name> <library> <sources...>): one test executable per top-level folder.
+function(plinth_test name library)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE plinth::cli plinth::optimizer plinth::solver plinth::objects
-                                        GTest::gtest_main GTest::gmock plinth_warnings)
+  target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main GTest::gmock plinth_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PLINTH_RECORDS_DIR="${PLINTH_RECORDS_DIR}"
     PLINTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PLINTH_BINARY="$<TARGET_FILE:plinth>")
-  add_dependencies(${name} plinth)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -21,14 +21,15 @@ file(GLOB solver_tests CONFIGURE_DEPENDS solver/*.cpp)
 file(GLOB optimizer_tests CONFIGURE_DEPENDS optimizer/*.cpp)
 file(GLOB cli_tests CONFIGURE_DEPENDS cli/*.cpp)
 if(objects_tests)
-  plinth_test(test_objects ${objects_tests})
+  plinth_test(test_objects plinth::objects ${objects_tests})
 endif()
 if(solver_tests)
-  plinth_test(test_solver ${solver_tests})
+  plinth_test(test_solver plinth::solver ${solver_tests})
 endif()
 if(optimizer_tests)
-  plinth_test(test_optimizer ${optimizer_tests})
+  plinth_test(test_optimizer plinth::optimizer ${optimizer_tests})
 endif()
 if(cli_tests)
-  plinth_test(test_cli ${cli_tests})
+  plinth_test(test_cli plinth::cli ${cli_tests})
+  add_dependencies(test_cli plinth)
 endif()
