@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-exec build/cli/plinth simulate examples/seed_rocking_bp1.json "$@"
+exec build/cli/plinth simulate examples/default_set.json "$@"

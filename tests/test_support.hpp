@@ -12,7 +12,7 @@ namespace plinth::testing {
 inline std::optional<std::filesystem::path> records_dir() {
   namespace fs = std::filesystem;
   std::optional<fs::path> found;
-  for (const char* candidate : {std::getenv("PLINTH_RECORDS_DIR"), static_cast<const char*>(PLINTH_RECORDS_DIR),
+  for (const char* candidate : {static_cast<const char*>(std::getenv("PLINTH_RECORDS_DIR")), static_cast<const char*>(PLINTH_RECORDS_DIR),
                                 "/work/shared/records"}) {
     if (candidate && fs::is_regular_file(fs::path(candidate) / "MANIFEST.csv")) return fs::path(candidate);
   }

@@ -1,1 +1,229 @@
-// placeholder: being written
+#include "output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace plinth::cli {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+std::string mode_name(Mode m) {
+  switch (m) {
+    case Mode::Rest: return "rest";
+    case Mode::Slide: return "slide";
+    case Mode::Rock: return "rock";
+    case Mode::SlideRock: return "slide_rock";
+    case Mode::Flight: return "flight";
+  }
+  return "unknown";
+}
+
+std::string event_name(EventKind k) {
+  switch (k) {
+    case EventKind::Slip: return "slip";
+    case EventKind::Stick: return "stick";
+    case EventKind::Reverse: return "reverse";
+    case EventKind::Uplift: return "uplift";
+    case EventKind::Impact: return "impact";
+    case EventKind::Landing: return "landing";
+    case EventKind::Liftoff: return "liftoff";
+    case EventKind::PivotSlip: return "pivot_slip";
+    case EventKind::PivotStick: return "pivot_stick";
+    case EventKind::Overturn: return "overturn";
+    case EventKind::ZenoRest: return "zeno_rest";
+    case EventKind::EndOfMotion: return "end_of_motion";
+  }
+  return "unknown";
+}
+
+std::string termination_name(Termination t) {
+  switch (t) {
+    case Termination::EndOfMotion: return "end_of_motion";
+    case Termination::Overturned: return "overturned";
+    case Termination::FirstUplift: return "first_uplift";
+    case Termination::EventCapReached: return "event_cap_reached";
+    case Termination::NumericalFailure: return "numerical_failure";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// JSON has no NaN / inf: "did not happen" (NaN) is null; an infinite value is also null
+// rather than an invalid document.
+ordered_json number_or_null(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
+
+std::string corner_name(Corner c) { return c == Corner::Left ? "left" : "right"; }
+
+std::string rocking_name(RockingModel r) { return r == RockingModel::Linearized ? "linearized" : "nonlinear"; }
+
+std::string format_value(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+// RFC 4180 quoting, for motion names that contain separators.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+void append_rows(std::string& out, const History& h, const std::string& prefix) {
+  const std::size_t rows = h.columns.empty() ? 0 : h.columns.front().size();
+  for (std::size_t r = 0; r < rows; ++r) {
+    out += prefix;
+    for (std::size_t c = 0; c < h.columns.size(); ++c) {
+      if (c > 0) out += ',';
+      out += r < h.columns[c].size() ? format_value(h.columns[c][r]) : std::string();
+    }
+    out += '\n';
+  }
+}
+
+std::string header(const History& h) {
+  std::string out;
+  for (std::size_t c = 0; c < h.names.size(); ++c) {
+    if (c > 0) out += ',';
+    out += csv_field(h.names[c]);
+  }
+  return out;
+}
+
+}  // namespace
+
+ordered_json summary_json(const SimulationResult& r, const std::vector<BodyPoint>& points, bool with_events) {
+  ordered_json j;
+  j["max_abs_theta"] = number_or_null(r.max_abs_theta);
+  j["max_theta_over_alpha"] = number_or_null(r.max_theta_over_alpha);
+  j["overturned"] = r.overturned;
+  j["overturn_time"] = r.overturned ? number_or_null(r.overturn_time_s) : ordered_json(nullptr);
+  j["max_abs_slide"] = number_or_null(r.max_abs_slide);
+  j["residual_slide"] = number_or_null(r.residual_slide);
+  j["slide_path"] = number_or_null(r.slide_path);
+  j["impacts"] = r.impacts;
+  j["time_in_mode"] = {{"rest", r.time_in_mode.rest},
+                       {"slide", r.time_in_mode.slide},
+                       {"rock", r.time_in_mode.rock},
+                       {"slide_rock", r.time_in_mode.slide_rock},
+                       {"flight", r.time_in_mode.flight}};
+  j["first_mode"] = mode_name(r.first_mode);
+  j["first_slip_time"] = number_or_null(r.first_slip_time_s);
+  j["first_uplift_time"] = number_or_null(r.first_uplift_time_s);
+  j["peak_abs_acceleration"] = number_or_null(r.peak_abs_acceleration_mps2);
+  ordered_json peaks = ordered_json::object();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    peaks[points[i].name] =
+        i < r.peak_point_acceleration_mps2.size() ? number_or_null(r.peak_point_acceleration_mps2[i]) : ordered_json(nullptr);
+  }
+  j["peak_point_acceleration"] = peaks;
+  j["energy"] = {{"input", number_or_null(r.energy.input_j)},
+                 {"friction", number_or_null(r.energy.friction_j)},
+                 {"impact", number_or_null(r.energy.impact_j)},
+                 {"final", number_or_null(r.energy.final_j)},
+                 {"initial", number_or_null(r.energy.initial_j)},
+                 {"balance_error", number_or_null(r.energy.balance_error_j)}};
+  j["tolerances"] = {{"rtol", r.tolerances.rtol},
+                     {"atol", r.tolerances.atol},
+                     {"event_tol", r.tolerances.event_tol_s},
+                     {"zeno_tail", r.tolerances.zeno_tail_s},
+                     {"rocking", rocking_name(r.tolerances.rocking)},
+                     {"steps", r.tolerances.steps},
+                     {"rejected_steps", r.tolerances.rejected_steps},
+                     {"rhs_evaluations", r.tolerances.rhs_evaluations}};
+  j["termination"] = termination_name(r.termination);
+  j["message"] = r.message;
+  j["end_time"] = number_or_null(r.end_time_s);
+  if (with_events) {
+    ordered_json events = ordered_json::array();
+    for (const Event& e : r.events) {
+      events.push_back({{"time", number_or_null(e.time_s)},
+                        {"kind", event_name(e.kind)},
+                        {"mode_before", mode_name(e.before)},
+                        {"mode_after", mode_name(e.after)},
+                        {"pivot_before", corner_name(e.pivot_before)},
+                        {"pivot_after", corner_name(e.pivot_after)},
+                        {"state",
+                         {{"x", e.state.x},
+                          {"x_dot", e.state.x_dot},
+                          {"theta", e.state.theta},
+                          {"theta_dot", e.state.theta_dot},
+                          {"y", e.state.y},
+                          {"y_dot", e.state.y_dot}}}});
+    }
+    j["events"] = events;
+  }
+  return j;
+}
+
+std::string history_csv(const History& h) {
+  std::string out = header(h) + "\n";
+  append_rows(out, h, "");
+  return out;
+}
+
+std::string histories_csv(const std::vector<std::string>& motion_names, const std::vector<History>& histories) {
+  std::string out;
+  for (std::size_t i = 0; i < histories.size(); ++i) {
+    if (i == 0) out = "motion" + std::string(histories[i].names.empty() ? "" : ",") + header(histories[i]) + "\n";
+    const std::string name = i < motion_names.size() ? motion_names[i] : std::to_string(i);
+    append_rows(out, histories[i], csv_field(name) + (histories[i].names.empty() ? "" : ","));
+  }
+  return out;
+}
+
+ordered_json intensity_json(const GroundMotion& m, const IntensityMeasures& im) {
+  return {{"name", m.name},
+          {"samples", m.size()},
+          {"start_time", m.size() > 0 ? m.start_time() : 0.0},
+          {"duration", im.duration_s},
+          {"pga", im.pga_mps2},
+          {"pga_g", im.pga_mps2 / kStandardGravity},
+          {"pga_time", im.pga_time_s},
+          {"pgv", im.pgv_mps},
+          {"pgd", im.pgd_m},
+          {"arias_intensity", im.arias_intensity_mps},
+          {"significant_duration", im.significant_duration_s},
+          {"has_vertical", m.has_vertical()},
+          {"pga_vertical", im.pga_v_mps2}};
+}
+
+void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<std::filesystem::path> temps;
+  auto discard = [&] {
+    std::error_code ec;
+    for (const auto& t : temps) std::filesystem::remove(t, ec);
+  };
+  for (const auto& [path, text] : files) {
+    std::filesystem::path tmp = path;
+    tmp += ".tmp";
+    temps.push_back(tmp);
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (out) out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) {
+      discard();
+      throw std::runtime_error(path.string() + ": cannot write (" + tmp.string() + ")");
+    }
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    std::filesystem::rename(temps[i], files[i].first, ec);
+    if (ec) {
+      discard();
+      throw std::runtime_error(files[i].first.string() + ": cannot rename from " + temps[i].string() + ": " +
+                               ec.message());
+    }
+  }
+}
+
+}  // namespace plinth::cli

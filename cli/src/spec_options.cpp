@@ -1,1 +1,206 @@
-// placeholder: being written
+#include "spec_options.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "plinth/objects/spec.hpp"
+
+namespace plinth::cli {
+
+using nlohmann::json;
+using namespace plinth::json_fields;
+
+namespace {
+
+std::string num(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+double non_negative_or(const json& j, const std::string& key, const std::string& path, double fallback) {
+  const double x = get_number_or(j, key, path, fallback);
+  if (x < 0.0) throw SpecError(join(path, key), "must be zero or positive, got " + num(x));
+  return x;
+}
+
+double positive_or(const json& j, const std::string& key, const std::string& path, double fallback) {
+  return j.contains(key) ? get_positive(j, key, path) : fallback;
+}
+
+// Integers may be written 200000 or 2e5; anything with a fraction is an error.
+int positive_int_or(const json& j, const std::string& key, const std::string& path, int fallback) {
+  if (!j.contains(key)) return fallback;
+  const double x = get_number(j, key, path);
+  if (x != std::floor(x) || x < 1 || x > std::numeric_limits<int>::max()) {
+    throw SpecError(join(path, key), "must be a positive whole number, got " + num(x));
+  }
+  return static_cast<int>(x);
+}
+
+const std::vector<std::pair<std::string, Channel>> kChannels{
+    {"theta", Channel::Theta},
+    {"theta_dot", Channel::ThetaDot},
+    {"x", Channel::X},
+    {"x_dot", Channel::XDot},
+    {"y", Channel::Y},
+    {"y_dot", Channel::YDot},
+    {"mode", Channel::Mode},
+    {"normal_force", Channel::NormalForce},
+    {"friction_force", Channel::FrictionForce},
+    {"cg_acceleration", Channel::CgAcceleration},
+    {"ground_acceleration", Channel::GroundAcceleration},
+};
+
+std::vector<BodyPoint> parse_points(const json& j, const std::string& path) {
+  if (!j.is_array()) throw SpecError(path, "must be a list of {\"name\", \"x\", \"y\"} objects");
+  std::vector<BodyPoint> points;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string p = path + "[" + std::to_string(i) + "]";
+    require_object(j[i], p);
+    reject_unknown_keys(j[i], p, {"name", "x", "y"});
+    BodyPoint bp;
+    bp.name = get_string(j[i], "name", p);
+    if (bp.name.empty()) throw SpecError(join(p, "name"), "must not be empty");
+    // "cg" and "ground" would make "<name>_acceleration" ambiguous with the built-in channels.
+    if (bp.name == "cg" || bp.name == "ground") {
+      throw SpecError(join(p, "name"), "\"" + bp.name + "\" is reserved (cg_acceleration / ground_acceleration are "
+                                       "built-in channels); choose another name");
+    }
+    if (std::any_of(points.begin(), points.end(), [&](const BodyPoint& q) { return q.name == bp.name; })) {
+      throw SpecError(join(p, "name"), "\"" + bp.name + "\" is used by an earlier point; names must be unique");
+    }
+    bp.x_m = get_number(j[i], "x", p);
+    bp.y_m = get_number(j[i], "y", p);
+    points.push_back(bp);
+  }
+  return points;
+}
+
+}  // namespace
+
+SimulationOptions parse_simulation_options(const json& j, const RigidBody& body, const std::string& path) {
+  require_object(j, path);
+  reject_unknown_keys(j, path,
+                      {"rtol", "atol", "event_tol", "max_events", "rocking", "gravity", "overturn_angle",
+                       "stop_on_overturn", "stop_at_first_uplift", "after_motion", "zeno_tail", "events", "points",
+                       "histories", "history_dt"});
+  SimulationOptions o;
+  o.rtol = positive_or(j, "rtol", path, o.rtol);
+  o.atol = positive_or(j, "atol", path, o.atol);
+  o.event_tol_s = positive_or(j, "event_tol", path, o.event_tol_s);
+  o.max_events = positive_int_or(j, "max_events", path, o.max_events);
+  if (j.contains("rocking")) {
+    const std::string r = get_string(j, "rocking", path);
+    if (r == "nonlinear") o.rocking = RockingModel::Nonlinear;
+    else if (r == "linearized") o.rocking = RockingModel::Linearized;
+    else throw SpecError(join(path, "rocking"), "unknown value \"" + r + "\"; accepted: \"nonlinear\", \"linearized\"");
+  }
+  o.gravity_mps2 = positive_or(j, "gravity", path, o.gravity_mps2);
+  o.overturn_angle_rad = positive_or(j, "overturn_angle", path, o.overturn_angle_rad);
+  o.stop_on_overturn = get_bool_or(j, "stop_on_overturn", path, o.stop_on_overturn);
+  o.stop_at_first_uplift = get_bool_or(j, "stop_at_first_uplift", path, o.stop_at_first_uplift);
+  o.after_motion_s = non_negative_or(j, "after_motion", path, o.after_motion_s);
+  o.zeno_tail_s = non_negative_or(j, "zeno_tail", path, o.zeno_tail_s);
+  o.record_events = get_bool_or(j, "events", path, o.record_events);
+  if (j.contains("points")) o.points = parse_points(j.at("points"), join(path, "points"));
+  o.history_dt_s = non_negative_or(j, "history_dt", path, o.history_dt_s);
+
+  if (j.contains("histories")) {
+    const std::string hp = join(path, "histories");
+    const json& h = j.at("histories");
+    if (!h.is_array()) throw SpecError(hp, "must be a list of channel names");
+    std::vector<std::string> seen;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      const std::string p = hp + "[" + std::to_string(i) + "]";
+      if (!h[i].is_string()) throw SpecError(p, "must be a channel name (a string)");
+      const std::string name = h[i].get<std::string>();
+      if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+        throw SpecError(p, "\"" + name + "\" is requested twice");
+      }
+      seen.push_back(name);
+      const auto builtin = std::find_if(kChannels.begin(), kChannels.end(), [&](const auto& c) { return c.first == name; });
+      if (builtin != kChannels.end()) {
+        o.histories.push_back({builtin->second, -1});
+        continue;
+      }
+      const std::string suffix = "_acceleration";
+      if (name.size() > suffix.size() && name.ends_with(suffix)) {
+        const std::string point = name.substr(0, name.size() - suffix.size());
+        auto it = std::find_if(o.points.begin(), o.points.end(), [&](const BodyPoint& q) { return q.name == point; });
+        if (it == o.points.end() && point == "top") {
+          // The top-face centre, where the seed's accelerometer sat (seed eq. 2.7-2.9).
+          o.points.push_back({"top", 0.0, body.top_height_m});
+          it = o.points.end() - 1;
+        }
+        if (it != o.points.end()) {
+          o.histories.push_back({Channel::PointAcceleration, static_cast<int>(it - o.points.begin())});
+          continue;
+        }
+      }
+      std::string accepted;
+      for (const auto& c : kChannels) accepted += "\"" + c.first + "\", ";
+      accepted += "\"top_acceleration\"";
+      for (const auto& q : o.points) {
+        if (q.name != "top") accepted += ", \"" + q.name + "_acceleration\"";
+      }
+      throw SpecError(p, "unknown channel \"" + name + "\"; accepted: " + accepted);
+    }
+  }
+  return o;
+}
+
+InitialState parse_initial_state(const json& j, const std::string& path) {
+  require_object(j, path);
+  reject_unknown_keys(j, path, {"theta", "theta_dot", "x", "x_dot"});
+  InitialState s;
+  s.theta = get_number_or(j, "theta", path, 0.0);
+  s.theta_dot = get_number_or(j, "theta_dot", path, 0.0);
+  s.x = get_number_or(j, "x", path, 0.0);
+  s.x_dot = get_number_or(j, "x_dot", path, 0.0);
+  return s;
+}
+
+const std::vector<std::string>& simulate_spec_keys() {
+  static const std::vector<std::string> keys{"description", "object", "surface", "motion",
+                                             "motions",     "options", "initial"};
+  return keys;
+}
+
+SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& base_dir) {
+  if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
+  reject_unknown_keys(spec, "", simulate_spec_keys());
+  if (spec.contains("description") && !spec.at("description").is_string()) {
+    throw SpecError("description", "must be a string (free text)");
+  }
+  if (!spec.contains("object")) throw SpecError("object", "is required: {\"shape\": \"block\" | \"body\", ...}");
+  if (!spec.contains("surface")) throw SpecError("surface", "is required: {\"mu_s\": ..., ...}");
+  SimulateSpec out;
+  out.body = parse_body(spec.at("object"), "object");
+  out.surface = parse_surface(spec.at("surface"), "surface");
+  out.motions = parse_motions(spec, base_dir);
+  out.motion_list = spec.contains("motions");
+  if (spec.contains("options")) out.options = parse_simulation_options(spec.at("options"), out.body, "options");
+  if (spec.contains("initial")) out.options.initial = parse_initial_state(spec.at("initial"), "initial");
+  // A start tilt beyond the point of no return is a spec mistake, not a result.
+  if (std::abs(out.options.initial.theta) >= out.options.overturn_angle_rad) {
+    throw SpecError("initial.theta", num(out.options.initial.theta) + " rad is at or beyond overturn_angle " +
+                                         num(out.options.overturn_angle_rad) + " rad");
+  }
+  try {
+    validate(out.options);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError("options", e.what());
+  }
+  return out;
+}
+
+SimulateSpec load_simulate_spec(const std::filesystem::path& path) {
+  const json spec = read_json_file(path);
+  return parse_simulate_spec(spec, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+}
+
+}  // namespace plinth::cli

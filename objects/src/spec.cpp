@@ -1,1 +1,746 @@
-// placeholder: being written
+#include "plinth/objects/spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "plinth/objects/default_set.hpp"
+#include "plinth/objects/generators.hpp"
+#include "plinth/objects/motion_readers.hpp"
+
+namespace plinth {
+
+using nlohmann::json;
+
+namespace json_fields {
+
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+namespace {
+
+std::string type_name(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "a list";
+    case json::value_t::object: return "an object";
+    case json::value_t::binary: return "binary data";
+    case json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+std::string quoted_list(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "\"" : ", \"") + item + "\"";
+  return out;
+}
+
+}  // namespace
+
+void reject_unknown_keys(const json& j, const std::string& path, const std::vector<std::string>& allowed) {
+  if (!j.is_object()) return;
+  for (const auto& item : j.items()) {
+    if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
+      throw SpecError(join(path, item.key()), "unknown key; accepted keys here: " + quoted_list(allowed));
+    }
+  }
+}
+
+const json& require_object(const json& j, const std::string& path) {
+  if (!j.is_object()) throw SpecError(path, "must be an object {...}, got " + type_name(j));
+  return j;
+}
+
+namespace {
+
+double as_number(const json& v, const std::string& path) {
+  if (!v.is_number()) throw SpecError(path, "must be a number, got " + type_name(v));
+  const double x = v.get<double>();
+  // JSON has no NaN/inf, but 1e400 parses to inf: reject it here rather than downstream.
+  if (!std::isfinite(x)) throw SpecError(path, "must be a finite number");
+  return x;
+}
+
+}  // namespace
+
+double get_number(const json& j, const std::string& key, const std::string& path) {
+  if (!j.contains(key)) throw SpecError(join(path, key), "is required (a number)");
+  return as_number(j.at(key), join(path, key));
+}
+
+double get_number_or(const json& j, const std::string& key, const std::string& path, double fallback) {
+  if (!j.contains(key)) return fallback;
+  return as_number(j.at(key), join(path, key));
+}
+
+double get_positive(const json& j, const std::string& key, const std::string& path) {
+  const double x = get_number(j, key, path);
+  if (!(x > 0.0)) {
+    std::ostringstream os;
+    os << "must be positive, got " << x;
+    throw SpecError(join(path, key), os.str());
+  }
+  return x;
+}
+
+bool get_bool_or(const json& j, const std::string& key, const std::string& path, bool fallback) {
+  if (!j.contains(key)) return fallback;
+  const json& v = j.at(key);
+  if (!v.is_boolean()) throw SpecError(join(path, key), "must be true or false, got " + type_name(v));
+  return v.get<bool>();
+}
+
+std::string get_string(const json& j, const std::string& key, const std::string& path) {
+  if (!j.contains(key)) throw SpecError(join(path, key), "is required (a string)");
+  const json& v = j.at(key);
+  if (!v.is_string()) throw SpecError(join(path, key), "must be a string, got " + type_name(v));
+  return v.get<std::string>();
+}
+
+}  // namespace json_fields
+
+namespace {
+
+using namespace json_fields;
+
+std::string num(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+// Optional positive number: absent -> nullopt.
+std::optional<double> opt_positive(const json& j, const std::string& key, const std::string& path) {
+  if (!j.contains(key)) return std::nullopt;
+  return get_positive(j, key, path);
+}
+
+double get_non_negative_or(const json& j, const std::string& key, const std::string& path, double fallback) {
+  const double x = get_number_or(j, key, path, fallback);
+  if (x < 0.0) throw SpecError(join(path, key), "must be zero or positive, got " + num(x));
+  return x;
+}
+
+// --- JSON text ------------------------------------------------------------------------
+
+struct Frame {
+  bool is_array = false;
+  std::size_t index = 0;
+  std::string key;
+  std::set<std::string> keys;
+};
+
+std::string frames_path(const std::vector<Frame>& frames) {
+  std::string out;
+  for (const auto& f : frames) {
+    if (f.is_array) out += "[" + std::to_string(f.index) + "]";
+    else if (!f.key.empty()) out = join(out, f.key);
+  }
+  return out;
+}
+
+void element_done(std::vector<Frame>& frames) {
+  if (!frames.empty() && frames.back().is_array) ++frames.back().index;
+}
+
+}  // namespace
+
+json parse_json_text(const std::string& text, const std::string& origin) {
+  // nlohmann keeps the last of duplicate keys silently; a duplicate is as much a typo as an
+  // unknown key, so the parser callback tracks the keys of every open object.
+  std::vector<Frame> frames;
+  auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: frames.push_back(Frame{}); break;
+      case json::parse_event_t::array_start: frames.push_back(Frame{true, 0, {}, {}}); break;
+      case json::parse_event_t::key: {
+        const std::string key = parsed.get<std::string>();
+        if (!frames.back().keys.insert(key).second) {
+          frames.back().key = key;
+          throw SpecError(frames_path(frames), "duplicate key in " + origin + "; give each key once");
+        }
+        frames.back().key = key;
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames.pop_back();
+        element_done(frames);
+        break;
+      case json::parse_event_t::value: element_done(frames); break;
+    }
+    return true;
+  };
+  try {
+    return json::parse(text, callback);
+  } catch (const json::parse_error& e) {
+    // Byte offset -> line and column for the message (nlohmann counts from 1).
+    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < at; ++i) {
+      if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
+    }
+    std::string what = e.what();
+    // Keep nlohmann's description, drop its "[json.exception.parse_error.101] parse error at ...:" prefix.
+    if (const auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
+    throw SpecError("", origin + ": invalid JSON at line " + std::to_string(line) + ", column " +
+                            std::to_string(column) + ": " + what);
+  } catch (const json::out_of_range& e) {
+    // e.g. a number too large for a double ("1e400"): nlohmann reports it without a position.
+    std::string what = e.what();
+    if (const auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+    throw SpecError("", origin + ": invalid JSON: " + what);
+  }
+}
+
+json read_json_file(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw SpecError("", path.string() + ": no such file");
+  if (fs::is_directory(path, ec)) throw SpecError("", path.string() + ": is a directory, expected a JSON file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SpecError("", path.string() + ": cannot be opened for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SpecError("", path.string() + ": read error");
+  return parse_json_text(text.str(), path.string());
+}
+
+// --- object ---------------------------------------------------------------------------
+
+RigidBody parse_body(const json& j, const std::string& path) {
+  require_object(j, path);
+  const std::string shape = get_string(j, "shape", path);
+  try {
+    if (shape == "block") {
+      reject_unknown_keys(j, path, {"shape", "width", "height", "mass"});
+      BlockGeometry block;
+      block.width_m = get_positive(j, "width", path);
+      block.height_m = get_positive(j, "height", path);
+      block.mass_kg = get_positive(j, "mass", path);
+      return make_body(block);
+    }
+    if (shape == "body") {
+      reject_unknown_keys(j, path, {"shape", "half_width_left", "half_width_right", "cg_height", "mass",
+                                    "inertia", "radius_of_gyration", "top_height"});
+      RigidBody body;
+      body.half_width_left_m = get_positive(j, "half_width_left", path);
+      body.half_width_right_m = get_positive(j, "half_width_right", path);
+      body.cg_height_m = get_positive(j, "cg_height", path);
+      body.mass_kg = get_positive(j, "mass", path);
+      const bool has_i = j.contains("inertia"), has_r = j.contains("radius_of_gyration");
+      if (has_i == has_r) {
+        throw SpecError(path, std::string(has_i ? "both" : "neither") +
+                                  " of \"inertia\" (kg m^2 about the CG) and \"radius_of_gyration\" (m, about "
+                                  "the CG) given; give exactly one");
+      }
+      if (has_i) {
+        body.inertia_cg_kgm2 = get_positive(j, "inertia", path);
+      } else {
+        const double r = get_positive(j, "radius_of_gyration", path);
+        body.inertia_cg_kgm2 = body.mass_kg * r * r;
+      }
+      body.top_height_m = j.contains("top_height") ? get_positive(j, "top_height", path) : 2.0 * body.cg_height_m;
+      if (body.top_height_m < body.cg_height_m) {
+        throw SpecError(join(path, "top_height"), num(body.top_height_m) + " is below cg_height " +
+                                                      num(body.cg_height_m) + "; the top must be above the CG");
+      }
+      validate(body);
+      return body;
+    }
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(path, e.what());
+  }
+  throw SpecError(join(path, "shape"), "unknown shape \"" + shape + "\"; accepted: \"block\", \"body\"");
+}
+
+// --- surface --------------------------------------------------------------------------
+
+Surface parse_surface(const json& j, const std::string& path) {
+  require_object(j, path);
+  reject_unknown_keys(j, path, {"mu_s", "mu_k", "restitution"});
+  Surface s;
+  s.mu_s = get_number(j, "mu_s", path);
+  if (s.mu_s < 0.0) throw SpecError(join(path, "mu_s"), "must be zero or positive, got " + num(s.mu_s));
+  if (j.contains("mu_k")) {
+    const double mu_k = get_number(j, "mu_k", path);
+    if (mu_k < 0.0) throw SpecError(join(path, "mu_k"), "must be zero or positive, got " + num(mu_k));
+    if (mu_k > s.mu_s) {
+      throw SpecError(join(path, "mu_k"), num(mu_k) + " is larger than mu_s " + num(s.mu_s) +
+                                              "; kinetic friction must not exceed static friction");
+    }
+    s.mu_k = mu_k;
+  }
+  if (j.contains("restitution")) {
+    const json& r = j.at("restitution");
+    const std::string rp = join(path, "restitution");
+    if (r.is_string()) {
+      if (r.get<std::string>() != "housner") {
+        throw SpecError(rp, "unknown value \"" + r.get<std::string>() + "\"; accepted: a number in [0, 1] or \"housner\"");
+      }
+    } else if (r.is_number()) {
+      const double e = get_number(j, "restitution", path);
+      if (e < 0.0 || e > 1.0) throw SpecError(rp, "must be in [0, 1] or \"housner\", got " + num(e));
+      s.restitution = e;
+    } else {
+      throw SpecError(rp, "must be a number in [0, 1] or \"housner\", got " + type_name(r));
+    }
+  }
+  try {
+    validate(s);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(path, e.what());
+  }
+  return s;
+}
+
+// --- motions --------------------------------------------------------------------------
+
+namespace {
+
+// A generous guard: a typo like "dt": 1e-9 must give an error, not exhaust memory.
+constexpr double kMaxSamples = 5.0e7;
+
+double units_factor(AccelUnits u) {
+  switch (u) {
+    case AccelUnits::G: return kStandardGravity;
+    case AccelUnits::MetresPerSecond2: return 1.0;
+    case AccelUnits::CentimetresPerSecond2: return 0.01;
+  }
+  return 1.0;
+}
+
+AccelUnits parse_units_value(const json& j, const std::string& path) {
+  const std::string u = get_string(j, "units", path);
+  if (u == "g") return AccelUnits::G;
+  if (u == "m/s2") return AccelUnits::MetresPerSecond2;
+  if (u == "cm/s2") return AccelUnits::CentimetresPerSecond2;
+  throw SpecError(join(path, "units"), "unknown units \"" + u + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
+}
+
+// Units are never defaulted where the spec gives an acceleration: 0.3 in g and in m/s^2
+// differ by a factor of ten, which is not a mistake to guess about.
+double required_units_factor(const json& j, const std::string& path, const std::string& for_key) {
+  if (!j.contains("units")) {
+    throw SpecError(join(path, "units"),
+                    "is required with \"" + for_key + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
+  }
+  return units_factor(parse_units_value(j, path));
+}
+
+void check_samples(double length_s, double dt_s, const std::string& path) {
+  if (length_s / dt_s > kMaxSamples) {
+    throw SpecError(path, "would need " + num(std::ceil(length_s / dt_s)) + " samples (length " + num(length_s) +
+                              " s at dt " + num(dt_s) + " s); at most " + num(kMaxSamples) +
+                              " are accepted: shorten the motion or increase dt");
+  }
+}
+
+std::vector<double> number_list(const json& j, const std::string& key, const std::string& path) {
+  const std::string p = join(path, key);
+  if (!j.contains(key)) throw SpecError(p, "is required (a list of numbers)");
+  const json& v = j.at(key);
+  if (!v.is_array()) throw SpecError(p, "must be a list of numbers, got " + type_name(v));
+  std::vector<double> out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(as_number(v[i], index_path(p, i)));
+  return out;
+}
+
+double interpolate(const std::vector<double>& t, const std::vector<double>& a, double at) {
+  if (t.empty() || at < t.front() || at > t.back()) return 0.0;  // zero outside the record
+  const auto hi = std::upper_bound(t.begin(), t.end(), at);
+  if (hi == t.end()) return a.back();
+  const auto k = static_cast<std::size_t>(hi - t.begin());
+  const double w = (at - t[k - 1]) / (t[k] - t[k - 1]);
+  return a[k - 1] + w * (a[k] - a[k - 1]);
+}
+
+// Adds `vertical`'s horizontal channel as the vertical channel of `motion`. Both are piecewise
+// linear, so on the union of their sample times (within the horizontal record) the merged
+// motion reproduces both exactly.
+GroundMotion with_vertical(GroundMotion motion, const GroundMotion& vertical) {
+  if (motion.time_s == vertical.time_s) {
+    motion.accel_v_mps2 = vertical.accel_h_mps2;
+    return motion;
+  }
+  std::vector<double> times = motion.time_s;
+  for (double t : vertical.time_s) {
+    if (t > motion.start_time() && t < motion.end_time()) times.push_back(t);
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  GroundMotion merged;
+  merged.name = motion.name;
+  merged.time_s = times;
+  merged.accel_h_mps2.reserve(times.size());
+  merged.accel_v_mps2.reserve(times.size());
+  for (double t : times) {
+    merged.accel_h_mps2.push_back(interpolate(motion.time_s, motion.accel_h_mps2, t));
+    merged.accel_v_mps2.push_back(interpolate(vertical.time_s, vertical.accel_h_mps2, t));
+  }
+  return merged;
+}
+
+void scale_in_place(GroundMotion& motion, double factor) {
+  if (factor == 1.0) return;
+  for (double& a : motion.accel_h_mps2) a *= factor;
+  for (double& a : motion.accel_v_mps2) a *= factor;
+}
+
+std::vector<std::string> with_common(std::vector<std::string> keys, bool allow_vertical) {
+  keys.insert(keys.begin(), {"type", "name", "scale"});
+  if (allow_vertical) keys.push_back("vertical");
+  return keys;
+}
+
+GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, const std::string& path,
+                          bool allow_vertical) {
+  reject_unknown_keys(j, path, with_common({"path", "format", "units", "column"}, allow_vertical));
+  const std::string file = get_string(j, "path", path);
+  const std::string pp = join(path, "path");
+  if (file.empty()) throw SpecError(pp, "must not be empty");
+  std::filesystem::path resolved(file);
+  if (resolved.is_relative()) resolved = base_dir / resolved;  // relative to the spec's folder
+  RecordReadOptions opts;
+  if (j.contains("format")) {
+    const std::string f = get_string(j, "format", path);
+    if (f == "auto") opts.format = RecordFormat::Auto;
+    else if (f == "at2") opts.format = RecordFormat::PeerAt2;
+    else if (f == "two_column") opts.format = RecordFormat::TwoColumn;
+    else
+      throw SpecError(join(path, "format"),
+                      "unknown format \"" + f + "\"; accepted: \"auto\", \"at2\", \"two_column\"");
+  }
+  if (j.contains("units")) opts.units = parse_units_value(j, path);
+  if (j.contains("column")) {
+    const json& c = j.at("column");
+    if (!c.is_number_integer() || c.get<std::int64_t>() < 1 || c.get<std::int64_t>() > 1000) {
+      throw SpecError(join(path, "column"), "must be a whole number >= 1 (the value column after the time column)");
+    }
+    opts.column = static_cast<int>(c.get<std::int64_t>());
+  }
+  std::error_code ec;
+  if (!std::filesystem::exists(resolved, ec)) {
+    throw SpecError(pp, resolved.string() + ": no such file (relative paths resolve against the spec file's folder)");
+  }
+  if (std::filesystem::is_directory(resolved, ec)) {
+    throw SpecError(pp, resolved.string() + ": is a directory, expected a record file");
+  }
+  GroundMotion m;
+  try {
+    m = read_record(resolved, opts);
+  } catch (const MotionReadError& e) {
+    throw SpecError(pp, e.what());
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(pp, e.what());
+  }
+  if (m.name.empty()) m.name = resolved.stem().string();
+  return m;
+}
+
+GroundMotion parse_inline(const json& j, const std::string& path, bool allow_vertical) {
+  reject_unknown_keys(j, path, with_common({"dt", "time", "start", "accel", "accel_v", "units"}, allow_vertical));
+  const double factor = required_units_factor(j, path, "accel");
+  std::vector<double> accel = number_list(j, "accel", path);
+  if (accel.size() < 2) {
+    throw SpecError(join(path, "accel"), "needs at least 2 samples, got " + std::to_string(accel.size()));
+  }
+  for (double& a : accel) a *= factor;
+  std::vector<double> accel_v;
+  if (j.contains("accel_v")) {
+    if (j.contains("vertical")) {
+      throw SpecError(join(path, "accel_v"), "give either \"accel_v\" or \"vertical\", not both");
+    }
+    accel_v = number_list(j, "accel_v", path);
+    if (accel_v.size() != accel.size()) {
+      throw SpecError(join(path, "accel_v"), "has " + std::to_string(accel_v.size()) + " samples but accel has " +
+                                                 std::to_string(accel.size()) + "; they must match");
+    }
+    for (double& a : accel_v) a *= factor;
+  }
+  const bool has_dt = j.contains("dt"), has_time = j.contains("time");
+  if (has_dt == has_time) {
+    throw SpecError(path, std::string(has_dt ? "both" : "neither") +
+                              " of \"dt\" (uniform step, s) and \"time\" (list of sample times, s) given; give "
+                              "exactly one");
+  }
+  GroundMotion m;
+  if (has_dt) {
+    const double dt = get_positive(j, "dt", path);
+    const double t0 = get_number_or(j, "start", path, 0.0);
+    m.time_s.resize(accel.size());
+    // t0 + k dt rather than accumulating, so that long records do not drift.
+    for (std::size_t k = 0; k < accel.size(); ++k) m.time_s[k] = t0 + static_cast<double>(k) * dt;
+  } else {
+    if (j.contains("start")) {
+      throw SpecError(join(path, "start"), "only applies with \"dt\"; with \"time\" the times are given");
+    }
+    m.time_s = number_list(j, "time", path);
+    if (m.time_s.size() != accel.size()) {
+      throw SpecError(join(path, "time"), "has " + std::to_string(m.time_s.size()) + " samples but accel has " +
+                                              std::to_string(accel.size()) + "; they must match");
+    }
+    for (std::size_t k = 1; k < m.time_s.size(); ++k) {
+      if (!(m.time_s[k] > m.time_s[k - 1])) {
+        throw SpecError(index_path(join(path, "time"), k),
+                        num(m.time_s[k]) + " is not larger than the previous time " + num(m.time_s[k - 1]) +
+                            "; times must be strictly increasing");
+      }
+    }
+  }
+  m.accel_h_mps2 = std::move(accel);
+  m.accel_v_mps2 = std::move(accel_v);
+  m.name = "inline";
+  return m;
+}
+
+GroundMotion parse_harmonic(const json& j, const std::string& path, bool allow_vertical) {
+  reject_unknown_keys(j, path,
+                      with_common({"frequency", "displacement_amplitude", "acceleration_amplitude", "units",
+                                   "duration", "phase", "ramp", "start", "dt"},
+                                  allow_vertical));
+  HarmonicSpec h;
+  h.frequency_hz = get_positive(j, "frequency", path);
+  const bool has_d = j.contains("displacement_amplitude"), has_a = j.contains("acceleration_amplitude");
+  if (has_d == has_a) {
+    throw SpecError(path, std::string(has_d ? "both" : "neither") +
+                              " of \"displacement_amplitude\" (m) and \"acceleration_amplitude\" (with \"units\") "
+                              "given; give exactly one");
+  }
+  if (has_d) {
+    if (j.contains("units")) {
+      throw SpecError(join(path, "units"),
+                      "applies to \"acceleration_amplitude\" only; displacement_amplitude is in m");
+    }
+    h.displacement_amplitude_m = get_positive(j, "displacement_amplitude", path);
+  } else {
+    h.acceleration_amplitude_mps2 =
+        get_positive(j, "acceleration_amplitude", path) * required_units_factor(j, path, "acceleration_amplitude");
+  }
+  h.duration_s = get_positive(j, "duration", path);
+  h.phase_rad = get_number_or(j, "phase", path, 0.0);
+  h.ramp_s = get_non_negative_or(j, "ramp", path, 0.0);
+  if (2.0 * h.ramp_s > h.duration_s) {
+    throw SpecError(join(path, "ramp"), num(h.ramp_s) + " s up and again down is longer than the duration " +
+                                            num(h.duration_s) + " s; accepted: 0 <= ramp <= duration / 2");
+  }
+  h.start_s = get_non_negative_or(j, "start", path, 0.0);
+  if (j.contains("dt")) h.dt_s = get_positive(j, "dt", path);
+  check_samples(h.start_s + h.duration_s, h.dt_s > 0 ? h.dt_s : std::min(0.005, 1.0 / h.frequency_hz / 64.0), path);
+  GroundMotion m = make_harmonic(h);
+  if (m.name.empty()) m.name = "harmonic";
+  return m;
+}
+
+GroundMotion parse_pulse(const json& j, const std::string& type, const std::string& path, bool allow_vertical) {
+  PulseSpec p;
+  const bool has_phase = type == "one_sine" || type == "one_cosine";  // the others have a fixed shape
+  if (type == "one_sine") p.shape = PulseShape::OneSine;
+  else if (type == "one_cosine") p.shape = PulseShape::OneCosine;
+  else if (type == "half_sine") p.shape = PulseShape::HalfSine;
+  else if (type == "rectangular") p.shape = PulseShape::Rectangular;
+  else p.shape = PulseShape::Ricker;
+  std::vector<std::string> keys{"amplitude", "units", "frequency", "duration", "start", "total", "dt"};
+  if (has_phase) keys.push_back("phase");
+  reject_unknown_keys(j, path, with_common(keys, allow_vertical));
+  p.amplitude_mps2 = get_number(j, "amplitude", path) * required_units_factor(j, path, "amplitude");
+  const bool has_f = j.contains("frequency"), has_d = j.contains("duration");
+  if (has_f == has_d) {
+    throw SpecError(path, std::string(has_f ? "both" : "neither") +
+                              " of \"frequency\" (Hz) and \"duration\" (s, the pulse length) given; give exactly one");
+  }
+  p.frequency_hz = opt_positive(j, "frequency", path);
+  p.duration_s = opt_positive(j, "duration", path);
+  if (has_phase) p.phase_rad = get_number_or(j, "phase", path, 0.0);
+  p.start_s = get_non_negative_or(j, "start", path, 0.0);
+  p.total_s = opt_positive(j, "total", path);
+  if (j.contains("dt")) p.dt_s = get_positive(j, "dt", path);
+  // Rough length for the sample guard only (the generator decides the exact one).
+  const double pulse_len = has_f ? (p.shape == PulseShape::Ricker ? 2.0 : 1.0) / *p.frequency_hz : *p.duration_s;
+  const double total = std::max(p.total_s.value_or(0.0), p.start_s + pulse_len + 2.0);
+  check_samples(total, p.dt_s > 0 ? p.dt_s : std::min(0.002, pulse_len / 200.0), path);
+  GroundMotion m = make_pulse(p);
+  if (m.name.empty()) m.name = type;
+  return m;
+}
+
+GroundMotion parse_kanai_tajimi(const json& j, const std::string& path, bool allow_vertical) {
+  reject_unknown_keys(j, path,
+                      with_common({"omega_g", "zeta_g", "s0", "pga", "units", "duration", "dt", "seed", "enveloped",
+                                   "rise", "plateau_end", "decay"},
+                                  allow_vertical));
+  KanaiTajimiSpec k;
+  if (j.contains("omega_g")) k.omega_g_rad_s = get_positive(j, "omega_g", path);
+  if (j.contains("zeta_g")) k.zeta_g = get_positive(j, "zeta_g", path);
+  const bool has_s0 = j.contains("s0"), has_pga = j.contains("pga");
+  if (has_s0 == has_pga) {
+    throw SpecError(path, std::string(has_s0 ? "both" : "neither") +
+                              " of \"s0\" (m^2/s^3, white-noise intensity) and \"pga\" (with \"units\") given; give "
+                              "exactly one");
+  }
+  if (has_s0) {
+    if (j.contains("units")) throw SpecError(join(path, "units"), "applies to \"pga\" only; s0 is in m^2/s^3");
+    k.s0_m2_s3 = get_positive(j, "s0", path);
+  } else {
+    k.target_pga_mps2 = get_positive(j, "pga", path) * required_units_factor(j, path, "pga");
+  }
+  if (j.contains("duration")) k.duration_s = get_positive(j, "duration", path);
+  if (j.contains("dt")) k.dt_s = get_positive(j, "dt", path);
+  if (j.contains("seed")) {
+    const json& s = j.at("seed");
+    if (!s.is_number_integer() || s.get<std::int64_t>() < 0) {
+      throw SpecError(join(path, "seed"),
+                      "must be a non-negative integer, got " + (s.is_number() ? s.dump() : type_name(s)));
+    }
+    k.seed = s.get<std::uint64_t>();
+  }
+  k.enveloped = get_bool_or(j, "enveloped", path, k.enveloped);
+  k.rise_s = get_non_negative_or(j, "rise", path, k.rise_s);
+  k.plateau_end_s = get_non_negative_or(j, "plateau_end", path, k.plateau_end_s);
+  if (k.enveloped && k.plateau_end_s < k.rise_s) {
+    throw SpecError(join(path, "plateau_end"),
+                    num(k.plateau_end_s) + " is before rise " + num(k.rise_s) + "; the plateau must end after the rise");
+  }
+  k.decay_per_s = get_non_negative_or(j, "decay", path, k.decay_per_s);
+  check_samples(k.duration_s, k.dt_s, path);
+  GroundMotion m = make_kanai_tajimi(k);
+  if (m.name.empty()) m.name = "kanai_tajimi";
+  return m;
+}
+
+std::string motion_types_text(bool with_default_set) {
+  std::string out;
+  for (const char* t : {"record", "inline", "harmonic", "one_sine", "one_cosine", "half_sine", "rectangular", "ricker",
+                        "kanai_tajimi", "default_set"}) {
+    if (std::string(t) == "default_set" && !with_default_set) continue;
+    out += (out.empty() ? "\"" : ", \"") + std::string(t) + "\"";
+  }
+  return out;
+}
+
+// One motion object; allow_vertical is false inside "vertical" (no nesting, no default_set).
+GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, const std::string& path,
+                          bool allow_vertical) {
+  require_object(j, path);
+  const std::string type = get_string(j, "type", path);
+  GroundMotion m;
+  try {
+    if (type == "record") m = parse_record(j, base_dir, path, allow_vertical);
+    else if (type == "inline") m = parse_inline(j, path, allow_vertical);
+    else if (type == "harmonic") m = parse_harmonic(j, path, allow_vertical);
+    else if (type == "one_sine" || type == "one_cosine" || type == "half_sine" || type == "rectangular" ||
+             type == "ricker")
+      m = parse_pulse(j, type, path, allow_vertical);
+    else if (type == "kanai_tajimi") m = parse_kanai_tajimi(j, path, allow_vertical);
+    else if (type == "default_set")
+      throw SpecError(join(path, "type"), "\"default_set\" is a set of horizontal motions and cannot be used here; "
+                                          "accepted: " + motion_types_text(false));
+    else
+      throw SpecError(join(path, "type"),
+                      "unknown motion type \"" + type + "\"; accepted: " + motion_types_text(allow_vertical));
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(path, e.what());
+  } catch (const MotionReadError& e) {
+    throw SpecError(path, e.what());
+  }
+  if (j.contains("name")) m.name = get_string(j, "name", path);
+  if (j.contains("vertical")) {
+    const std::string vp = join(path, "vertical");
+    if (m.has_vertical()) throw SpecError(vp, "this motion already has a vertical channel");
+    const GroundMotion v = parse_single(j.at("vertical"), base_dir, vp, false);
+    m = with_vertical(std::move(m), v);
+  }
+  scale_in_place(m, get_number_or(j, "scale", path, 1.0));
+  try {
+    validate(m);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(path, e.what());
+  }
+  return m;
+}
+
+std::vector<GroundMotion> default_set_or_error(double pga_g, const std::string& path) {
+  try {
+    return default_seismic_set(pga_g);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(path, e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<GroundMotion> parse_motion(const json& j, const std::filesystem::path& base_dir, const std::string& path) {
+  require_object(j, path);
+  if (j.contains("type") && j.at("type").is_string() && j.at("type").get<std::string>() == "default_set") {
+    reject_unknown_keys(j, path, {"type", "pga", "units", "scale"});
+    double pga_g = 0.3;
+    if (j.contains("pga")) {
+      pga_g = get_positive(j, "pga", path) * required_units_factor(j, path, "pga") / kStandardGravity;
+    } else if (j.contains("units")) {
+      throw SpecError(join(path, "units"), "applies to \"pga\" only (the default is 0.3 g)");
+    }
+    std::vector<GroundMotion> set = default_set_or_error(pga_g, path);
+    const double scale = get_number_or(j, "scale", path, 1.0);
+    for (auto& m : set) scale_in_place(m, scale);
+    return set;
+  }
+  return {parse_single(j, base_dir, path, true)};
+}
+
+std::vector<GroundMotion> parse_motions(const json& spec, const std::filesystem::path& base_dir) {
+  require_object(spec, "spec");
+  const bool has_one = spec.contains("motion"), has_many = spec.contains("motions");
+  if (has_one && has_many) {
+    throw SpecError("motion", "give either \"motion\" (one motion object) or \"motions\" (a list, or \"default\"), "
+                              "not both");
+  }
+  if (!has_one && !has_many) {
+    throw SpecError("motions", "is required: give \"motion\" (one motion object) or \"motions\" (a list of motion "
+                               "objects, or \"default\" for the built-in set)");
+  }
+  if (has_one) {
+    const json& m = spec.at("motion");
+    if (m.is_array()) throw SpecError("motion", "must be one motion object; use \"motions\" for a list");
+    return parse_motion(m, base_dir, "motion");
+  }
+  const json& ms = spec.at("motions");
+  if (ms.is_string()) {
+    if (ms.get<std::string>() != "default") {
+      throw SpecError("motions", "unknown value \"" + ms.get<std::string>() +
+                                     "\"; accepted: a list of motion objects or the string \"default\"");
+    }
+    return default_set_or_error(0.3, "motions");
+  }
+  if (!ms.is_array()) {
+    throw SpecError("motions", "must be a list of motion objects or the string \"default\", got " + type_name(ms));
+  }
+  if (ms.empty()) throw SpecError("motions", "is an empty list; give at least one motion");
+  std::vector<GroundMotion> out;
+  std::vector<std::size_t> origin;  // list index each motion came from
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    for (auto& m : parse_motion(ms[i], base_dir, index_path("motions", i))) {
+      out.push_back(std::move(m));
+      origin.push_back(i);
+    }
+  }
+  // Names label the results (and history files); repeated names get their list index.
+  std::vector<std::string> names;
+  for (const auto& m : out) names.push_back(m.name);
+  for (std::size_t a = 0; a < out.size(); ++a) {
+    if (std::count(names.begin(), names.end(), names[a]) > 1) out[a].name = names[a] + "_" + std::to_string(origin[a]);
+  }
+  return out;
+}
+
+}  // namespace plinth

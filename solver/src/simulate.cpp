@@ -1,1 +1,1118 @@
-// placeholder: being written
+// The event-driven simulator: a mode machine (rest, slide, rock, slide-rock, flight) over
+// piecewise-linear ground motion. Rest and slide are advanced in closed form sample by sample;
+// rock, slide-rock and flight with Dormand-Prince 5(4), events located on its dense output.
+// docs/physics.md holds the equations, the transition table and the event functions.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "dopri5.hpp"
+#include "dynamics.hpp"
+#include "plinth/solver/simulate.hpp"
+
+namespace plinth {
+
+const char* to_string(Mode m) {
+  switch (m) {
+    case Mode::Rest: return "rest";
+    case Mode::Slide: return "slide";
+    case Mode::Rock: return "rock";
+    case Mode::SlideRock: return "slide_rock";
+    case Mode::Flight: return "flight";
+  }
+  return "?";
+}
+
+const char* to_string(EventKind k) {
+  switch (k) {
+    case EventKind::Slip: return "slip";
+    case EventKind::Stick: return "stick";
+    case EventKind::Reverse: return "reverse";
+    case EventKind::Uplift: return "uplift";
+    case EventKind::Impact: return "impact";
+    case EventKind::Landing: return "landing";
+    case EventKind::Liftoff: return "liftoff";
+    case EventKind::PivotSlip: return "pivot_slip";
+    case EventKind::PivotStick: return "pivot_stick";
+    case EventKind::Overturn: return "overturn";
+    case EventKind::ZenoRest: return "zeno_rest";
+    case EventKind::EndOfMotion: return "end_of_motion";
+  }
+  return "?";
+}
+
+const char* to_string(Termination t) {
+  switch (t) {
+    case Termination::EndOfMotion: return "end_of_motion";
+    case Termination::Overturned: return "overturned";
+    case Termination::FirstUplift: return "first_uplift";
+    case Termination::EventCapReached: return "event_cap_reached";
+    case Termination::NumericalFailure: return "numerical_failure";
+  }
+  return "?";
+}
+
+void validate(const SimulationOptions& o) {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  require(std::isfinite(o.rtol) && o.rtol > 0 && o.rtol < 1, "rtol must be in (0, 1), got " + std::to_string(o.rtol));
+  require(std::isfinite(o.atol) && o.atol > 0, "atol must be positive, got " + std::to_string(o.atol));
+  require(std::isfinite(o.event_tol_s) && o.event_tol_s > 0, "event_tol must be positive");
+  require(o.max_events > 0, "max_events must be positive");
+  require(std::isfinite(o.gravity_mps2) && o.gravity_mps2 > 0, "gravity must be positive");
+  require(std::isfinite(o.overturn_angle_rad) && o.overturn_angle_rad > 0 &&
+              o.overturn_angle_rad <= std::numbers::pi / 2,
+          "overturn_angle must be in (0, pi/2]");
+  require(std::isfinite(o.after_motion_s) && o.after_motion_s >= 0, "after_motion must be >= 0");
+  require(std::isfinite(o.zeno_tail_s) && o.zeno_tail_s >= 0, "zeno_tail must be >= 0");
+  require(std::isfinite(o.history_dt_s) && o.history_dt_s >= 0, "history_dt must be >= 0");
+  const InitialState& i = o.initial;
+  require(std::isfinite(i.theta) && std::abs(i.theta) < std::numbers::pi / 2,
+          "initial.theta must be finite with |theta| < pi/2");
+  require(std::isfinite(i.theta_dot) && std::isfinite(i.x) && std::isfinite(i.x_dot),
+          "initial state must be finite");
+  for (const HistoryRequest& r : o.histories)
+    require(r.channel != Channel::PointAcceleration ||
+                (r.point >= 0 && r.point < static_cast<int>(o.points.size())),
+            "history of a point acceleration names a point that is not in options.points");
+  for (const BodyPoint& p : o.points)
+    require(std::isfinite(p.x_m) && std::isfinite(p.y_m), "point '" + p.name + "' must be finite");
+}
+
+namespace {
+
+using namespace detail;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+int sign_of(double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
+
+// The forcing on one sample interval: linear in t, exact for the piecewise-linear record.
+struct Segment {
+  double t0 = 0.0, t1 = 0.0;
+  double ah0 = 0.0, sh = 0.0, av0 = 0.0, sv = 0.0;
+  Forcing at(double t) const { return {ah0 + sh * (t - t0), av0 + sv * (t - t0)}; }
+};
+
+// Quadrature components appended to every integrated state.
+struct Quadrature {
+  double work_in = 0.0, friction = 0.0, path = 0.0;
+};
+
+// Events of the integrated modes, each a function that is positive while the mode holds.
+enum class Guard { Impact, Overturn, Lift, PivotSlip, PivotStick, LandLeft, LandRight, Turn, Count };
+constexpr int kGuards = static_cast<int>(Guard::Count);
+
+struct Flags {
+  bool uplift_right = false;  // rotation about the right corner is demanded (N_L < 0)
+  bool uplift_left = false;
+  int slip = 0;  // slip demanded in this direction (+1: +x relative to the base), 0: none
+};
+
+class Simulation {
+ public:
+  Simulation(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
+             const SimulationOptions& options)
+      : model_(make_model(body, surface, options)), body_(body), motion_(motion), opt_(options) {
+    t_ = motion.start_time();
+    t_record_end_ = motion.end_time();
+    t_final_ = t_record_end_ + options.after_motion_s;
+    history_dt_ = options.history_dt_s > 0 ? options.history_dt_s : motion.time_s[1] - motion.time_s[0];
+    next_output_ = t_;
+    res_.tolerances = {options.rtol, options.atol, options.event_tol_s, options.zeno_tail_s,
+                       options.rocking, 0, 0, 0};
+    res_.peak_point_acceleration_mps2.assign(options.points.size(), 0.0);
+    if (!options.histories.empty()) setup_history();
+  }
+
+  SimulationResult run();
+
+ private:
+  // --- state ---------------------------------------------------------------------------
+  Model model_;
+  const RigidBody& body_;
+  const GroundMotion& motion_;
+  const SimulationOptions& opt_;
+  SimulationResult res_;
+
+  double t_ = 0.0, t_record_end_ = 0.0, t_final_ = 0.0;
+  std::size_t k_ = 0;  // current sample interval
+  Mode mode_ = Mode::Rest;
+  Corner pivot_ = Corner::Right;
+  int sigma_ = 0;  // slip direction in slide and slide-rock
+  // Mechanical state: flat modes use x_, xd_; pivot modes theta_, thetad_, x_ (pivot slide)
+  // and xd_ (pivot slip velocity); flight uses X_, Y_, Xd_, Yd_ and theta_, thetad_.
+  double x_ = 0.0, xd_ = 0.0, theta_ = 0.0, thetad_ = 0.0;
+  double X_ = 0.0, Y_ = 0.0, Xd_ = 0.0, Yd_ = 0.0;
+  double h_next_ = 0.0;
+  bool done_ = false;
+  int events_ = 0, stalled_events_ = 0;
+  double last_event_time_ = -kInf;
+  bool left_rest_ = false;
+  bool quiet_ = false;  // set_mode records no event (the caller records one)
+
+  double history_dt_ = 0.0, next_output_ = 0.0;
+  std::size_t output_index_ = 0;
+
+  // --- motion --------------------------------------------------------------------------
+  Segment segment() {
+    const auto& ts = motion_.time_s;
+    if (t_ >= t_record_end_) return {t_record_end_, t_final_, 0, 0, 0, 0};
+    while (k_ + 2 < ts.size() && ts[k_ + 1] <= t_) ++k_;
+    const double dt = ts[k_ + 1] - ts[k_];
+    const auto& ah = motion_.accel_h_mps2;
+    Segment s{ts[k_], ts[k_ + 1], ah[k_], (ah[k_ + 1] - ah[k_]) / dt, 0, 0};
+    if (motion_.has_vertical()) {
+      const auto& av = motion_.accel_v_mps2;
+      s.av0 = av[k_];
+      s.sv = (av[k_ + 1] - av[k_]) / dt;
+    }
+    return s;
+  }
+
+  // --- bookkeeping ---------------------------------------------------------------------
+  void set_mode(Mode m, Corner pivot, int sigma, EventKind kind);
+  void record_event(EventKind kind, Mode before, Corner pivot_before);
+  void fail(const std::string& why) {
+    res_.termination = Termination::NumericalFailure;
+    res_.message = why + " at t = " + std::to_string(t_) + " s";
+    done_ = true;
+  }
+  State current_state() const;
+  Kinematics kinematics(const Forcing& f) const;  // of the current mode and state
+  void observe(const Kinematics& k, const Forcing& f);
+  void setup_history();
+  void emit_outputs_until(double t_end, bool inclusive, const auto& state_at);
+  void write_row(double t, const Kinematics& k, const Forcing& f);
+  double slide_x() const;
+
+  // --- modes ---------------------------------------------------------------------------
+  void start();
+  void choose_flat(const Forcing& f, double slip_velocity, Flags flags);
+  void choose_pivot(Corner c, double theta, double theta_dot, double slip_velocity, const Forcing& f);
+  void advance_rest(const Segment& s);
+  void advance_slide(const Segment& s);
+  void advance_integrated(const Segment& s);
+  void integrate(const Segment& s, StepperStats& stats);
+  void rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f);
+  void landing(Corner c, const Forcing& f);
+  void lift_off(Corner c);
+  int consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const;
+
+  // Integrated-mode state packing.
+  int state_size() const { return mode_ == Mode::Rock ? 5 : (mode_ == Mode::SlideRock ? 7 : 9); }
+  int controlled_size() const { return state_size() - 3; }
+  void pack(StateVec& y) const;
+  void unpack(const StateVec& y);
+  bool derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const;
+  void guards(const Segment& s, double t, const StateVec& y, std::array<double, kGuards>& g) const;
+};
+
+// ------------------------------------------------------------------------------------------
+
+State Simulation::current_state() const {
+  State s;
+  if (mode_ == Mode::Flight) {
+    const Corner c = theta_ >= 0 ? Corner::Right : Corner::Left;
+    const Vec2 r = model_.corner_vector(c);
+    const Vec2 P = Vec2{X_, model_.h + Y_} + rotate(theta_, r);
+    const Vec2 Pd = Vec2{Xd_, Yd_} + thetad_ * rotate_derivative(theta_, r);
+    s.x = P.x - r.x;
+    s.x_dot = Pd.x;
+    s.y = P.y;
+    s.y_dot = Pd.y;
+  } else {
+    s.x = x_;
+    s.x_dot = xd_;
+  }
+  s.theta = theta_;
+  s.theta_dot = thetad_;
+  return s;
+}
+
+double Simulation::slide_x() const { return current_state().x; }
+
+Kinematics Simulation::kinematics(const Forcing& f) const {
+  Kinematics k;
+  const Vec2 load{f.a_h, f.g_eff(model_)};
+  switch (mode_) {
+    case Mode::Rest: {
+      const FlatForces ff = rest_forces(model_, f);
+      k.G_disp = {x_, 0.0};
+      k.normal_force = ff.normal_left + ff.normal_right;
+      k.friction_force = ff.friction;
+      break;
+    }
+    case Mode::Slide: {
+      const FlatForces ff = slide_forces(model_, f, sigma_);
+      k.G_disp = {x_, 0.0};
+      k.G_vel = {xd_, 0.0};
+      k.G_acc = {slide_acceleration(model_, f, sigma_), 0.0};
+      k.normal_force = ff.normal_left + ff.normal_right;
+      k.friction_force = ff.friction;
+      k.slip_velocity = xd_;
+      break;
+    }
+    case Mode::Rock:
+    case Mode::SlideRock: {
+      const Vec2 r = model_.corner_vector(pivot_);
+      const Vec2 P{x_ + r.x, 0.0};
+      k.theta = theta_;
+      k.theta_dot = thetad_;
+      k.G_disp = P - rotate(theta_, r) - Vec2{0.0, model_.h};
+      const Vec2 t = rotate_derivative(theta_, r);
+      PivotDynamics d;
+      if (mode_ == Mode::Rock) {
+        d = rock_dynamics(model_, pivot_, theta_, thetad_, f);
+        k.G_vel = -thetad_ * t;
+      } else {
+        slide_rock_dynamics(model_, pivot_, sigma_, theta_, thetad_, f, d);
+        k.G_vel = Vec2{xd_, 0.0} - thetad_ * t;
+        k.slip_velocity = xd_;
+      }
+      k.theta_ddot = d.theta_ddot;
+      k.G_acc = (1.0 / model_.m) * d.contact_force - load;
+      k.normal_force = d.contact_force.y;
+      k.friction_force = d.contact_force.x;
+      break;
+    }
+    case Mode::Flight:
+      k.theta = theta_;
+      k.theta_dot = thetad_;
+      k.G_disp = {X_, Y_};
+      k.G_vel = {Xd_, Yd_};
+      k.G_acc = -1.0 * load;
+      break;
+  }
+  return k;
+}
+
+void Simulation::observe(const Kinematics& k, const Forcing& f) {
+  const double abs_theta = std::abs(k.theta);
+  res_.max_abs_theta = std::max(res_.max_abs_theta, abs_theta);
+  const Corner c = k.theta >= 0 ? Corner::Right : Corner::Left;
+  res_.max_theta_over_alpha = std::max(res_.max_theta_over_alpha, abs_theta / model_.alpha[index(c)]);
+  res_.max_abs_slide = std::max(res_.max_abs_slide, std::abs(slide_x()));
+  res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, std::abs(k.G_acc.x + f.a_h));
+  for (std::size_t i = 0; i < opt_.points.size(); ++i) {
+    // Body point relative to the CG; absolute acceleration = G'' + theta'' dRot r - theta'^2 Rot r + a_base
+    const Vec2 r{opt_.points[i].x_m, opt_.points[i].y_m - model_.h};
+    const double ax = k.G_acc.x + k.theta_ddot * rotate_derivative(k.theta, r).x -
+                      k.theta_dot * k.theta_dot * rotate(k.theta, r).x + f.a_h;
+    res_.peak_point_acceleration_mps2[i] = std::max(res_.peak_point_acceleration_mps2[i], std::abs(ax));
+  }
+}
+
+// ------------------------------------------------------------------------------------------
+// Histories: one row per output time; nothing is allocated when none is requested.
+
+void Simulation::setup_history() {
+  History& h = res_.history;
+  h.names.push_back("t");
+  for (const HistoryRequest& r : opt_.histories) {
+    switch (r.channel) {
+      case Channel::Theta: h.names.push_back("theta"); break;
+      case Channel::ThetaDot: h.names.push_back("theta_dot"); break;
+      case Channel::X: h.names.push_back("x"); break;
+      case Channel::XDot: h.names.push_back("x_dot"); break;
+      case Channel::Y: h.names.push_back("y"); break;
+      case Channel::YDot: h.names.push_back("y_dot"); break;
+      case Channel::Mode: h.names.push_back("mode"); break;
+      case Channel::NormalForce: h.names.push_back("normal_force"); break;
+      case Channel::FrictionForce: h.names.push_back("friction_force"); break;
+      case Channel::CgAcceleration: h.names.push_back("cg_acceleration"); break;
+      case Channel::GroundAcceleration: h.names.push_back("ground_acceleration"); break;
+      case Channel::PointAcceleration:
+        h.names.push_back(opt_.points[static_cast<std::size_t>(r.point)].name + "_acceleration");
+        break;
+    }
+  }
+  const double span = t_final_ - t_;
+  const auto rows = static_cast<std::size_t>(std::min(1e7, span / history_dt_ + 2));
+  h.columns.assign(h.names.size(), {});
+  for (auto& c : h.columns) c.reserve(rows);
+}
+
+void Simulation::write_row(double t, const Kinematics& k, const Forcing& f) {
+  History& h = res_.history;
+  const State s = current_state();
+  h.columns[0].push_back(t);
+  for (std::size_t i = 0; i < opt_.histories.size(); ++i) {
+    const HistoryRequest& r = opt_.histories[i];
+    double v = 0.0;
+    switch (r.channel) {
+      case Channel::Theta: v = s.theta; break;
+      case Channel::ThetaDot: v = s.theta_dot; break;
+      case Channel::X: v = s.x; break;
+      case Channel::XDot: v = s.x_dot; break;
+      case Channel::Y: v = s.y; break;
+      case Channel::YDot: v = s.y_dot; break;
+      case Channel::Mode: v = static_cast<double>(mode_); break;
+      case Channel::NormalForce: v = k.normal_force; break;
+      case Channel::FrictionForce: v = k.friction_force; break;
+      case Channel::CgAcceleration: v = k.G_acc.x + f.a_h; break;
+      case Channel::GroundAcceleration: v = f.a_h; break;
+      case Channel::PointAcceleration: {
+        const BodyPoint& p = opt_.points[static_cast<std::size_t>(r.point)];
+        const Vec2 rp{p.x_m, p.y_m - model_.h};
+        v = k.G_acc.x + k.theta_ddot * rotate_derivative(k.theta, rp).x -
+            k.theta_dot * k.theta_dot * rotate(k.theta, rp).x + f.a_h;
+        break;
+      }
+    }
+    h.columns[i + 1].push_back(v);
+  }
+}
+
+// Writes the rows whose output times fall in [current, t_end) (or up to t_end inclusive);
+// state_at(t) must set the simulation state to time t (it is restored by the caller).
+void Simulation::emit_outputs_until(double t_end, bool inclusive, const auto& state_at) {
+  if (opt_.histories.empty()) return;
+  const double t0 = motion_.start_time();
+  while (next_output_ < t_end || (inclusive && next_output_ <= t_end)) {
+    const Forcing f = state_at(next_output_);
+    write_row(next_output_, kinematics(f), f);
+    ++output_index_;
+    next_output_ = t0 + static_cast<double>(output_index_) * history_dt_;
+  }
+}
+
+// ------------------------------------------------------------------------------------------
+// Mode changes
+
+void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) {
+  ++events_;
+  if (t_ - last_event_time_ <= opt_.event_tol_s) {
+    ++stalled_events_;
+  } else {
+    stalled_events_ = 0;
+  }
+  last_event_time_ = t_;
+  if (opt_.record_events) res_.events.push_back({t_, kind, before, mode_, pivot_before, pivot_, current_state()});
+  if (events_ >= opt_.max_events && !done_) {
+    res_.termination = Termination::EventCapReached;
+    res_.message = "stopped after max_events = " + std::to_string(opt_.max_events) + " events at t = " +
+                   std::to_string(t_) + " s; the result covers the motion up to then";
+    done_ = true;
+  }
+  if (stalled_events_ > 1000 && !done_) fail("no progress: more than 1000 mode changes at one instant");
+}
+
+void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
+  const Mode before = mode_;
+  const Corner pivot_before = pivot_;
+  mode_ = m;
+  pivot_ = pivot;
+  sigma_ = sigma;
+  const bool uplifted = m == Mode::Rock || m == Mode::SlideRock || m == Mode::Flight;
+  const bool slipping = m == Mode::Slide || m == Mode::SlideRock;
+  if (before == Mode::Rest && m != Mode::Rest && !left_rest_) {
+    left_rest_ = true;
+    res_.first_mode = m;
+  }
+  if (slipping && std::isnan(res_.first_slip_time_s)) res_.first_slip_time_s = t_;
+  if (uplifted && std::isnan(res_.first_uplift_time_s)) {
+    res_.first_uplift_time_s = t_;
+    if (opt_.stop_at_first_uplift && !done_) {
+      res_.termination = Termination::FirstUplift;
+      res_.message = "stopped at the first uplift (stop_at_first_uplift)";
+      done_ = true;
+    }
+  }
+  if (!quiet_) record_event(kind, before, pivot_before);
+}
+
+// Flat contact (theta = 0, theta' = 0) with the given slip velocity: rest, slide, or the
+// start of rotation. `flags` force constraints that are exactly at their threshold now and
+// violated just after (found by the rest fast path); docs/physics.md "Leaving rest".
+void Simulation::choose_flat(const Forcing& f, double slip_velocity, Flags flags) {
+  theta_ = 0.0;
+  thetad_ = 0.0;
+  xd_ = slip_velocity;
+  if (!(f.g_eff(model_) > 0.0)) {
+    X_ = x_;
+    Y_ = 0.0;
+    Xd_ = slip_velocity;
+    Yd_ = 0.0;
+    set_mode(Mode::Flight, pivot_, 0, EventKind::Liftoff);
+    return;
+  }
+  if (slip_velocity != 0.0) {
+    const int sigma = sign_of(slip_velocity);
+    const FlatForces ff = slide_forces(model_, f, sigma);
+    if (ff.normal_left >= 0.0 && ff.normal_right >= 0.0) {
+      if (mode_ != Mode::Slide || sigma != sigma_) set_mode(Mode::Slide, pivot_, sigma, EventKind::Slip);
+      return;
+    }
+    choose_pivot(ff.normal_left < 0.0 ? Corner::Right : Corner::Left, 0.0, 0.0, slip_velocity, f);
+    return;
+  }
+  const FlatForces ff = rest_forces(model_, f);
+  const double N = ff.normal_left + ff.normal_right;
+  flags.uplift_right |= ff.normal_left < 0.0;
+  flags.uplift_left |= ff.normal_right < 0.0;
+  if (flags.slip == 0 && std::abs(ff.friction) > model_.mu_s * N) flags.slip = ff.friction > 0.0 ? -1 : 1;
+  if (flags.uplift_right || flags.uplift_left) {
+    // Rotation is demanded. It starts with the pivot sticking if friction allows, else with it
+    // slipping, provided the slipping solution still turns the body that way; otherwise the
+    // friction cannot hold the moment and the body slides flat (Shenton's slide region).
+    const Corner c = flags.uplift_right ? Corner::Right : Corner::Left;
+    const PivotDynamics d = rock_dynamics(model_, c, 0.0, 0.0, f);
+    if (d.contact_force.y >= 0.0 && std::abs(d.contact_force.x) <= model_.mu_s * d.contact_force.y) {
+      set_mode(Mode::Rock, c, 0, EventKind::Uplift);
+      return;
+    }
+    const int sigma = d.contact_force.x > 0.0 ? -1 : 1;
+    PivotDynamics ds;
+    if (slide_rock_dynamics(model_, c, sigma, 0.0, 0.0, f, ds) && side(c) * ds.theta_ddot > 0.0) {
+      if (ds.contact_force.y < 0.0) return lift_off(c);
+      set_mode(Mode::SlideRock, c, sigma, EventKind::Uplift);
+      return;
+    }
+    if (flags.slip == 0) flags.slip = ff.friction > 0.0 ? -1 : 1;
+  }
+  if (flags.slip != 0) {
+    const int sigma = flags.slip;  // against the friction it needed
+    const FlatForces fs = slide_forces(model_, f, sigma);
+    if (fs.normal_left >= 0.0 && fs.normal_right >= 0.0) {
+      xd_ = 0.0;
+      set_mode(Mode::Slide, pivot_, sigma, mode_ == Mode::Slide ? EventKind::Reverse : EventKind::Slip);
+      return;
+    }
+    // Kinetic friction alone tips it (mu_k > b/h): slide-rock from the start.
+    const Corner c = fs.normal_left < 0.0 ? Corner::Right : Corner::Left;
+    set_mode(Mode::SlideRock, c, sigma, EventKind::Slip);
+    return;
+  }
+  if (mode_ != Mode::Rest) set_mode(Mode::Rest, pivot_, 0, EventKind::Stick);
+}
+
+// Contact at corner c only, with theta on c's side (or zero and turning towards it).
+void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double slip_velocity,
+                              const Forcing& f) {
+  theta_ = theta;
+  thetad_ = theta_dot;
+  xd_ = slip_velocity;
+  const Mode before = mode_;
+  auto to_flight = [&] { lift_off(c); };
+  if (!(f.g_eff(model_) > 0.0)) return to_flight();
+  if (slip_velocity != 0.0) {
+    const int sigma = sign_of(slip_velocity);
+    PivotDynamics d;
+    if (!slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, d))
+      return fail("slide-rock contact problem has no solution (Painleve paradox: mu_k too large)");
+    if (d.contact_force.y < 0.0) return to_flight();
+    set_mode(Mode::SlideRock, c, sigma, before == Mode::Rest || before == Mode::Slide ? EventKind::Uplift
+                                                                                       : EventKind::PivotSlip);
+    return;
+  }
+  const PivotDynamics d = rock_dynamics(model_, c, theta, theta_dot, f);
+  if (d.contact_force.y < 0.0) return to_flight();
+  const EventKind kind = before == Mode::Rest || before == Mode::Slide ? EventKind::Uplift : EventKind::PivotStick;
+  if (std::abs(d.contact_force.x) <= model_.mu_s * d.contact_force.y) {
+    set_mode(Mode::Rock, c, 0, kind);
+    return;
+  }
+  // The pivot slips, in the direction in which the slipping solution accelerates it.
+  const int sigma = consistent_slip_direction(c, d.contact_force.x, f);
+  if (sigma == 0) return fail("contact at the pivot is inconsistent: it can neither stick nor slip (Painleve)");
+  PivotDynamics ds;
+  slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, ds);
+  if (ds.contact_force.y < 0.0) return to_flight();
+  set_mode(Mode::SlideRock, c, sigma, before == Mode::Rock ? EventKind::PivotSlip : kind);
+}
+
+// Slip direction at a pivot that cannot stick: against the friction it needed if the slipping
+// solution then accelerates the pivot that way, else the other way; 0 when neither is consistent.
+int Simulation::consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const {
+  const int preferred = needed_friction > 0.0 ? -1 : 1;
+  for (int sigma : {preferred, -preferred}) {
+    PivotDynamics d;
+    if (slide_rock_dynamics(model_, c, sigma, theta_, thetad_, f, d) && sigma * d.pivot_acc_x > 0.0) return sigma;
+  }
+  return 0;
+}
+
+// The pivot corner leaves the base: flight from the current pivot state (theta_, thetad_, x_, xd_).
+void Simulation::lift_off(Corner c) {
+  const Vec2 r = model_.corner_vector(c);
+  const Vec2 G = Vec2{x_ + r.x, 0.0} - rotate(theta_, r);
+  const Vec2 Gv = Vec2{xd_, 0.0} - thetad_ * rotate_derivative(theta_, r);
+  X_ = G.x;
+  Y_ = G.y - model_.h;
+  Xd_ = Gv.x;
+  Yd_ = Gv.y;
+  set_mode(Mode::Flight, c, 0, EventKind::Liftoff);
+}
+
+void Simulation::start() {
+  const InitialState& in = opt_.initial;
+  x_ = in.x;
+  const Segment s = segment();
+  const Forcing f = s.at(t_);
+  mode_ = Mode::Rest;
+  if (in.theta != 0.0 || in.theta_dot != 0.0) {
+    const double dir = in.theta != 0.0 ? in.theta : in.theta_dot;
+    left_rest_ = true;
+    mode_ = Mode::Rock;  // the initial mode is reported as first_mode
+    choose_pivot(dir > 0 ? Corner::Right : Corner::Left, in.theta, in.theta_dot, in.x_dot, f);
+    res_.first_mode = mode_;
+  } else {
+    choose_flat(f, in.x_dot, {});
+    if (mode_ != Mode::Rest) left_rest_ = true;
+  }
+  const Kinematics k = kinematics(f);
+  res_.energy.initial_j = mechanical_energy(model_, k.G_disp, k.G_vel, k.theta_dot);
+  observe(k, f);
+}
+
+// ------------------------------------------------------------------------------------------
+// Rest: every constraint is linear in t on a sample interval, so checking the interval ends
+// is exact and the crossing time is a linear root. No integration (the rest fast path).
+
+void Simulation::advance_rest(const Segment& s) {
+  const double width = model_.b[0] + model_.b[1];
+  // Constraint values per unit mass: N_L, N_R, mu_s N - F, mu_s N + F.
+  auto constraints = [&](const Forcing& f, std::array<double, 4>& c) {
+    const double g_eff = f.g_eff(model_);
+    c[0] = (model_.h * f.a_h + model_.b[1] * g_eff) / width;
+    c[1] = (model_.b[0] * g_eff - model_.h * f.a_h) / width;
+    c[2] = model_.mu_s * g_eff - f.a_h;
+    c[3] = model_.mu_s * g_eff + f.a_h;
+  };
+  const Forcing f0 = s.at(t_);
+  const Forcing f1 = s.at(s.t1);
+  std::array<double, 4> c0{}, c1{};
+  constraints(f0, c0);
+  constraints(f1, c1);
+  double t_cross = kInf;
+  std::array<bool, 4> hit{};
+  for (int i = 0; i < 4; ++i) {
+    double tc = kInf;
+    if (c0[i] < 0.0) {
+      tc = t_;
+    } else if (c1[i] < 0.0) {
+      tc = t_ + (s.t1 - t_) * c0[i] / (c0[i] - c1[i]);
+    }
+    if (tc < t_cross - 1e-15) {
+      t_cross = tc;
+      hit = {};
+    }
+    if (tc != kInf && std::abs(tc - t_cross) <= 1e-15) hit[static_cast<std::size_t>(i)] = true;
+  }
+  const double t_stop = std::min(t_cross, s.t1);
+  emit_outputs_until(t_stop, false, [&](double t) { return s.at(t); });
+  res_.time_in_mode.rest += t_stop - t_;
+  res_.peak_abs_acceleration_mps2 =
+      std::max({res_.peak_abs_acceleration_mps2, std::abs(f0.a_h), std::abs(s.at(t_stop).a_h)});
+  for (double& p : res_.peak_point_acceleration_mps2) p = std::max({p, std::abs(f0.a_h), std::abs(s.at(t_stop).a_h)});
+  t_ = t_stop;
+  if (t_cross == kInf || t_cross > s.t1) return;
+  // At the crossing the violated constraint is exactly zero: pass which one it was.
+  choose_flat(s.at(t_), 0.0, {hit[0], hit[1], hit[2] ? -1 : (hit[3] ? 1 : 0)});
+}
+
+// ------------------------------------------------------------------------------------------
+// Slide: x'' = c0 + c1 tau on the interval, so x' is quadratic and x cubic in tau = t - t_.
+// The stick time is the first root of sigma x'(tau) (closed form, the slide fast path).
+
+namespace {
+// First tau in (0, tau_max] where q(tau) = A tau^2 + B tau + C (C >= 0) reaches zero from above.
+double first_root(double A, double B, double C, double tau_max) {
+  if (C <= 0.0) {
+    if (B < 0.0 || (B == 0.0 && A < 0.0)) return 0.0;
+    if (A < 0.0) {
+      const double r = -B / A;
+      return r <= tau_max ? r : kInf;
+    }
+    return kInf;
+  }
+  if (A == 0.0) {
+    if (B >= 0.0) return kInf;
+    const double r = -C / B;
+    return r <= tau_max ? r : kInf;
+  }
+  const double disc = B * B - 4.0 * A * C;
+  if (disc < 0.0) return kInf;
+  const double sq = std::sqrt(disc);
+  const double q = -0.5 * (B + (B >= 0 ? sq : -sq));  // stable pair of roots q/A and C/q
+  double best = kInf;
+  for (double r : {q / A, q != 0.0 ? C / q : kInf})
+    if (r > 0.0 && r <= tau_max) best = std::min(best, r);
+  return best;
+}
+}  // namespace
+
+void Simulation::advance_slide(const Segment& s) {
+  const Forcing f0 = s.at(t_);
+  const double mu = model_.mu_k;
+  const double sg = static_cast<double>(sigma_);
+  const double c0 = slide_acceleration(model_, f0, sigma_);
+  const double c1 = -(s.sh + sg * mu * s.sv);
+  const double tau_max = s.t1 - t_;
+  const double v0 = xd_, x0 = x_;
+  // sigma x'(tau) = sigma v0 + sigma c0 tau + sigma c1 tau^2 / 2
+  double tau_stick = first_root(0.5 * sg * c1, sg * c0, std::max(0.0, sg * v0), tau_max);
+  // Apparent gravity reaching zero: liftoff into flight.
+  const double g0 = f0.g_eff(model_);
+  double tau_fly = kInf;
+  if (s.sv < 0.0) tau_fly = g0 / -s.sv;
+  if (tau_fly > tau_max) tau_fly = kInf;
+  const double tau = std::min({tau_stick, tau_fly, tau_max});
+  auto x_at = [&](double u) { return x0 + u * (v0 + u * (0.5 * c0 + u * c1 / 6.0)); };
+  auto v_at = [&](double u) { return v0 + u * (c0 + 0.5 * c1 * u); };
+  emit_outputs_until(t_ + tau, false, [&](double t) {
+    x_ = x_at(t - t_ + 0.0);
+    xd_ = v_at(t - t_);
+    return s.at(t);
+  });
+  x_ = x0;
+  xd_ = v0;
+  // Work of the inertial load and friction dissipation: cubic integrands, 2-point Gauss exact.
+  const double gx = 0.5 / std::sqrt(3.0);
+  double work = 0.0, friction = 0.0;
+  for (double node : {0.5 - gx, 0.5 + gx}) {
+    const double u = node * tau;
+    const Forcing f = s.at(t_ + u);
+    const double v = v_at(u);
+    work += -model_.m * f.a_h * v;
+    friction += mu * model_.m * f.g_eff(model_) * std::abs(v);
+  }
+  res_.energy.input_j += 0.5 * tau * work;
+  res_.energy.friction_j += 0.5 * tau * friction;
+  const double x1 = x_at(tau);
+  res_.slide_path += std::abs(x1 - x0);
+  res_.time_in_mode.slide += tau;
+  t_ += tau;
+  x_ = x1;
+  xd_ = tau == tau_stick ? 0.0 : v_at(tau);
+  const Forcing f1 = s.at(t_);
+  observe(kinematics(f1), f1);
+  if (tau == tau_fly) {
+    choose_flat(f1, xd_, {});  // g_eff = 0: flight
+  } else if (tau == tau_stick) {
+    choose_flat(f1, 0.0, {});
+  }
+}
+
+// ------------------------------------------------------------------------------------------
+// Integrated modes. Layouts: rock [theta, theta', W, D, path]; slide-rock
+// [theta, theta', x, x', W, D, path]; flight [X, Y, theta, X', Y', theta', W, D, path].
+
+void Simulation::pack(StateVec& y) const {
+  y.fill(0.0);
+  switch (mode_) {
+    case Mode::Rock: y[0] = theta_; y[1] = thetad_; break;
+    case Mode::SlideRock: y[0] = theta_; y[1] = thetad_; y[2] = x_; y[3] = xd_; break;
+    case Mode::Flight: y[0] = X_; y[1] = Y_; y[2] = theta_; y[3] = Xd_; y[4] = Yd_; y[5] = thetad_; break;
+    default: break;
+  }
+}
+
+void Simulation::unpack(const StateVec& y) {
+  switch (mode_) {
+    case Mode::Rock: theta_ = y[0]; thetad_ = y[1]; break;
+    case Mode::SlideRock: theta_ = y[0]; thetad_ = y[1]; x_ = y[2]; xd_ = y[3]; break;
+    case Mode::Flight: X_ = y[0]; Y_ = y[1]; theta_ = y[2]; Xd_ = y[3]; Yd_ = y[4]; thetad_ = y[5]; break;
+    default: break;
+  }
+}
+
+bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const {
+  const Forcing f = s.at(t);
+  const double m = model_.m;
+  switch (mode_) {
+    case Mode::Rock: {
+      const PivotDynamics d = rock_dynamics(model_, pivot_, y[0], y[1], f);
+      const Vec2 Gv = -y[1] * rotate_derivative(y[0], model_.corner_vector(pivot_));
+      dy[0] = y[1];
+      dy[1] = d.theta_ddot;
+      dy[2] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
+      dy[3] = 0.0;
+      dy[4] = 0.0;
+      return std::isfinite(dy[1]);
+    }
+    case Mode::SlideRock: {
+      PivotDynamics d;
+      if (!slide_rock_dynamics(model_, pivot_, sigma_, y[0], y[1], f, d)) return false;
+      const Vec2 Gv = Vec2{y[3], 0.0} - y[1] * rotate_derivative(y[0], model_.corner_vector(pivot_));
+      dy[0] = y[1];
+      dy[1] = d.theta_ddot;
+      dy[2] = y[3];
+      dy[3] = d.pivot_acc_x;
+      dy[4] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
+      dy[5] = model_.mu_k * std::max(0.0, d.contact_force.y) * std::abs(y[3]);
+      dy[6] = std::abs(y[3]);
+      return std::isfinite(dy[1]) && std::isfinite(dy[3]);
+    }
+    case Mode::Flight:
+      dy[0] = y[3];
+      dy[1] = y[4];
+      dy[2] = y[5];
+      dy[3] = -f.a_h;
+      dy[4] = -f.g_eff(model_);
+      dy[5] = 0.0;
+      dy[6] = -m * (f.a_h * y[3] + f.a_v * y[4]);
+      dy[7] = 0.0;
+      dy[8] = 0.0;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Guard values, positive while the mode holds (docs/physics.md "Event functions"); a guard
+// that does not apply to the mode is +inf.
+void Simulation::guards(const Segment& s, double t, const StateVec& y, std::array<double, kGuards>& g) const {
+  g.fill(kInf);
+  const Forcing f = s.at(t);
+  const double limit = opt_.overturn_angle_rad;
+  switch (mode_) {
+    case Mode::Rock:
+    case Mode::SlideRock: {
+      const int sd = side(pivot_);
+      g[static_cast<int>(Guard::Impact)] = sd * y[0];
+      g[static_cast<int>(Guard::Overturn)] = limit - sd * y[0];
+      g[static_cast<int>(Guard::Turn)] = sd * y[1];  // moving away from theta = 0
+      PivotDynamics d;
+      if (mode_ == Mode::Rock) {
+        d = rock_dynamics(model_, pivot_, y[0], y[1], f);
+        g[static_cast<int>(Guard::PivotSlip)] = model_.mu_s * d.contact_force.y - std::abs(d.contact_force.x);
+      } else {
+        slide_rock_dynamics(model_, pivot_, sigma_, y[0], y[1], f, d);
+        g[static_cast<int>(Guard::PivotStick)] = sigma_ * y[3];
+      }
+      g[static_cast<int>(Guard::Lift)] = d.contact_force.y;
+      break;
+    }
+    case Mode::Flight: {
+      const Vec2 G{y[0], model_.h + y[1]};
+      g[static_cast<int>(Guard::LandLeft)] = (G + rotate(y[2], model_.corner_vector(Corner::Left))).y;
+      g[static_cast<int>(Guard::LandRight)] = (G + rotate(y[2], model_.corner_vector(Corner::Right))).y;
+      g[static_cast<int>(Guard::Overturn)] = limit - std::abs(y[2]);
+      break;
+    }
+    default: break;
+  }
+}
+
+void Simulation::advance_integrated(const Segment& s) {
+  StepperStats stats;
+  integrate(s, stats);
+  res_.tolerances.steps += stats.accepted;
+  res_.tolerances.rejected_steps += stats.rejected;
+  res_.tolerances.rhs_evaluations += stats.rhs;
+}
+
+void Simulation::integrate(const Segment& s, StepperStats& stats) {
+  const int n = state_size();
+  const int nc = controlled_size();
+  StateVec y{}, dy{};
+  pack(y);
+  auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
+  if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
+  ++stats.rhs;
+
+  // Initial step (Hairer's estimate) when entering a mode; otherwise the controller's proposal.
+  if (!(h_next_ > 0.0)) {
+    double d0 = 0.0, d1 = 0.0;
+    for (int i = 0; i < nc; ++i) {
+      const double sc = opt_.atol + opt_.rtol * std::abs(y[i]);
+      d0 = std::max(d0, std::abs(y[i]) / sc);
+      d1 = std::max(d1, std::abs(dy[i]) / sc);
+    }
+    h_next_ = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+  }
+
+  std::array<double, kGuards> g0{}, g1{};
+  guards(s, t_, y, g0);
+  // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
+  // the body is moving into the mode, and a return is found by scanning inside the step.
+  DenseStep step;
+  while (t_ < s.t1 && !done_) {
+    const double t_start = t_;
+    const StateVec y_start = y;
+    double h = h_next_;
+    if (!dopri5_step(rhs, n, nc, opt_.rtol, opt_.atol, t_, y, dy, h, s.t1 - t_, step, stats)) {
+      t_ = t_start;
+      y = y_start;
+      unpack(y);
+      return fail("step size underflow in mode " + std::string(to_string(mode_)));
+    }
+    if (s.t1 - t_ < 1e-14 * std::max(1.0, std::abs(t_))) t_ = s.t1;
+    h_next_ = h;
+    guards(s, t_, y, g1);
+
+    // Earliest guard crossing in (t_start, t_].
+    auto guard_at = [&](int i, double t) {
+      StateVec yy{};
+      step.eval(t, yy);
+      std::array<double, kGuards> gg{};
+      guards(s, t, yy, gg);
+      return gg[static_cast<std::size_t>(i)];
+    };
+    double t_event = kInf;
+    int which = -1;
+    for (int i = 0; i < kGuards; ++i) {
+      if (!(g1[i] <= 0.0) || g1[i] == kInf) continue;
+      if (i == static_cast<int>(Guard::Turn) && !(g0[i] > 0.0)) continue;  // only away -> back
+      double a = t_start, b = t_;
+      double ga = g0[i];
+      if (!(ga > 0.0)) {
+        // Started at (or numerically just below) zero: find an interior point where it is positive.
+        bool found = false;
+        for (int j = 1; j < 16 && !found; ++j) {
+          const double tj = t_start + (t_ - t_start) * j / 16.0;
+          const double gj = guard_at(i, tj);
+          if (gj > 0.0) {
+            a = tj;
+            ga = gj;
+            for (int l = j + 1; l < 16; ++l) {  // the last positive sample brackets the return
+              const double tl = t_start + (t_ - t_start) * l / 16.0;
+              const double gl = guard_at(i, tl);
+              if (gl > 0.0) { a = tl; ga = gl; } else { break; }
+            }
+            found = true;
+          }
+        }
+        if (!found) a = b = t_start;  // it never entered the mode: the event is immediate
+      }
+      // Illinois false position on the dense output, to event_tol_s.
+      double gb = g1[i];
+      int last = 0;
+      while (b - a > opt_.event_tol_s) {
+        const double tm = (a * gb - b * ga) / (gb - ga);
+        const double tc = std::clamp(tm, a + 0.1 * opt_.event_tol_s, b - 0.1 * opt_.event_tol_s);
+        const double gm = guard_at(i, tc);
+        if (gm > 0.0) {
+          a = tc;
+          ga = gm;
+          if (last == 1) gb *= 0.5;
+          last = 1;
+        } else {
+          b = tc;
+          gb = gm;
+          if (last == -1) ga *= 0.5;
+          last = -1;
+        }
+      }
+      if (b < t_event) {
+        t_event = b;
+        which = i;
+      }
+    }
+
+    const double t_stop = std::min(t_event, t_);
+    StateVec y_stop = y;
+    if (t_stop < t_) step.eval(t_stop, y_stop);
+
+    // Outputs and observation up to the stop.
+    emit_outputs_until(t_stop, false, [&](double t) {
+      StateVec yy{};
+      step.eval(t, yy);
+      unpack(yy);
+      return s.at(t);
+    });
+    Quadrature q;
+    const int qi = n - 3;
+    q.work_in = y_stop[qi];
+    q.friction = y_stop[qi + 1];
+    q.path = y_stop[qi + 2];
+    res_.energy.input_j += q.work_in;
+    res_.energy.friction_j += q.friction;
+    res_.slide_path += q.path;
+    const double dt_mode = t_stop - t_start;
+    if (mode_ == Mode::Rock) res_.time_in_mode.rock += dt_mode;
+    if (mode_ == Mode::SlideRock) res_.time_in_mode.slide_rock += dt_mode;
+    if (mode_ == Mode::Flight) res_.time_in_mode.flight += dt_mode;
+    y_stop[qi] = y_stop[qi + 1] = y_stop[qi + 2] = 0.0;
+    t_ = t_stop;
+    unpack(y_stop);
+    Forcing f = s.at(t_);
+    observe(kinematics(f), f);
+
+    if (which == static_cast<int>(Guard::Turn)) {
+      // A turning point of theta (max |theta|), not a mode change: resume from there.
+      y = y_stop;
+      rhs(t_, y, dy);
+      guards(s, t_, y, g0);
+      g0[static_cast<int>(Guard::Turn)] = 0.0;
+      continue;
+    }
+    if (which < 0) {
+      y = y_stop;
+      g0 = g1;
+      continue;
+    }
+
+    h_next_ = 0.0;  // a new mode starts with a fresh step estimate
+    const Guard ev = static_cast<Guard>(which);
+    switch (ev) {
+      case Guard::Impact: {
+        theta_ = 0.0;
+        rocking_impact(thetad_, mode_ == Mode::SlideRock ? xd_ : 0.0, f);
+        return;
+      }
+      case Guard::Overturn: {
+        res_.overturned = true;
+        if (std::isnan(res_.overturn_time_s)) res_.overturn_time_s = t_;
+        record_event(EventKind::Overturn, mode_, pivot_);
+        if (opt_.stop_on_overturn || opt_.overturn_angle_rad >= std::numbers::pi / 2 - 1e-12) {
+          res_.termination = Termination::Overturned;
+          res_.message = "overturned: |theta| reached " + std::to_string(opt_.overturn_angle_rad) + " rad";
+          done_ = true;
+        }
+        return;
+      }
+      case Guard::Lift: {
+        lift_off(pivot_);
+        return;
+      }
+      case Guard::PivotSlip: {
+        const PivotDynamics d = rock_dynamics(model_, pivot_, theta_, thetad_, f);
+        xd_ = 0.0;
+        const int sigma = consistent_slip_direction(pivot_, d.contact_force.x, f);
+        if (sigma == 0) return fail("contact at the pivot is inconsistent: it can neither stick nor slip (Painleve)");
+        set_mode(Mode::SlideRock, pivot_, sigma, EventKind::PivotSlip);
+        return;
+      }
+      case Guard::PivotStick: {
+        choose_pivot(pivot_, theta_, thetad_, 0.0, f);
+        return;
+      }
+      case Guard::LandLeft:
+      case Guard::LandRight: {
+        landing(ev == Guard::LandLeft ? Corner::Left : Corner::Right, f);
+        return;
+      }
+      default: return;
+    }
+  }
+}
+
+// Impact of the rotating body on its other corner at theta = 0 (seed eq. 2.1-2.3): the angular
+// velocity scales by e, the new pivot takes over the slip velocity. A sequence that would end
+// within zeno_tail_s is summed analytically and ends at its accumulation point.
+void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f) {
+  const Corner old_pivot = pivot_;
+  const Corner c = other(old_pivot);
+  const double e = model_.e_from[index(old_pivot)];
+  const Kinematics before = kinematics(f);
+  const double E_before = mechanical_energy(model_, before.G_disp, before.G_vel, before.theta_dot);
+  ++res_.impacts;
+  const double omega = e * theta_dot_before;
+  pivot_ = c;
+  // CG velocity after the impact about the new pivot.
+  auto energy_after = [&](double w) {
+    const Vec2 Gv = Vec2{slip_velocity, 0.0} - w * rotate_derivative(0.0, model_.corner_vector(c));
+    return mechanical_energy(model_, before.G_disp, Gv, w);
+  };
+  // Zeno: the half-cycle of the next rocking lobe is T0 = 2 |omega / theta''(0)| while gravity
+  // pulls back; the lobes shrink by e each impact, so the rest of the sequence lasts T0 / (1 - e).
+  // Below a tail of 20 event_tol / (1 - e)^2 the impact sequence is no longer resolvable: the
+  // velocity error of locating an impact to event_tol (theta'' event_tol) would exceed a tenth
+  // of what the impact removes ((1 - e) omega), so the tail is summed analytically from there.
+  const double e_max = std::max(model_.e_from[0], model_.e_from[1]);
+  const double restoring = -side(c) * rock_dynamics(model_, c, 0.0, omega, f).theta_ddot;
+  if (omega != 0.0 && restoring > 0.0 && e_max < 1.0) {
+    const double tail = 2.0 * std::abs(omega) / restoring / (1.0 - e_max);
+    const double resolvable = 20.0 * opt_.event_tol_s / ((1.0 - e_max) * (1.0 - e_max));
+    if (tail < std::max(opt_.zeno_tail_s, resolvable)) {
+      res_.energy.impact_j += E_before - energy_after(0.0);
+      const double t_end = std::min(t_ + tail, t_final_);
+      res_.time_in_mode.rock += t_end - t_;
+      t_ = t_end;
+      thetad_ = 0.0;
+      xd_ = slip_velocity;
+      mode_ = Mode::Rock;
+      record_event(EventKind::ZenoRest, Mode::Rock, old_pivot);
+      const Segment s = segment();
+      choose_flat(s.at(t_), slip_velocity, {});
+      return;
+    }
+  }
+  res_.energy.impact_j += E_before - energy_after(omega);
+  thetad_ = omega;
+  const Mode before_mode = mode_;
+  quiet_ = true;  // one event for the impact, with the mode it leads to
+  if (omega == 0.0) {
+    choose_flat(f, slip_velocity, {});
+  } else {
+    choose_pivot(c, 0.0, omega, slip_velocity, f);
+  }
+  quiet_ = false;
+  record_event(EventKind::Impact, before_mode, old_pivot);
+}
+
+// Landing from flight on corner c: a plastic impact there (no rebound, no slip during the
+// impact), so the angular momentum about c is conserved (docs/physics.md "Landing").
+void Simulation::landing(Corner c, const Forcing& f) {
+  const Kinematics before = kinematics(f);
+  const double E_before = mechanical_energy(model_, before.G_disp, before.G_vel, before.theta_dot);
+  const Vec2 r = model_.corner_vector(c);
+  const Vec2 G{X_, model_.h + Y_};
+  const Vec2 P = G + rotate(theta_, r);
+  const Vec2 d = G - P;
+  const double H = model_.inertia_cg * thetad_ + model_.m * (d.y * Xd_ - d.x * Yd_);
+  double omega = H / model_.inertia_corner[index(c)];
+  x_ = P.x - r.x;
+  ++res_.impacts;
+  // Landing flat (both corners at once): the vertical velocity is lost, the horizontal kept.
+  const bool flat = std::abs(theta_) < 1e-12 || side(c) * theta_ < 0.0;
+  if (flat) omega = 0.0;
+  const Vec2 Gv = flat ? Vec2{Xd_, 0.0} : -omega * rotate_derivative(theta_, r);
+  res_.energy.impact_j += E_before - mechanical_energy(model_, before.G_disp, Gv, omega);
+  pivot_ = c;
+  mode_ = Mode::Rock;
+  record_event(EventKind::Landing, Mode::Flight, c);
+  if (done_) return;
+  if (flat) {
+    choose_flat(f, Xd_, {});
+  } else {
+    choose_pivot(c, theta_, omega, 0.0, f);
+  }
+}
+
+SimulationResult Simulation::run() {
+  start();
+  while (!done_ && t_ < t_final_) {
+    if (t_ >= t_record_end_ && mode_ == Mode::Rest) break;  // nothing moves it any more
+    const Segment s = segment();
+    switch (mode_) {
+      case Mode::Rest: advance_rest(s); break;
+      case Mode::Slide: advance_slide(s); break;
+      default: advance_integrated(s); break;
+    }
+  }
+  const Segment s = segment();
+  const Forcing f = s.at(t_);
+  const Kinematics k = kinematics(f);
+  emit_outputs_until(t_, true, [&](double) { return f; });
+  res_.end_time_s = t_;
+  res_.final_state = current_state();
+  res_.final_mode = mode_;
+  res_.residual_slide = res_.final_state.x;
+  res_.energy.final_j = mechanical_energy(model_, k.G_disp, k.G_vel, k.theta_dot);
+  const EnergyReport& e = res_.energy;
+  res_.energy.balance_error_j = e.initial_j + e.input_j - e.friction_j - e.impact_j - e.final_j;
+  if (!done_ && res_.message.empty()) res_.message = "reached the end of the motion";
+  return std::move(res_);
+}
+
+}  // namespace
+
+SimulationResult simulate(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
+                          const SimulationOptions& options) {
+  validate(body);
+  validate(surface);
+  validate(motion);
+  validate(options);
+  Simulation sim(body, surface, motion, options);
+  return sim.run();
+}
+
+}  // namespace plinth

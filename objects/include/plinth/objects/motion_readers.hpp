@@ -3,6 +3,7 @@
 // the line (when known) and what was wrong; none returns a partial record.
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,10 @@ struct RecordReadOptions {
   // the caller must say; nullopt there is an error.
   std::optional<AccelUnits> units;
   double scale = 1.0;  // multiplies the accelerations after unit conversion
+  // Two-column text only: which value column holds the acceleration, counting from 1 after the
+  // time column ("t a1 a2 a3": 1, 2 or 3). nullopt: the file must have exactly two columns, so a
+  // multi-component file is never read silently as its first component.
+  std::optional<int> column;
 };
 
 // PEER NGA .AT2 (both "NPTS=  n, DT=  d SEC" and "n  d  NPTS, DT" header lines, and the older

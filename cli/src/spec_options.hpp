@@ -1,0 +1,41 @@
+#pragma once
+// The `plinth simulate` spec: object, surface, motion(s), options and initial state
+// (docs/spec.md). Parsing only; every error is a plinth::SpecError naming the JSON path.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "plinth/objects/body.hpp"
+#include "plinth/objects/ground_motion.hpp"
+#include "plinth/solver/simulate.hpp"
+
+namespace plinth::cli {
+
+// "options": {...} -> SimulationOptions. The body is needed for the "top" point
+// ({0, top_height}) that the "top_acceleration" history adds.
+SimulationOptions parse_simulation_options(const nlohmann::json& j, const RigidBody& body,
+                                           const std::string& path = "options");
+// "initial": {"theta", "theta_dot", "x", "x_dot"} (all default 0).
+InitialState parse_initial_state(const nlohmann::json& j, const std::string& path = "initial");
+
+struct SimulateSpec {
+  RigidBody body;
+  Surface surface;
+  std::vector<GroundMotion> motions;
+  SimulationOptions options;
+  // True when the spec used "motions" (a list or "default"): the output is then a list even
+  // with a single entry, so that its shape follows the spec, not the count.
+  bool motion_list = false;
+};
+
+// Top-level keys: object, surface, motion | motions, options, initial, description.
+SimulateSpec parse_simulate_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+SimulateSpec load_simulate_spec(const std::filesystem::path& path);
+
+// The top-level keys a simulate spec accepts (also used by `plinth motion info SPEC`).
+const std::vector<std::string>& simulate_spec_keys();
+
+}  // namespace plinth::cli

@@ -1,0 +1,123 @@
+#pragma once
+// Dormand-Prince 5(4) with its 4th-order dense output (Hairer, Norsett & Wanner, "Solving
+// ODEs I", II.5; coefficients of DOPRI5). Written for this solver rather than taken from
+// Boost.Odeint because every step must end exactly on the next ground-motion sample (the
+// forcing has a kink there) and the events are located on the same interpolant; with a
+// fixed-size state it allocates nothing. Error control: the scaled max norm of the 5(4)
+// difference over the first `controlled` components (the rest are quadratures).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace plinth::detail {
+
+inline constexpr int kMaxState = 9;
+using StateVec = std::array<double, kMaxState>;
+
+struct DenseStep {
+  double t0 = 0.0, h = 0.0;
+  StateVec r1{}, r2{}, r3{}, r4{}, r5{};
+  int n = 0;
+
+  double t1() const { return t0 + h; }
+  void eval(double t, StateVec& y) const {
+    const double s = h > 0.0 ? (t - t0) / h : 0.0;
+    const double s1 = 1.0 - s;
+    for (int i = 0; i < n; ++i)
+      y[i] = r1[i] + s * (r2[i] + s1 * (r3[i] + s * (r4[i] + s1 * r5[i])));
+  }
+  double eval_component(double t, int i) const {
+    const double s = h > 0.0 ? (t - t0) / h : 0.0;
+    const double s1 = 1.0 - s;
+    return r1[i] + s * (r2[i] + s1 * (r3[i] + s * (r4[i] + s1 * r5[i])));
+  }
+};
+
+struct StepperStats {
+  int accepted = 0, rejected = 0, rhs = 0;
+};
+
+// One adaptive step attempt loop from (t, y, dydt) with proposed size h (<= h_max).
+// On return: `out` holds the dense step, y/dydt the new state (FSAL), h the proposed next size.
+// Returns false when the step size underflows or the RHS fails.
+template <class Rhs>
+bool dopri5_step(Rhs& rhs, int n, int controlled, double rtol, double atol, double& t, StateVec& y,
+                 StateVec& dydt, double& h, double h_max, DenseStep& out, StepperStats& stats) {
+  constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+  constexpr double a21 = 1.0 / 5;
+  constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+  constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+  constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                   a54 = -212.0 / 729;
+  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                   a65 = -5103.0 / 18656;
+  constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                   a76 = 11.0 / 84;
+  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                   e6 = 22.0 / 525, e7 = -1.0 / 40;
+  constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                   d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                   d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+
+  StateVec k2{}, k3{}, k4{}, k5{}, k6{}, k7{}, ys{}, y1{};
+  const StateVec& k1 = dydt;
+  // Below h_min a step no longer advances t reliably; only the last bit of an interval may be
+  // shorter (h_max itself).
+  const double h_min = 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t));
+  if (!(h_max > 0.0)) return false;
+  h = std::clamp(h, std::min(h_min, h_max), h_max);
+  for (int attempt = 0; attempt < 80; ++attempt) {
+    if (h < std::min(h_min, h_max)) return false;
+    for (int i = 0; i < n; ++i) ys[i] = y[i] + h * a21 * k1[i];
+    if (!rhs(t + c2 * h, ys, k2)) return false;
+    for (int i = 0; i < n; ++i) ys[i] = y[i] + h * (a31 * k1[i] + a32 * k2[i]);
+    if (!rhs(t + c3 * h, ys, k3)) return false;
+    for (int i = 0; i < n; ++i) ys[i] = y[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+    if (!rhs(t + c4 * h, ys, k4)) return false;
+    for (int i = 0; i < n; ++i)
+      ys[i] = y[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+    if (!rhs(t + c5 * h, ys, k5)) return false;
+    for (int i = 0; i < n; ++i)
+      ys[i] = y[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+    if (!rhs(t + h, ys, k6)) return false;
+    for (int i = 0; i < n; ++i)
+      y1[i] = y[i] + h * (a71 * k1[i] + a73 * k3[i] + a74 * k4[i] + a75 * k5[i] + a76 * k6[i]);
+    if (!rhs(t + h, y1, k7)) return false;
+    stats.rhs += 6;
+
+    double err = 0.0;
+    for (int i = 0; i < controlled; ++i) {
+      const double e = h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+      const double scale = atol + rtol * std::max(std::abs(y[i]), std::abs(y1[i]));
+      err = std::max(err, std::abs(e) / scale);
+    }
+    if (!std::isfinite(err)) err = 1e10;
+    // Elementary controller with safety 0.9 and factor limits [0.2, 5] (Hairer's defaults).
+    const double factor = std::clamp(0.9 * std::pow(std::max(err, 1e-10), -0.2), 0.2, 5.0);
+    if (err <= 1.0) {
+      out.t0 = t;
+      out.h = h;
+      out.n = n;
+      for (int i = 0; i < n; ++i) {
+        out.r1[i] = y[i];
+        out.r2[i] = y1[i] - y[i];
+        out.r3[i] = h * k1[i] - out.r2[i];
+        out.r4[i] = out.r2[i] - h * k7[i] - out.r3[i];
+        out.r5[i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * k7[i]);
+      }
+      t += h;
+      y = y1;
+      dydt = k7;
+      ++stats.accepted;
+      h *= factor;
+      return true;
+    }
+    ++stats.rejected;
+    h *= std::min(1.0, factor);
+  }
+  return false;
+}
+
+}  // namespace plinth::detail

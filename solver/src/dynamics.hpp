@@ -1,0 +1,107 @@
+#pragma once
+// Equations of motion of every contact mode (docs/physics.md, "Equations of motion").
+// Internal to the solver: plain functions of a constant Model and the forcing at one instant.
+//
+// Frame: the base, which accelerates with (a_h, a_v). x right, y up, theta clockwise.
+// The body's CG is at G = (X, h + Y); X, Y are its displacement from the rest position.
+// Corner c sits at P_c = G + Rot(theta) r_c with r_R = (b_r, -h), r_L = (-b_l, -h),
+// Rot(theta) = [cos sin; -sin cos] (clockwise rotation, as the seed's R(.) of eq. 2.7).
+
+#include <array>
+#include <cmath>
+
+#include "plinth/objects/body.hpp"
+#include "plinth/solver/simulate.hpp"
+
+namespace plinth::detail {
+
+struct Vec2 {
+  double x = 0.0, y = 0.0;
+};
+inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+
+inline Vec2 rotate(double theta, Vec2 r) {  // Rot(theta) r
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {c * r.x + s * r.y, -s * r.x + c * r.y};
+}
+inline Vec2 rotate_derivative(double theta, Vec2 r) {  // dRot/dtheta r
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {-s * r.x + c * r.y, -c * r.x - s * r.y};
+}
+
+inline int side(Corner c) { return c == Corner::Right ? 1 : -1; }  // s_c: sign of theta about c
+inline Corner other(Corner c) { return c == Corner::Right ? Corner::Left : Corner::Right; }
+inline int index(Corner c) { return c == Corner::Right ? 1 : 0; }
+
+// Everything constant during a run, computed once from the validated inputs.
+struct Model {
+  double m = 0.0, inertia_cg = 0.0, h = 0.0, g = kStandardGravity;
+  double mu_s = 0.0, mu_k = 0.0;
+  std::array<double, 2> b{};            // [L, R] half widths
+  std::array<double, 2> radius{};       // R_c
+  std::array<double, 2> alpha{};        // alpha_c
+  std::array<double, 2> inertia_corner{};  // I_O,c = I_G + m R_c^2
+  std::array<double, 2> e_from{};       // restitution of an impact ending rotation about c
+  bool linearized = false;
+
+  Vec2 corner_vector(Corner c) const {  // r_c in body coordinates, from the CG
+    return c == Corner::Right ? Vec2{b[1], -h} : Vec2{-b[0], -h};
+  }
+};
+
+Model make_model(const RigidBody& body, const Surface& surface, const SimulationOptions& options);
+
+// Base acceleration at one instant; g_eff = g + a_v is the apparent gravity (seed eq. 2.10).
+struct Forcing {
+  double a_h = 0.0, a_v = 0.0;
+  double g_eff(const Model& model) const { return model.g + a_v; }
+};
+
+// Kinematics and contact forces of the body at one instant, in any mode.
+struct Kinematics {
+  Vec2 G_disp, G_vel, G_acc;  // CG displacement from rest, velocity, acceleration (base frame)
+  double theta = 0.0, theta_dot = 0.0, theta_ddot = 0.0;
+  double normal_force = 0.0;    // total normal contact force on the body (N)
+  double friction_force = 0.0;  // total horizontal contact force on the body (N)
+  double slip_velocity = 0.0;   // of the contact point(s) on the base
+};
+
+// --- flat contact (theta = 0, both corners down): rest and slide --------------------------
+struct FlatForces {
+  double normal_left = 0.0, normal_right = 0.0;  // N_L, N_R
+  double friction = 0.0;                         // F_x, horizontal force of the base on the body
+};
+// Rest: F_x = m a_h, N = m g_eff, moments about the CG balance (docs/physics.md eq. R1-R3).
+FlatForces rest_forces(const Model& model, const Forcing& f);
+// Slide in direction sigma (sign of the slip velocity): F_x = -sigma mu_k N (seed eq. 2.11).
+FlatForces slide_forces(const Model& model, const Forcing& f, int sigma);
+// Relative acceleration while sliding: x'' = -a_h - sigma mu_k g_eff (seed eq. 2.11).
+inline double slide_acceleration(const Model& model, const Forcing& f, int sigma) {
+  return -f.a_h - sigma * model.mu_k * f.g_eff(model);
+}
+
+// --- rocking about a sticking corner -------------------------------------------------------
+struct PivotDynamics {
+  double theta_ddot = 0.0;
+  double pivot_acc_x = 0.0;  // horizontal acceleration of the pivot (0 while it sticks)
+  Vec2 contact_force;        // force of the base on the body at the pivot
+};
+// (I_G + m R_c^2) theta'' = m t_c . (a_h, g_eff), t_c = dRot(theta) r_c  (seed eq. 2.5);
+// linearised: I_O theta'' = -m R_c (a_h + s_c g_eff (alpha_c - s_c theta)).
+PivotDynamics rock_dynamics(const Model& model, Corner pivot, double theta, double theta_dot,
+                            const Forcing& f);
+// Rotation with the pivot slipping in direction sigma under kinetic friction.
+// Returns false (Painlevé-type inconsistency) when the effective inertia is not positive.
+bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, double theta, double theta_dot,
+                         const Forcing& f, PivotDynamics& out);
+
+// Mechanical energy relative to the base frame at rest: kinetic + m g (G_y - h).
+inline double mechanical_energy(const Model& model, Vec2 G_disp, Vec2 G_vel, double theta_dot) {
+  return 0.5 * model.m * dot(G_vel, G_vel) + 0.5 * model.inertia_cg * theta_dot * theta_dot +
+         model.m * model.g * G_disp.y;
+}
+
+}  // namespace plinth::detail
