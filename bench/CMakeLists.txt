@@ -1,1 +1,1 @@
-# Benchmarks land with the performance issue; the folder keeps its place in the build.
+# Benchmarks (docs in bench/README.md). Each bench/*.cpp is one executable.

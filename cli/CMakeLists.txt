@@ -1,9 +1,7 @@
-add_library(plinth_cli
-  src/spec_options.cpp
-  src/output.cpp
-  src/cmd_simulate.cpp
-  src/cmd_motion.cpp
-)
+# Every cli/src/*.cpp except main.cpp: one file per subcommand plus shared output helpers.
+file(GLOB plinth_cli_sources CONFIGURE_DEPENDS src/*.cpp)
+list(REMOVE_ITEM plinth_cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+add_library(plinth_cli ${plinth_cli_sources})
 add_library(plinth::cli ALIAS plinth_cli)
 target_include_directories(plinth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(plinth_cli

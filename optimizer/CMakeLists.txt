@@ -1,6 +1,5 @@
-add_library(plinth_optimizer
-  src/batch.cpp
-)
+file(GLOB plinth_optimizer_sources CONFIGURE_DEPENDS src/*.cpp)
+add_library(plinth_optimizer ${plinth_optimizer_sources})
 add_library(plinth::optimizer ALIAS plinth_optimizer)
 target_include_directories(plinth_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(plinth_optimizer

@@ -120,7 +120,10 @@ TEST(CliBinary, SimulateEveryExample) {
   for (const auto& entry : fs::directory_iterator(kSource / "examples")) {
     if (entry.path().extension() != ".json") continue;
     SCOPED_TRACE(entry.path().string());
-    if (entry.path().filename() == "record_at2.json" && !records_dir()) continue;
+    // Examples that read real records reach them through ../../shared/records relative to
+    // examples/; in a checkout without that sibling folder they cannot run.
+    const bool reads_records = slurp(entry.path()).find("shared/records") != std::string::npos;
+    if (reads_records && !fs::exists(kSource / ".." / "shared" / "records" / "MANIFEST.csv")) continue;
     const RunResult r = plinth("simulate " + quote(entry.path().string()));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
