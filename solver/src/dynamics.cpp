@@ -37,7 +37,7 @@ FlatForces slide_forces(const Model& model, const Forcing& f, int sigma) {
   return {(model.h * Fx + model.b[1] * N) / width, (model.b[0] * N - model.h * Fx) / width, Fx};
 }
 
-PivotDynamics rock_dynamics(const Model& model, Corner pivot, double theta, double theta_dot,
+PivotDynamics rock_dynamics(const Model& model, Corner pivot, const Angle& theta, double theta_dot,
                             const Forcing& f) {
   const int i = index(pivot);
   const Vec2 r = model.corner_vector(pivot);
@@ -48,9 +48,9 @@ PivotDynamics rock_dynamics(const Model& model, Corner pivot, double theta, doub
     // Small angles: the contact force follows from the same linearised kinematics (t at
     // theta = 0, no centripetal term), so friction and lift-off checks stay consistent with it.
     const int s = side(pivot);
-    d.theta_ddot = -model.m * model.radius[i] * (f.a_h + s * load.y * (model.alpha[i] - s * theta)) /
+    d.theta_ddot = -model.m * model.radius[i] * (f.a_h + s * load.y * (model.alpha[i] - s * theta.theta)) /
                    model.inertia_corner[i];
-    d.contact_force = model.m * (load - d.theta_ddot * rotate_derivative(0.0, r));
+    d.contact_force = model.m * (load - d.theta_ddot * rotate_derivative(Angle{}, r));
     return d;
   }
   d.theta_ddot = model.m * dot(t, load) / model.inertia_corner[i];
@@ -60,7 +60,7 @@ PivotDynamics rock_dynamics(const Model& model, Corner pivot, double theta, doub
   return d;
 }
 
-bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, double theta, double theta_dot,
+bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, const Angle& theta, double theta_dot,
                          const Forcing& f, PivotDynamics& out) {
   const Vec2 r = model.corner_vector(pivot);
   const Vec2 t = rotate_derivative(theta, r);

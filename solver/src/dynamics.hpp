@@ -23,14 +23,22 @@ inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
 inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 
-inline Vec2 rotate(double theta, Vec2 r) {  // Rot(theta) r
-  const double c = std::cos(theta), s = std::sin(theta);
-  return {c * r.x + s * r.y, -s * r.x + c * r.y};
+// theta with its cosine and sine. The integrator carries c and s as states (c' = -s theta',
+// s' = c theta') so that the right-hand sides need no trigonometry; they are renormalised
+// from theta at every sample.
+struct Angle {
+  double theta = 0.0, c = 1.0, s = 0.0;
+  static Angle of(double theta) { return {theta, std::cos(theta), std::sin(theta)}; }
+};
+
+inline Vec2 rotate(const Angle& a, Vec2 r) {  // Rot(theta) r
+  return {a.c * r.x + a.s * r.y, -a.s * r.x + a.c * r.y};
 }
-inline Vec2 rotate_derivative(double theta, Vec2 r) {  // dRot/dtheta r
-  const double c = std::cos(theta), s = std::sin(theta);
-  return {-s * r.x + c * r.y, -c * r.x - s * r.y};
+inline Vec2 rotate_derivative(const Angle& a, Vec2 r) {  // dRot/dtheta r
+  return {-a.s * r.x + a.c * r.y, -a.c * r.x - a.s * r.y};
 }
+inline Vec2 rotate(double theta, Vec2 r) { return rotate(Angle::of(theta), r); }
+inline Vec2 rotate_derivative(double theta, Vec2 r) { return rotate_derivative(Angle::of(theta), r); }
 
 inline int side(Corner c) { return c == Corner::Right ? 1 : -1; }  // s_c: sign of theta about c
 inline Corner other(Corner c) { return c == Corner::Right ? Corner::Left : Corner::Right; }
@@ -91,12 +99,20 @@ struct PivotDynamics {
 };
 // (I_G + m R_c^2) theta'' = m t_c . (a_h, g_eff), t_c = dRot(theta) r_c  (seed eq. 2.5);
 // linearised: I_O theta'' = -m R_c (a_h + s_c g_eff (alpha_c - s_c theta)).
-PivotDynamics rock_dynamics(const Model& model, Corner pivot, double theta, double theta_dot,
+PivotDynamics rock_dynamics(const Model& model, Corner pivot, const Angle& theta, double theta_dot,
                             const Forcing& f);
+inline PivotDynamics rock_dynamics(const Model& model, Corner pivot, double theta, double theta_dot,
+                                   const Forcing& f) {
+  return rock_dynamics(model, pivot, Angle::of(theta), theta_dot, f);
+}
 // Rotation with the pivot slipping in direction sigma under kinetic friction.
 // Returns false (Painlevé-type inconsistency) when the effective inertia is not positive.
-bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, double theta, double theta_dot,
+bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, const Angle& theta, double theta_dot,
                          const Forcing& f, PivotDynamics& out);
+inline bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, double theta, double theta_dot,
+                                const Forcing& f, PivotDynamics& out) {
+  return slide_rock_dynamics(model, pivot, sigma, Angle::of(theta), theta_dot, f, out);
+}
 
 // Mechanical energy relative to the base frame at rest: kinetic + m g (G_y - h).
 inline double mechanical_energy(const Model& model, Vec2 G_disp, Vec2 G_vel, double theta_dot) {

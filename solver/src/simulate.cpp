@@ -195,6 +195,7 @@ class Simulation {
   void choose_flat(const Forcing& f, double slip_velocity, Flags flags);
   void choose_pivot(Corner c, double theta, double theta_dot, double slip_velocity, const Forcing& f);
   void advance_rest(const Segment& s);
+  void skip_resting_samples();
   void advance_slide(const Segment& s);
   void advance_integrated(const Segment& s);
   void integrate(const Segment& s, StepperStats& stats);
@@ -204,12 +205,21 @@ class Simulation {
   int consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const;
 
   // Integrated-mode state packing.
-  int state_size() const { return mode_ == Mode::Rock ? 5 : (mode_ == Mode::SlideRock ? 7 : 9); }
-  int controlled_size() const { return state_size() - 3; }
+  struct Probe {
+    std::array<double, kGuards> guard{};
+    Kinematics kin;  // theta, theta', theta'' and the CG acceleration
+  };
+  int state_size() const;
   void pack(StateVec& y) const;
   void unpack(const StateVec& y);
   bool derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const;
-  void guards(const Segment& s, double t, const StateVec& y, std::array<double, kGuards>& g) const;
+  void probe(const Segment& s, double t, const StateVec& y, Probe& p) const;
+  // Integrator state carried from one sample interval to the next within a mode.
+  struct Carry {
+    bool valid = false;
+    StateVec y{}, dy{};
+    Probe p0;
+  } carry_;
 };
 
 // ------------------------------------------------------------------------------------------
@@ -423,6 +433,7 @@ void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
       done_ = true;
     }
   }
+  carry_.valid = false;
   if (!quiet_) record_event(kind, before, pivot_before);
 }
 
@@ -528,11 +539,15 @@ void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double s
 
 // Slip direction at a pivot that cannot stick: against the friction it needed if the slipping
 // solution then accelerates the pivot that way, else the other way; 0 when neither is consistent.
+// At the stick limit with mu_k = mu_s the slipping solution starts with zero pivot acceleration
+// (it equals the sticking one), so "that way" allows a round-off margin of 1e-9 g.
 int Simulation::consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const {
   const int preferred = needed_friction > 0.0 ? -1 : 1;
+  const double margin = 1e-9 * model_.g;
   for (int sigma : {preferred, -preferred}) {
     PivotDynamics d;
-    if (slide_rock_dynamics(model_, c, sigma, theta_, thetad_, f, d) && sigma * d.pivot_acc_x > 0.0) return sigma;
+    if (slide_rock_dynamics(model_, c, sigma, theta_, thetad_, f, d) && sigma * d.pivot_acc_x > -margin)
+      return sigma;
   }
   return 0;
 }
@@ -574,7 +589,43 @@ void Simulation::start() {
 // Rest: every constraint is linear in t on a sample interval, so checking the interval ends
 // is exact and the crossing time is a linear root. No integration (the rest fast path).
 
+// Whether the body can rest under base acceleration (a_h, g_eff): both normal forces and the
+// friction demand within the static bound (docs/physics.md eq. R1-R3), per unit mass.
+bool rest_holds(const Model& model, double a_h, double g_eff) {
+  return model.h * a_h + model.b[1] * g_eff >= 0.0 && model.b[0] * g_eff - model.h * a_h >= 0.0 &&
+         model.mu_s * g_eff >= std::abs(a_h);
+}
+
+// The rest fast path: from a sample where it rests, run over the following samples while the
+// body keeps resting at each of them (then it rests in between: the constraints are linear in
+// t). Costs one pass over the samples; nothing is integrated.
+void Simulation::skip_resting_samples() {
+  const auto& ts = motion_.time_s;
+  const auto& ah = motion_.accel_h_mps2;
+  const bool vertical = motion_.has_vertical();
+  const std::size_t n = ts.size();
+  std::size_t j = k_;
+  double peak = 0.0;
+  for (; j < n; ++j) {
+    const double g_eff = model_.g + (vertical ? motion_.accel_v_mps2[j] : 0.0);
+    if (!rest_holds(model_, ah[j], g_eff)) break;
+    peak = std::max(peak, std::abs(ah[j]));
+  }
+  if (j <= k_ + 1) return;  // not even the current interval: the per-interval path decides
+  const std::size_t last = j - 1;  // it rests at samples k_ .. last
+  res_.time_in_mode.rest += ts[last] - t_;
+  res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, peak);
+  for (double& p : res_.peak_point_acceleration_mps2) p = std::max(p, peak);
+  t_ = ts[last];
+  k_ = std::min(last, n - 2);
+}
+
 void Simulation::advance_rest(const Segment& s) {
+  if (opt_.histories.empty() && t_ == s.t0 && t_ < t_record_end_) {
+    const double t_before = t_;
+    skip_resting_samples();
+    if (t_ != t_before) return;
+  }
   const double width = model_.b[0] + model_.b[1];
   // Constraint values per unit mass: N_L, N_R, mu_s N - F, mu_s N + F.
   auto constraints = [&](const Forcing& f, std::array<double, 4>& c) {
@@ -691,7 +742,11 @@ void Simulation::advance_slide(const Segment& s) {
   x_ = x1;
   xd_ = tau == tau_stick ? 0.0 : v_at(tau);
   const Forcing f1 = s.at(t_);
-  observe(kinematics(f1), f1);
+  // Translation only: every point of the body has the absolute acceleration -sigma mu_k g_eff.
+  res_.max_abs_slide = std::max(res_.max_abs_slide, std::abs(x_));
+  const double peak = model_.mu_k * std::max(f0.g_eff(model_), f1.g_eff(model_));
+  res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, peak);
+  for (double& p : res_.peak_point_acceleration_mps2) p = std::max(p, peak);
   if (tau == tau_fly) {
     choose_flat(f1, xd_, {});  // g_eff = 0: flight
   } else if (tau == tau_stick) {
@@ -700,14 +755,20 @@ void Simulation::advance_slide(const Segment& s) {
 }
 
 // ------------------------------------------------------------------------------------------
-// Integrated modes. Layouts: rock [theta, theta', W, D, path]; slide-rock
-// [theta, theta', x, x', W, D, path]; flight [X, Y, theta, X', Y', theta', W, D, path].
+// Integrated modes. Layouts (c, s = cos, sin theta carried as states, see Angle):
+//   rock       [theta, theta', c, s, W, D, path]
+//   slide-rock [theta, theta', x, x', c, s, W, D, path]
+//   flight     [X, Y, theta, X', Y', theta', W, D, path]
+// W, D, path are quadratures (work input, friction dissipation, slid path), not error-controlled.
+
+int Simulation::state_size() const { return mode_ == Mode::Rock ? 7 : 9; }
 
 void Simulation::pack(StateVec& y) const {
   y.fill(0.0);
+  const double c = std::cos(theta_), sn = std::sin(theta_);
   switch (mode_) {
-    case Mode::Rock: y[0] = theta_; y[1] = thetad_; break;
-    case Mode::SlideRock: y[0] = theta_; y[1] = thetad_; y[2] = x_; y[3] = xd_; break;
+    case Mode::Rock: y[0] = theta_; y[1] = thetad_; y[2] = c; y[3] = sn; break;
+    case Mode::SlideRock: y[0] = theta_; y[1] = thetad_; y[2] = x_; y[3] = xd_; y[4] = c; y[5] = sn; break;
     case Mode::Flight: y[0] = X_; y[1] = Y_; y[2] = theta_; y[3] = Xd_; y[4] = Yd_; y[5] = thetad_; break;
     default: break;
   }
@@ -727,26 +788,32 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
   const double m = model_.m;
   switch (mode_) {
     case Mode::Rock: {
-      const PivotDynamics d = rock_dynamics(model_, pivot_, y[0], y[1], f);
-      const Vec2 Gv = -y[1] * rotate_derivative(y[0], model_.corner_vector(pivot_));
+      const Angle a{y[0], y[2], y[3]};
+      const PivotDynamics d = rock_dynamics(model_, pivot_, a, y[1], f);
+      const Vec2 Gv = -y[1] * rotate_derivative(a, model_.corner_vector(pivot_));
       dy[0] = y[1];
       dy[1] = d.theta_ddot;
-      dy[2] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
-      dy[3] = 0.0;
-      dy[4] = 0.0;
+      dy[2] = -y[3] * y[1];
+      dy[3] = y[2] * y[1];
+      dy[4] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
+      dy[5] = 0.0;
+      dy[6] = 0.0;
       return std::isfinite(dy[1]);
     }
     case Mode::SlideRock: {
+      const Angle a{y[0], y[4], y[5]};
       PivotDynamics d;
-      if (!slide_rock_dynamics(model_, pivot_, sigma_, y[0], y[1], f, d)) return false;
-      const Vec2 Gv = Vec2{y[3], 0.0} - y[1] * rotate_derivative(y[0], model_.corner_vector(pivot_));
+      if (!slide_rock_dynamics(model_, pivot_, sigma_, a, y[1], f, d)) return false;
+      const Vec2 Gv = Vec2{y[3], 0.0} - y[1] * rotate_derivative(a, model_.corner_vector(pivot_));
       dy[0] = y[1];
       dy[1] = d.theta_ddot;
       dy[2] = y[3];
       dy[3] = d.pivot_acc_x;
-      dy[4] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
-      dy[5] = model_.mu_k * std::max(0.0, d.contact_force.y) * std::abs(y[3]);
-      dy[6] = std::abs(y[3]);
+      dy[4] = -y[5] * y[1];
+      dy[5] = y[4] * y[1];
+      dy[6] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
+      dy[7] = model_.mu_k * std::max(0.0, d.contact_force.y) * std::abs(y[3]);
+      dy[8] = std::abs(y[3]);
       return std::isfinite(dy[1]) && std::isfinite(dy[3]);
     }
     case Mode::Flight:
@@ -765,12 +832,14 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
   }
 }
 
-// Guard values, positive while the mode holds (docs/physics.md "Event functions"); a guard
-// that does not apply to the mode is +inf.
-void Simulation::guards(const Segment& s, double t, const StateVec& y, std::array<double, kGuards>& g) const {
+// Guard values, positive while the mode holds (docs/physics.md "Event functions"), and what
+// observe() needs at the same instant; a guard that does not apply to the mode is +inf.
+void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
+  auto& g = p.guard;
   g.fill(kInf);
   const Forcing f = s.at(t);
   const double limit = opt_.overturn_angle_rad;
+  p.kin = Kinematics{};
   switch (mode_) {
     case Mode::Rock:
     case Mode::SlideRock: {
@@ -780,24 +849,31 @@ void Simulation::guards(const Segment& s, double t, const StateVec& y, std::arra
       g[static_cast<int>(Guard::Turn)] = sd * y[1];  // moving away from theta = 0
       PivotDynamics d;
       if (mode_ == Mode::Rock) {
-        d = rock_dynamics(model_, pivot_, y[0], y[1], f);
+        d = rock_dynamics(model_, pivot_, Angle{y[0], y[2], y[3]}, y[1], f);
         g[static_cast<int>(Guard::PivotSlip)] = model_.mu_s * d.contact_force.y - std::abs(d.contact_force.x);
       } else {
-        slide_rock_dynamics(model_, pivot_, sigma_, y[0], y[1], f, d);
+        slide_rock_dynamics(model_, pivot_, sigma_, Angle{y[0], y[4], y[5]}, y[1], f, d);
         g[static_cast<int>(Guard::PivotStick)] = sigma_ * y[3];
       }
       g[static_cast<int>(Guard::Lift)] = d.contact_force.y;
+      p.kin.theta_ddot = d.theta_ddot;
+      p.kin.G_acc = (1.0 / model_.m) * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
       break;
     }
     case Mode::Flight: {
       const Vec2 G{y[0], model_.h + y[1]};
-      g[static_cast<int>(Guard::LandLeft)] = (G + rotate(y[2], model_.corner_vector(Corner::Left))).y;
-      g[static_cast<int>(Guard::LandRight)] = (G + rotate(y[2], model_.corner_vector(Corner::Right))).y;
+      const Angle a = Angle::of(y[2]);
+      g[static_cast<int>(Guard::LandLeft)] = (G + rotate(a, model_.corner_vector(Corner::Left))).y;
+      g[static_cast<int>(Guard::LandRight)] = (G + rotate(a, model_.corner_vector(Corner::Right))).y;
       g[static_cast<int>(Guard::Overturn)] = limit - std::abs(y[2]);
+      p.kin.G_acc = -1.0 * Vec2{f.a_h, f.g_eff(model_)};
       break;
     }
     default: break;
   }
+  const bool flight = mode_ == Mode::Flight;
+  p.kin.theta = flight ? y[2] : y[0];
+  p.kin.theta_dot = flight ? y[5] : y[1];
 }
 
 void Simulation::advance_integrated(const Segment& s) {
@@ -810,12 +886,27 @@ void Simulation::advance_integrated(const Segment& s) {
 
 void Simulation::integrate(const Segment& s, StepperStats& stats) {
   const int n = state_size();
-  const int nc = controlled_size();
-  StateVec y{}, dy{};
-  pack(y);
+  const int nc = n - 3;
   auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
-  if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
-  ++stats.rhs;
+  // Across a sample the forcing is continuous, so the last step's derivative and guards carry
+  // over (only cos/sin are renormalised); at the record's end the forcing may jump.
+  StateVec& y = carry_.y;
+  StateVec& dy = carry_.dy;
+  Probe& p0 = carry_.p0;
+  const bool reuse = carry_.valid && t_ != t_record_end_;
+  carry_.valid = false;
+  if (reuse) {
+    const int ic = mode_ == Mode::Rock ? 2 : 4;
+    if (mode_ != Mode::Flight) {
+      y[ic] = std::cos(y[0]);
+      y[ic + 1] = std::sin(y[0]);
+    }
+  } else {
+    pack(y);
+    if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
+    ++stats.rhs;
+    probe(s, t_, y, p0);
+  }
 
   // Initial step (Hairer's estimate) when entering a mode; otherwise the controller's proposal.
   if (!(h_next_ > 0.0)) {
@@ -828,40 +919,36 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
     h_next_ = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
   }
 
-  std::array<double, kGuards> g0{}, g1{};
-  guards(s, t_, y, g0);
   // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
   // the body is moving into the mode, and a return is found by scanning inside the step.
   DenseStep step;
+  Probe p1, pm;
   while (t_ < s.t1 && !done_) {
     const double t_start = t_;
-    const StateVec y_start = y;
     double h = h_next_;
     if (!dopri5_step(rhs, n, nc, opt_.rtol, opt_.atol, t_, y, dy, h, s.t1 - t_, step, stats)) {
-      t_ = t_start;
-      y = y_start;
-      unpack(y);
+      unpack(y);  // a failed step leaves t_ and y unchanged
       return fail("step size underflow in mode " + std::string(to_string(mode_)));
     }
     if (s.t1 - t_ < 1e-14 * std::max(1.0, std::abs(t_))) t_ = s.t1;
     h_next_ = h;
-    guards(s, t_, y, g1);
+    probe(s, t_, y, p1);
 
     // Earliest guard crossing in (t_start, t_].
     auto guard_at = [&](int i, double t) {
       StateVec yy{};
       step.eval(t, yy);
-      std::array<double, kGuards> gg{};
-      guards(s, t, yy, gg);
-      return gg[static_cast<std::size_t>(i)];
+      probe(s, t, yy, pm);
+      return pm.guard[static_cast<std::size_t>(i)];
     };
     double t_event = kInf;
     int which = -1;
     for (int i = 0; i < kGuards; ++i) {
-      if (!(g1[i] <= 0.0) || g1[i] == kInf) continue;
-      if (i == static_cast<int>(Guard::Turn) && !(g0[i] > 0.0)) continue;  // only away -> back
+      const double g_end = p1.guard[static_cast<std::size_t>(i)];
+      if (!(g_end <= 0.0)) continue;
+      double ga = p0.guard[static_cast<std::size_t>(i)];
+      if (i == static_cast<int>(Guard::Turn) && !(ga > 0.0)) continue;  // only away -> back
       double a = t_start, b = t_;
-      double ga = g0[i];
       if (!(ga > 0.0)) {
         // Started at (or numerically just below) zero: find an interior point where it is positive.
         bool found = false;
@@ -882,7 +969,7 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
         if (!found) a = b = t_start;  // it never entered the mode: the event is immediate
       }
       // Illinois false position on the dense output, to event_tol_s.
-      double gb = g1[i];
+      double gb = g_end;
       int last = 0;
       while (b - a > opt_.event_tol_s) {
         const double tm = (a * gb - b * ga) / (gb - ga);
@@ -908,7 +995,10 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
 
     const double t_stop = std::min(t_event, t_);
     StateVec y_stop = y;
-    if (t_stop < t_) step.eval(t_stop, y_stop);
+    if (t_stop < t_) {
+      step.eval(t_stop, y_stop);
+      probe(s, t_stop, y_stop, p1);
+    }
 
     // Outputs and observation up to the stop.
     emit_outputs_until(t_stop, false, [&](double t) {
@@ -917,14 +1007,10 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       unpack(yy);
       return s.at(t);
     });
-    Quadrature q;
     const int qi = n - 3;
-    q.work_in = y_stop[qi];
-    q.friction = y_stop[qi + 1];
-    q.path = y_stop[qi + 2];
-    res_.energy.input_j += q.work_in;
-    res_.energy.friction_j += q.friction;
-    res_.slide_path += q.path;
+    res_.energy.input_j += y_stop[qi];
+    res_.energy.friction_j += y_stop[qi + 1];
+    res_.slide_path += y_stop[qi + 2];
     const double dt_mode = t_stop - t_start;
     if (mode_ == Mode::Rock) res_.time_in_mode.rock += dt_mode;
     if (mode_ == Mode::SlideRock) res_.time_in_mode.slide_rock += dt_mode;
@@ -932,20 +1018,20 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
     y_stop[qi] = y_stop[qi + 1] = y_stop[qi + 2] = 0.0;
     t_ = t_stop;
     unpack(y_stop);
-    Forcing f = s.at(t_);
-    observe(kinematics(f), f);
+    const Forcing f = s.at(t_);
+    observe(p1.kin, f);
 
     if (which == static_cast<int>(Guard::Turn)) {
       // A turning point of theta (max |theta|), not a mode change: resume from there.
       y = y_stop;
       rhs(t_, y, dy);
-      guards(s, t_, y, g0);
-      g0[static_cast<int>(Guard::Turn)] = 0.0;
+      p0 = p1;
+      p0.guard[static_cast<int>(Guard::Turn)] = 0.0;
       continue;
     }
     if (which < 0) {
       y = y_stop;
-      g0 = g1;
+      p0 = p1;
       continue;
     }
 
@@ -992,6 +1078,7 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       default: return;
     }
   }
+  carry_.valid = !done_;
 }
 
 // Impact of the rotating body on its other corner at theta = 0 (seed eq. 2.1-2.3): the angular
