@@ -64,7 +64,8 @@ struct Surface {
 inline constexpr double kDefaultKineticRatio = 0.88;  // seed section 4: mu_k = 0.88 mu_s
 
 double kinetic_friction(const Surface& s);  // mu_k, or the default ratio times mu_s
-// e for an impact that ends rotation about `from`: the surface's value, else Housner's.
+// e for an impact that ends rotation about `from`: the surface's value, else Housner's
+// (clamped to 0 when the formula goes negative, for very squat bodies: sin^2 alpha > 2/3).
 double restitution(const Surface& s, const RigidBody& body, Corner from);
 // Throws std::invalid_argument: mu < 0, mu_k > mu_s, e outside [0, 1], non-finite values.
 void validate(const Surface& s);

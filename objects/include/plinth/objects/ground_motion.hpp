@@ -1,6 +1,6 @@
 #pragma once
 // Ground (base) motion: accelerations at sample times, interpolated piecewise linearly
-// between samples and zero outside [time_s.front(), time_s.back()] (docs/physics.md).
+// between samples and zero outside [time_s.front(), time_s.back()] (docs/motions.md).
 
 #include <string>
 #include <vector>
