@@ -17,6 +17,7 @@ Model make_model(const RigidBody& body, const Surface& surface, const Simulation
     model.radius[i] = corner_radius(body, c);
     model.alpha[i] = corner_alpha(body, c);
     model.inertia_corner[i] = inertia_about_corner(body, c);
+    model.m_over_inertia_corner[i] = model.m / model.inertia_corner[i];
     model.e_from[i] = restitution(surface, body, c);
   }
   return model;
@@ -39,21 +40,17 @@ FlatForces slide_forces(const Model& model, const Forcing& f, int sigma) {
 
 PivotDynamics rock_dynamics(const Model& model, Corner pivot, const Angle& theta, double theta_dot,
                             const Forcing& f) {
-  const int i = index(pivot);
   const Vec2 r = model.corner_vector(pivot);
   const Vec2 t = rotate_derivative(theta, r);
   const Vec2 load{f.a_h, f.g_eff(model)};
   PivotDynamics d;
+  d.theta_ddot = rock_theta_ddot(model, pivot, theta, t, f);
   if (model.linearized) {
     // Small angles: the contact force follows from the same linearised kinematics (t at
     // theta = 0, no centripetal term), so friction and lift-off checks stay consistent with it.
-    const int s = side(pivot);
-    d.theta_ddot = -model.m * model.radius[i] * (f.a_h + s * load.y * (model.alpha[i] - s * theta.theta)) /
-                   model.inertia_corner[i];
     d.contact_force = model.m * (load - d.theta_ddot * rotate_derivative(Angle{}, r));
     return d;
   }
-  d.theta_ddot = model.m * dot(t, load) / model.inertia_corner[i];
   // The pivot is fixed: G'' = -theta'' t - kappa with kappa = -theta'^2 Rot(theta) r.
   const Vec2 kappa = -(theta_dot * theta_dot) * rotate(theta, r);
   d.contact_force = model.m * (load - d.theta_ddot * t - kappa);

@@ -52,6 +52,7 @@ struct Model {
   std::array<double, 2> radius{};       // R_c
   std::array<double, 2> alpha{};        // alpha_c
   std::array<double, 2> inertia_corner{};  // I_O,c = I_G + m R_c^2
+  std::array<double, 2> m_over_inertia_corner{};  // m / I_O,c
   std::array<double, 2> e_from{};       // restitution of an impact ending rotation about c
   bool linearized = false;
 
@@ -101,6 +102,16 @@ struct PivotDynamics {
 // linearised: I_O theta'' = -m R_c (a_h + s_c g_eff (alpha_c - s_c theta)).
 PivotDynamics rock_dynamics(const Model& model, Corner pivot, const Angle& theta, double theta_dot,
                             const Forcing& f);
+// theta'' alone (the integrator's right-hand side), given t = dRot(theta) r_c.
+inline double rock_theta_ddot(const Model& model, Corner pivot, const Angle& theta, Vec2 t, const Forcing& f) {
+  const int i = index(pivot);
+  if (model.linearized) {
+    const int s = side(pivot);
+    return -model.m * model.radius[i] * (f.a_h + s * f.g_eff(model) * (model.alpha[i] - s * theta.theta)) /
+           model.inertia_corner[i];
+  }
+  return model.m_over_inertia_corner[i] * (t.x * f.a_h + t.y * f.g_eff(model));
+}
 inline PivotDynamics rock_dynamics(const Model& model, Corner pivot, double theta, double theta_dot,
                                    const Forcing& f) {
   return rock_dynamics(model, pivot, Angle::of(theta), theta_dot, f);

@@ -219,6 +219,8 @@ class Simulation {
     bool valid = false;
     StateVec y{}, dy{};
     Probe p0;
+    DenseStep step;  // scratch, kept here to avoid re-initialising it every sample
+    Probe p1, pm;
   } carry_;
 };
 
@@ -723,24 +725,27 @@ void Simulation::advance_slide(const Segment& s) {
   });
   x_ = x0;
   xd_ = v0;
-  // Work of the inertial load and friction dissipation: cubic integrands, 2-point Gauss exact.
-  const double gx = 0.5 / std::sqrt(3.0);
-  double work = 0.0, friction = 0.0;
-  for (double node : {0.5 - gx, 0.5 + gx}) {
-    const double u = node * tau;
-    const Forcing f = s.at(t_ + u);
-    const double v = v_at(u);
-    work += -model_.m * f.a_h * v;
-    friction += mu * model_.m * f.g_eff(model_) * std::abs(v);
-  }
-  res_.energy.input_j += 0.5 * tau * work;
-  res_.energy.friction_j += 0.5 * tau * friction;
+  // Friction dissipation mu_k m ∫ g_eff |x'| dt: v keeps its sign on the piece, so without
+  // vertical motion it is mu_k m g |dx|; with it the integrand is cubic and 2-point
+  // Gauss-Legendre is exact. The input work then closes the balance: W = dKE + D.
   const double x1 = x_at(tau);
+  const double v1 = v_at(tau);
+  double friction = mu * model_.m * model_.g * std::abs(x1 - x0);
+  if (motion_.has_vertical()) {
+    const double gx = 0.5 / std::sqrt(3.0);
+    friction = 0.0;
+    for (double node : {0.5 - gx, 0.5 + gx}) {
+      const double u = node * tau;
+      friction += 0.5 * tau * mu * model_.m * s.at(t_ + u).g_eff(model_) * std::abs(v_at(u));
+    }
+  }
+  res_.energy.friction_j += friction;
+  res_.energy.input_j += 0.5 * model_.m * (v1 * v1 - v0 * v0) + friction;
   res_.slide_path += std::abs(x1 - x0);
   res_.time_in_mode.slide += tau;
   t_ += tau;
   x_ = x1;
-  xd_ = tau == tau_stick ? 0.0 : v_at(tau);
+  xd_ = tau == tau_stick ? 0.0 : v1;
   const Forcing f1 = s.at(t_);
   // Translation only: every point of the body has the absolute acceleration -sigma mu_k g_eff.
   res_.max_abs_slide = std::max(res_.max_abs_slide, std::abs(x_));
@@ -789,10 +794,10 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
   switch (mode_) {
     case Mode::Rock: {
       const Angle a{y[0], y[2], y[3]};
-      const PivotDynamics d = rock_dynamics(model_, pivot_, a, y[1], f);
-      const Vec2 Gv = -y[1] * rotate_derivative(a, model_.corner_vector(pivot_));
+      const Vec2 t_c = rotate_derivative(a, model_.corner_vector(pivot_));
+      const Vec2 Gv = -y[1] * t_c;
       dy[0] = y[1];
-      dy[1] = d.theta_ddot;
+      dy[1] = rock_theta_ddot(model_, pivot_, a, t_c, f);
       dy[2] = -y[3] * y[1];
       dy[3] = y[2] * y[1];
       dy[4] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
@@ -921,8 +926,9 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
 
   // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
   // the body is moving into the mode, and a return is found by scanning inside the step.
-  DenseStep step;
-  Probe p1, pm;
+  DenseStep& step = carry_.step;
+  Probe& p1 = carry_.p1;
+  Probe& pm = carry_.pm;
   while (t_ < s.t1 && !done_) {
     const double t_start = t_;
     double h = h_next_;
@@ -1200,6 +1206,26 @@ SimulationResult simulate(const RigidBody& body, const Surface& surface, const G
   validate(options);
   Simulation sim(body, surface, motion, options);
   return sim.run();
+}
+
+}  // namespace plinth
+
+namespace plinth {
+
+MotionPeaks motion_peaks(const GroundMotion& motion) {
+  MotionPeaks p;
+  for (double a : motion.accel_h_mps2) p.max_abs_accel_h_mps2 = std::max(p.max_abs_accel_h_mps2, std::abs(a));
+  for (double a : motion.accel_v_mps2) p.min_accel_v_mps2 = std::min(p.min_accel_v_mps2, a);
+  return p;
+}
+
+bool stays_at_rest(const MotionPeaks& peaks, const RigidBody& body, const Surface& surface, double gravity_mps2) {
+  const double g_eff = gravity_mps2 + std::min(0.0, peaks.min_accel_v_mps2);
+  if (!(g_eff > 0.0)) return false;
+  const double a = peaks.max_abs_accel_h_mps2;
+  const double h = body.cg_height_m;
+  return a <= surface.mu_s * g_eff && a * h <= g_eff * body.half_width_left_m &&
+         a * h <= g_eff * body.half_width_right_m;
 }
 
 }  // namespace plinth

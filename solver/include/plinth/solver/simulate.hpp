@@ -170,3 +170,21 @@ SimulationResult simulate(const RigidBody& body, const Surface& surface, const G
 void validate(const SimulationOptions& options);
 
 }  // namespace plinth
+
+namespace plinth {
+
+// Pre-screen (no integration): the peaks of a motion that decide whether a body can leave rest.
+struct MotionPeaks {
+  double max_abs_accel_h_mps2 = 0.0;
+  double min_accel_v_mps2 = 0.0;  // most negative vertical acceleration (0 without vertical)
+};
+MotionPeaks motion_peaks(const GroundMotion& motion);
+
+// True when the body certainly stays at rest under any motion with these peaks: the largest
+// horizontal demand with the smallest apparent gravity is within both the friction bound
+// mu_s g_eff and the uplift bounds g_eff b_c / h (docs/physics.md eq. R1-R3). Conservative:
+// false does not mean it moves. Lets a caller skip simulations (e.g. over many friction values).
+bool stays_at_rest(const MotionPeaks& peaks, const RigidBody& body, const Surface& surface,
+                   double gravity_mps2 = kStandardGravity);
+
+}  // namespace plinth
