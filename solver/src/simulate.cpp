@@ -210,6 +210,7 @@ class Simulation {
     Kinematics kin;  // theta, theta', theta'' and the CG acceleration
   };
   int state_size() const;
+  int controlled_size() const;  // the motion variables; the rest are quadratures
   void pack(StateVec& y) const;
   void unpack(const StateVec& y);
   bool derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const;
@@ -761,12 +762,14 @@ void Simulation::advance_slide(const Segment& s) {
 
 // ------------------------------------------------------------------------------------------
 // Integrated modes. Layouts (c, s = cos, sin theta carried as states, see Angle):
-//   rock       [theta, theta', c, s, W, D, path]
+//   rock       [theta, theta', c, s, W]
 //   slide-rock [theta, theta', x, x', c, s, W, D, path]
 //   flight     [X, Y, theta, X', Y', theta', W, D, path]
-// W, D, path are quadratures (work input, friction dissipation, slid path), not error-controlled.
+// W, D, path are quadratures (work input, friction dissipation, slid path), not error-controlled;
+// a pivot that sticks neither dissipates by friction nor slides, so rock carries W only.
 
-int Simulation::state_size() const { return mode_ == Mode::Rock ? 7 : 9; }
+int Simulation::state_size() const { return mode_ == Mode::Rock ? 5 : 9; }
+int Simulation::controlled_size() const { return mode_ == Mode::Rock ? 4 : 6; }
 
 void Simulation::pack(StateVec& y) const {
   y.fill(0.0);
@@ -801,8 +804,6 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
       dy[2] = -y[3] * y[1];
       dy[3] = y[2] * y[1];
       dy[4] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
-      dy[5] = 0.0;
-      dy[6] = 0.0;
       return std::isfinite(dy[1]);
     }
     case Mode::SlideRock: {
@@ -891,7 +892,7 @@ void Simulation::advance_integrated(const Segment& s) {
 
 void Simulation::integrate(const Segment& s, StepperStats& stats) {
   const int n = state_size();
-  const int nc = n - 3;
+  const int nc = controlled_size();
   auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
   // Across a sample the forcing is continuous, so the last step's derivative and guards carry
   // over (only cos/sin are renormalised); at the record's end the forcing may jump.
@@ -1013,15 +1014,16 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       unpack(yy);
       return s.at(t);
     });
-    const int qi = n - 3;
-    res_.energy.input_j += y_stop[qi];
-    res_.energy.friction_j += y_stop[qi + 1];
-    res_.slide_path += y_stop[qi + 2];
+    // Quadratures: work input, then (slide-rock, flight) friction and slid path.
+    for (int i = nc; i < n; ++i) {
+      double& total = i == nc ? res_.energy.input_j : (i == nc + 1 ? res_.energy.friction_j : res_.slide_path);
+      total += y_stop[i];
+      y_stop[i] = 0.0;
+    }
     const double dt_mode = t_stop - t_start;
     if (mode_ == Mode::Rock) res_.time_in_mode.rock += dt_mode;
     if (mode_ == Mode::SlideRock) res_.time_in_mode.slide_rock += dt_mode;
     if (mode_ == Mode::Flight) res_.time_in_mode.flight += dt_mode;
-    y_stop[qi] = y_stop[qi + 1] = y_stop[qi + 2] = 0.0;
     t_ = t_stop;
     unpack(y_stop);
     const Forcing f = s.at(t_);
