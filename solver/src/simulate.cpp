@@ -202,6 +202,7 @@ class Simulation {
   void rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f);
   void landing(Corner c, const Forcing& f);
   void lift_off(Corner c);
+  void corner_impact(Corner c, double theta, Vec2& G_vel, double& theta_dot) const;
   int consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const;
 
   // Integrated-mode state packing.
@@ -215,6 +216,7 @@ class Simulation {
   void unpack(const StateVec& y);
   bool derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const;
   void probe(const Segment& s, double t, const StateVec& y, Probe& p) const;
+  double guard_floor(Guard g) const;
   // Integrator state carried from one sample interval to the next within a mode.
   struct Carry {
     bool valid = false;
@@ -512,8 +514,23 @@ void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double s
   thetad_ = theta_dot;
   xd_ = slip_velocity;
   const Mode before = mode_;
-  auto to_flight = [&] { lift_off(c); };
-  if (!(f.g_eff(model_) > 0.0)) return to_flight();
+  // Leaving the base is consistent only if the free corner would then move away from it
+  // (P_c,y'' = -g_eff - theta'^2 (Rot r_c)_y >= 0 in flight). When it would not, a pivot
+  // that cannot stick must slip: a slipping pivot with N >= 0 in either direction is taken.
+  auto to_flight = [&] {
+    const double free_corner_acc = -f.g_eff(model_) - theta_dot * theta_dot * rotate(theta, model_.corner_vector(c)).y;
+    if (free_corner_acc < 0.0 && slip_velocity == 0.0) {
+      for (int sigma : {1, -1}) {
+        PivotDynamics d;
+        if (slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, d) && d.contact_force.y >= 0.0 &&
+            sigma * d.pivot_acc_x > -1e-9 * model_.g) {
+          return set_mode(Mode::SlideRock, c, sigma, EventKind::PivotSlip);
+        }
+      }
+    }
+    lift_off(c);
+  };
+  if (!(f.g_eff(model_) > 0.0)) return lift_off(c);
   if (slip_velocity != 0.0) {
     const int sigma = sign_of(slip_velocity);
     PivotDynamics d;
@@ -882,6 +899,15 @@ void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) 
   p.kin.theta_dot = flight ? y[5] : y[1];
 }
 
+// Round-off level of each guard: lengths and angles at atol, forces at 1e-9 m g.
+double Simulation::guard_floor(Guard g) const {
+  switch (g) {
+    case Guard::Lift:
+    case Guard::PivotSlip: return 1e-9 * model_.m * model_.g;
+    default: return opt_.atol;
+  }
+}
+
 void Simulation::advance_integrated(const Segment& s) {
   StepperStats stats;
   integrate(s, stats);
@@ -955,6 +981,10 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       if (!(g_end <= 0.0)) continue;
       double ga = p0.guard[static_cast<std::size_t>(i)];
       if (i == static_cast<int>(Guard::Turn) && !(ga > 0.0)) continue;  // only away -> back
+      // A guard that starts at zero and stays within round-off of it (a grazing start, e.g. a
+      // corner that has just lifted off with zero normal velocity and acceleration) is not an
+      // event: only a clear move out of the mode is.
+      if (!(ga > 0.0) && g_end > -guard_floor(static_cast<Guard>(i))) continue;
       double a = t_start, b = t_;
       if (!(ga > 0.0)) {
         // Started at (or numerically just below) zero: find an interior point where it is positive.
@@ -1099,7 +1129,17 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   const Kinematics before = kinematics(f);
   const double E_before = mechanical_energy(model_, before.G_disp, before.G_vel, before.theta_dot);
   ++res_.impacts;
-  const double omega = e * theta_dot_before;
+  double omega = e * theta_dot_before;
+  if (slip_velocity != 0.0) {
+    // The pivot was slipping: the impact at the new corner is the plastic, friction-limited
+    // one of a landing (the e rule, derived for a sticking pivot, could add energy here).
+    Vec2 Gv = before.G_vel;
+    double w = theta_dot_before;
+    corner_impact(c, 0.0, Gv, w);
+    omega = w;
+    slip_velocity = (Gv + w * rotate_derivative(0.0, model_.corner_vector(c))).x;
+    if (std::abs(slip_velocity) < 1e-12) slip_velocity = 0.0;
+  }
   pivot_ = c;
   // CG velocity after the impact about the new pivot.
   auto energy_after = [&](double w) {
@@ -1143,33 +1183,64 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   record_event(EventKind::Impact, before_mode, old_pivot);
 }
 
-// Landing from flight on corner c: a plastic impact there (no rebound, no slip during the
-// impact), so the angular momentum about c is conserved (docs/physics.md "Landing").
+// Plastic impact at corner c (its normal velocity vanishes, no rebound) with Coulomb friction
+// on the impulse: the corner sticks if the tangential impulse that stops it is within mu_s
+// times the normal one, else it slips with a tangential impulse mu_k P_n. Updates the CG
+// velocity and theta'; no impulse when the corner does not approach the base.
+void Simulation::corner_impact(Corner c, double theta, Vec2& G_vel, double& theta_dot) const {
+  const Vec2 t = rotate_derivative(theta, model_.corner_vector(c));
+  const Vec2 v = G_vel + theta_dot * t;  // corner velocity before
+  if (!(v.y < 0.0)) return;
+  // Corner velocity change per impulse P: dv = K P, K = I / m + t t^T / I_G.
+  const double kxx = 1.0 / model_.m + t.x * t.x / model_.inertia_cg;
+  const double kxy = t.x * t.y / model_.inertia_cg;
+  const double kyy = 1.0 / model_.m + t.y * t.y / model_.inertia_cg;
+  const double det = kxx * kyy - kxy * kxy;
+  Vec2 P{(-kyy * v.x + kxy * v.y) / det, (kxy * v.x - kxx * v.y) / det};  // stops the corner
+  if (!(std::abs(P.x) <= model_.mu_s * P.y)) {
+    const double sigma = v.x > 0.0 ? 1.0 : -1.0;
+    const double Pn = -v.y / (kyy - sigma * model_.mu_k * kxy);
+    P = {-sigma * model_.mu_k * Pn, Pn};
+  }
+  G_vel = G_vel + (1.0 / model_.m) * P;
+  theta_dot += (t.x * P.x + t.y * P.y) / model_.inertia_cg;
+}
+
+// Landing from flight on corner c: a plastic impact there (the corner's normal velocity
+// vanishes, no rebound) with Coulomb friction on the impulse: the corner sticks if the
+// tangential impulse that stops it is within mu_s times the normal one, else it slips with a
+// tangential impulse mu_k P_n (docs/physics.md "Landing"). A corner that arrives with no
+// normal velocity receives no impulse.
 void Simulation::landing(Corner c, const Forcing& f) {
   const Kinematics before = kinematics(f);
   const double E_before = mechanical_energy(model_, before.G_disp, before.G_vel, before.theta_dot);
-  const Vec2 r = model_.corner_vector(c);
-  const Vec2 G{X_, model_.h + Y_};
-  const Vec2 P = G + rotate(theta_, r);
-  const Vec2 d = G - P;
-  const double H = model_.inertia_cg * thetad_ + model_.m * (d.y * Xd_ - d.x * Yd_);
-  double omega = H / model_.inertia_corner[index(c)];
-  x_ = P.x - r.x;
   ++res_.impacts;
   // Landing flat (both corners at once): the vertical velocity is lost, the horizontal kept.
   const bool flat = std::abs(theta_) < 1e-12 || side(c) * theta_ < 0.0;
-  if (flat) omega = 0.0;
-  const Vec2 Gv = flat ? Vec2{Xd_, 0.0} : -omega * rotate_derivative(theta_, r);
-  res_.energy.impact_j += E_before - mechanical_energy(model_, before.G_disp, Gv, omega);
+  if (flat) {
+    res_.energy.impact_j += E_before - mechanical_energy(model_, before.G_disp, {Xd_, 0.0}, 0.0);
+    x_ = X_;
+    pivot_ = c;
+    mode_ = Mode::Rock;
+    record_event(EventKind::Landing, Mode::Flight, c);
+    if (!done_) choose_flat(f, Xd_, {});
+    return;
+  }
+  const Vec2 r = model_.corner_vector(c);
+  const Vec2 d = rotate(theta_, r);  // corner from the CG
+  Vec2 Gv{Xd_, Yd_};
+  corner_impact(c, theta_, Gv, thetad_);
+  Xd_ = Gv.x;
+  Yd_ = Gv.y;
+  const Vec2 v_after = Gv + thetad_ * rotate_derivative(theta_, r);
+  res_.energy.impact_j += E_before - mechanical_energy(model_, before.G_disp, Gv, thetad_);
+  const Vec2 corner = Vec2{X_, model_.h + Y_} + d;
+  x_ = corner.x - r.x;
   pivot_ = c;
   mode_ = Mode::Rock;
   record_event(EventKind::Landing, Mode::Flight, c);
   if (done_) return;
-  if (flat) {
-    choose_flat(f, Xd_, {});
-  } else {
-    choose_pivot(c, theta_, omega, 0.0, f);
-  }
+  choose_pivot(c, theta_, thetad_, std::abs(v_after.x) > 1e-12 ? v_after.x : 0.0, f);
 }
 
 SimulationResult Simulation::run() {
