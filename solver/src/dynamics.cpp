@@ -1,5 +1,8 @@
 #include "dynamics.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace plinth::detail {
 
 Model make_model(const RigidBody& body, const Surface& surface, const SimulationOptions& options) {
@@ -18,7 +21,14 @@ Model make_model(const RigidBody& body, const Surface& surface, const Simulation
     model.alpha[i] = corner_alpha(body, c);
     model.inertia_corner[i] = inertia_about_corner(body, c);
     model.m_over_inertia_corner[i] = model.m / model.inertia_corner[i];
-    model.e_from[i] = restitution(surface, body, c);
+  }
+  // A given e is an angular-velocity ratio; from the corner with the smaller I_O to the larger it
+  // would multiply the kinetic energy by e^2 I_O,new / I_O,old, so it is capped at
+  // sqrt(I_O,old / I_O,new), the energy-conserving value (Housner's e never exceeds it).
+  for (Corner c : {Corner::Left, Corner::Right}) {
+    const int i = index(c), j = index(other(c));
+    model.e_from[i] = std::min(restitution(surface, body, c),
+                               std::sqrt(model.inertia_corner[i] / model.inertia_corner[j]));
   }
   return model;
 }

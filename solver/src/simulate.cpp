@@ -202,6 +202,7 @@ class Simulation {
   void rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f);
   void landing(Corner c, const Forcing& f);
   void lift_off(Corner c);
+  void fly_from_flat(double slip_velocity);
   void corner_impact(Corner c, double theta, Vec2& G_vel, double& theta_dot) const;
   int consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const;
 
@@ -449,14 +450,7 @@ void Simulation::choose_flat(const Forcing& f, double slip_velocity, Flags flags
   theta_ = 0.0;
   thetad_ = 0.0;
   xd_ = slip_velocity;
-  if (!(f.g_eff(model_) > 0.0)) {
-    X_ = x_;
-    Y_ = 0.0;
-    Xd_ = slip_velocity;
-    Yd_ = 0.0;
-    set_mode(Mode::Flight, pivot_, 0, EventKind::Liftoff);
-    return;
-  }
+  if (!(f.g_eff(model_) > 0.0)) return fly_from_flat(slip_velocity);
   if (slip_velocity != 0.0) {
     const int sigma = sign_of(slip_velocity);
     const FlatForces ff = slide_forces(model_, f, sigma);
@@ -572,6 +566,17 @@ int Simulation::consistent_slip_direction(Corner c, double needed_friction, cons
   return 0;
 }
 
+// Both corners leave the base at once (apparent gravity <= 0), keeping the slip velocity.
+void Simulation::fly_from_flat(double slip_velocity) {
+  theta_ = 0.0;
+  thetad_ = 0.0;
+  X_ = x_;
+  Y_ = 0.0;
+  Xd_ = slip_velocity;
+  Yd_ = 0.0;
+  set_mode(Mode::Flight, pivot_, 0, EventKind::Liftoff);
+}
+
 // The pivot corner leaves the base: flight from the current pivot state (theta_, thetad_, x_, xd_).
 void Simulation::lift_off(Corner c) {
   const Vec2 r = model_.corner_vector(c);
@@ -660,14 +665,17 @@ void Simulation::advance_rest(const Segment& s) {
   std::array<double, 4> c0{}, c1{};
   constraints(f0, c0);
   constraints(f1, c1);
+  // A constraint within round-off of zero at the start counts as zero: it is violated now only
+  // if it is decreasing (otherwise rest -> slip -> stick would repeat at one instant).
+  const double round_off = 1e-12 * (model_.g + std::abs(f0.a_h) + std::abs(f0.a_v));
   double t_cross = kInf;
   std::array<bool, 4> hit{};
   for (int i = 0; i < 4; ++i) {
     double tc = kInf;
-    if (c0[i] < 0.0) {
+    if (c0[i] < -round_off) {
       tc = t_;
     } else if (c1[i] < 0.0) {
-      tc = t_ + (s.t1 - t_) * c0[i] / (c0[i] - c1[i]);
+      tc = t_ + (s.t1 - t_) * std::max(0.0, c0[i]) / (std::max(0.0, c0[i]) - c1[i]);
     }
     if (tc < t_cross - 1e-15) {
       t_cross = tc;
@@ -726,10 +734,15 @@ void Simulation::advance_slide(const Segment& s) {
   const double c1 = -(s.sh + sg * mu * s.sv);
   const double tau_max = s.t1 - t_;
   const double v0 = xd_, x0 = x_;
-  // sigma x'(tau) = sigma v0 + sigma c0 tau + sigma c1 tau^2 / 2
-  double tau_stick = first_root(0.5 * sg * c1, sg * c0, std::max(0.0, sg * v0), tau_max);
+  // sigma x'(tau) = sigma v0 + sigma c0 tau + sigma c1 tau^2 / 2. Starting from zero slip
+  // velocity at the friction limit (mu_k = mu_s), sigma c0 is zero up to round-off and the
+  // trend c1 decides.
+  double b = sg * c0;
+  if (v0 == 0.0 && std::abs(b) <= 1e-12 * (model_.g + std::abs(f0.a_h) + std::abs(f0.a_v))) b = 0.0;
+  double tau_stick = first_root(0.5 * sg * c1, b, std::max(0.0, sg * v0), tau_max);
   // Apparent gravity reaching zero: liftoff into flight.
   const double g0 = f0.g_eff(model_);
+  if (!(g0 > 0.0)) return fly_from_flat(xd_);
   double tau_fly = kInf;
   if (s.sv < 0.0) tau_fly = g0 / -s.sv;
   if (tau_fly > tau_max) tau_fly = kInf;
@@ -771,7 +784,7 @@ void Simulation::advance_slide(const Segment& s) {
   res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, peak);
   for (double& p : res_.peak_point_acceleration_mps2) p = std::max(p, peak);
   if (tau == tau_fly) {
-    choose_flat(f1, xd_, {});  // g_eff = 0: flight
+    fly_from_flat(xd_);  // g_eff = 0 (not re-tested: round-off could keep it sliding forever)
   } else if (tau == tau_stick) {
     choose_flat(f1, 0.0, {});
   }
@@ -942,8 +955,10 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
 
   // Initial step (Hairer's estimate) when entering a mode; otherwise the controller's proposal.
   if (!(h_next_ > 0.0)) {
+    // Over the motion variables only (cos and sin are O(1) and would hide a small theta').
+    const int n_motion = mode_ == Mode::Rock ? 2 : (mode_ == Mode::SlideRock ? 4 : 6);
     double d0 = 0.0, d1 = 0.0;
-    for (int i = 0; i < nc; ++i) {
+    for (int i = 0; i < n_motion; ++i) {
       const double sc = opt_.atol + opt_.rtol * std::abs(y[i]);
       d0 = std::max(d0, std::abs(y[i]) / sc);
       d1 = std::max(d1, std::abs(dy[i]) / sc);
