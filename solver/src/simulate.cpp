@@ -154,6 +154,7 @@ class Simulation {
   double last_event_time_ = -kInf;
   bool left_rest_ = false;
   bool quiet_ = false;  // set_mode records no event (the caller records one)
+  bool pivot_held_ = false;  // Painleve: the pivot-slip guard is suspended while negative
 
   double history_dt_ = 0.0, next_output_ = 0.0;
   std::size_t output_index_ = 0;
@@ -203,6 +204,7 @@ class Simulation {
   void landing(Corner c, const Forcing& f);
   void lift_off(Corner c);
   void fly_from_flat(double slip_velocity);
+  void hold_pivot(Corner c, EventKind kind);
   void corner_impact(Corner c, double theta, Vec2& G_vel, double& theta_dot) const;
   int consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const;
 
@@ -440,6 +442,7 @@ void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
     }
   }
   carry_.valid = false;
+  pivot_held_ = false;
   if (!quiet_) record_event(kind, before, pivot_before);
 }
 
@@ -544,11 +547,19 @@ void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double s
   }
   // The pivot slips, in the direction in which the slipping solution accelerates it.
   const int sigma = consistent_slip_direction(c, d.contact_force.x, f);
-  if (sigma == 0) return fail("contact at the pivot is inconsistent: it can neither stick nor slip (Painleve)");
+  if (sigma == 0) return hold_pivot(c, kind);
   PivotDynamics ds;
   slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, ds);
   if (ds.contact_force.y < 0.0) return to_flight();
   set_mode(Mode::SlideRock, c, sigma, before == Mode::Rock ? EventKind::PivotSlip : kind);
+}
+
+// Painleve's case: the pivot can neither stick (friction limit exceeded) nor slip consistently
+// in either direction. The pivot is held — the limit of a tangential impact — and the friction
+// check is suspended until the demand is back within mu_s N (docs/physics.md).
+void Simulation::hold_pivot(Corner c, EventKind kind) {
+  set_mode(Mode::Rock, c, 0, kind);
+  pivot_held_ = true;
 }
 
 // Slip direction at a pivot that cannot stick: against the friction it needed if the slipping
@@ -981,6 +992,7 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
     if (s.t1 - t_ < 1e-14 * std::max(1.0, std::abs(t_))) t_ = s.t1;
     h_next_ = h;
     probe(s, t_, y, p1);
+    if (pivot_held_ && p1.guard[static_cast<int>(Guard::PivotSlip)] > 0.0) pivot_held_ = false;
 
     // Earliest guard crossing in (t_start, t_].
     auto guard_at = [&](int i, double t) {
@@ -996,6 +1008,7 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       if (!(g_end <= 0.0)) continue;
       double ga = p0.guard[static_cast<std::size_t>(i)];
       if (i == static_cast<int>(Guard::Turn) && !(ga > 0.0)) continue;  // only away -> back
+      if (i == static_cast<int>(Guard::PivotSlip) && pivot_held_) continue;
       // A guard that starts at zero and stays within round-off of it (a grazing start, e.g. a
       // corner that has just lifted off with zero normal velocity and acceleration) is not an
       // event: only a clear move out of the mode is.
@@ -1115,7 +1128,7 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
         const PivotDynamics d = rock_dynamics(model_, pivot_, theta_, thetad_, f);
         xd_ = 0.0;
         const int sigma = consistent_slip_direction(pivot_, d.contact_force.x, f);
-        if (sigma == 0) return fail("contact at the pivot is inconsistent: it can neither stick nor slip (Painleve)");
+        if (sigma == 0) return hold_pivot(pivot_, EventKind::PivotStick);
         set_mode(Mode::SlideRock, pivot_, sigma, EventKind::PivotSlip);
         return;
       }
