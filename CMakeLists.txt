@@ -12,6 +12,8 @@ endif()
 option(PLINTH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PLINTH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PLINTH_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(PLINTH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
+option(PLINTH_MPI "Build plinth sweep with MPI (OpenMPI from Debian; scripts/test-mpi.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
@@ -25,8 +27,10 @@ find_package(Threads REQUIRED)
 add_library(plinth_warnings INTERFACE)
 target_compile_options(plinth_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 if(PLINTH_SANITIZE)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function)
+  # when instrumented; the Release build keeps the warning.
   target_compile_options(plinth_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                   -fno-sanitize-recover=undefined)
+                                                   -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(plinth_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -8,7 +8,28 @@ target_link_libraries(plinth_cli
   PUBLIC plinth::optimizer plinth::solver plinth::objects nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE plinth_warnings)
 target_compile_definitions(plinth_cli PRIVATE PLINTH_VERSION="${PROJECT_VERSION}")
+if(PLINTH_MPI)  # `mpirun -np N plinth sweep ...` (cli/src/sweep_mpi.cpp); C API only
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(plinth_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(plinth_cli PRIVATE PLINTH_HAVE_MPI=1)
+endif()
 
 add_executable(plinth src/main.cpp)
 target_link_libraries(plinth PRIVATE plinth::cli plinth_warnings)
 target_compile_definitions(plinth PRIVATE PLINTH_VERSION="${PROJECT_VERSION}")
+if(PLINTH_MPI)
+  # Sequential MUMPS (through Ipopt) exports dummy MPI_* symbols; libmpi must come first in the
+  # binary's NEEDED list or MPI_Finalize resolves to the dummy and mpirun reports an abort.
+  target_link_libraries(plinth PRIVATE MPI::MPI_CXX)
+endif()
+
+# The built-in pad catalogue (objects/data/pads.json) is embedded at build time so that the
+# binary needs no data files next to it; editing the JSON re-runs the configure step.
+set(plinth_pads_json ${PROJECT_SOURCE_DIR}/objects/data/pads.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${plinth_pads_json})
+file(READ ${plinth_pads_json} PLINTH_PADS_JSON_TEXT)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/plinth_pads_json.hpp
+     CONTENT "#pragma once\n// Generated from objects/data/pads.json by cli/CMakeLists.txt; do not edit.\nnamespace plinth::cli {\ninline constexpr const char* kBuiltinPadsJson = R\"plinthpads(@PLINTH_PADS_JSON_TEXT@)plinthpads\";\n}\n"
+     @ONLY)
+target_include_directories(plinth_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

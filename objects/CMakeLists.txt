@@ -6,6 +6,7 @@ add_library(plinth_objects
   src/intensity.cpp
   src/default_set.cpp
   src/spec.cpp
+  src/spectra.cpp
 )
 add_library(plinth::objects ALIAS plinth_objects)
 target_include_directories(plinth_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

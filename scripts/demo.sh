@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-exec build/cli/plinth simulate examples/default_set.json "$@"
+exec build/cli/plinth recommend examples/recommend_default.json "$@"

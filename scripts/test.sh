@@ -4,6 +4,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+# Headless Chromium renders the recommend report in tests/cli (they skip without it).
+export PLINTH_EXTRA_PACKAGES="${PLINTH_EXTRA_PACKAGES:-} chromium"
+# clang + compiler-rt give libFuzzer for scripts/fuzz.sh (the last step).
+export PLINTH_EXTRA_PACKAGES="$PLINTH_EXTRA_PACKAGES clang libclang-rt-14-dev"
+# OpenMPI for the optional MPI build of plinth sweep (scripts/test-mpi.sh).
+export PLINTH_EXTRA_PACKAGES="$PLINTH_EXTRA_PACKAGES libopenmpi-dev openmpi-bin"
 
 scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
@@ -12,4 +18,6 @@ PLINTH_BUILD_DIR=build-asan scripts/setup.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo -
   -DPLINTH_BUILD_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow
+scripts/fuzz.sh
+scripts/test-mpi.sh
 echo "test.sh: all tests passed (Release and ASan+UBSan)"

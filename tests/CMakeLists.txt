@@ -33,3 +33,10 @@ if(cli_tests)
   plinth_test(test_cli plinth::cli ${cli_tests})
   add_dependencies(test_cli plinth)
 endif()
+
+# libFuzzer targets (scripts/fuzz.sh); libFuzzer comes with clang only.
+if(PLINTH_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(fuzz)
+elseif(PLINTH_FUZZ)
+  message(WARNING "PLINTH_FUZZ needs clang (libFuzzer); the fuzz targets are not built")
+endif()

@@ -7,7 +7,10 @@
 #include <stdexcept>
 
 #include "cmd_motion.hpp"
+#include "cmd_calibrate.hpp"
+#include "cmd_recommend.hpp"
 #include "cmd_simulate.hpp"
+#include "sweep_commands.hpp"
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/objects/spec.hpp"
 
@@ -31,6 +34,44 @@ int main(int argc, char** argv) {
   sim->add_option("--out", simulate.out, "Write the JSON summary here instead of stdout");
   sim->add_option("--histories", simulate.histories, "Write the requested time histories as CSV here");
   sim->add_option("--threads", simulate.threads, "Threads over motions (0 = all cores)")->check(CLI::NonNegativeNumber);
+
+  plinth::cli::CalibrateCommand calibrate;
+  CLI::App* cal = app.add_subcommand("calibrate", "Fit mu_k, e, mu_s and a time shift to SPEC's measured test (Ipopt)");
+  cal->add_option("spec", calibrate.spec, "JSON spec (docs/spec.md, \"plinth calibrate\"; docs/calibrate.md)")->required();
+  cal->add_option("--out", calibrate.out, "Write the JSON result here instead of stdout");
+  cal->add_option("--report", calibrate.report, "Write a self-contained HTML report (measured vs fitted plots) here");
+
+  plinth::cli::RecommendCommand recommend;
+  CLI::App* rec = app.add_subcommand("recommend", "Recommend the pad friction that keeps SPEC's object out of rocking");
+  rec->add_option("spec", recommend.spec, "JSON spec (docs/spec.md, \"plinth recommend\")")->required();
+  rec->add_option("--out", recommend.out, "Write the JSON result here instead of stdout");
+  rec->add_option("--report", recommend.report, "Write a self-contained HTML report here");
+  rec->add_option("--threads", recommend.threads, "Threads over motions (0 = all cores)")->check(CLI::NonNegativeNumber);
+  rec->add_flag("--progress", recommend.progress, "Progress on stderr even when it is not a terminal");
+
+  plinth::cli::SweepCommand sweep;
+  CLI::App* swp = app.add_subcommand("sweep", "Grid over any spec field x the motion set: one CSV row per point x motion");
+  swp->add_option("spec", sweep.spec, "JSON spec with a \"sweep\" section (docs/sweep.md)")->required();
+  swp->add_option("--out-csv", sweep.out_csv, "CSV of the rows, flushed as they finish (resumable)");
+  swp->add_option("--out-json", sweep.out_json, "JSON of the rows (stdout when neither output is given)");
+  swp->add_option("--plots", sweep.plots, "Folder for the spec's SVG maps and plots");
+  swp->add_flag("--resume", sweep.resume, "Keep the rows already in --out-csv and run only the missing ones");
+  swp->add_option("--threads", sweep.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  swp->add_option("--shard", sweep.shard, "Run shard i of N (points with index % N == i), e.g. 0/4");
+
+  plinth::cli::MergeCommand merge;
+  CLI::App* mrg = app.add_subcommand("merge", "Merge the CSVs of sweep shards into the serial CSV");
+  mrg->add_option("inputs", merge.inputs, "Shard CSVs")->required();
+  mrg->add_option("--out", merge.out, "Merged CSV")->required();
+  mrg->add_option("--out-json", merge.out_json, "Also write the merged JSON");
+
+  plinth::cli::FragilityCommand fragility;
+  CLI::App* frg = app.add_subcommand("fragility", "Fragility curves: records scaled to intensity levels, lognormal MLE fits");
+  frg->add_option("spec", fragility.spec, "JSON spec with a \"fragility\" section (docs/sweep.md)")->required();
+  frg->add_option("--out-csv", fragility.out_csv, "CSV: exceedance count and fraction per level and limit state");
+  frg->add_option("--out-json", fragility.out_json, "JSON result (stdout when absent)");
+  frg->add_option("--plots", fragility.plots, "Folder for fragility.svg");
+  frg->add_option("--threads", fragility.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
 
   plinth::cli::MotionInfoCommand info;
   CLI::App* motion = app.add_subcommand("motion", "Inspect ground motions");
@@ -58,6 +99,11 @@ int main(int argc, char** argv) {
   try {
     if (sim->parsed()) return plinth::cli::run_simulate(simulate);
     if (motion_info->parsed()) return plinth::cli::run_motion_info(info);
+    if (rec->parsed()) return plinth::cli::run_recommend(recommend);
+    if (cal->parsed()) return plinth::cli::run_calibrate(calibrate);
+    if (swp->parsed()) return plinth::cli::run_sweep_command(sweep);
+    if (mrg->parsed()) return plinth::cli::run_merge_command(merge);
+    if (frg->parsed()) return plinth::cli::run_fragility_command(fragility);
     return fail(2, "no command given (see plinth --help)");
   } catch (const plinth::SpecError& e) {
     return fail(2, e.what());

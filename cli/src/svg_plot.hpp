@@ -33,11 +33,14 @@ struct Axes {
   std::optional<double> x_min, x_max, y_min, y_max;  // default: data range with 5 % margin
 };
 
+enum class LegendPosition { TopRight, TopLeft, BottomRight, BottomLeft, None };
+
 struct Figure {
   Axes axes;
   std::vector<Series> series;
   std::vector<Band> bands;
   int width = 640, height = 400;  // px
+  LegendPosition legend = LegendPosition::TopRight;  // a corner inside the plot area
 };
 
 // A complete <svg ...>...</svg> element (embeddable inline in HTML, or a file on its own).

@@ -659,6 +659,15 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
     const std::string vp = join(path, "vertical");
     if (m.has_vertical()) throw SpecError(vp, "this motion already has a vertical channel");
     const GroundMotion v = parse_single(j.at("vertical"), base_dir, vp, false);
+    // The merged motion lives on the union of both sample grids: bound it like one channel.
+    const auto inside = std::count_if(v.time_s.begin(), v.time_s.end(),
+                                      [&](double t) { return t > m.start_time() && t < m.end_time(); });
+    const double merged = static_cast<double>(m.size()) + static_cast<double>(inside);
+    if (m.time_s != v.time_s && merged > kMaxSamples) {
+      throw SpecError(vp, "merged with the horizontal motion on a different time grid it would need up to " +
+                              num(merged) + " samples; at most " + num(kMaxSamples) +
+                              " are accepted: use the same dt for both or shorten the motions");
+    }
     m = with_vertical(std::move(m), v);
   }
   scale_in_place(m, get_number_or(j, "scale", path, 1.0));

@@ -1167,6 +1167,9 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
     omega = w;
     slip_velocity = (Gv + w * rotate_derivative(0.0, model_.corner_vector(c))).x;
     if (std::abs(slip_velocity) < 1e-12) slip_velocity = 0.0;
+    // Turning back towards the old corner would drive that corner into the base: it is stopped
+    // as well, and the body lands flat.
+    if (side(c) * omega < 0.0) omega = 0.0;
   }
   pivot_ = c;
   // CG velocity after the impact about the new pivot.
@@ -1179,11 +1182,13 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   // Below a tail of 20 event_tol / (1 - e)^2 the impact sequence is no longer resolvable: the
   // velocity error of locating an impact to event_tol (theta'' event_tol) would exceed a tenth
   // of what the impact removes ((1 - e) omega), so the tail is summed analytically from there.
-  const double e_max = std::max(model_.e_from[0], model_.e_from[1]);
+  // Impacts alternate between the corners, so the lobes shrink by the geometric mean of the two
+  // ratios per impact (they differ on an off-centre body, where a given e is capped).
+  const double e_mean = std::sqrt(model_.e_from[0] * model_.e_from[1]);
   const double restoring = -side(c) * rock_dynamics(model_, c, 0.0, omega, f).theta_ddot;
-  if (omega != 0.0 && restoring > 0.0 && e_max < 1.0) {
-    const double tail = 2.0 * std::abs(omega) / restoring / (1.0 - e_max);
-    const double resolvable = 20.0 * opt_.event_tol_s / ((1.0 - e_max) * (1.0 - e_max));
+  if (omega != 0.0 && restoring > 0.0 && e_mean < 1.0) {
+    const double tail = 2.0 * std::abs(omega) / restoring / (1.0 - e_mean);
+    const double resolvable = 20.0 * opt_.event_tol_s / ((1.0 - e_mean) * (1.0 - e_mean));
     if (tail < std::max(opt_.zeno_tail_s, resolvable)) {
       res_.energy.impact_j += E_before - energy_after(0.0);
       const double t_end = std::min(t_ + tail, t_final_);

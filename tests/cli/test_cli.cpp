@@ -122,6 +122,14 @@ TEST(CliBinary, SimulateEveryExample) {
     SCOPED_TRACE(entry.path().string());
     // Examples that read real records reach them through ../../shared/records relative to
     // examples/; in a checkout without that sibling folder they cannot run.
+    // Only simulate specs: the other commands' examples have keys simulate rejects and are
+    // run by their own tests.
+    bool simulate_spec = true;
+    const json example = json::parse(slurp(entry.path()));
+    for (const auto& [key, value] : example.items())
+      simulate_spec &= key == "object" || key == "surface" || key == "motion" || key == "motions" ||
+                       key == "options" || key == "initial" || key == "description";
+    if (!simulate_spec) continue;
     const bool reads_records = slurp(entry.path()).find("shared/records") != std::string::npos;
     if (reads_records && !fs::exists(kSource / ".." / "shared" / "records" / "MANIFEST.csv")) continue;
     const RunResult r = plinth("simulate " + quote(entry.path().string()));
@@ -142,6 +150,28 @@ TEST(CliBinary, SimulateEveryExample) {
       EXPECT_EQ(out.contains("events"), events);
     }
   }
+}
+
+TEST(CliBinary, EveryOtherExampleRunsWithItsCommand) {
+  // The examples of recommend, calibrate, sweep and fragility, each through its own command,
+  // recognised by the key that only that command accepts; each must exit 0 with JSON.
+  int ran = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "examples")) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().string());
+    const json example = json::parse(slurp(entry.path()));
+    std::string command;
+    if (example.contains("clearance")) command = "recommend";
+    if (example.contains("measured")) command = "calibrate";
+    if (example.contains("sweep")) command = "sweep";
+    if (example.contains("fragility")) command = "fragility";
+    if (command.empty()) continue;
+    const RunResult r = plinth(command + " " + quote(entry.path().string()) + (command == "calibrate" ? "" : " --threads 2"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(json::accept(r.out)) << command;
+    ++ran;
+  }
+  EXPECT_GE(ran, 9);
 }
 
 TEST(CliBinary, OutAndHistoriesWriteFiles) {

@@ -51,12 +51,14 @@ TEST(Pulses, HousnerRectangularPulseOverturningAmplitude) {
 // Linearised one-sine pulse a = A sin(w t) on [0, 2 pi / w]: uplift at sin(w t0) = g alpha / A,
 // then phi = alpha - K sin(w t) + C1 cosh p(t - t0) + C2 sinh p(t - t0), K = p^2 A / (g (w^2 + p^2)).
 // Overturning without an impact when phi' + p (phi - alpha) >= 0 at the end of the pulse.
-double one_sine_no_impact_threshold(double alpha, double p, double w) {
+// pulse_cycles = 1 for the one-sine pulse, 0.5 for Housner's half-sine pulse (the same
+// sine, ending at T = pi / w).
+double one_sine_no_impact_threshold(double alpha, double p, double w, double pulse_cycles = 1.0) {
   auto margin = [&](double A) {
     const double t0 = std::asin(kG * alpha / A) / w;
     const double K = p * p * A / (kG * (w * w + p * p));
     const double C1 = -alpha + K * std::sin(w * t0), C2 = K * w * std::cos(w * t0) / p;
-    const double T = 2 * M_PI / w, u = T - t0;
+    const double T = pulse_cycles * 2 * M_PI / w, u = T - t0;
     const double phi = alpha - K * std::sin(w * T) + C1 * std::cosh(p * u) + C2 * std::sinh(p * u);
     const double dphi = -K * w * std::cos(w * T) + p * (C1 * std::sinh(p * u) + C2 * std::cosh(p * u));
     return dphi + p * (phi - alpha);
@@ -84,6 +86,26 @@ TEST(Pulses, OneSinePulseOverturningWithoutImpactMatchesClosedForm) {
     // The pulse is sampled at T/4000; its piecewise-linear interpolation lowers the sine by
     // ~(w dt)^2 / 8 ~ 3e-7 relative; the bar is 1 %, this holds to 1e-4.
     EXPECT_NEAR(A, exact, 1e-4 * exact) << "omega_p/p = " << ratio;
+  }
+}
+
+TEST(Pulses, HalfSinePulseOverturningMatchesClosedForm) {
+  // Housner's half-sine pulse: the same linearised solution, the pulse ending at pi / w; the
+  // block overturns after the pulse (in free rocking) rather than during it.
+  const RigidBody body = testing::block(0.1, 1.0);
+  const double alpha = corner_alpha(body, Corner::Right), p = frequency_parameter(body, Corner::Right);
+  const Surface s = testing::surface(2.0, 2.0, 0.9);
+  for (double ratio : {1.0, 3.0, 6.0}) {
+    const double w = ratio * p, T = M_PI / w;
+    auto overturns_without_impact = [&](double A) {
+      const GroundMotion m = testing::sampled([&](double t) { return t <= T ? A * std::sin(w * t) : 0.0; },
+                                              T + 3.0, T / 4000);
+      const SimulationResult r = simulate(body, s, m, linearised());
+      return r.overturned && r.impacts == 0;
+    };
+    const double exact = one_sine_no_impact_threshold(alpha, p, w, 0.5);
+    const double A = bisect_amplitude(0.8 * exact, 1.25 * exact, overturns_without_impact);
+    EXPECT_NEAR(A, exact, 1e-4 * exact) << "omega_p/p = " << ratio;  // as for the one-sine pulse
   }
 }
 

@@ -1,0 +1,49 @@
+// A recommendation over 50 records: 50 enveloped Kanai-Tajimi motions (firm soil, 20 s at
+// 200 Hz, seeds 1-50, scaled to 0.35 g) under a slender statue (b/h = 0.3) with 10 cm of
+// clearance. Prints the window, the number of simulations and the wall time, with and without
+// the sensitivity table, on 1 thread and on all cores; writes recommend.csv to the results folder.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "bench_common.hpp"
+#include "plinth/objects/generators.hpp"
+#include "plinth/optimizer/recommend.hpp"
+
+int main(int argc, char** argv) {
+  using namespace plinth;
+  const auto dir = bench::results_dir(argc, argv);
+  RecommendProblem p;
+  p.body = make_body({0.30, 1.00, 150.0});
+  p.clearance_left_m = p.clearance_right_m = 0.10;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    KanaiTajimiSpec kt;
+    kt.seed = seed;
+    kt.duration_s = 20.0;
+    kt.dt_s = 0.005;
+    kt.target_pga_mps2 = 0.35 * kStandardGravity;
+    GroundMotion m = make_kanai_tajimi(kt);
+    m.name = "kt_" + std::to_string(seed);
+    p.motions.push_back(std::move(m));
+  }
+  std::ofstream csv(dir / "recommend.csv");
+  csv << "threads,sensitivity,feasible,mu_lo,mu_hi,simulations,wall_s\n";
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (int threads : {1, hw}) {
+    for (bool sensitivity : {false, true}) {
+      RecommendOptions o;
+      o.threads = threads;
+      o.sensitivity = sensitivity;
+      const auto t0 = std::chrono::steady_clock::now();
+      const Recommendation r = recommend(p, o);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("threads %d, sensitivity %-3s: %s; window [%.4f, %.4f], %ld simulations, %.3f s (%.1f us/simulation)\n",
+                  threads, sensitivity ? "yes" : "no", r.feasible ? "feasible" : "infeasible", r.mu_lo, r.mu_hi,
+                  r.simulations, wall, 1e6 * wall * threads / static_cast<double>(r.simulations));
+      csv << threads << "," << sensitivity << "," << r.feasible << "," << r.mu_lo << "," << r.mu_hi << ","
+          << r.simulations << "," << wall << "\n";
+    }
+  }
+  return 0;
+}

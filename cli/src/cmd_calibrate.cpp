@@ -1,0 +1,187 @@
+#include "cmd_calibrate.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "output.hpp"
+#include "svg_plot.hpp"
+
+namespace plinth::cli {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+// JSON has no NaN / inf: a value that does not exist is null.
+ordered_json number_or_null(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
+
+std::string channel_kind(Channel c) {
+  switch (c) {
+    case Channel::PointAcceleration: return "point_acceleration";
+    case Channel::X: return "x";
+    case Channel::Theta: return "theta";
+    default: return "other";
+  }
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string fmt(double x, int digits = 5) {
+  if (!std::isfinite(x)) return "&ndash;";
+  std::ostringstream os;
+  os.precision(digits);
+  os << x;
+  return os.str();
+}
+
+}  // namespace
+
+ordered_json calibration_json(const CalibrateSpec& spec, const CalibrationResult& r) {
+  ordered_json j;
+  j["termination"] = to_string(r.termination);
+  j["message"] = r.message;
+  ordered_json params = ordered_json::object();
+  for (const ParameterEstimate& e : r.parameters) {
+    ordered_json p;
+    p["estimate"] = e.estimate ? ordered_json(*e.estimate) : ordered_json(nullptr);
+    p["standard_error"] = number_or_null(e.standard_error);
+    p["identifiable"] = e.identifiable;
+    p["value_used"] = number_or_null(e.value_used);
+    p["min"] = e.lower;
+    p["max"] = e.upper;
+    p["start"] = e.start;
+    p["at_bound"] = e.at_bound;
+    p["sensitivity"] = number_or_null(e.sensitivity);
+    p["note"] = e.note;
+    params[to_string(e.parameter)] = std::move(p);
+  }
+  j["parameters"] = std::move(params);
+  ordered_json names = ordered_json::array();
+  for (const ParameterEstimate& e : r.parameters) names.push_back(to_string(e.parameter));
+  ordered_json matrix = ordered_json::array();
+  for (const auto& row : r.correlation) {
+    ordered_json jr = ordered_json::array();
+    for (double v : row) jr.push_back(number_or_null(v));
+    matrix.push_back(std::move(jr));
+  }
+  j["correlation"] = {{"parameters", names}, {"matrix", matrix}};
+  j["mu_s"] = r.fitted_surface.mu_s;
+  j["mu_k"] = kinetic_friction(r.fitted_surface);
+  j["mu_k_over_mu_s"] = r.mu_k_over_mu_s ? ordered_json(*r.mu_k_over_mu_s) : ordered_json(nullptr);
+  j["kinetic_reduction"] = r.mu_k_over_mu_s ? ordered_json(1.0 - *r.mu_k_over_mu_s) : ordered_json(nullptr);
+  j["time_shift"] = r.time_shift_s;
+  j["cost"] = number_or_null(r.cost);
+  j["residual_rms"] = number_or_null(r.residual_rms);
+  j["normalised_misfit"] = number_or_null(r.normalised_misfit);
+  j["residual_variance"] = number_or_null(r.residual_variance);
+  j["residuals"] = r.residuals;
+  ordered_json channels = ordered_json::array();
+  for (std::size_t c = 0; c < r.channels.size(); ++c) {
+    const ChannelFit& f = r.channels[c];
+    channels.push_back({{"name", f.name},
+                        {"channel", channel_kind(f.channel)},
+                        {"units", c < spec.units.size() ? spec.units[c] : ""},
+                        {"samples", f.samples},
+                        {"rms_residual", number_or_null(f.rms_residual)},
+                        {"normalised_misfit", number_or_null(f.normalised_misfit)}});
+  }
+  j["channels"] = std::move(channels);
+  ordered_json starts = ordered_json::array();
+  for (const StartReport& s : r.starts) {
+    ordered_json js = {{"start", s.start}, {"end", s.end}, {"cost", number_or_null(s.cost)}, {"iterations", s.iterations},
+                       {"status", s.status}};
+    starts.push_back(std::move(js));
+  }
+  j["starts"] = std::move(starts);
+  j["fd_relative_step"] = r.fd_relative_step;
+  j["simulations"] = r.simulations;
+  j["rtol"] = spec.problem.simulation.rtol;
+  return j;
+}
+
+std::string calibration_report_html(const CalibrateSpec& spec, const CalibrationResult& r) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>plinth calibrate</title>\n"
+       "<style>body{font-family:sans-serif;max-width:60em;margin:2em auto;color:#222}"
+       "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:right}"
+       "th{background:#f4f4f4}td.l,th.l{text-align:left}.bad{color:#b00}</style></head><body>\n";
+  h << "<h1>Calibration</h1>\n<p>" << html_escape(r.message) << " (termination: " << to_string(r.termination)
+    << "; " << r.simulations << " simulations at rtol " << fmt(spec.problem.simulation.rtol, 3)
+    << ", finite-difference step " << fmt(r.fd_relative_step, 3) << " relative).</p>\n";
+  h << "<table><tr><th class=\"l\">parameter</th><th>estimate</th><th>standard error</th><th>bounds</th><th>start</th>"
+       "<th class=\"l\">note</th></tr>\n";
+  for (const ParameterEstimate& e : r.parameters) {
+    h << "<tr><td class=\"l\">" << to_string(e.parameter) << "</td>";
+    if (e.estimate) {
+      h << "<td>" << fmt(*e.estimate) << "</td><td>" << fmt(e.standard_error, 3) << "</td>";
+    } else {
+      h << "<td class=\"bad\">not identifiable</td><td>&ndash;</td>";
+    }
+    h << "<td>[" << fmt(e.lower) << ", " << fmt(e.upper) << "]</td><td>" << fmt(e.start) << "</td><td class=\"l\">"
+      << html_escape(e.note) << "</td></tr>\n";
+  }
+  h << "</table>\n<p>mu_s " << fmt(r.fitted_surface.mu_s) << ", mu_k " << fmt(kinetic_friction(r.fitted_surface));
+  if (r.mu_k_over_mu_s) h << ", mu_k/mu_s " << fmt(*r.mu_k_over_mu_s, 4) << " (a " << fmt(100 * (1 - *r.mu_k_over_mu_s), 3) << " % reduction)";
+  h << "; residual RMS " << fmt(r.residual_rms, 4) << ", normalised misfit " << fmt(r.normalised_misfit, 4) << ".</p>\n";
+  if (r.parameters.size() > 1) {
+    h << "<h2>Correlation</h2><table><tr><th></th>";
+    for (const auto& e : r.parameters) h << "<th>" << to_string(e.parameter) << "</th>";
+    h << "</tr>\n";
+    for (std::size_t a = 0; a < r.parameters.size(); ++a) {
+      h << "<tr><th>" << to_string(r.parameters[a].parameter) << "</th>";
+      for (double v : r.correlation[a]) h << "<td>" << fmt(v, 3) << "</td>";
+      h << "</tr>\n";
+    }
+    h << "</table>\n";
+  }
+  h << "<h2>Measured and fitted histories</h2>\n";
+  for (std::size_t c = 0; c < r.channels.size(); ++c) {
+    const ChannelFit& f = r.channels[c];
+    plot::Figure fig;
+    fig.width = 900;
+    fig.height = 320;
+    fig.axes.title = f.name + " (RMS residual " + fmt(f.rms_residual, 3) + ")";
+    fig.axes.x_label = "t (s)";
+    fig.axes.y_label = f.name + " (" + (c < spec.units.size() ? spec.units[c] : "") + ")";
+    plot::Series measured, fitted;  // red on grey, as in the seed's Figs. 7-11
+    measured.label = "measured";
+    measured.x = f.time_s;
+    measured.y = f.measured;
+    measured.color = "#888888";
+    fitted.label = "fitted";
+    fitted.x = f.time_s;
+    fitted.y = f.simulated;
+    fitted.color = "#d62728";
+    fig.series = {measured, fitted};
+    h << plot::render_svg(fig) << "\n";
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
+int run_calibrate(const CalibrateCommand& cmd) {
+  const CalibrateSpec spec = load_calibrate_spec(cmd.spec);
+  const CalibrationResult r = calibrate(spec.problem, spec.options);
+  const std::string text = calibration_json(spec, r).dump(2) + "\n";
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  if (cmd.report) files.emplace_back(*cmd.report, calibration_report_html(spec, r));
+  if (cmd.out) files.emplace_back(*cmd.out, text);
+  write_files_atomically(files);
+  if (!cmd.out) std::cout << text << std::flush;
+  return r.termination == CalibrationTermination::Failed ? 1 : 0;
+}
+
+}  // namespace plinth::cli

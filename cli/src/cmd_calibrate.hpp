@@ -1,0 +1,29 @@
+#pragma once
+// `plinth calibrate SPEC [--out result.json] [--report report.html]`
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "calibrate_spec.hpp"
+
+namespace plinth::cli {
+
+struct CalibrateCommand {
+  std::filesystem::path spec;
+  std::optional<std::filesystem::path> out;     // JSON result; stdout when absent
+  std::optional<std::filesystem::path> report;  // self-contained HTML report (inline SVG plots)
+};
+
+// The result as JSON (docs/calibrate.md "Output"); non-identifiable estimates are null.
+nlohmann::ordered_json calibration_json(const CalibrateSpec& spec, const CalibrationResult& r);
+// The HTML report: tables and one measured-vs-fitted SVG plot per channel, no external files.
+std::string calibration_report_html(const CalibrateSpec& spec, const CalibrationResult& r);
+
+// Runs the calibration and writes its outputs (all or none). Returns 0 when a fit was made
+// (also when not converged: see "termination"), 1 when every start failed; bad input throws
+// SpecError (main maps it to 2).
+int run_calibrate(const CalibrateCommand& cmd);
+
+}  // namespace plinth::cli

@@ -1,0 +1,176 @@
+#include "cmd_recommend.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "output.hpp"
+#include "report_recommend.hpp"
+
+namespace plinth::cli {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+// Bounds outside the search range are strings, so that a reader cannot mistake them for values.
+ordered_json bound_json(double x) {
+  if (x == INFINITY) return "above_range";
+  if (x == -INFINITY) return "below_range";
+  if (std::isnan(x)) return nullptr;
+  return x;
+}
+
+ordered_json number_or_null(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
+
+template <class T>
+ordered_json optional_json(const std::optional<T>& x) {
+  return x ? ordered_json(*x) : ordered_json(nullptr);
+}
+
+ordered_json window_bound_json(const RecommendSpec& spec, const WindowBound& b, bool feasible) {
+  ordered_json j;
+  j["mu_s"] = number_or_null(b.mu_s);
+  j["motion"] = b.motion >= 0 ? ordered_json(spec.problem.motions[static_cast<std::size_t>(b.motion)].name)
+                              : ordered_json(nullptr);
+  j["limit"] = b.limit.empty() ? ordered_json(nullptr) : ordered_json(b.limit);
+  if (feasible) {
+    j["confirmed"] = b.confirmed;
+    j["inside_mu_s"] = b.inside_mu_s;
+    j["outside_mu_s"] = b.outside_mu_s;
+  }
+  return j;
+}
+
+// Prints "recommend: <stage> 42%" over itself on stderr, starting only after a second.
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  ~Progress() {
+    if (printed_) std::cerr << "\r\033[K" << std::flush;
+  }
+  void operator()(const std::string& stage, double f) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1)) return;
+    if (printed_ && now - last_ < std::chrono::milliseconds(100) && f < 1.0) return;
+    last_ = now;
+    printed_ = true;
+    std::fprintf(stderr, "\rrecommend: %-12s %3d%%", stage.c_str(), static_cast<int>(100 * f + 0.5));
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  bool printed_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace
+
+ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r) {
+  const RecommendProblem& p = spec.problem;
+  ordered_json j;
+  j["feasible"] = r.feasible;
+  j["recommended_mu_s"] = number_or_null(r.recommended_mu_s);
+  j["reference_mu_s"] = number_or_null(r.reference_mu_s);
+  j["mu_s_window"] = r.feasible ? ordered_json::array({r.mu_lo, r.mu_hi}) : ordered_json(nullptr);
+  j["margins"] = {{"upper", number_or_null(r.margin_upper)}, {"lower", number_or_null(r.margin_lower)}};
+  j["message"] = r.message;
+  j["criterion"] = r.criterion;
+  j["governing"] = {{"lower", window_bound_json(spec, r.lower, r.feasible)},
+                    {"upper", window_bound_json(spec, r.upper, r.feasible)}};
+  j["reason"] = r.feasible ? ordered_json(nullptr) : ordered_json(r.reason);
+  j["remedies"] = r.remedies;
+  j["clearance_needed"] = optional_json(r.clearance_needed_m);
+  j["clearance_needed_sides"] = r.clearance_needed_m ? ordered_json{{"left", *r.clearance_needed_left_m},
+                                                                    {"right", *r.clearance_needed_right_m}}
+                                                     : ordered_json(nullptr);
+  j["best_mu_s"] = optional_json(r.best_mu_s);
+  j["base_plate_half_width"] = optional_json(r.base_plate_half_width_m);
+  j["pads"] = ordered_json::array();
+  for (const auto& pad : r.pads) {
+    j["pads"].push_back({{"name", pad.name}, {"mu_s_min", pad.mu_s_min}, {"mu_s_max", pad.mu_s_max}, {"source", pad.source}});
+  }
+  j["per_motion"] = ordered_json::array();
+  for (const auto& m : r.per_motion) {
+    ordered_json e;
+    e["name"] = m.name;
+    e["pga"] = m.pga_mps2;
+    e["pga_g"] = m.pga_mps2 / kStandardGravity;
+    e["rock_bound"] = bound_json(m.rock_bound);
+    e["rock_limit"] = m.rock_limit.empty() ? ordered_json(nullptr) : ordered_json(m.rock_limit);
+    e["slide_bound"] = bound_json(m.slide_bound);
+    e["harmonic"] = m.harmonic;
+    e["enlarged_uplift"] = optional_json(m.enlarged_uplift);
+    {
+      e["rigid_uplift_at_reference"] = m.rigid_uplift_at_reference;
+      e["criteria_agree"] = optional_json(m.criteria_agree);
+      const MotionCheck& c = m.at_reference;
+      e["at_reference"] = {{"mu_s", r.reference_mu_s},
+                           {"mode_reached", c.mode_reached},
+                             {"max_slide", c.max_slide_m},
+                             {"max_theta_over_alpha", c.max_theta_over_alpha},
+                             {"peak_abs_acceleration", c.peak_abs_acceleration_mps2},
+                             {"passes", c.passes}};
+    }
+    j["per_motion"].push_back(std::move(e));
+  }
+  j["sensitivity"] = ordered_json::array();
+  for (const auto& s : r.sensitivity) {
+    j["sensitivity"].push_back({{"input", s.input},
+                                {"change", s.change},
+                                {"feasible", s.feasible},
+                                {"mu_lo", number_or_null(s.mu_lo)},
+                                {"mu_hi", number_or_null(s.mu_hi)}});
+  }
+  j["problem"] = {{"clearance", {{"left", p.clearance_left_m}, {"right", p.clearance_right_m}}},
+                  {"mu_s_search", {p.mu_s_min, p.mu_s_max}},
+                  {"scatter", p.pad.mu_s_scatter},
+                  {"mu_k_ratio", {p.pad.mu_k_ratio_min, p.pad.mu_k_ratio_max}},
+                  {"restitution", p.pad.restitution_min
+                                      ? ordered_json::array({*p.pad.restitution_min, *p.pad.restitution_max})
+                                      : ordered_json("housner")},
+                  {"required_fraction", p.required_fraction},
+                  {"required_motions", r.required_motions},
+                  {"motions", p.motions.size()},
+                  {"rocking_limit", p.limits.max_theta_over_alpha ? ordered_json(*p.limits.max_theta_over_alpha)
+                                                                  : ordered_json("no_uplift")},
+                  {"max_acceleration", optional_json(p.limits.max_abs_acceleration_mps2)},
+                  {"enlarged_slide_rock", p.limits.enlarged_slide_rock}};
+  j["tolerances"] = {{"mu_tol", r.mu_tol},
+                     {"rtol", r.tolerances.rtol},
+                     {"atol", r.tolerances.atol},
+                     {"event_tol", r.tolerances.event_tol_s},
+                     {"zeno_tail", r.tolerances.zeno_tail_s},
+                     {"scan_points", spec.options.scan_points},
+                     {"polish", spec.options.polish == BoundPolish::NloptDirect ? "nlopt_direct" : "bisection"}};
+  j["simulations"] = r.simulations;
+  j["numerical_failures"] = r.numerical_failures;
+  j["wall_time"] = r.wall_time_s;
+  return j;
+}
+
+int run_recommend(const RecommendCommand& cmd) {
+  RecommendSpec spec = load_recommend_spec(cmd.spec);
+  spec.options.threads = cmd.threads;
+  // The report's friction plots need the curves; a spec may ask for its own number of points.
+  if (cmd.report && spec.options.curve_points == 0) spec.options.curve_points = 25;
+  Progress progress(cmd.progress || ::isatty(STDERR_FILENO) == 1);
+  spec.options.progress = [&progress](const std::string& stage, double f) { progress(stage, f); };
+  const Recommendation r = recommend(spec.problem, spec.options);
+  spec.options.progress = nullptr;
+
+  const std::string text = recommendation_json(spec, r).dump(2) + "\n";
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  if (cmd.report) files.emplace_back(*cmd.report, recommend_report_html(spec, r));
+  if (cmd.out) files.emplace_back(*cmd.out, text);
+  write_files_atomically(files);
+  if (!cmd.out) std::cout << text << std::flush;
+  return 0;
+}
+
+}  // namespace plinth::cli

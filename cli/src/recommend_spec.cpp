@@ -1,0 +1,344 @@
+#include "recommend_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "plinth/objects/default_set.hpp"
+#include "plinth/objects/spec.hpp"
+#include "plinth_pads_json.hpp"
+#include "spec_options.hpp"
+
+namespace plinth::cli {
+
+using nlohmann::json;
+using namespace plinth::json_fields;
+
+namespace {
+
+std::string num(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+double units_factor(const json& j, const std::string& path, const std::string& for_key) {
+  if (!j.contains("units")) {
+    throw SpecError(join(path, "units"), "is required with \"" + for_key + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
+  }
+  const std::string u = get_string(j, "units", path);
+  if (u == "g") return kStandardGravity;
+  if (u == "m/s2") return 1.0;
+  if (u == "cm/s2") return 0.01;
+  throw SpecError(join(path, "units"), "unknown units \"" + u + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
+}
+
+double fraction_in(const json& j, const std::string& key, const std::string& path, double lo, double hi,
+                   bool lo_open, double fallback) {
+  if (!j.contains(key)) return fallback;
+  const double x = get_number(j, key, path);
+  if (x < lo || x > hi || (lo_open && x == lo)) {
+    throw SpecError(join(path, key), "must be in " + std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) +
+                                         "], got " + num(x));
+  }
+  return x;
+}
+
+// {"min": a, "max": b} with lo <= a <= b <= hi.
+std::pair<double, double> range(const json& j, const std::string& path, double lo, double hi, bool lo_open) {
+  require_object(j, path);
+  reject_unknown_keys(j, path, {"min", "max"});
+  const double a = get_number(j, "min", path), b = get_number(j, "max", path);
+  auto check = [&](double x, const std::string& key) {
+    if (x < lo || x > hi || (lo_open && x == lo)) {
+      throw SpecError(join(path, key), "must be in " + std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) +
+                                           "], got " + num(x));
+    }
+  };
+  check(a, "min");
+  check(b, "max");
+  if (a > b) throw SpecError(join(path, "min"), num(a) + " is larger than max " + num(b));
+  return {a, b};
+}
+
+int whole_or(const json& j, const std::string& key, const std::string& path, int lo, int hi, int fallback) {
+  if (!j.contains(key)) return fallback;
+  const double x = get_number(j, key, path);
+  if (x != std::floor(x) || x < lo || x > hi) {
+    throw SpecError(join(path, key), "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                         "], got " + num(x));
+  }
+  return static_cast<int>(x);
+}
+
+void parse_clearance(const json& spec, RecommendProblem& p) {
+  if (!spec.contains("clearance")) {
+    throw SpecError("clearance", "is required: how far the object may slide (m), a number or {\"left\", \"right\"}");
+  }
+  const json& c = spec.at("clearance");
+  if (c.is_number()) {
+    const double x = get_number(spec, "clearance", "");
+    if (!(x > 0)) throw SpecError("clearance", "must be positive, got " + num(x));
+    p.clearance_left_m = p.clearance_right_m = x;
+    return;
+  }
+  if (!c.is_object()) throw SpecError("clearance", "must be a number (m) or {\"left\": m, \"right\": m}");
+  reject_unknown_keys(c, "clearance", {"left", "right"});
+  p.clearance_left_m = get_positive(c, "left", "clearance");
+  p.clearance_right_m = get_positive(c, "right", "clearance");
+}
+
+void parse_limits(const json& j, RecommendProblem& p) {
+  const std::string path = "limits";
+  require_object(j, path);
+  reject_unknown_keys(j, path, {"rocking", "max_theta_over_alpha", "max_acceleration", "units", "enlarged_slide_rock"});
+  if (j.contains("rocking")) {
+    const std::string r = get_string(j, "rocking", path);
+    if (r == "no_uplift") {
+      if (j.contains("max_theta_over_alpha")) {
+        throw SpecError(join(path, "max_theta_over_alpha"), "contradicts \"rocking\": \"no_uplift\"; give one of them");
+      }
+    } else if (r == "theta_limit") {
+      if (!j.contains("max_theta_over_alpha")) {
+        throw SpecError(join(path, "max_theta_over_alpha"), "is required with \"rocking\": \"theta_limit\"");
+      }
+    } else {
+      throw SpecError(join(path, "rocking"), "unknown value \"" + r + "\"; accepted: \"no_uplift\", \"theta_limit\"");
+    }
+  }
+  if (j.contains("max_theta_over_alpha")) {
+    p.limits.max_theta_over_alpha = fraction_in(j, "max_theta_over_alpha", path, 0.0, 1.0, true, 0.0);
+  }
+  if (j.contains("max_acceleration")) {
+    p.limits.max_abs_acceleration_mps2 = get_positive(j, "max_acceleration", path) * units_factor(j, path, "max_acceleration");
+  } else if (j.contains("units")) {
+    throw SpecError(join(path, "units"), "applies to \"max_acceleration\" only");
+  }
+  p.limits.enlarged_slide_rock = get_bool_or(j, "enlarged_slide_rock", path, false);
+}
+
+void parse_pad(const json& j, RecommendProblem& p) {
+  const std::string path = "pad";
+  require_object(j, path);
+  reject_unknown_keys(j, path, {"mu_s", "scatter", "mu_k_ratio", "restitution", "requirement"});
+  if (j.contains("mu_s")) {
+    const auto [a, b] = range(j.at("mu_s"), join(path, "mu_s"), 0.0, 5.0, true);
+    if (a == b) throw SpecError(join(path, "mu_s.max"), "must be larger than min to give a search range");
+    p.mu_s_min = a;
+    p.mu_s_max = b;
+  }
+  p.pad.mu_s_scatter = fraction_in(j, "scatter", path, 0.0, 0.5, false, p.pad.mu_s_scatter);
+  if (j.contains("mu_k_ratio")) {
+    const auto [a, b] = range(j.at("mu_k_ratio"), join(path, "mu_k_ratio"), 0.0, 1.0, true);
+    p.pad.mu_k_ratio_min = a;
+    p.pad.mu_k_ratio_max = b;
+  }
+  if (j.contains("restitution")) {
+    const auto [a, b] = range(j.at("restitution"), join(path, "restitution"), 0.0, 1.0, false);
+    p.pad.restitution_min = a;
+    p.pad.restitution_max = b;
+  }
+  if (j.contains("requirement")) {
+    const json& r = j.at("requirement");
+    const std::string rp = join(path, "requirement");
+    if (r.is_string()) {
+      if (r.get<std::string>() != "all") {
+        throw SpecError(rp, "unknown value \"" + r.get<std::string>() + "\"; accepted: \"all\" or a fraction in (0, 1]");
+      }
+      p.required_fraction = 1.0;
+    } else {
+      p.required_fraction = fraction_in(j, "requirement", path, 0.0, 1.0, true, 1.0);
+    }
+  }
+}
+
+void parse_base_plate(const json& j, RecommendProblem& p) {
+  const std::string path = "base_plate";
+  require_object(j, path);
+  reject_unknown_keys(j, path, {"min_half_width", "max_half_width", "cost_weight"});
+  BasePlate bp;
+  const double b0 = std::max(p.body.half_width_left_m, p.body.half_width_right_m);
+  bp.min_half_width_m = j.contains("min_half_width") ? get_positive(j, "min_half_width", path) : b0;
+  bp.max_half_width_m = get_positive(j, "max_half_width", path);
+  if (bp.max_half_width_m <= bp.min_half_width_m) {
+    throw SpecError(join(path, "max_half_width"), num(bp.max_half_width_m) + " m must be larger than min_half_width " +
+                                                      num(bp.min_half_width_m) + " m");
+  }
+  bp.cost_weight = get_number_or(j, "cost_weight", path, 0.0);
+  if (bp.cost_weight < 0) throw SpecError(join(path, "cost_weight"), "must be >= 0, got " + num(bp.cost_weight));
+  p.base_plate = bp;
+}
+
+void parse_options(const json& j, RecommendSpec& s) {
+  const std::string path = "options";
+  require_object(j, path);
+  reject_unknown_keys(j, path,
+                      {"rtol", "atol", "event_tol", "max_events", "after_motion", "scan_points", "mu_tol", "polish",
+                       "polish_max_evaluations", "sensitivity", "sensitivity_step", "sensitivity_band", "curve_points",
+                       "base_plate_tol"});
+  // The simulator's own keys go through the simulate parser (same rules, same messages).
+  json sim = json::object();
+  for (const char* k : {"rtol", "atol", "event_tol", "max_events", "after_motion"}) {
+    if (j.contains(k)) sim[k] = j.at(k);
+  }
+  s.options.simulation = parse_simulation_options(sim, s.problem.body, path);
+  RecommendOptions& o = s.options;
+  o.scan_points = whole_or(j, "scan_points", path, 2, 200, o.scan_points);
+  o.mu_tol = fraction_in(j, "mu_tol", path, 0.0, 0.05, true, o.mu_tol);
+  if (j.contains("polish")) {
+    const std::string v = get_string(j, "polish", path);
+    if (v == "nlopt_direct") o.polish = BoundPolish::NloptDirect;
+    else if (v == "bisection") o.polish = BoundPolish::Bisection;
+    else throw SpecError(join(path, "polish"), "unknown value \"" + v + "\"; accepted: \"nlopt_direct\", \"bisection\"");
+  }
+  o.polish_max_evaluations = whole_or(j, "polish_max_evaluations", path, 0, 10000, o.polish_max_evaluations);
+  o.sensitivity = get_bool_or(j, "sensitivity", path, o.sensitivity);
+  o.sensitivity_step = fraction_in(j, "sensitivity_step", path, 0.0, 0.45, true, o.sensitivity_step);
+  o.sensitivity_band = fraction_in(j, "sensitivity_band", path, 1.0, 100.0, false, o.sensitivity_band);
+  o.curve_points = whole_or(j, "curve_points", path, 0, 400, o.curve_points);
+  o.base_plate_tol_m = fraction_in(j, "base_plate_tol", path, 0.0, 1.0, true, o.base_plate_tol_m);
+}
+
+bool default_member_is_harmonic(const GroundMotion& m) { return m.name.rfind("harmonic_", 0) == 0; }
+
+// Motions with a per-motion "harmonic" flag (eq. 3.2 applies to the harmonic generator and the
+// default set's harmonic members). Repeated names get their list index, as in simulate.
+void parse_recommend_motions(const json& spec, const std::filesystem::path& base_dir, RecommendProblem& p) {
+  if (spec.contains("motion") && spec.contains("motions")) {
+    throw SpecError("motion", "give either \"motion\" (one motion object) or \"motions\" (a list, or \"default\"), not both");
+  }
+  auto is_harmonic_entry = [](const json& e) {
+    return e.is_object() && e.contains("type") && e.at("type").is_string() && e.at("type").get<std::string>() == "harmonic";
+  };
+  if (spec.contains("motion")) {
+    const json& m = spec.at("motion");
+    if (m.is_array()) throw SpecError("motion", "must be one motion object; use \"motions\" for a list");
+    for (auto& g : parse_motion(m, base_dir, "motion")) {
+      p.harmonic.push_back(is_harmonic_entry(m) || default_member_is_harmonic(g));
+      p.motions.push_back(std::move(g));
+    }
+    return;
+  }
+  if (!spec.contains("motions")) {
+    throw SpecError("motions", "is required: a list of motion objects, or \"default\" for the built-in set");
+  }
+  const json& ms = spec.at("motions");
+  if (ms.is_string()) {
+    p.motions = parse_motions(spec, base_dir);  // "default" (and its error for other strings)
+    for (const auto& g : p.motions) p.harmonic.push_back(default_member_is_harmonic(g));
+    return;
+  }
+  if (!ms.is_array()) throw SpecError("motions", "must be a list of motion objects or the string \"default\"");
+  if (ms.empty()) throw SpecError("motions", "is an empty list; give at least one motion");
+  std::vector<std::size_t> origin;
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    const bool default_set = ms[i].is_object() && ms[i].contains("type") && ms[i].at("type").is_string() &&
+                             ms[i].at("type").get<std::string>() == "default_set";
+    for (auto& g : parse_motion(ms[i], base_dir, index_path("motions", i))) {
+      p.harmonic.push_back(is_harmonic_entry(ms[i]) || (default_set && default_member_is_harmonic(g)));
+      p.motions.push_back(std::move(g));
+      origin.push_back(i);
+    }
+  }
+  std::vector<std::string> names;
+  for (const auto& m : p.motions) names.push_back(m.name);
+  for (std::size_t a = 0; a < p.motions.size(); ++a) {
+    if (std::count(names.begin(), names.end(), names[a]) > 1) p.motions[a].name = names[a] + "_" + std::to_string(origin[a]);
+  }
+}
+
+void apply_scale_to(const json& j, RecommendProblem& p) {
+  const std::string path = "scale_to";
+  require_object(j, path);
+  reject_unknown_keys(j, path, {"pga", "units"});
+  const double target = get_positive(j, "pga", path) * units_factor(j, path, "pga");
+  for (std::size_t i = 0; i < p.motions.size(); ++i) {
+    double pga = 0.0;
+    for (double a : p.motions[i].accel_h_mps2) pga = std::max(pga, std::abs(a));
+    if (!(pga > 0)) {
+      throw SpecError(path, "motion \"" + p.motions[i].name + "\" has no horizontal acceleration to scale");
+    }
+    p.motions[i] = scaled(std::move(p.motions[i]), target / pga);
+  }
+}
+
+}  // namespace
+
+std::vector<PadMaterial> parse_pad_list(const json& j, const std::string& path) {
+  if (!j.is_array()) throw SpecError(path, "must be a list of {\"name\", \"mu_s_min\", \"mu_s_max\", \"source\"}");
+  std::vector<PadMaterial> out;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string p = index_path(path, i);
+    require_object(j[i], p);
+    reject_unknown_keys(j[i], p, {"name", "mu_s_min", "mu_s_max", "source"});
+    PadMaterial m;
+    m.name = get_string(j[i], "name", p);
+    if (m.name.empty()) throw SpecError(join(p, "name"), "must not be empty");
+    m.mu_s_min = get_positive(j[i], "mu_s_min", p);
+    m.mu_s_max = get_positive(j[i], "mu_s_max", p);
+    if (m.mu_s_min > m.mu_s_max) {
+      throw SpecError(join(p, "mu_s_min"), num(m.mu_s_min) + " is larger than mu_s_max " + num(m.mu_s_max));
+    }
+    m.source = j[i].contains("source") ? get_string(j[i], "source", p) : std::string("user");
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<PadMaterial> builtin_pad_catalogue() {
+  const json j = parse_json_text(kBuiltinPadsJson, "objects/data/pads.json");
+  require_object(j, "pads.json");
+  reject_unknown_keys(j, "pads.json", {"description", "pads"});
+  return parse_pad_list(j.at("pads"), "pads.json.pads");
+}
+
+RecommendSpec parse_recommend_spec(const json& spec, const std::filesystem::path& base_dir) {
+  if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
+  reject_unknown_keys(spec, "",
+                      {"description", "object", "clearance", "limits", "motion", "motions", "scale_to", "pad",
+                       "catalogue", "base_plate", "options"});
+  if (spec.contains("description") && !spec.at("description").is_string()) {
+    throw SpecError("description", "must be a string (free text)");
+  }
+  if (!spec.contains("object")) throw SpecError("object", "is required: {\"shape\": \"block\" | \"body\", ...}");
+  RecommendSpec s;
+  RecommendProblem& p = s.problem;
+  p.body = parse_body(spec.at("object"), "object");
+  parse_clearance(spec, p);
+  if (spec.contains("limits")) parse_limits(spec.at("limits"), p);
+  parse_recommend_motions(spec, base_dir, p);
+  if (spec.contains("scale_to")) apply_scale_to(spec.at("scale_to"), p);
+  if (spec.contains("pad")) parse_pad(spec.at("pad"), p);
+  p.catalogue = builtin_pad_catalogue();
+  if (spec.contains("catalogue")) {
+    const json& c = spec.at("catalogue");
+    require_object(c, "catalogue");
+    reject_unknown_keys(c, "catalogue", {"replace", "add"});
+    if (c.contains("replace") && c.contains("add")) {
+      throw SpecError("catalogue", "give \"replace\" (use only these pads) or \"add\" (extend the built-in list), not both");
+    }
+    if (c.contains("replace")) p.catalogue = parse_pad_list(c.at("replace"), "catalogue.replace");
+    if (c.contains("add")) {
+      for (auto& m : parse_pad_list(c.at("add"), "catalogue.add")) p.catalogue.push_back(std::move(m));
+    }
+  }
+  if (spec.contains("base_plate")) parse_base_plate(spec.at("base_plate"), p);
+  if (spec.contains("options")) parse_options(spec.at("options"), s);
+  try {
+    validate(s.problem, s.options);
+  } catch (const std::invalid_argument& e) {
+    // validate() names the field first ("pad.mu_k_ratio: ..."), i.e. already a JSON path.
+    throw SpecError("", e.what());
+  }
+  return s;
+}
+
+RecommendSpec load_recommend_spec(const std::filesystem::path& path) {
+  const json spec = read_json_file(path);
+  return parse_recommend_spec(spec, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+}
+
+}  // namespace plinth::cli

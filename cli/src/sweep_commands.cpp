@@ -1,0 +1,89 @@
+// `plinth sweep` and `plinth merge` (docs/sweep.md).
+#include "sweep_commands.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "output.hpp"
+#include "sweep_mpi.hpp"
+#include "sweep_plots.hpp"
+#include "sweep_run.hpp"
+#include "sweep_spec.hpp"
+
+namespace plinth::cli {
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    std::size_t used = 0;
+    s.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("");
+    const std::string n = text.substr(slash + 1);
+    s.count = std::stoi(n, &used);
+    if (used != n.size()) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard \"" + text + "\": expected i/N with 0 <= i < N, e.g. --shard 0/4");
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count) {
+    throw std::invalid_argument("--shard \"" + text + "\": need 0 <= i < N (shards are numbered from 0)");
+  }
+  return s;
+}
+
+int run_sweep_command(const SweepCommand& cmd) {
+  MpiContext mpi;
+  // Everything is validated before any simulation: spec, grid points, outputs, shard.
+  const SweepSpec sweep = load_sweep_spec(cmd.spec);
+  SweepRunOptions options;
+  options.threads = cmd.threads;
+  if (!cmd.shard.empty()) options.shard = parse_shard(cmd.shard);
+  options.csv = cmd.out_csv;
+  options.resume = cmd.resume;
+  options.mpi = &mpi;
+  SweepTable table;
+  try {
+    table = run_sweep(sweep, options);
+  } catch (const std::exception& e) {
+    if (mpi.size() == 1) throw;
+    // The other ranks may be waiting in a collective: end them all.
+    std::cerr << "plinth: error (rank " << mpi.rank() << "): " << e.what() << std::endl;
+    mpi.abort(1);
+  }
+  if (mpi.rank() != 0) return 0;
+
+  const std::string json_text = sweep_json(sweep_csv(table)).dump(2) + "\n";
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  if (cmd.out_json) files.emplace_back(*cmd.out_json, json_text);
+  write_files_atomically(files);
+  std::optional<std::filesystem::path> plots = cmd.plots;
+  if (!plots && (sweep.shenton_map || !sweep.plots.empty())) {
+    const auto& anchor = cmd.out_json ? cmd.out_json : cmd.out_csv;
+    if (anchor) plots = anchor->parent_path().empty() ? std::filesystem::path(".") : anchor->parent_path();
+    else std::cerr << "plinth: note: the spec asks for plots; give --plots DIR to write them" << std::endl;
+  }
+  if (plots) write_sweep_plots(sweep, table, *plots);
+  if (!cmd.out_json && !cmd.out_csv) std::cout << json_text << std::flush;
+  return 0;
+}
+
+int run_merge_command(const MergeCommand& cmd) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& p : cmd.inputs) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw std::runtime_error(p.string() + ": cannot read");
+    std::ostringstream s;
+    s << in.rdbuf();
+    files.emplace_back(p.string(), s.str());
+  }
+  const std::string merged = merge_sweep_csv(files);
+  std::vector<std::pair<std::filesystem::path, std::string>> out{{cmd.out, merged}};
+  if (cmd.out_json) out.emplace_back(*cmd.out_json, sweep_json(merged).dump(2) + "\n");
+  write_files_atomically(out);
+  return 0;
+}
+
+}  // namespace plinth::cli

@@ -1,0 +1,55 @@
+#pragma once
+// `plinth sweep`, `plinth merge` and `plinth fragility` (docs/sweep.md): options structs and
+// entry points, registered in main.cpp. Each returns the exit code; bad input throws SpecError
+// (exit 2), other failures std::exception (exit 1).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "plinth/optimizer/sweep.hpp"
+#include "spec_options.hpp"
+
+namespace plinth::cli {
+
+struct SweepCommand {
+  std::filesystem::path spec;
+  std::optional<std::filesystem::path> out_csv, out_json, plots;
+  bool resume = false;
+  int threads = 0;
+  std::string shard;  // "i/N", "" = whole grid
+};
+int run_sweep_command(const SweepCommand& cmd);
+
+struct MergeCommand {
+  std::vector<std::filesystem::path> inputs;
+  std::filesystem::path out;
+  std::optional<std::filesystem::path> out_json;
+};
+int run_merge_command(const MergeCommand& cmd);
+
+struct FragilityCommand {
+  std::filesystem::path spec;
+  std::optional<std::filesystem::path> out_csv, out_json, plots;
+  int threads = 0;
+};
+int run_fragility_command(const FragilityCommand& cmd);
+
+// "i/N" -> Shard (SpecError-free: std::invalid_argument with the fix).
+Shard parse_shard(const std::string& text);
+
+// The fragility spec: a simulate spec plus "fragility" (docs/sweep.md).
+struct FragilitySpec {
+  SimulateSpec sim;
+  FragilityOptions options;   // levels in SI
+  std::vector<double> levels; // as written, in `units`
+  std::string units;
+};
+FragilitySpec parse_fragility_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+// JSON and CSV of a finished analysis.
+nlohmann::ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& result);
+std::string fragility_csv(const FragilitySpec& spec, const FragilityResult& result);
+
+}  // namespace plinth::cli

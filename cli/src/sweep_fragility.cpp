@@ -1,0 +1,310 @@
+// `plinth fragility`: spec parsing, outputs and the fragility-curve plot.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <set>
+
+#include "output.hpp"
+#include "plinth/objects/spec.hpp"
+#include "svg_plot.hpp"
+#include "sweep_commands.hpp"
+#include "sweep_progress.hpp"
+#include "sweep_spec.hpp"
+
+namespace plinth::cli {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+using namespace plinth::json_fields;
+
+namespace {
+
+std::string fmt17(double x) {  // shortest exact round trip
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, end) : std::string();
+}
+
+ordered_json num_or_null(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
+
+std::string kind_name(LimitKind k) {
+  switch (k) {
+    case LimitKind::Uplift: return "uplift";
+    case LimitKind::ThetaOverAlpha: return "theta_over_alpha";
+    case LimitKind::Overturn: return "overturn";
+    case LimitKind::Slide: return "slide";
+  }
+  return "unknown";
+}
+
+// The optimizer's message names SI levels; this one uses the spec's units.
+std::string separated_message(const FragilitySpec& spec, const std::vector<int>& exceed) {
+  const int n = static_cast<int>(spec.sim.motions.size());
+  double below = -INFINITY, above = INFINITY;
+  for (std::size_t l = 0; l < spec.levels.size(); ++l) {
+    if (exceed[l] < n) below = std::max(below, spec.levels[l]);
+    if (exceed[l] > 0) above = std::min(above, spec.levels[l]);
+  }
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "a clean step between %g and %g %s: no finite maximum-likelihood estimate (beta -> 0); "
+                "add levels in between", below, above, spec.units.c_str());
+  return buf;
+}
+
+}  // namespace
+
+FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path& base_dir) {
+  if (!spec.is_object()) throw SpecError("", "a fragility spec must be a JSON object {...} at the top level");
+  if (!spec.contains("fragility")) throw SpecError("fragility", "is required: {\"measure\", \"levels\", \"units\", ...}");
+  json base = spec;
+  base.erase("fragility");
+  FragilitySpec out;
+  out.sim = parse_simulate_spec(base, base_dir);
+  const std::string path = "fragility";
+  const json& f = require_object(spec.at("fragility"), path);
+  reject_unknown_keys(f, path, {"measure", "period", "damping", "levels", "units", "limit_states", "confidence", "bootstrap"});
+  FragilityOptions& o = out.options;
+  const std::string measure = f.contains("measure") ? get_string(f, "measure", path) : "pga";
+  if (measure == "pga") o.measure.kind = IntensityKind::Pga;
+  else if (measure == "pgv") o.measure.kind = IntensityKind::Pgv;
+  else if (measure == "sa") o.measure.kind = IntensityKind::Sa;
+  else throw SpecError(join(path, "measure"), "unknown value \"" + measure + "\"; accepted: \"pga\", \"pgv\", \"sa\"");
+  if (o.measure.kind == IntensityKind::Sa) {
+    o.measure.period_s = get_positive(f, "period", path);
+    o.measure.damping = get_number_or(f, "damping", path, 0.05);
+    if (!(o.measure.damping >= 0 && o.measure.damping < 1)) throw SpecError(join(path, "damping"), "must be in [0, 1)");
+  } else if (f.contains("period") || f.contains("damping")) {
+    throw SpecError(join(path, f.contains("period") ? "period" : "damping"), "only applies to \"measure\": \"sa\"");
+  }
+  if (!f.contains("levels")) throw SpecError(join(path, "levels"), "is required: a list or {\"from\", \"to\", \"steps\"}");
+  for (std::size_t i = 0; const json& v : parse_range(f.at("levels"), join(path, "levels"))) {
+    if (!v.is_number() || !(v.get<double>() > 0)) {
+      throw SpecError(join(path, "levels") + "[" + std::to_string(i) + "]", "must be a positive number");
+    }
+    out.levels.push_back(v.get<double>());
+    ++i;
+  }
+  out.units = get_string(f, "units", path);
+  double factor = 0;
+  if (o.measure.kind == IntensityKind::Pgv) {
+    if (out.units == "m/s") factor = 1.0;
+    else if (out.units == "cm/s") factor = 0.01;
+    else throw SpecError(join(path, "units"), "unknown units \"" + out.units + "\" for pgv; accepted: \"m/s\", \"cm/s\"");
+  } else {
+    if (out.units == "g") factor = kStandardGravity;
+    else if (out.units == "m/s2") factor = 1.0;
+    else if (out.units == "cm/s2") factor = 0.01;
+    else throw SpecError(join(path, "units"), "unknown units \"" + out.units + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
+  }
+  for (double l : out.levels) o.levels.push_back(l * factor);
+
+  if (f.contains("limit_states")) {
+    const json& ls = f.at("limit_states");
+    const std::string lp = join(path, "limit_states");
+    if (!ls.is_array() || ls.empty()) throw SpecError(lp, "must be a non-empty list of {\"kind\", ...}");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < ls.size(); ++i) {
+      const std::string p = lp + "[" + std::to_string(i) + "]";
+      require_object(ls[i], p);
+      reject_unknown_keys(ls[i], p, {"name", "kind", "threshold", "clearance"});
+      LimitState s;
+      const std::string kind = get_string(ls[i], "kind", p);
+      if (kind == "uplift") s.kind = LimitKind::Uplift;
+      else if (kind == "overturn") s.kind = LimitKind::Overturn;
+      else if (kind == "theta_over_alpha") {
+        s.kind = LimitKind::ThetaOverAlpha;
+        s.threshold = get_positive(ls[i], "threshold", p);
+      } else if (kind == "slide") {
+        s.kind = LimitKind::Slide;
+        s.threshold = get_positive(ls[i], "clearance", p);
+      } else {
+        throw SpecError(join(p, "kind"), "unknown value \"" + kind + "\"; accepted: \"uplift\", \"theta_over_alpha\", \"overturn\", \"slide\"");
+      }
+      if (s.kind != LimitKind::ThetaOverAlpha && ls[i].contains("threshold")) throw SpecError(join(p, "threshold"), "only applies to \"theta_over_alpha\"");
+      if (s.kind != LimitKind::Slide && ls[i].contains("clearance")) throw SpecError(join(p, "clearance"), "only applies to \"slide\"");
+      s.name = ls[i].contains("name") ? get_string(ls[i], "name", p) : kind;
+      if (!names.insert(s.name).second) throw SpecError(join(p, "name"), "\"" + s.name + "\" is used twice; give each limit state a \"name\"");
+      o.limit_states.push_back(s);
+    }
+  } else {
+    o.limit_states = {{"uplift", LimitKind::Uplift, 0.0}, {"overturn", LimitKind::Overturn, 0.0}};
+  }
+  if (f.contains("confidence")) {
+    o.fit.confidence = get_number(f, "confidence", path);
+    if (!(o.fit.confidence > 0 && o.fit.confidence < 1)) throw SpecError(join(path, "confidence"), "must be in (0, 1), e.g. 0.95");
+  }
+  if (f.contains("bootstrap")) {
+    const std::string bp = join(path, "bootstrap");
+    const json& b = require_object(f.at("bootstrap"), bp);
+    reject_unknown_keys(b, bp, {"samples", "seed"});
+    const double n = get_number(b, "samples", bp), seed = get_number_or(b, "seed", bp, 1);
+    if (n != std::floor(n) || n < 1 || n > 1e6) throw SpecError(join(bp, "samples"), "must be a whole number in [1, 1e6]");
+    if (seed != std::floor(seed) || seed < 0 || seed > 9.007199254740992e15) throw SpecError(join(bp, "seed"), "must be a whole number >= 0");
+    o.bootstrap_samples = static_cast<int>(n);
+    o.bootstrap_seed = static_cast<std::uint64_t>(seed);
+  }
+  return out;
+}
+
+ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& r) {
+  const double factor = spec.options.levels.front() / spec.levels.front();
+  ordered_json j;
+  j["measure"] = intensity_name(spec.options.measure);
+  j["units"] = spec.units;
+  j["levels"] = spec.levels;
+  ordered_json records = ordered_json::array();
+  for (std::size_t i = 0; i < spec.sim.motions.size(); ++i) {
+    records.push_back({{"name", spec.sim.motions[i].name}, {"intensity", r.record_intensity[i] / factor}});
+  }
+  j["records"] = records;
+  ordered_json states = ordered_json::array();
+  for (std::size_t s = 0; s < spec.options.limit_states.size(); ++s) {
+    const LimitState& ls = spec.options.limit_states[s];
+    const FragilityFit& fit = r.fits[s];
+    ordered_json e;
+    e["name"] = ls.name;
+    e["kind"] = kind_name(ls.kind);
+    if (ls.kind == LimitKind::ThetaOverAlpha) e["threshold"] = ls.threshold;
+    if (ls.kind == LimitKind::Slide) e["clearance"] = ls.threshold;
+    e["exceed"] = r.exceed_count[s];
+    std::vector<double> frac;
+    for (int k : r.exceed_count[s]) frac.push_back(static_cast<double>(k) / static_cast<double>(spec.sim.motions.size()));
+    e["fraction"] = frac;
+    e["fit"] = {{"status", fit_status_name(fit.status)},
+                {"median", num_or_null(fit.median / factor)},
+                {"beta", num_or_null(fit.beta)},
+                {"ln_median_se", num_or_null(fit.ln_median_se)},
+                {"beta_se", num_or_null(fit.beta_se)},
+                {"confidence", spec.options.fit.confidence},
+                {"interval", fit.interval_method},
+                {"median_ci", {num_or_null(fit.median_lo / factor), num_or_null(fit.median_hi / factor)}},
+                {"beta_ci", {num_or_null(fit.beta_lo), num_or_null(fit.beta_hi)}},
+                {"log_likelihood", num_or_null(fit.log_likelihood)},
+                {"iterations", fit.iterations},
+                {"message", fit.status == FitStatus::Separated ? separated_message(spec, r.exceed_count[s]) : fit.message}};
+    states.push_back(std::move(e));
+  }
+  j["limit_states"] = states;
+  ordered_json runs = ordered_json::array();
+  for (std::size_t l = 0; l < r.runs.size(); ++l) {
+    for (std::size_t i = 0; i < r.runs[l].size(); ++i) {
+      const FragilityRun& run = r.runs[l][i];
+      ordered_json x = {{"level", spec.levels[l]},
+                        {"record", spec.sim.motions[i].name},
+                        {"scale", run.scale},
+                        {"max_theta_over_alpha", num_or_null(run.max_theta_over_alpha)},
+                        {"max_abs_slide", num_or_null(run.max_abs_slide)},
+                        {"uplift", run.uplift},
+                        {"overturned", run.overturned}};
+      ordered_json ex = ordered_json::object();
+      for (std::size_t s = 0; s < spec.options.limit_states.size(); ++s) ex[spec.options.limit_states[s].name] = run.exceeded[s] != 0;
+      x["exceeded"] = ex;
+      runs.push_back(std::move(x));
+    }
+  }
+  j["runs"] = runs;
+  return j;
+}
+
+std::string fragility_csv(const FragilitySpec& spec, const FragilityResult& r) {
+  std::string s = "level,records";
+  for (const auto& ls : spec.options.limit_states) {
+    s += ',';
+    s += ls.name;
+    s += "_exceed,";
+    s += ls.name;
+    s += "_fraction";
+  }
+  s += "\n";
+  const double n = static_cast<double>(spec.sim.motions.size());
+  for (std::size_t l = 0; l < spec.levels.size(); ++l) {
+    s += fmt17(spec.levels[l]);
+    s += ',';
+    s += std::to_string(spec.sim.motions.size());
+    for (std::size_t k = 0; k < spec.options.limit_states.size(); ++k) {
+      s += ',';
+      s += std::to_string(r.exceed_count[k][l]);
+      s += ',';
+      s += fmt17(r.exceed_count[k][l] / n);
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+namespace {
+
+plot::Figure fragility_figure(const FragilitySpec& spec, const FragilityResult& r) {
+  plot::Figure fig;
+  fig.axes.title = "Fragility: P(exceed) vs " + intensity_name(spec.options.measure);
+  fig.axes.x_label = intensity_name(spec.options.measure) + " (" + spec.units + ")";
+  fig.axes.y_label = "probability of exceedance";
+  fig.axes.y_min = 0.0;
+  fig.axes.y_max = 1.0;
+  const double factor = spec.options.levels.front() / spec.levels.front();
+  const double n = static_cast<double>(spec.sim.motions.size());
+  const std::vector<std::string> palette{"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
+  double lo = spec.levels.front(), hi = spec.levels.front();
+  for (double l : spec.levels) {
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  for (std::size_t s = 0; s < spec.options.limit_states.size(); ++s) {
+    const std::string color = palette[s % palette.size()];
+    plot::Series obs;
+    obs.label = spec.options.limit_states[s].name + " (observed)";
+    obs.color = color;
+    obs.line = false;
+    obs.markers = true;
+    for (std::size_t l = 0; l < spec.levels.size(); ++l) {
+      obs.x.push_back(spec.levels[l]);
+      obs.y.push_back(r.exceed_count[s][l] / n);
+    }
+    fig.series.push_back(obs);
+    const FragilityFit& fit = r.fits[s];
+    if (fit.status == FitStatus::Converged || fit.status == FitStatus::Separated) {
+      plot::Series curve;
+      char label[128];
+      std::snprintf(label, sizeof label, "%s: median %.3g %s, beta %.2f", spec.options.limit_states[s].name.c_str(),
+                    fit.median / factor, spec.units.c_str(), fit.beta);
+      curve.label = label;
+      curve.color = color;
+      for (int i = 0; i <= 200; ++i) {
+        const double x = lo + (hi - lo) * i / 200.0;
+        curve.x.push_back(x);
+        curve.y.push_back(lognormal_fragility(x, fit.median / factor, fit.beta));
+      }
+      fig.series.push_back(curve);
+    }
+  }
+  return fig;
+}
+
+}  // namespace
+
+int run_fragility_command(const FragilityCommand& cmd) {
+  const FragilitySpec spec =
+      parse_fragility_spec(read_json_file(cmd.spec), cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path());
+  FragilityOptions options = spec.options;
+  options.parallel.threads = cmd.threads;
+  ProgressBar bar(spec.levels.size() * spec.sim.motions.size(), "fragility");
+  options.progress = [&](std::size_t, std::size_t) { bar.tick(); };
+  const FragilityResult result =
+      fragility_analysis(spec.sim.body, spec.sim.surface, spec.sim.motions, spec.sim.options, options);
+  bar.finish();
+  const std::string text = fragility_json(spec, result).dump(2) + "\n";
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  if (cmd.out_csv) files.emplace_back(*cmd.out_csv, fragility_csv(spec, result));
+  if (cmd.out_json) files.emplace_back(*cmd.out_json, text);
+  if (cmd.plots) {
+    std::filesystem::create_directories(*cmd.plots);
+    files.emplace_back(*cmd.plots / "fragility.svg", plot::render_svg(fragility_figure(spec, result)));
+  }
+  write_files_atomically(files);
+  if (!cmd.out_json) std::cout << text << std::flush;
+  return 0;
+}
+
+}  // namespace plinth::cli

@@ -1,0 +1,220 @@
+#include "sweep_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+#include "output.hpp"
+
+namespace plinth::cli {
+
+namespace {
+
+struct Columns {
+  std::vector<std::string> names;
+  std::size_t axes = 0;
+  std::size_t find(const std::string& name) const {
+    const auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? std::string::npos : static_cast<std::size_t>(it - names.begin());
+  }
+};
+
+Columns columns_of(const SweepTable& table) {
+  Columns c;
+  c.names = split_csv_line(table.header);
+  c.axes = static_cast<std::size_t>(std::find(c.names.begin(), c.names.end(), "motion_index") - c.names.begin()) - 1;
+  return c;
+}
+
+double number(const std::string& s) {
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  return (!s.empty() && end == s.c_str() + s.size()) ? x : NAN;
+}
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+}  // namespace
+
+double shenton_rock_slide_rock_boundary(double gamma, double mu) {
+  const double den = 1 + 4 * gamma * gamma - 3 * gamma * mu;
+  return den > 0 ? (mu * (4 + gamma * gamma) - 3 * gamma) / den : INFINITY;
+}
+
+Mode shenton_mode(double gamma, double mu, double A) {
+  if (A <= mu && A <= gamma) return Mode::Rest;
+  if (mu < gamma) return Mode::Slide;
+  return A <= shenton_rock_slide_rock_boundary(gamma, mu) ? Mode::Rock : Mode::SlideRock;
+}
+
+double seed_enlarged_slide_rock_edge(double gamma, double mu) {
+  return std::max(gamma, shenton_rock_slide_rock_boundary(gamma, mu));
+}
+
+std::string mode_color(const std::string& mode) {
+  if (mode == "rest") return "#7f7f7f";
+  if (mode == "slide") return "#1f77b4";
+  if (mode == "rock") return "#ff7f0e";
+  if (mode == "slide_rock") return "#d62728";
+  if (mode == "flight") return "#9467bd";
+  return "#000000";
+}
+
+std::vector<std::pair<double, plot::Figure>> shenton_figures(const SweepSpec& sweep, const SweepTable& table) {
+  const Columns c = columns_of(table);
+  const std::size_t mu_col = c.find("surface.mu_s"), a_col = c.find("motion.pga_g"), mode_col = c.find("first_mode");
+  struct Dot {
+    double mu, a;
+    std::string mode;
+  };
+  std::map<std::string, std::pair<double, std::vector<Dot>>> by_gamma;  // key: gamma to 6 digits
+  for (const std::string& line : table.rows) {
+    if (line.empty()) continue;
+    const auto f = split_csv_line(line);
+    const std::size_t p = std::stoull(f[0]);
+    const RigidBody& body = sweep.point_specs[p].body;
+    const double gamma = body.half_width_right_m / body.cg_height_m;
+    char key[32];
+    std::snprintf(key, sizeof key, "%.6g", gamma);
+    auto& entry = by_gamma[key];
+    entry.first = gamma;
+    entry.second.push_back({number(f[mu_col]), number(f[a_col]), f[mode_col]});
+  }
+  std::vector<std::pair<double, plot::Figure>> out;
+  for (auto& [key, entry] : by_gamma) {
+    const double gamma = entry.first;
+    plot::Figure fig;
+    fig.axes.title = "Shenton plane, b/h = " + fmt(gamma) + ": first mode left rest into";
+    fig.axes.x_label = "mu_s";
+    fig.axes.y_label = "PGA / g";
+    double mu_min = INFINITY, mu_max = -INFINITY, a_max = 0;
+    std::map<std::string, plot::Series> by_mode;
+    for (const Dot& d : entry.second) {
+      if (!std::isfinite(d.mu) || !std::isfinite(d.a)) continue;
+      mu_min = std::min(mu_min, d.mu);
+      mu_max = std::max(mu_max, d.mu);
+      a_max = std::max(a_max, d.a);
+      plot::Series& s = by_mode[d.mode];
+      s.label = d.mode;
+      s.color = mode_color(d.mode);
+      s.line = false;
+      s.markers = true;
+      s.x.push_back(d.mu);
+      s.y.push_back(d.a);
+    }
+    for (const char* m : {"rest", "slide", "rock", "slide_rock", "flight"}) {
+      if (by_mode.count(m)) fig.series.push_back(by_mode[m]);
+    }
+    if (!std::isfinite(mu_min)) continue;
+    fig.axes.x_min = mu_min;
+    fig.axes.x_max = mu_max;
+    fig.axes.y_min = 0.0;
+    fig.axes.y_max = a_max;
+    // Shenton's boundaries: A = mu (rest/slide, mu < gamma), A = gamma (rest/rock, mu >= gamma),
+    // mu = gamma (slide vs rock above A = gamma), A = A_sr(mu) (rock/slide-rock).
+    auto boundary = [](std::string label, std::string color) {
+      plot::Series s;
+      s.label = std::move(label);
+      s.color = std::move(color);
+      return s;
+    };
+    plot::Series rest_slide = boundary("Shenton (1996)", "#000000"), rest_rock = boundary("", "#000000");
+    plot::Series slide_rock_line = boundary("", "#000000"), sr = boundary("", "#000000");
+    plot::Series enlarged = boundary("seed eq. 3.2", "#d62728");
+    enlarged.dashed = true;
+    const int n = 200;
+    for (int i = 0; i <= n; ++i) {
+      const double mu = mu_min + (mu_max - mu_min) * i / n;
+      if (mu <= gamma) {
+        rest_slide.x.push_back(mu);
+        rest_slide.y.push_back(mu);
+      } else {
+        rest_rock.x.push_back(mu);
+        rest_rock.y.push_back(gamma);
+        const double b = shenton_rock_slide_rock_boundary(gamma, mu);
+        sr.x.push_back(mu);
+        sr.y.push_back(b <= a_max ? b : NAN);
+      }
+      const double e = seed_enlarged_slide_rock_edge(gamma, mu);
+      enlarged.x.push_back(mu);
+      enlarged.y.push_back(e <= a_max ? e : NAN);
+    }
+    if (gamma >= mu_min && gamma <= mu_max) {
+      slide_rock_line.x = {gamma, gamma};
+      slide_rock_line.y = {gamma, a_max};
+    }
+    for (auto* s : {&rest_slide, &rest_rock, &slide_rock_line, &sr, &enlarged}) {
+      if (!s->x.empty()) fig.series.push_back(*s);
+    }
+    out.emplace_back(gamma, std::move(fig));
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, plot::Figure>> sweep_figures(const SweepSpec& sweep, const SweepTable& table) {
+  const Columns c = columns_of(table);
+  std::vector<std::pair<std::string, plot::Figure>> out;
+  for (const SweepPlot& p : sweep.plots) {
+    const std::size_t xc = c.find(p.x), yc = c.find(p.y);
+    const std::size_t sc = p.series.empty() ? std::string::npos : c.find(p.series);
+    const std::size_t mc = c.axes + 2;
+    std::map<std::string, std::vector<std::pair<double, double>>> lines;
+    std::vector<std::string> order;
+    for (const std::string& line : table.rows) {
+      if (line.empty()) continue;
+      const auto f = split_csv_line(line);
+      std::string label = sweep.rows > sweep.points ? f[mc] : std::string();
+      if (sc != std::string::npos) label = p.series + " = " + f[sc] + (label.empty() ? "" : ", " + label);
+      if (!lines.count(label)) order.push_back(label);
+      lines[label].emplace_back(number(f[xc]), number(f[yc]));
+    }
+    plot::Figure fig;
+    fig.axes.title = p.y + " vs " + p.x;
+    fig.axes.x_label = p.x;
+    fig.axes.y_label = p.y;
+    fig.axes.log_x = p.log_x;
+    fig.axes.log_y = p.log_y;
+    for (const std::string& label : order) {
+      auto pts = lines[label];
+      std::stable_sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      plot::Series s;
+      s.label = label;
+      s.markers = pts.size() < 60;
+      for (const auto& [x, y] : pts) {
+        s.x.push_back(x);
+        s.y.push_back(y);
+      }
+      fig.series.push_back(std::move(s));
+    }
+    out.emplace_back(p.name, std::move(fig));
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> write_sweep_plots(const SweepSpec& sweep, const SweepTable& table,
+                                                     const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> written;
+  if (!sweep.shenton_map && sweep.plots.empty()) return written;
+  std::filesystem::create_directories(dir);
+  if (sweep.shenton_map) {
+    for (const auto& [gamma, fig] : shenton_figures(sweep, table)) {
+      char name[64];
+      std::snprintf(name, sizeof name, "shenton_gamma_%.4g.svg", gamma);
+      plot::write_svg(dir / name, fig);
+      written.push_back(dir / name);
+    }
+  }
+  for (const auto& [name, fig] : sweep_figures(sweep, table)) {
+    plot::write_svg(dir / (name + ".svg"), fig);
+    written.push_back(dir / (name + ".svg"));
+  }
+  return written;
+}
+
+}  // namespace plinth::cli

@@ -1,0 +1,72 @@
+#pragma once
+// Running a sweep: one CSV row per grid point x motion, computed over a thread pool (and MPI
+// ranks), streamed to the CSV as rows finish, resumable, shardable and mergeable. The final
+// CSV and JSON hold the rows sorted by (point, motion_index), so they are byte-identical for any
+// thread count, rank count, completion order, resume or shard + merge.
+//
+// CSV layout (docs/sweep.md):
+//   # plinth sweep points=<N> rows=<R> spec=<hash>[ shard=<i>/<n>]
+//   point,<axis path>...,motion_index,motion,<output>...
+//   0,0.1,...,0,harmonic_9.2hz,...
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "plinth/optimizer/sweep.hpp"
+#include "sweep_spec.hpp"
+
+namespace plinth::cli {
+
+class MpiContext;
+
+struct SweepRunOptions {
+  int threads = 0;  // per process; 0 = all cores
+  Shard shard;
+  // Rows are appended here (and flushed) as they finish; at the end the file is rewritten
+  // sorted. Without a path the rows stay in memory only.
+  std::optional<std::filesystem::path> csv;
+  bool resume = false;       // keep the rows already in `csv` (same spec and shard) and skip them
+  bool progress = true;      // progress bar on stderr (only drawn when it is a terminal)
+  const MpiContext* mpi = nullptr;  // null = one process
+};
+
+struct SweepTable {
+  std::string meta;    // the "# plinth sweep ..." line (no newline)
+  std::string header;  // the column names line (no newline)
+  std::vector<std::string> rows;  // by global row number (SweepSpec::row_offset); "" = absent
+  std::size_t computed = 0;       // rows simulated by this run (the rest came from --resume)
+};
+
+// One row (no newline): point index, axis values, motion index, motion name, outputs.
+std::string sweep_row(const SweepSpec& sweep, std::size_t point, std::size_t motion_index);
+std::string sweep_meta(const SweepSpec& sweep, const Shard& shard);
+std::string sweep_header(const SweepSpec& sweep);
+
+// Runs the rows of the shard (all of them on MPI rank 0 after the gather). Throws
+// std::runtime_error when a resumed CSV belongs to another spec or shard or is damaged.
+SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options);
+
+// Meta, header and the present rows in order, each line ending in '\n'.
+std::string sweep_csv(const SweepTable& table);
+// The JSON form of a sweep CSV: {"sweep": {...}, "rows": [...]}, typed from the CSV cells so
+// that a merged CSV gives the same JSON as a serial run.
+nlohmann::ordered_json sweep_json(const std::string& csv_text);
+// Merges shard CSVs (name, text) into the serial CSV. Throws std::runtime_error naming the file
+// when metadata or headers differ, a row is duplicated, or rows are missing.
+std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files);
+
+// The CSV text of a grid value (numbers as the shortest text that reads back exactly).
+std::string value_cell(const nlohmann::json& value);
+// The CSV text of one output of a result: the value summary_json(result, points) gives at that
+// dotted key (null -> empty), without building the whole summary for the common keys.
+std::string output_cell(const std::string& key, const SimulationResult& result, const std::vector<BodyPoint>& points);
+
+// RFC 4180 fields of one line (quotes, doubled quotes).
+std::vector<std::string> split_csv_line(const std::string& line);
+
+}  // namespace plinth::cli

@@ -1,0 +1,439 @@
+#include "sweep_spec.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "output.hpp"
+#include "plinth/objects/spec.hpp"
+#include "plinth/optimizer/sweep.hpp"
+#include "sweep_run.hpp"
+
+namespace plinth::cli {
+
+using nlohmann::json;
+using namespace plinth::json_fields;
+
+namespace {
+
+std::string value_text(const json& v) {
+  if (v.is_number_float()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
+    return buf;
+  }
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+// "motions[1].scale" -> {"motions", "1", "scale"}; the tokens of a JSON pointer.
+std::vector<std::string> path_tokens(const std::string& path, const std::string& where) {
+  auto bad = [&](const std::string& why) {
+    throw SpecError(where, "\"" + path + "\" is not a field path (" + why +
+                               "); write keys separated by dots and list entries as [i], e.g. "
+                               "\"surface.mu_s\" or \"motions[1].scale\"");
+  };
+  std::vector<std::string> tokens;
+  std::size_t i = 0;
+  if (path.empty()) bad("empty");
+  while (i < path.size()) {
+    std::size_t j = i;
+    while (j < path.size() && path[j] != '.' && path[j] != '[') ++j;
+    if (j == i) bad("empty key at character " + std::to_string(i + 1));
+    tokens.push_back(path.substr(i, j - i));
+    while (j < path.size() && path[j] == '[') {
+      const std::size_t close = path.find(']', j);
+      if (close == std::string::npos || close == j + 1) bad("unclosed or empty [ ]");
+      const std::string index = path.substr(j + 1, close - j - 1);
+      if (!std::all_of(index.begin(), index.end(), [](unsigned char c) { return std::isdigit(c); })) {
+        bad("list index \"" + index + "\" is not a whole number");
+      }
+      tokens.push_back(index);
+      j = close + 1;
+    }
+    if (j < path.size()) {
+      if (path[j] != '.') bad("unexpected character after ]");
+      if (j + 1 == path.size()) bad("ends with a dot");
+      ++j;
+    }
+    i = j;
+  }
+  return tokens;
+}
+
+json::json_pointer to_pointer(const std::vector<std::string>& tokens) {
+  json::json_pointer p;
+  for (const auto& t : tokens) p /= t;
+  return p;
+}
+
+bool is_index(const std::string& t) {
+  return !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+// Checks that `tokens` can be set in `spec`: lists must have the entry, scalars have no fields;
+// missing object keys are fine (the field takes its default in the base and is set here).
+void check_settable(const json& spec, const std::vector<std::string>& tokens, const std::string& path,
+                    const std::string& where) {
+  const json* cur = &spec;
+  std::string walked;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    const bool last = i + 1 == tokens.size();
+    if (cur->is_array()) {
+      if (!is_index(t)) throw SpecError(where, "\"" + path + "\": " + walked + " is a list; index it as [i]");
+      const std::size_t k = std::stoul(t);
+      if (k >= cur->size()) {
+        throw SpecError(where, "\"" + path + "\": " + walked + "[" + t + "] does not exist (the list has " +
+                                   std::to_string(cur->size()) + " entries)");
+      }
+      cur = &(*cur)[k];
+      walked += "[" + t + "]";
+    } else if (cur->is_object()) {
+      if (is_index(t) && !cur->contains(t)) {
+        throw SpecError(where, "\"" + path + "\": " + (walked.empty() ? "the spec" : walked) +
+                                   " is an object, not a list; [" + t + "] does not exist");
+      }
+      walked = walked.empty() ? t : walked + "." + t;
+      if (!cur->contains(t)) {
+        if (!last && is_index(tokens[i + 1])) {
+          throw SpecError(where, "\"" + path + "\": " + walked + " does not exist in the spec, so it has no entry [" +
+                                     tokens[i + 1] + "]");
+        }
+        return;  // created on set
+      }
+      cur = &cur->at(t);
+    } else {
+      throw SpecError(where, "\"" + path + "\": " + walked + " is " + (cur->is_string() ? "a string" : "a value") +
+                                 ", not an object or list, so it has no field \"" + t + "\"");
+    }
+  }
+}
+
+void set_path(json& spec, const std::vector<std::string>& tokens, const json& value) {
+  json* cur = &spec;
+  for (const auto& t : tokens) {
+    if (cur->is_array()) cur = &(*cur)[std::stoul(t)];
+    else cur = &(*cur)[t];  // objects: creates a missing key (check_settable allowed it)
+  }
+  *cur = value;
+}
+
+std::string fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// Resolves a dotted key in a summary; nullptr when absent.
+const nlohmann::ordered_json* find_key(const nlohmann::ordered_json& j, const std::string& key) {
+  const nlohmann::ordered_json* cur = &j;
+  std::size_t i = 0;
+  while (i <= key.size()) {
+    const std::size_t dot = std::min(key.find('.', i), key.size());
+    const std::string part = key.substr(i, dot - i);
+    if (!cur->is_object() || !cur->contains(part)) return nullptr;
+    cur = &cur->at(part);
+    i = dot + 1;
+  }
+  return cur;
+}
+
+// A placeholder that stands in for the shared motions while a point's other fields are
+// parsed (the motions are parsed once, from the base).
+const json& placeholder_motion() {
+  static const json m = {{"type", "inline"}, {"accel", {0.0, 0.0}}, {"dt", 1.0}, {"units", "m/s2"}};
+  return m;
+}
+
+std::vector<std::string> string_list(const json& j, const std::string& path) {
+  if (!j.is_array()) throw SpecError(path, "must be a list of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    if (!j[i].is_string()) throw SpecError(path + "[" + std::to_string(i) + "]", "must be a string");
+    out.push_back(j[i].get<std::string>());
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& default_sweep_outputs() {
+  static const std::vector<std::string> keys{"first_mode", "max_theta_over_alpha", "overturned", "max_abs_slide",
+                                             "residual_slide", "termination"};
+  return keys;
+}
+
+const std::vector<std::string>& motion_output_keys() {
+  static const std::vector<std::string> keys{"motion.pga", "motion.pga_g", "motion.pgv", "motion.duration"};
+  return keys;
+}
+
+std::vector<json> parse_range(const json& j, const std::string& path) {
+  std::vector<json> values;
+  if (j.is_array()) {
+    values.assign(j.begin(), j.end());
+  } else if (j.is_object() && j.contains("values")) {
+    reject_unknown_keys(j, path, {"values"});
+    if (!j.at("values").is_array()) throw SpecError(join(path, "values"), "must be a list");
+    values.assign(j.at("values").begin(), j.at("values").end());
+  } else if (j.is_object()) {
+    reject_unknown_keys(j, path, {"from", "to", "steps", "spacing"});
+    const double from = get_number(j, "from", path), to = get_number(j, "to", path);
+    const double steps = get_number(j, "steps", path);
+    if (steps != std::floor(steps) || steps < 1 || steps > 1e7) {
+      throw SpecError(join(path, "steps"), "must be a whole number >= 1 (the number of values, ends included), got " +
+                                               value_text(j.at("steps")) + "; the range would be empty");
+    }
+    Spacing spacing = Spacing::Linear;
+    if (j.contains("spacing")) {
+      const std::string s = get_string(j, "spacing", path);
+      if (s == "log") spacing = Spacing::Log;
+      else if (s != "linear") throw SpecError(join(path, "spacing"), "unknown value \"" + s + "\"; accepted: \"linear\", \"log\"");
+    }
+    if (spacing == Spacing::Log && (from <= 0 || to <= 0)) {
+      throw SpecError(path, "log spacing needs from > 0 and to > 0");
+    }
+    if (steps > 1 && from == to) throw SpecError(path, "from equals to but steps > 1: every value would repeat");
+    for (double v : grid_values(from, to, static_cast<int>(steps), spacing)) values.emplace_back(v);
+  } else {
+    throw SpecError(path, "must be a list of values, {\"values\": [...]} or {\"from\", \"to\", \"steps\"[, \"spacing\"]}");
+  }
+  if (values.empty()) throw SpecError(path, "is an empty range; give at least one value");
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (values[i].is_object() || values[i].is_array() || values[i].is_null()) {
+      throw SpecError(path + "[" + std::to_string(i) + "]", "must be a number, string or boolean");
+    }
+  }
+  return values;
+}
+
+SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_dir) {
+  if (!spec.is_object()) throw SpecError("", "a sweep spec must be a JSON object {...} at the top level");
+  if (!spec.contains("sweep")) throw SpecError("sweep", "is required: {\"grid\": {\"surface.mu_s\": {...}}, ...}");
+  SweepSpec out;
+  out.base = spec;
+  out.base.erase("sweep");
+  out.base_dir = base_dir;
+  out.hash = fnv1a(spec.dump());
+  const json& s = require_object(spec.at("sweep"), "sweep");
+  reject_unknown_keys(s, "sweep", {"grid", "outputs", "map", "plots"});
+  if (!s.contains("grid")) throw SpecError("sweep.grid", "is required: {\"<field path>\": {\"from\", \"to\", \"steps\"}}");
+
+  // The base must be a valid spec on its own (it gives the shared motions).
+  SimulateSpec base = parse_simulate_spec(out.base, base_dir);
+
+  const json& grid = s.at("grid");
+  struct Entry {
+    std::vector<std::string> paths;
+    const json* range;
+  };
+  std::vector<Entry> entries;
+  if (grid.is_object()) {
+    for (const auto& item : grid.items()) entries.push_back({{item.key()}, &item.value()});
+  } else if (grid.is_array()) {
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      const std::string p = "sweep.grid[" + std::to_string(i) + "]";
+      require_object(grid[i], p);
+      const json* path = grid[i].contains("path") ? &grid[i].at("path") : nullptr;
+      if (path && path->is_string()) {
+        entries.push_back({{path->get<std::string>()}, &grid[i]});
+      } else if (path && path->is_array() && !path->empty()) {
+        entries.push_back({string_list(*path, join(p, "path")), &grid[i]});
+      } else {
+        throw SpecError(join(p, "path"), "is required: a field path string, or a list of paths that take the same value");
+      }
+    }
+  } else {
+    throw SpecError("sweep.grid", "must be an object {\"<field path>\": range} or a list of {\"path\", range...}");
+  }
+  if (entries.empty()) throw SpecError("sweep.grid", "is empty; give at least one field to vary");
+
+  std::vector<std::size_t> sizes;
+  std::vector<json::json_pointer> all_pointers;
+  std::vector<std::string> all_paths;
+  for (const auto& entry : entries) {
+    const std::string where = "sweep.grid." + entry.paths.front();
+    SweepAxis axis;
+    axis.path = entry.paths.front();
+    for (std::size_t n = 0; n < entry.paths.size(); ++n) {
+      const std::string& path = entry.paths[n];
+      const auto toks = path_tokens(path, where);
+      const std::string& top = toks.front();
+      if (top == "sweep" || top == "description") throw SpecError(where, "\"" + top + "\" cannot be swept");
+      check_settable(out.base, toks, path, where);
+      const json::json_pointer ptr = to_pointer(toks);
+      axis.motion = axis.motion || top == "motion" || top == "motions";
+      for (std::size_t o = 0; o < all_pointers.size(); ++o) {
+        const std::string a = all_pointers[o].to_string(), b = ptr.to_string();
+        if (a == b || b.starts_with(a + "/") || a.starts_with(b + "/")) {
+          throw SpecError(where, "\"" + path + "\" overlaps \"" + all_paths[o] + "\"; each field may vary on one axis only");
+        }
+      }
+      all_pointers.push_back(ptr);
+      all_paths.push_back(path);
+      if (n == 0) {
+        axis.pointer = ptr;
+      } else {
+        axis.linked.push_back(ptr);
+        axis.linked_paths.push_back(path);
+      }
+    }
+    json r = *entry.range;
+    if (grid.is_array()) r.erase("path");
+    axis.values = parse_range(r, where);
+    for (const json& v : axis.values) axis.cells.push_back(value_cell(v));
+    sizes.push_back(axis.values.size());
+    out.motions_vary = out.motions_vary || axis.motion;
+    out.axes.push_back(std::move(axis));
+  }
+  try {
+    out.points = grid_size(sizes);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError("sweep.grid", e.what());
+  }
+
+  // Outputs: summary keys resolved against a default summary, so that the list follows
+  // output.hpp and a typo fails here.
+  out.outputs = s.contains("outputs") ? string_list(s.at("outputs"), "sweep.outputs") : default_sweep_outputs();
+  if (s.contains("map")) {
+    if (!s.at("map").is_string() || s.at("map").get<std::string>() != "shenton") {
+      throw SpecError("sweep.map", "unknown map; accepted: \"shenton\" (mu_s against PGA/g, coloured by first_mode)");
+    }
+    out.shenton_map = true;
+    if (std::none_of(out.axes.begin(), out.axes.end(), [](const SweepAxis& a) { return a.path == "surface.mu_s"; })) {
+      throw SpecError("sweep.map", "\"shenton\" needs an axis \"surface.mu_s\"");
+    }
+    for (const char* k : {"first_mode", "motion.pga_g"}) {
+      if (std::find(out.outputs.begin(), out.outputs.end(), k) == out.outputs.end()) out.outputs.push_back(k);
+    }
+  }
+  if (out.outputs.empty()) throw SpecError("sweep.outputs", "is empty; name at least one summary key");
+  const nlohmann::ordered_json probe = summary_json(SimulationResult{}, base.options.points);
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < out.outputs.size(); ++i) {
+    const std::string& k = out.outputs[i];
+    const std::string p = "sweep.outputs[" + std::to_string(i) + "]";
+    if (!seen.insert(k).second) throw SpecError(p, "\"" + k + "\" is listed twice");
+    const auto& mk = motion_output_keys();
+    if (std::find(mk.begin(), mk.end(), k) != mk.end()) continue;
+    const auto* v = find_key(probe, k);
+    if (!v) {
+      std::string accepted;
+      for (const auto& item : probe.items()) accepted += (accepted.empty() ? "\"" : ", \"") + item.key() + "\"";
+      for (const auto& m : mk) accepted += ", \"" + m + "\"";
+      throw SpecError(p, "\"" + k + "\" is not a summary key; accepted: " + accepted +
+                             " (nested keys with a dot, e.g. \"time_in_mode.rock\")");
+    }
+    if (v->is_object() || v->is_array()) {
+      throw SpecError(p, "\"" + k + "\" is a group; name one of its entries, e.g. \"" + k + "." +
+                             (v->is_object() && !v->empty() ? v->begin().key() : std::string("...")) + "\"");
+    }
+  }
+
+  if (s.contains("plots")) {
+    const json& pl = s.at("plots");
+    if (!pl.is_array()) throw SpecError("sweep.plots", "must be a list of {\"x\", \"y\", \"series\"}");
+    for (std::size_t i = 0; i < pl.size(); ++i) {
+      const std::string p = "sweep.plots[" + std::to_string(i) + "]";
+      require_object(pl[i], p);
+      reject_unknown_keys(pl[i], p, {"name", "x", "y", "series", "log_x", "log_y"});
+      SweepPlot plot;
+      plot.x = get_string(pl[i], "x", p);
+      plot.y = get_string(pl[i], "y", p);
+      plot.series = pl[i].contains("series") ? get_string(pl[i], "series", p) : "";
+      plot.name = pl[i].contains("name") ? get_string(pl[i], "name", p) : "plot_" + std::to_string(i);
+      plot.log_x = get_bool_or(pl[i], "log_x", p, false);
+      plot.log_y = get_bool_or(pl[i], "log_y", p, false);
+      auto is_axis = [&](const std::string& k) {
+        return std::any_of(out.axes.begin(), out.axes.end(), [&](const SweepAxis& a) { return a.path == k; });
+      };
+      auto is_output = [&](const std::string& k) { return std::find(out.outputs.begin(), out.outputs.end(), k) != out.outputs.end(); };
+      if (!is_axis(plot.x) && !is_output(plot.x)) throw SpecError(join(p, "x"), "\"" + plot.x + "\" is neither a grid axis nor an output");
+      if (!is_output(plot.y)) throw SpecError(join(p, "y"), "\"" + plot.y + "\" is not among sweep.outputs");
+      if (!plot.series.empty() && !is_axis(plot.series)) throw SpecError(join(p, "series"), "\"" + plot.series + "\" is not a grid axis");
+      out.plots.push_back(plot);
+    }
+  }
+
+  // Every point is parsed now, so that a bad combination fails before any simulation.
+  if (!out.motions_vary) out.motions = base.motions;
+  out.point_specs.reserve(out.points);
+  out.row_offset.reserve(out.points + 1);
+  for (std::size_t p = 0; p < out.points; ++p) {
+    json j = point_json(out, p);
+    if (!out.motions_vary) {
+      j.erase("motions");
+      j["motion"] = placeholder_motion();
+    }
+    SimulateSpec ps;
+    try {
+      ps = parse_simulate_spec(j, base_dir);
+    } catch (const SpecError& e) {
+      throw SpecError("sweep.grid", "point " + std::to_string(p) + " (" + describe_point(out, p) + "): " + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw SpecError("sweep.grid", "point " + std::to_string(p) + " (" + describe_point(out, p) + "): " + e.what());
+    }
+    ps.motion_list = base.motion_list;
+    out.row_offset.push_back(out.rows);
+    out.rows += out.motions_vary ? ps.motions.size() : out.motions.size();
+    ps.motions.clear();
+    ps.motions.shrink_to_fit();
+    out.point_specs.push_back(std::move(ps));
+  }
+  out.row_offset.push_back(out.rows);
+  return out;
+}
+
+SweepSpec load_sweep_spec(const std::filesystem::path& path) {
+  const json spec = read_json_file(path);
+  return parse_sweep_spec(spec, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+}
+
+std::vector<json> point_values(const SweepSpec& sweep, std::size_t point) {
+  std::vector<std::size_t> sizes;
+  for (const auto& a : sweep.axes) sizes.push_back(a.values.size());
+  const auto idx = grid_point(point, sizes);
+  std::vector<json> out;
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k) out.push_back(sweep.axes[k].values[idx[k]]);
+  return out;
+}
+
+json point_json(const SweepSpec& sweep, std::size_t point) {
+  json j = sweep.base;
+  const auto values = point_values(sweep, point);
+  auto set = [&](const json::json_pointer& pointer, const json& value) {
+    std::vector<std::string> tokens;
+    const std::string ptr = pointer.to_string();
+    // Unescaped tokens of the pointer (paths never contain '~' or '/').
+    for (std::size_t i = 1, next; i <= ptr.size(); i = next + 1) {
+      next = std::min(ptr.find('/', i), ptr.size());
+      tokens.push_back(ptr.substr(i, next - i));
+    }
+    set_path(j, tokens, value);
+  };
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+    set(sweep.axes[k].pointer, values[k]);
+    for (const auto& p : sweep.axes[k].linked) set(p, values[k]);
+  }
+  return j;
+}
+
+std::string describe_point(const SweepSpec& sweep, std::size_t point) {
+  const auto values = point_values(sweep, point);
+  std::string out;
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+    out += (k ? ", " : "") + sweep.axes[k].path + "=" + value_text(values[k]);
+  }
+  return out;
+}
+
+}  // namespace plinth::cli

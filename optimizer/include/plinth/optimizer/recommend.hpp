@@ -1,0 +1,221 @@
+#pragma once
+// Recommend the static friction coefficient of a pad so that an object, under a set of ground
+// motions, never rocks (or stays under a theta/alpha limit) and slides less than its clearance,
+// robustly to the pad's uncertainty (docs/recommend.md).
+//
+//   RecommendProblem problem{...};
+//   Recommendation r = recommend(problem, RecommendOptions{});
+//   r.feasible, r.recommended_mu_s, r.mu_lo, r.mu_hi, r.upper.motion, r.reason ...
+//
+// Method in brief: for every motion, the rocking bound (lowest nominal mu_s at which the
+// rocking limit is broken at the worst corner of the uncertainty box: high mu_s, high mu_k)
+// and the sliding bound (highest mu_s below it at which the slide exceeds the clearance, at the
+// low corner) are bracketed by a coarse log-spaced scan and polished with NLopt's DIRECT-L (a
+// global derivative-free search inside the bracket) until the bracket is below mu_tol; the
+// window is the friction range where no more motions fail than the requirement allows.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plinth/objects/body.hpp"
+#include "plinth/objects/ground_motion.hpp"
+#include "plinth/solver/simulate.hpp"
+
+namespace plinth {
+
+// One catalogue pad: the range of mu_s it gives against the usual support, and where the
+// numbers come from (docs/pads.md).
+struct PadMaterial {
+  std::string name;
+  double mu_s_min = 0.0;
+  double mu_s_max = 0.0;
+  std::string source;
+  bool operator==(const PadMaterial&) const = default;
+};
+
+// What the recommendation must be robust to. The worst corners are evaluated: the rocking
+// limit at mu_s (1 + scatter), mu_k = mu_k_ratio_max mu_s; the sliding limit at
+// mu_s (1 - scatter), mu_k = mu_k_ratio_min mu_s; both at restitution_max (more rocking
+// energy kept per impact), or Housner's e when no range is given.
+struct PadUncertainty {
+  double mu_s_scatter = 0.10;    // relative: the pad's true mu_s is within nominal x (1 +- scatter)
+  double mu_k_ratio_min = 0.80;  // mu_k / mu_s range; the seed's fit is 0.88
+  double mu_k_ratio_max = 0.95;
+  std::optional<double> restitution_min, restitution_max;  // nullopt: Housner's value
+  bool operator==(const PadUncertainty&) const = default;
+};
+
+struct RecommendLimits {
+  // nullopt: no uplift at all (the default). Otherwise max |theta| / alpha allowed (0..1).
+  std::optional<double> max_theta_over_alpha;
+  // Peak absolute horizontal acceleration of the body (fragile contents), m/s^2. It grows
+  // with friction, so it caps mu_s from above like the rocking limit.
+  std::optional<double> max_abs_acceleration_mps2;
+  // The seed's enlarged slide-rock region for harmonic input (eq. 3.2, gamma convention fixed:
+  // docs/recommend.md): uplift is predicted whenever PGA > g b/h, whatever mu_s. Applied to the
+  // motions marked harmonic in RecommendProblem::harmonic; conservative.
+  bool enlarged_slide_rock = false;
+  bool operator==(const RecommendLimits&) const = default;
+};
+
+// Optional design variable: a thin, massless base plate centred under the CG that widens the
+// footprint to half-width b_p on both sides (a wider footprint lifts at a larger acceleration).
+struct BasePlate {
+  double min_half_width_m = 0.0;
+  double max_half_width_m = 0.0;
+  // Cost per metre of half-width. Reserved for trading width against margin; for now the
+  // narrowest plate that opens the window is reported, which is the optimum for any weight when
+  // the margin is not traded.
+  double cost_weight = 0.0;
+  bool operator==(const BasePlate&) const = default;
+};
+
+struct RecommendProblem {
+  RigidBody body;
+  double clearance_left_m = 0.0;   // slide allowed to the left (x < 0) before it falls / hits
+  double clearance_right_m = 0.0;  // and to the right; equal values use max |x|
+  std::vector<GroundMotion> motions;
+  std::vector<bool> harmonic;      // per motion (or empty): eq. 3.2 applies to it
+  RecommendLimits limits;
+  PadUncertainty pad;
+  double mu_s_min = 0.05;  // search bounds on the nominal mu_s
+  double mu_s_max = 1.0;
+  double required_fraction = 1.0;  // of the motions that must pass (0 < f <= 1)
+  std::vector<PadMaterial> catalogue;
+  std::optional<BasePlate> base_plate;
+};
+
+enum class BoundPolish {
+  NloptDirect,  // NLopt GN_DIRECT_L inside the scan bracket, finished by bisection if needed
+  Bisection,    // plain bisection on the sign change
+};
+
+struct RecommendOptions {
+  // Simulator tolerances; the early-exit flags are set per question by recommend().
+  SimulationOptions simulation;
+  int scan_points = 16;            // log-spaced mu_s of the coarse scan over [mu_s_min, mu_s_max]
+  double mu_tol = 1e-3;            // each bound is bracketed to within this (absolute mu_s)
+  BoundPolish polish = BoundPolish::NloptDirect;
+  int polish_max_evaluations = 40;  // NLopt evaluations per bracket before bisection takes over
+  bool sensitivity = true;         // the +-sensitivity_step table
+  double sensitivity_step = 0.10;  // relative change of each input
+  // Motions whose own bound lies within this factor of a window bound are re-solved in the
+  // sensitivity runs; the others keep their nominal bound (they are far from governing).
+  double sensitivity_band = 1.5;
+  int curve_points = 0;            // > 0: max theta/alpha and slide vs mu_s for every motion (report)
+  double base_plate_tol_m = 1e-3;  // the needed base-plate half-width is found to within this
+  int threads = 0;                 // over motions; 0 = hardware concurrency
+  // Called from the calling thread's workers (serialised) with a stage name and 0..1.
+  std::function<void(const std::string& stage, double fraction)> progress;
+};
+
+// Throws std::invalid_argument naming the field (problem or options) that is out of range.
+void validate(const RecommendProblem& problem, const RecommendOptions& options);
+
+// The friction bound of one side and who sets it.
+struct WindowBound {
+  double mu_s = 0.0;
+  int motion = -1;          // index into the problem's motions; -1 = the search bound closes it
+  std::string limit;        // "uplift", "theta_over_alpha", "acceleration", "enlarged_slide_rock",
+                            // "clearance", or "search_bound"
+  bool confirmed = false;   // direct simulation passed just inside and failed just outside
+  double inside_mu_s = 0.0, outside_mu_s = 0.0;  // where the confirmation simulated
+};
+
+// A motion's result at one friction value (worst corners: slide at the low one, the rest at
+// the high one).
+struct MotionCheck {
+  std::string mode_reached;   // most severe: rest, slide, rock, slide_rock, flight, overturned
+  double max_slide_m = 0.0;
+  double max_theta_over_alpha = 0.0;
+  double peak_abs_acceleration_mps2 = 0.0;
+  bool passes = false;
+};
+
+struct MotionOutcome {
+  std::string name;
+  double pga_mps2 = 0.0;
+  // This motion's own bounds (nominal mu_s): it breaks the upper limit at rock_bound and above
+  // (+inf: not in the search range) and the clearance at slide_bound and below (-inf: never).
+  double rock_bound = 0.0, slide_bound = 0.0;
+  std::string rock_limit;   // which upper limit it breaks at rock_bound
+  bool harmonic = false;
+  std::optional<bool> enlarged_uplift;  // eq. 3.2's prediction (harmonic motions only)
+  // At Recommendation::reference_mu_s (the recommended value, or the best friction when infeasible):
+  bool rigid_uplift_at_reference = false;  // the simulator's answer (high corner)
+  std::optional<bool> criteria_agree;      // harmonic only: rigid model vs eq. 3.2
+  MotionCheck at_reference;
+};
+
+struct SensitivityRow {
+  std::string input;   // "size", "aspect_ratio", "clearance", "intensity", "mu_k_ratio"
+  double change = 0.0;  // relative, e.g. -0.1
+  double mu_lo = 0.0, mu_hi = 0.0;
+  bool feasible = false;
+};
+
+struct FrictionCurve {  // nominal pad (mid mu_k ratio), full simulation at each mu_s
+  std::vector<double> mu_s;
+  std::vector<std::vector<double>> max_theta_over_alpha;  // [motion][k]
+  std::vector<std::vector<double>> max_slide_m;           // [motion][k]
+};
+
+enum class RecommendTermination {
+  Feasible,    // a window exists; recommended_mu_s inside it
+  Infeasible,  // no friction in the search range meets every limit; see reason / remedies
+};
+
+struct Recommendation {
+  RecommendTermination termination = RecommendTermination::Infeasible;
+  std::string message;  // one sentence for a curator
+  bool feasible = false;
+  double recommended_mu_s = NAN;
+  double reference_mu_s = NAN;  // where per_motion[i].at_reference was simulated
+  double mu_lo = NAN, mu_hi = NAN;  // the window [mu_lo, mu_hi] of nominal mu_s
+  // The bounds and who sets them. When infeasible: upper = the motion and limit that cap the
+  // friction (at best_mu_s, or mu_s_min when nothing passes), lower = the motion that then
+  // slides too far; confirmed is false there.
+  WindowBound lower, upper;
+  // Normalised margins at the recommendation: mu_hi / mu - 1 and 1 - mu_lo / mu.
+  double margin_upper = NAN, margin_lower = NAN;
+  std::string criterion = "rigid";  // "rigid" or "enlarged_slide_rock": what the window rests on
+  std::vector<PadMaterial> pads;    // catalogue entries whose range lies inside the window
+  std::vector<MotionOutcome> per_motion;
+  std::vector<SensitivityRow> sensitivity;
+  std::optional<FrictionCurve> curves;
+
+  // When infeasible: why (which motion, which limit) and what would open the window.
+  std::string reason;
+  std::vector<std::string> remedies;
+  std::optional<double> clearance_needed_m;        // at the best friction (just below mu_hi), both sides
+  std::optional<double> clearance_needed_left_m, clearance_needed_right_m;
+  std::optional<double> best_mu_s;                 // the friction used for clearance_needed_m
+  std::optional<double> base_plate_half_width_m;   // needed (or chosen) plate half-width
+
+  int required_motions = 0;  // how many must pass
+  long simulations = 0;      // simulator calls
+  long numerical_failures = 0;  // runs that ended in NumericalFailure / EventCapReached (counted as failing)
+  double wall_time_s = 0.0;
+  ToleranceReport tolerances;  // the simulator's settings
+  double mu_tol = 0.0;
+
+  std::string brief_report() const;  // one line
+};
+
+Recommendation recommend(const RecommendProblem& problem, const RecommendOptions& options = {});
+
+// The seed's eq. 3.1 rock / slide-rock boundary in the corrected form, gamma = b/h, mu = mu_s:
+// A_sr = (mu (4 + gamma^2) - 3 gamma) / (1 + 4 gamma^2 - 3 gamma mu) (in g); +inf when the
+// denominator is not positive.
+double shenton_slide_rock_boundary(double gamma, double mu);
+// The seed's eq. 3.2 (enlarged slide-rock region, harmonic input): uplift (rock or slide-rock)
+// is predicted when A > gamma and A > A_sr(gamma, mu); for mu < gamma, A_sr < gamma, so this
+// is A > gamma for every mu. A in g.
+bool enlarged_criterion_uplift(double gamma, double mu, double pga_g);
+
+// The body on a base plate of half-width b_p (massless, thin, centred under the CG).
+RigidBody on_base_plate(const RigidBody& body, double half_width_m);
+
+}  // namespace plinth

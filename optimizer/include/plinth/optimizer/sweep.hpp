@@ -1,0 +1,170 @@
+#pragma once
+// The pure parts of sweeps and fragility analysis (no JSON, no files): grid values and point
+// numbering, shard assignment, a thread pool whose results do not depend on the thread count,
+// lognormal fragility fits by maximum likelihood, and the incremental-scaling fragility run.
+// The JSON-level sweep driver (`plinth sweep`) lives in cli/src/sweep_*.cpp.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "plinth/objects/spectra.hpp"
+#include "plinth/solver/simulate.hpp"
+
+namespace plinth {
+
+// ---- grids ---------------------------------------------------------------------------------
+
+enum class Spacing { Linear, Log };
+
+// `steps` values from `from` to `to` inclusive (both ends exact; steps == 1 gives {from}).
+// Log spacing is uniform in ln(value). Throws std::invalid_argument for steps < 1, non-finite
+// ends, or log spacing with an end <= 0.
+std::vector<double> grid_values(double from, double to, int steps, Spacing spacing = Spacing::Linear);
+
+// Number of points of a full grid (product of the axis sizes; 1 for no axes). Throws
+// std::invalid_argument for an empty axis or a product above 2^53 (indices must stay exact in
+// doubles, e.g. in JSON).
+std::size_t grid_size(const std::vector<std::size_t>& axis_sizes);
+// Per-axis indices of point `index`: mixed radix, the last axis varies fastest (row-major).
+std::vector<std::size_t> grid_point(std::size_t index, const std::vector<std::size_t>& axis_sizes);
+
+// ---- shards --------------------------------------------------------------------------------
+
+// Shard `index` of `count` (0-based): a cluster job array runs shard i with `--shard i/N`.
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+// Round-robin over point indices (point % count == index), which spreads the expensive corners
+// of a grid over all shards instead of giving them to one.
+bool in_shard(std::size_t point, const Shard& shard);
+// Throws std::invalid_argument unless 0 <= index < count.
+void validate(const Shard& shard);
+
+// ---- thread pool ---------------------------------------------------------------------------
+
+struct ParallelOptions {
+  int threads = 0;  // 0 = std::thread::hardware_concurrency()
+};
+// The thread count actually used for `tasks` tasks: at least 1, at most tasks.
+int resolve_threads(int requested, std::size_t tasks);
+
+// Calls work(i) for every i in [0, tasks) over a pool of threads; tasks are handed out in
+// index order. After work(i) returns, done(i) runs serialised (one at a time, under a lock), in
+// completion order: the place to write a row or tick a progress bar. Results are reproducible
+// when work(i) depends only on i. The first exception of work or done stops handing out new
+// tasks, lets running ones finish and is rethrown.
+void parallel_for(std::size_t tasks, const ParallelOptions& options, const std::function<void(std::size_t)>& work,
+                  const std::function<void(std::size_t)>& done = {});
+
+// ---- lognormal fragility fit ---------------------------------------------------------------
+
+// P(exceed | IM = x) = Phi(ln(x / median) / beta).
+double lognormal_fragility(double im, double median, double beta);
+double standard_normal_cdf(double z);
+double standard_normal_quantile(double p);  // inverse of the CDF, p in (0, 1)
+
+enum class FitStatus {
+  Converged,     // finite maximum-likelihood estimate
+  NoExceedance,  // no level exceeded: median above the largest level, not identifiable
+  AllExceed,     // every trial exceeded: median below the smallest level
+  Separated,     // a clean step between two levels (beta -> 0): the MLE does not exist
+  NotConverged,  // iteration cap reached
+};
+std::string fit_status_name(FitStatus s);
+
+struct FragilityFitOptions {
+  int max_iterations = 200;
+  // Stop when the Fisher-scoring step in (a, b) of Phi(a + b ln x) is below this (max norm).
+  double tolerance = 1e-12;
+  double confidence = 0.95;  // two-sided level of the intervals
+};
+
+struct FragilityFit {
+  FitStatus status = FitStatus::NotConverged;
+  std::string message;
+  double median = NAN;  // theta, same unit as the levels
+  double beta = NAN;    // lognormal standard deviation
+  // Standard errors from the observed information (inverse Hessian of the log-likelihood,
+  // delta method to ln(median) and beta).
+  double ln_median_se = NAN, beta_se = NAN;
+  // Confidence intervals at FragilityFitOptions::confidence: Wald intervals on ln(median) and
+  // ln(beta) (so both stay positive), or bootstrap percentiles when fragility_analysis is asked
+  // for a bootstrap.
+  double median_lo = NAN, median_hi = NAN, beta_lo = NAN, beta_hi = NAN;
+  std::string interval_method = "observed_information";
+  double log_likelihood = NAN;
+  int iterations = 0;
+};
+
+// Maximum-likelihood fit to binomial data: at levels[i] (> 0), exceed[i] of trials[i] trials
+// exceeded. Probit regression on ln x by Fisher scoring (Baker 2015's MLE formulation).
+// Throws std::invalid_argument for mismatched lengths, non-positive levels, exceed > trials.
+FragilityFit fit_lognormal_fragility(const std::vector<double>& levels, const std::vector<int>& trials,
+                                     const std::vector<int>& exceed, const FragilityFitOptions& options = {});
+
+// ---- fragility analysis by incremental scaling ---------------------------------------------
+
+enum class IntensityKind { Pga, Pgv, Sa };
+struct IntensityMeasureSpec {
+  IntensityKind kind = IntensityKind::Pga;
+  double period_s = 0.0;  // Sa only
+  double damping = 0.05;  // Sa only
+};
+std::string intensity_name(const IntensityMeasureSpec& im);  // "pga", "pgv", "sa(0.5s,5%)"
+// The measure of the horizontal channel in SI (m/s^2, m/s).
+double intensity_of(const GroundMotion& motion, const IntensityMeasureSpec& im);
+
+enum class LimitKind {
+  Uplift,          // any uplift (first_uplift_time is finite)
+  ThetaOverAlpha,  // max |theta| / alpha > threshold
+  Overturn,        // overturned
+  Slide,           // max |slide| > threshold (the clearance, m)
+};
+struct LimitState {
+  std::string name;
+  LimitKind kind = LimitKind::Overturn;
+  double threshold = 0.0;
+};
+bool exceeds(const SimulationResult& result, const LimitState& limit);
+
+struct FragilityOptions {
+  IntensityMeasureSpec measure;
+  std::vector<double> levels;  // SI, > 0
+  std::vector<LimitState> limit_states;
+  FragilityFitOptions fit;
+  // 0: intervals from the observed information; else this many bootstrap resamples of the
+  // records (with replacement, generator seeded with bootstrap_seed: the same on every run).
+  int bootstrap_samples = 0;
+  std::uint64_t bootstrap_seed = 1;
+  ParallelOptions parallel;
+  // Called serialised after each simulation with (finished, total).
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct FragilityRun {  // one record scaled to one level
+  double scale = 1.0;
+  double max_theta_over_alpha = 0.0;
+  double max_abs_slide = 0.0;
+  bool overturned = false;
+  bool uplift = false;
+  std::vector<char> exceeded;  // per limit state
+};
+
+struct FragilityResult {
+  std::vector<double> record_intensity;                // IM of each unscaled record (SI)
+  std::vector<std::vector<FragilityRun>> runs;         // [level][record]
+  std::vector<std::vector<int>> exceed_count;          // [limit state][level]
+  std::vector<FragilityFit> fits;                      // per limit state
+};
+
+// Scales every record to every level (factor = level / IM(record)) and simulates it.
+// Throws std::invalid_argument for a record whose IM is zero or options out of range.
+FragilityResult fragility_analysis(const RigidBody& body, const Surface& surface,
+                                   const std::vector<GroundMotion>& records, const SimulationOptions& sim,
+                                   const FragilityOptions& options);
+
+}  // namespace plinth

@@ -1,0 +1,843 @@
+#include "plinth/optimizer/recommend.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "recommend_search.hpp"
+
+namespace plinth {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// mu_k = mu_s exactly makes the solver's stick-slip decision stall ("more than 1000 mode
+// changes at one instant"); 1e-4 below it changes no result at the tolerances used.
+constexpr double kMaxKineticRatio = 0.9999;
+
+std::string fmt(double x, int digits = 3) {
+  std::ostringstream os;
+  os.precision(digits);
+  os << x;
+  return os.str();
+}
+
+// The inputs that the sensitivity runs vary; everything a bound search needs.
+struct Scene {
+  RigidBody body;
+  std::vector<GroundMotion> motions;
+  double clearance_left_m = 0.0, clearance_right_m = 0.0;
+  double ratio_min = 0.8, ratio_max = 0.95;
+};
+
+// One motion's own bounds. Failure sets: upper limit broken for mu > rock_ok (fails within
+// mu_tol above it); clearance broken for mu < slide_ok. -inf / +inf: at / beyond the search
+// range (rock_ok = -inf: fails at mu_s_min already; slide_ok = +inf: no passing mu below the
+// rock bound).
+struct MotionBounds {
+  double rock_ok = kInf;
+  std::string rock_limit;
+  double slide_ok = -kInf;
+  double rigid_rock_ok = kInf;  // the simulator's bound, before eq. 3.2
+  std::string rigid_rock_limit;
+  int evaluations = 0;
+};
+
+struct Window {
+  bool feasible = false;
+  double lo = NAN, hi = NAN;
+  int lo_motion = -1, hi_motion = -1;
+  std::string lo_limit, hi_limit;
+  double upper_only_hi = NAN;  // top of the mu range where the upper limits alone hold
+  int upper_only_motion = -1;  // the motion that sets it
+};
+
+class Recommender {
+ public:
+  Recommender(const RecommendProblem& p, const RecommendOptions& o) : p_(p), o_(o) {}
+
+  long simulations() const { return sims_.load(); }
+  long numerical_failures() const { return failures_.load(); }
+
+  void progress(const std::string& stage, double f) {
+    if (!o_.progress) return;
+    std::lock_guard lock(progress_mutex_);
+    o_.progress(stage, f);
+  }
+
+  Surface rock_surface(const Scene& sc, double mu) const {
+    const double mu_s = mu * (1 + p_.pad.mu_s_scatter);
+    return Surface{mu_s, std::min(kMaxKineticRatio, sc.ratio_max) * mu_s, p_.pad.restitution_max};
+  }
+  Surface slide_surface(const Scene& sc, double mu) const {
+    const double mu_s = mu * (1 - p_.pad.mu_s_scatter);
+    return Surface{mu_s, std::min(kMaxKineticRatio, sc.ratio_min) * mu_s, p_.pad.restitution_max};
+  }
+  Surface nominal_surface(const Scene& sc, double mu) const {
+    const double e = p_.pad.restitution_min && p_.pad.restitution_max
+                         ? 0.5 * (*p_.pad.restitution_min + *p_.pad.restitution_max)
+                         : NAN;
+    return Surface{mu, std::min(kMaxKineticRatio, 0.5 * (sc.ratio_min + sc.ratio_max)) * mu,
+                   std::isnan(e) ? std::optional<double>{} : std::optional<double>{e}};
+  }
+
+  SimulationResult run(const RigidBody& body, const Surface& s, const GroundMotion& m, SimulationOptions so) {
+    ++sims_;
+    return simulate(body, s, m, so);
+  }
+
+  // The upper limits (rocking / theta, acceleration) at the high corner; "" when they hold.
+  // A run that ends in a numerical failure or the event cap counts as failing (conservative).
+  std::string upper_violation(const Scene& sc, const GroundMotion& m, double mu) {
+    SimulationOptions so = o_.simulation;
+    so.histories.clear();
+    so.record_events = false;
+    so.stop_on_overturn = true;
+    // "No uplift at all" is answered at the first uplift; a theta limit needs the rocking.
+    so.stop_at_first_uplift = !p_.limits.max_theta_over_alpha.has_value();
+    const SimulationResult r = run(sc.body, rock_surface(sc, mu), m, so);
+    return upper_violation(r);
+  }
+  std::string upper_violation(const SimulationResult& r) const {
+    if (r.termination == Termination::NumericalFailure || r.termination == Termination::EventCapReached) {
+      ++failures_;
+      return "numerical_failure";
+    }
+    if (!p_.limits.max_theta_over_alpha) {
+      if (!std::isnan(r.first_uplift_time_s) || r.overturned) return "uplift";
+    } else if (r.overturned || r.max_theta_over_alpha > *p_.limits.max_theta_over_alpha) {
+      return "theta_over_alpha";
+    }
+    if (p_.limits.max_abs_acceleration_mps2 && r.peak_abs_acceleration_mps2 > *p_.limits.max_abs_acceleration_mps2) {
+      return "acceleration";
+    }
+    return "";
+  }
+
+  SimulationOptions slide_options(const Scene& sc, const GroundMotion& m) const {
+    SimulationOptions so = o_.simulation;
+    so.record_events = false;
+    so.stop_on_overturn = true;
+    so.stop_at_first_uplift = false;
+    so.histories.clear();
+    if (sc.clearance_left_m != sc.clearance_right_m) {
+      // Signed extremes need the slide history (sampled at the record's step).
+      so.histories = {{Channel::X, -1}};
+      so.history_dt_s = m.time_s.size() > 1 ? m.time_s[1] - m.time_s[0] : 0.0;
+    }
+    return so;
+  }
+  // Worst slide beyond the clearance: > 0 means the clearance is exceeded (m).
+  double slide_excess(const Scene& sc, const SimulationResult& r) const {
+    if (r.termination == Termination::NumericalFailure || r.termination == Termination::EventCapReached) {
+      ++failures_;
+      return kInf;
+    }
+    if (sc.clearance_left_m == sc.clearance_right_m) return r.max_abs_slide - sc.clearance_right_m;
+    double lo = std::min(0.0, r.residual_slide), hi = std::max(0.0, r.residual_slide);
+    for (std::size_t c = 0; c < r.history.names.size(); ++c) {
+      if (r.history.names[c] != "x") continue;
+      for (double x : r.history.columns[c]) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    }
+    return std::max(hi - sc.clearance_right_m, -lo - sc.clearance_left_m);
+  }
+  bool slide_fails(const Scene& sc, const GroundMotion& m, double mu) {
+    return slide_excess(sc, run(sc.body, slide_surface(sc, mu), m, slide_options(sc, m))) > 0.0;
+  }
+  // The largest excursions to the right (x > 0) and to the left at the low corner, m.
+  std::pair<double, double> worst_slide(const Scene& sc, const GroundMotion& m, double mu) {
+    const SimulationResult r = run(sc.body, slide_surface(sc, mu), m, slide_options(sc, m));
+    if (sc.clearance_left_m == sc.clearance_right_m) return {r.max_abs_slide, r.max_abs_slide};
+    double lo = std::min(0.0, r.residual_slide), hi = std::max(0.0, r.residual_slide);
+    for (std::size_t c = 0; c < r.history.names.size(); ++c) {
+      if (r.history.names[c] != "x") continue;
+      for (double x : r.history.columns[c]) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    }
+    return {hi, -lo};
+  }
+
+  std::vector<double> grid() const {
+    const int n = std::max(2, o_.scan_points);
+    std::vector<double> g(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      g[static_cast<std::size_t>(k)] = p_.mu_s_min * std::pow(p_.mu_s_max / p_.mu_s_min, double(k) / (n - 1));
+    }
+    return g;
+  }
+
+  detail::Bracket polish(const std::function<bool(double)>& fails, double ok, double fail) {
+    return detail::polish_bracket(fails, {ok, fail, 0}, o_.mu_tol, o_.polish == BoundPolish::NloptDirect,
+                                  o_.polish_max_evaluations);
+  }
+
+  bool enlarged_uplift(const Scene& sc, std::size_t i) const {
+    const double gamma = std::min(sc.body.half_width_left_m, sc.body.half_width_right_m) / sc.body.cg_height_m;
+    double pga = 0.0;
+    for (double a : sc.motions[i].accel_h_mps2) pga = std::max(pga, std::abs(a));
+    return enlarged_criterion_uplift(gamma, gamma, pga / o_.simulation.gravity_mps2);
+  }
+  bool is_harmonic(std::size_t i) const { return i < p_.harmonic.size() && p_.harmonic[i]; }
+
+  // The bounds of motion i. hint: the nominal bounds, to start near them (sensitivity runs);
+  // without a hint, the coarse scan over the whole range.
+  MotionBounds bounds(const Scene& sc, std::size_t i, const MotionBounds* hint) {
+    const GroundMotion& m = sc.motions[i];
+    MotionBounds b;
+    std::string limit_seen;
+    auto rock_fails = [&](double mu) {
+      const std::string v = upper_violation(sc, m, mu);
+      if (!v.empty()) limit_seen = v;
+      return !v.empty();
+    };
+    auto record_rock = [&](double ok, double fail) {
+      const detail::Bracket br = polish(rock_fails, ok, fail);
+      b.rock_ok = br.ok;
+      b.evaluations += br.evaluations;
+      // The limit named is the one broken at the failing end of the final bracket.
+      b.rock_limit = upper_violation(sc, m, br.fail);
+    };
+    const std::vector<double> g = grid();
+    if (hint == nullptr || !std::isfinite(hint->rock_ok)) {
+      b.rock_ok = kInf;
+      for (std::size_t k = 0; k < g.size(); ++k) {
+        ++b.evaluations;
+        if (rock_fails(g[k])) {
+          if (k == 0) {
+            b.rock_ok = -kInf;
+            b.rock_limit = limit_seen;
+          } else {
+            record_rock(g[k - 1], g[k]);
+          }
+          break;
+        }
+      }
+    } else {
+      // Step geometrically from the hint until the status flips.
+      double mu = std::clamp(hint->rock_ok, p_.mu_s_min, p_.mu_s_max);
+      const double step = 1.1;
+      ++b.evaluations;
+      if (rock_fails(mu)) {
+        double fail = mu;
+        for (;;) {
+          if (fail <= p_.mu_s_min) {
+            b.rock_ok = -kInf;
+            b.rock_limit = limit_seen;
+            break;
+          }
+          const double next = std::max(p_.mu_s_min, fail / step);
+          ++b.evaluations;
+          if (!rock_fails(next)) {
+            record_rock(next, fail);
+            break;
+          }
+          fail = next;
+        }
+      } else {
+        double ok = mu;
+        for (;;) {
+          if (ok >= p_.mu_s_max) {
+            b.rock_ok = kInf;
+            break;
+          }
+          const double next = std::min(p_.mu_s_max, ok * step);
+          ++b.evaluations;
+          if (rock_fails(next)) {
+            record_rock(ok, next);
+            break;
+          }
+          ok = next;
+        }
+      }
+    }
+    b.rigid_rock_ok = b.rock_ok;
+    b.rigid_rock_limit = b.rock_limit;
+    if (p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i)) {
+      b.rock_ok = -kInf;  // eq. 3.2: uplift whatever the friction
+      b.rock_limit = "enlarged_slide_rock";
+    }
+    if (b.rock_ok == -kInf) {
+      b.slide_ok = kInf;  // nothing passes; the slide bound is moot
+      return b;
+    }
+
+    // Sliding: the highest failing mu below the rock bound (clearance broken for mu below it).
+    const double top = std::min(p_.mu_s_max, b.rock_ok);
+    auto slide_fail = [&](double mu) { return slide_fails(sc, m, mu); };
+    auto record_slide = [&](double ok, double fail) {
+      const detail::Bracket br = polish(slide_fail, ok, fail);
+      b.slide_ok = br.ok;
+      b.evaluations += br.evaluations;
+    };
+    ++b.evaluations;
+    if (slide_fail(top)) {
+      b.slide_ok = kInf;
+      return b;
+    }
+    std::vector<double> down;
+    if (hint == nullptr || !std::isfinite(hint->slide_ok)) {
+      for (auto it = g.rbegin(); it != g.rend(); ++it) {
+        if (*it < top) down.push_back(*it);
+      }
+    } else {
+      for (double mu = std::min(top, hint->slide_ok * 1.1); mu > p_.mu_s_min; mu /= 1.1) down.push_back(mu);
+      down.push_back(p_.mu_s_min);
+    }
+    double ok = top;
+    b.slide_ok = -kInf;
+    for (double mu : down) {
+      if (mu >= ok) continue;
+      ++b.evaluations;
+      if (slide_fail(mu)) {
+        record_slide(ok, mu);
+        break;
+      }
+      ok = mu;
+    }
+    return b;
+  }
+
+  std::vector<MotionBounds> all_bounds(const Scene& sc, const std::vector<MotionBounds>* hints,
+                                       const std::vector<bool>* only, const std::string& stage) {
+    std::vector<MotionBounds> out(sc.motions.size());
+    std::atomic<std::size_t> done{0};
+    detail::parallel_for(sc.motions.size(), o_.threads, [&](std::size_t i) {
+      if (only && !(*only)[i] && hints) {
+        out[i] = (*hints)[i];
+      } else {
+        out[i] = bounds(sc, i, hints ? &(*hints)[i] : nullptr);
+      }
+      progress(stage, double(++done) / double(sc.motions.size()));
+    });
+    return out;
+  }
+
+  int allowed_failures() const {
+    const int n = static_cast<int>(p_.motions.size());
+    const int required = static_cast<int>(std::ceil(p_.required_fraction * n - 1e-9));
+    return n - std::clamp(required, 1, n);
+  }
+
+  Window window(const std::vector<MotionBounds>& bs) const {
+    const int m = allowed_failures();
+    Window w;
+    auto fails_count = [&](double mu, bool upper_only) {
+      int c = 0;
+      for (const auto& b : bs) c += (mu > b.rock_ok || (!upper_only && mu < b.slide_ok)) ? 1 : 0;
+      return c;
+    };
+    std::vector<double> pts{p_.mu_s_min, p_.mu_s_max};
+    for (const auto& b : bs) {
+      for (double x : {b.rock_ok, b.slide_ok}) {
+        if (std::isfinite(x) && x > p_.mu_s_min && x < p_.mu_s_max) pts.push_back(x);
+      }
+    }
+    std::sort(pts.begin(), pts.end());
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    // Upper limits alone: the largest mu where at most m motions break them (fail sets are
+    // (rock_ok, inf), so the set is [mu_s_min, x]).
+    for (std::size_t k = pts.size(); k-- > 0;) {
+      if (fails_count(pts[k], true) <= m) {
+        w.upper_only_hi = pts[k];
+        break;
+      }
+    }
+    if (!std::isnan(w.upper_only_hi)) {
+      for (std::size_t i = 0; i < bs.size(); ++i) {
+        if (bs[i].rock_ok == w.upper_only_hi) w.upper_only_motion = static_cast<int>(i);
+      }
+    } else {
+      // Fails at the bottom: the motion with the lowest bound is the one to name.
+      double lowest = kInf;
+      for (std::size_t i = 0; i < bs.size(); ++i) {
+        if (bs[i].rock_ok <= lowest) {
+          lowest = bs[i].rock_ok;
+          w.upper_only_motion = static_cast<int>(i);
+        }
+      }
+    }
+    // Maximal runs of feasible breakpoints and segments; the widest (in log mu) wins.
+    double best = -1.0;
+    std::size_t k = 0;
+    while (k < pts.size()) {
+      if (fails_count(pts[k], false) > m) {
+        ++k;
+        continue;
+      }
+      std::size_t j = k;
+      while (j + 1 < pts.size() && fails_count(std::sqrt(pts[j] * pts[j + 1]), false) <= m &&
+             fails_count(pts[j + 1], false) <= m) {
+        ++j;
+      }
+      const double width = std::log(pts[j] / pts[k]);
+      if (width > best) {
+        best = width;
+        w.lo = pts[k];
+        w.hi = pts[j];
+      }
+      k = j + 1;
+    }
+    if (best < 0) return w;
+    w.feasible = (w.hi - w.lo) >= o_.mu_tol;
+    for (std::size_t i = 0; i < bs.size(); ++i) {
+      if (bs[i].rock_ok == w.hi) {
+        w.hi_motion = static_cast<int>(i);
+        w.hi_limit = bs[i].rock_limit;
+      }
+      if (bs[i].slide_ok == w.lo) {
+        w.lo_motion = static_cast<int>(i);
+        w.lo_limit = "clearance";
+      }
+    }
+    if (w.hi_motion < 0) w.hi_limit = "search_bound";
+    if (w.lo_motion < 0) w.lo_limit = "search_bound";
+    return w;
+  }
+
+  // Counts motions breaking the upper (or the sliding) limit at mu, by direct simulation.
+  int count_failures(const Scene& sc, double mu, bool upper) {
+    std::vector<int> f(sc.motions.size(), 0);
+    detail::parallel_for(sc.motions.size(), o_.threads, [&](std::size_t i) {
+      if (upper) {
+        f[i] = !upper_violation(sc, sc.motions[i], mu).empty() ||
+                       (p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i))
+                   ? 1
+                   : 0;
+      } else {
+        f[i] = slide_fails(sc, sc.motions[i], mu) ? 1 : 0;
+      }
+    });
+    int c = 0;
+    for (int x : f) c += x;
+    return c;
+  }
+
+  WindowBound confirm(const Scene& sc, double mu, int motion, const std::string& limit, bool upper) {
+    WindowBound wb;
+    wb.mu_s = mu;
+    wb.motion = motion;
+    wb.limit = limit;
+    if (motion < 0) {
+      wb.confirmed = true;  // the search range closes it: nothing to confirm
+      wb.inside_mu_s = wb.outside_mu_s = mu;
+      return wb;
+    }
+    const int m = allowed_failures();
+    const double tol = o_.mu_tol;
+    wb.inside_mu_s = upper ? mu - tol : mu + tol;
+    wb.outside_mu_s = upper ? mu + 2 * tol : mu - 2 * tol;
+    wb.confirmed = count_failures(sc, wb.inside_mu_s, upper) <= m && count_failures(sc, wb.outside_mu_s, upper) > m;
+    return wb;
+  }
+
+  MotionCheck check(const Scene& sc, std::size_t i, double mu, SimulationResult* rock_result) {
+    SimulationOptions so = o_.simulation;
+    so.stop_on_overturn = true;
+    so.stop_at_first_uplift = false;
+    so.histories.clear();
+    so.record_events = false;
+    const SimulationResult hi = run(sc.body, rock_surface(sc, mu), sc.motions[i], so);
+    const SimulationResult lo = run(sc.body, slide_surface(sc, mu), sc.motions[i], slide_options(sc, sc.motions[i]));
+    auto severity = [](const SimulationResult& r) {
+      if (r.overturned) return 5;
+      if (r.time_in_mode.flight > 0) return 4;
+      if (r.time_in_mode.slide_rock > 0) return 3;
+      if (r.time_in_mode.rock > 0) return 2;
+      if (r.time_in_mode.slide > 0) return 1;
+      return 0;
+    };
+    static const char* names[] = {"rest", "slide", "rock", "slide_rock", "flight", "overturned"};
+    MotionCheck c;
+    c.mode_reached = names[std::max(severity(hi), severity(lo))];
+    c.max_slide_m = std::max(lo.max_abs_slide, hi.max_abs_slide);
+    c.max_theta_over_alpha = std::max(hi.max_theta_over_alpha, lo.max_theta_over_alpha);
+    c.peak_abs_acceleration_mps2 = std::max(hi.peak_abs_acceleration_mps2, lo.peak_abs_acceleration_mps2);
+    const bool enlarged = p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i);
+    c.passes = upper_violation(hi).empty() && !enlarged && slide_excess(sc, lo) <= 0.0;
+    if (rock_result) *rock_result = hi;
+    return c;
+  }
+
+  FrictionCurve curves(const Scene& sc) {
+    FrictionCurve fc;
+    const int n = o_.curve_points;
+    for (int k = 0; k < n; ++k) {
+      fc.mu_s.push_back(p_.mu_s_min * std::pow(p_.mu_s_max / p_.mu_s_min, double(k) / std::max(1, n - 1)));
+    }
+    const std::size_t nm = sc.motions.size();
+    fc.max_theta_over_alpha.assign(nm, std::vector<double>(fc.mu_s.size()));
+    fc.max_slide_m.assign(nm, std::vector<double>(fc.mu_s.size()));
+    SimulationOptions so = o_.simulation;
+    so.stop_on_overturn = true;
+    so.stop_at_first_uplift = false;
+    so.histories.clear();
+    so.record_events = false;
+    std::atomic<std::size_t> done{0};
+    const std::size_t total = nm * fc.mu_s.size();
+    detail::parallel_for(total, o_.threads, [&](std::size_t t) {
+      const std::size_t i = t / fc.mu_s.size(), k = t % fc.mu_s.size();
+      const SimulationResult r = run(sc.body, nominal_surface(sc, fc.mu_s[k]), sc.motions[i], so);
+      fc.max_theta_over_alpha[i][k] = r.max_theta_over_alpha;
+      fc.max_slide_m[i][k] = r.max_abs_slide;
+      progress("curves", double(++done) / double(total));
+    });
+    return fc;
+  }
+
+  // The smallest base-plate half-width in [lo, hi] that opens the window (nullopt: none does).
+  std::optional<double> plate_needed(const Scene& sc, double lo, double hi) {
+    auto opens = [&](double bp) {
+      Scene s2 = sc;
+      s2.body = on_base_plate(sc.body, bp);
+      return window(all_bounds(s2, nullptr, nullptr, "base_plate")).feasible;
+    };
+    if (!opens(hi)) return std::nullopt;
+    if (opens(lo)) return lo;
+    double a = lo, b = hi;  // a closed, b open
+    while (b - a > o_.base_plate_tol_m) {
+      const double mid = 0.5 * (a + b);
+      (opens(mid) ? b : a) = mid;
+    }
+    return b;
+  }
+
+  const RecommendProblem& p_;
+  const RecommendOptions& o_;
+  std::atomic<long> sims_{0};
+  mutable std::atomic<long> failures_{0};
+  std::mutex progress_mutex_;
+};
+
+Scene scene_of(const RecommendProblem& p) {
+  return Scene{p.body, p.motions, p.clearance_left_m, p.clearance_right_m, p.pad.mu_k_ratio_min, p.pad.mu_k_ratio_max};
+}
+
+RigidBody scaled_body(RigidBody b, double k) {
+  b.half_width_left_m *= k;
+  b.half_width_right_m *= k;
+  b.cg_height_m *= k;
+  b.top_height_m *= k;
+  b.inertia_cg_kgm2 *= k * k;
+  return b;
+}
+
+// Aspect ratio b/h scaled by k at fixed height: the widths change, and the inertia by the
+// width term of a block's m (b^2 + h^2) / 3.
+RigidBody widened_body(RigidBody b, double k) {
+  const double bl = b.half_width_left_m, br = b.half_width_right_m;
+  b.half_width_left_m *= k;
+  b.half_width_right_m *= k;
+  const double mean_old = 0.5 * (bl + br), mean_new = k * mean_old;
+  b.inertia_cg_kgm2 += b.mass_kg * (mean_new * mean_new - mean_old * mean_old) / 3.0;
+  return b;
+}
+
+}  // namespace
+
+double shenton_slide_rock_boundary(double gamma, double mu) {
+  const double den = 1 + 4 * gamma * gamma - 3 * gamma * mu;
+  return den > 0 ? (mu * (4 + gamma * gamma) - 3 * gamma) / den : kInf;
+}
+
+bool enlarged_criterion_uplift(double gamma, double mu, double pga_g) {
+  // mu >= gamma: Shenton's own rock or slide-rock regions (eq. 3.1), both need A > gamma.
+  if (mu >= gamma) return pga_g > gamma;
+  // mu < gamma: eq. 3.2. A_sr - gamma = 4 (1 + gamma^2) (mu - gamma) / den < 0 here, so the
+  // second condition adds nothing: uplift iff A > gamma, whatever the friction.
+  return pga_g > gamma && pga_g > shenton_slide_rock_boundary(gamma, mu);
+}
+
+RigidBody on_base_plate(const RigidBody& body, double half_width_m) {
+  RigidBody b = body;
+  b.half_width_left_m = std::max(body.half_width_left_m, half_width_m);
+  b.half_width_right_m = std::max(body.half_width_right_m, half_width_m);
+  return b;
+}
+
+void validate(const RecommendProblem& p, const RecommendOptions& o) {
+  auto bad = [](const std::string& field, const std::string& what) { throw std::invalid_argument(field + ": " + what); };
+  validate(p.body);
+  if (p.motions.empty()) bad("motions", "at least one motion is needed");
+  for (const auto& m : p.motions) validate(m);
+  if (!p.harmonic.empty() && p.harmonic.size() != p.motions.size()) bad("harmonic", "one flag per motion, or none");
+  if (!(p.clearance_left_m >= 0) || !(p.clearance_right_m >= 0) || !std::isfinite(p.clearance_left_m) ||
+      !std::isfinite(p.clearance_right_m)) {
+    bad("clearance", "must be finite and >= 0");
+  }
+  if (!(p.mu_s_min > 0) || !(p.mu_s_max > p.mu_s_min) || !std::isfinite(p.mu_s_max)) {
+    bad("pad.mu_s", "search bounds must satisfy 0 < min < max (finite)");
+  }
+  if (!(p.required_fraction > 0 && p.required_fraction <= 1)) bad("pad.requirement", "fraction must be in (0, 1]");
+  const auto& u = p.pad;
+  if (!(u.mu_s_scatter >= 0 && u.mu_s_scatter < 1)) bad("pad.scatter", "must be in [0, 1)");
+  if (!(u.mu_k_ratio_min > 0 && u.mu_k_ratio_min <= u.mu_k_ratio_max && u.mu_k_ratio_max <= 1)) {
+    bad("pad.mu_k_ratio", "must satisfy 0 < min <= max <= 1");
+  }
+  if (u.restitution_min.has_value() != u.restitution_max.has_value()) bad("pad.restitution", "give both ends");
+  if (u.restitution_min && !(*u.restitution_min >= 0 && *u.restitution_min <= *u.restitution_max && *u.restitution_max <= 1)) {
+    bad("pad.restitution", "must satisfy 0 <= min <= max <= 1");
+  }
+  if (p.limits.max_theta_over_alpha && !(*p.limits.max_theta_over_alpha > 0 && *p.limits.max_theta_over_alpha < 10)) {
+    bad("limits.max_theta_over_alpha", "must be in (0, 10)");
+  }
+  if (p.limits.max_abs_acceleration_mps2 && !(*p.limits.max_abs_acceleration_mps2 > 0)) {
+    bad("limits.max_acceleration", "must be positive");
+  }
+  if (p.base_plate) {
+    const auto& bp = *p.base_plate;
+    if (!(bp.min_half_width_m > 0 && bp.max_half_width_m > bp.min_half_width_m && std::isfinite(bp.max_half_width_m))) {
+      bad("base_plate", "half-width bounds must satisfy 0 < min < max");
+    }
+    if (!(bp.cost_weight >= 0)) bad("base_plate.cost_weight", "must be >= 0");
+  }
+  for (const auto& pad : p.catalogue) {
+    if (!(pad.mu_s_min > 0 && pad.mu_s_min <= pad.mu_s_max)) bad("catalogue." + pad.name, "needs 0 < mu_s_min <= mu_s_max");
+  }
+  if (o.scan_points < 2) bad("options.scan_points", "must be >= 2");
+  if (!(o.mu_tol > 0 && o.mu_tol < 0.1)) bad("options.mu_tol", "must be in (0, 0.1)");
+  if (o.polish_max_evaluations < 0) bad("options.polish_max_evaluations", "must be >= 0");
+  if (!(o.sensitivity_step > 0 && o.sensitivity_step < 0.5)) bad("options.sensitivity_step", "must be in (0, 0.5)");
+  if (!(o.sensitivity_band >= 1)) bad("options.sensitivity_band", "must be >= 1");
+  if (o.curve_points < 0 || o.curve_points > 400) bad("options.curve_points", "must be in [0, 400]");
+  if (!(o.base_plate_tol_m > 0)) bad("options.base_plate_tol", "must be positive");
+  validate(o.simulation);
+}
+
+std::string Recommendation::brief_report() const {
+  std::ostringstream os;
+  if (feasible) {
+    os << "mu_s = " << fmt(recommended_mu_s) << " (window " << fmt(mu_lo) << " .. " << fmt(mu_hi) << ", "
+       << simulations << " simulations, " << fmt(wall_time_s, 2) << " s)";
+  } else {
+    os << "infeasible: " << reason;
+  }
+  return os.str();
+}
+
+Recommendation recommend(const RecommendProblem& problem, const RecommendOptions& options) {
+  validate(problem, options);
+  const auto t0 = std::chrono::steady_clock::now();
+  Recommender rc(problem, options);
+  const Scene scene = scene_of(problem);
+  const std::size_t n = problem.motions.size();
+
+  Recommendation out;
+  out.mu_tol = options.mu_tol;
+  out.required_motions = static_cast<int>(n) - rc.allowed_failures();
+
+  const std::vector<MotionBounds> bs = rc.all_bounds(scene, nullptr, nullptr, "bounds");
+  const Window w = rc.window(bs);
+  auto name_of = [&](int i) { return i >= 0 ? problem.motions[static_cast<std::size_t>(i)].name : std::string("-"); };
+
+  out.per_motion.resize(n);
+  bool enlarged_changed = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    MotionOutcome& mo = out.per_motion[i];
+    mo.name = problem.motions[i].name;
+    for (double a : problem.motions[i].accel_h_mps2) mo.pga_mps2 = std::max(mo.pga_mps2, std::abs(a));
+    mo.rock_bound = bs[i].rock_ok;
+    mo.slide_bound = bs[i].slide_ok;
+    mo.rock_limit = bs[i].rock_limit;
+    mo.harmonic = rc.is_harmonic(i);
+    if (mo.harmonic) {
+      mo.enlarged_uplift = rc.enlarged_uplift(scene, i);
+      if (problem.limits.enlarged_slide_rock && *mo.enlarged_uplift) enlarged_changed = true;
+    }
+  }
+  out.criterion = enlarged_changed ? "enlarged_slide_rock" : "rigid";
+
+  if (w.feasible) {
+    out.feasible = true;
+    out.termination = RecommendTermination::Feasible;
+    out.mu_lo = w.lo;
+    out.mu_hi = w.hi;
+    // Most robust point: equal log margins to both bounds (friction errors are multiplicative).
+    out.recommended_mu_s = std::sqrt(w.lo * w.hi);
+    out.margin_upper = w.hi / out.recommended_mu_s - 1;
+    out.margin_lower = 1 - w.lo / out.recommended_mu_s;
+    rc.progress("confirm", 0.0);
+    out.upper = rc.confirm(scene, w.hi, w.hi_motion, w.hi_limit, true);
+    out.lower = rc.confirm(scene, w.lo, w.lo_motion, w.lo_limit, false);
+    for (const auto& pad : problem.catalogue) {
+      if (pad.mu_s_min >= w.lo && pad.mu_s_max <= w.hi) out.pads.push_back(pad);
+    }
+    std::ostringstream msg;
+    msg << "Use a pad with static friction mu_s = " << fmt(out.recommended_mu_s, 2) << " (acceptable "
+        << fmt(w.lo, 2) << " to " << fmt(w.hi, 2) << "): above " << fmt(w.hi, 2) << " "
+        << (w.hi_motion >= 0 ? "motion " + name_of(w.hi_motion) + " makes it " +
+                                   (w.hi_limit == "acceleration" ? "exceed the acceleration limit" : "rock")
+                             : std::string("the search range ends"))
+        << ", below " << fmt(w.lo, 2) << " "
+        << (w.lo_motion >= 0 ? "motion " + name_of(w.lo_motion) + " slides past the clearance"
+                             : std::string("the search range ends"))
+        << " (" << out.required_motions << " of " << n << " motions required; pad scatter +-"
+        << fmt(100 * problem.pad.mu_s_scatter, 2) << " % included).";
+    out.message = msg.str();
+  } else {
+    out.feasible = false;
+    out.termination = RecommendTermination::Infeasible;
+    std::ostringstream why;
+    if (std::isnan(w.upper_only_hi)) {
+      const int i = w.upper_only_motion;
+      why << "no friction in [" << fmt(problem.mu_s_min) << ", " << fmt(problem.mu_s_max) << "] keeps it from "
+          << (bs[static_cast<std::size_t>(i)].rock_limit == "acceleration" ? "exceeding the acceleration limit"
+                                                                            : "rocking")
+          << ": motion " << name_of(i) << " breaks the limit \"" << bs[static_cast<std::size_t>(i)].rock_limit
+          << "\" even at mu_s = " << fmt(problem.mu_s_min);
+      out.upper.mu_s = problem.mu_s_min;
+      out.upper.motion = i;
+      out.upper.limit = bs[static_cast<std::size_t>(i)].rock_limit;
+      out.remedies.push_back("a wider base (base plate) or a restraint / base isolator: friction alone cannot prevent it");
+    } else {
+      // The upper limits hold up to upper_only_hi; sliding is too large there.
+      const double best = std::max(problem.mu_s_min, w.upper_only_hi);
+      out.best_mu_s = best;
+      std::vector<std::pair<double, double>> ex(n);
+      detail::parallel_for(n, options.threads, [&](std::size_t i) { ex[i] = rc.worst_slide(scene, problem.motions[i], best); });
+      // Needed clearance per side: the (m+1)-th largest excursion, so that m motions may fail.
+      const std::size_t k = static_cast<std::size_t>(rc.allowed_failures());
+      auto kth = [&](bool right, std::size_t* who) {
+        std::vector<std::size_t> order(n);
+        for (std::size_t i = 0; i < n; ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+          return (right ? ex[a].first : ex[a].second) > (right ? ex[b].first : ex[b].second);
+        });
+        *who = order[std::min(k, n - 1)];
+        return right ? ex[*who].first : ex[*who].second;
+      };
+      std::size_t gov_r = 0, gov_l = 0;
+      const double need_r = kth(true, &gov_r), need_l = kth(false, &gov_l);
+      const bool symmetric = problem.clearance_left_m == problem.clearance_right_m;
+      // The side that is short by more names the governing motion.
+      const bool right_worse = need_r - problem.clearance_right_m >= need_l - problem.clearance_left_m;
+      const std::size_t gov = right_worse ? gov_r : gov_l;
+      const double slide = right_worse ? need_r : need_l;
+      const double room = right_worse ? problem.clearance_right_m : problem.clearance_left_m;
+      out.clearance_needed_m = std::max(need_r, need_l);
+      out.clearance_needed_left_m = need_l;
+      out.clearance_needed_right_m = need_r;
+      why << "the window is empty: above mu_s = " << fmt(best) << " "
+          << (w.upper_only_motion >= 0 ? "motion " + name_of(w.upper_only_motion) + " breaks \"" +
+                                             bs[static_cast<std::size_t>(w.upper_only_motion)].rock_limit + "\""
+                                       : std::string("the search range ends"))
+          << ", and at that friction motion " << problem.motions[gov].name << " slides " << fmt(slide) << " m"
+          << (symmetric ? std::string() : right_worse ? std::string(" to the right") : std::string(" to the left"))
+          << ", more than the clearance " << fmt(room) << " m";
+      out.remedies.push_back(symmetric ? "a clearance of at least " + fmt(out.clearance_needed_m.value()) + " m at mu_s = " + fmt(best)
+                                       : "clearances of at least " + fmt(need_l) + " m to the left and " + fmt(need_r) +
+                                             " m to the right at mu_s = " + fmt(best));
+      out.upper.mu_s = best;
+      out.upper.motion = w.upper_only_motion;
+      out.upper.limit = w.upper_only_motion >= 0 ? bs[static_cast<std::size_t>(w.upper_only_motion)].rock_limit
+                                                 : std::string("search_bound");
+      out.lower.mu_s = best;
+      out.lower.motion = static_cast<int>(gov);
+      out.lower.limit = "clearance";
+    }
+    out.reason = why.str();
+    // The base plate that would open it (given bounds, or up to 5x the current half-width).
+    const double b0 = std::max(problem.body.half_width_left_m, problem.body.half_width_right_m);
+    const double plo = problem.base_plate ? problem.base_plate->min_half_width_m : b0;
+    const double phi = problem.base_plate ? problem.base_plate->max_half_width_m : 5 * b0;
+    const std::optional<double> plate = rc.plate_needed(scene, std::max(plo, b0), phi);
+    if (plate) {
+      out.base_plate_half_width_m = plate;
+      out.remedies.push_back("a base plate of half-width " + fmt(*plate) + " m (total width " + fmt(2 * *plate) +
+                             " m) under the object");
+    } else {
+      out.remedies.push_back("no base plate up to half-width " + fmt(phi) +
+                             " m opens the window: restrain the object or put it on a base isolator");
+    }
+    out.message = "No pad friction works: " + out.reason + ". What would: " + [&] {
+      std::string s;
+      for (std::size_t r = 0; r < out.remedies.size(); ++r) s += (r ? "; or " : "") + out.remedies[r];
+      return s;
+    }() + ".";
+  }
+
+  // Every motion re-simulated at the reference friction (the recommendation, else the best one).
+  out.reference_mu_s = out.feasible ? out.recommended_mu_s : (out.best_mu_s ? *out.best_mu_s : problem.mu_s_min);
+  {
+    std::vector<MotionCheck> checks(n);
+    std::vector<SimulationResult> rock_results(n);
+    detail::parallel_for(n, options.threads, [&](std::size_t i) {
+      checks[i] = rc.check(scene, i, out.reference_mu_s, &rock_results[i]);
+    });
+    for (std::size_t i = 0; i < n; ++i) {
+      MotionOutcome& mo = out.per_motion[i];
+      mo.at_reference = checks[i];
+      mo.rigid_uplift_at_reference = !std::isnan(rock_results[i].first_uplift_time_s);
+      if (mo.enlarged_uplift) mo.criteria_agree = (*mo.enlarged_uplift == mo.rigid_uplift_at_reference);
+    }
+  }
+
+  if (options.sensitivity) {
+    struct Variant {
+      std::string input;
+      double change;
+      Scene scene;
+    };
+    std::vector<Variant> variants;
+    for (double d : {-options.sensitivity_step, options.sensitivity_step}) {
+      Scene s = scene;
+      s.body = scaled_body(scene.body, 1 + d);
+      variants.push_back({"size", d, s});
+      s = scene;
+      s.body = widened_body(scene.body, 1 + d);
+      variants.push_back({"aspect_ratio", d, s});
+      s = scene;
+      s.clearance_left_m *= 1 + d;
+      s.clearance_right_m *= 1 + d;
+      variants.push_back({"clearance", d, s});
+      s = scene;
+      for (auto& m : s.motions) m = scaled(std::move(m), 1 + d);
+      variants.push_back({"intensity", d, s});
+      s = scene;
+      s.ratio_min = std::min(1.0, scene.ratio_min * (1 + d));
+      s.ratio_max = std::min(1.0, scene.ratio_max * (1 + d));
+      variants.push_back({"mu_k_ratio", d, s});
+    }
+    // Only motions near a window bound are re-solved (sensitivity_band); the rest keep theirs.
+    std::vector<bool> near(n, false);
+    const double lo_ref = w.feasible ? w.lo : NAN, hi_ref = w.feasible ? w.hi : w.upper_only_hi;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double band = options.sensitivity_band;
+      if (std::isfinite(bs[i].rock_ok) && (std::isnan(hi_ref) || bs[i].rock_ok <= hi_ref * band)) near[i] = true;
+      if (std::isfinite(bs[i].slide_ok) && (std::isnan(lo_ref) || bs[i].slide_ok >= lo_ref / band)) near[i] = true;
+    }
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const std::vector<MotionBounds> vb = rc.all_bounds(variants[v].scene, &bs, &near, "sensitivity");
+      const Window vw = rc.window(vb);
+      out.sensitivity.push_back({variants[v].input, variants[v].change, vw.lo, vw.hi, vw.feasible});
+    }
+    std::stable_sort(out.sensitivity.begin(), out.sensitivity.end(),
+                     [](const SensitivityRow& a, const SensitivityRow& b) { return a.input < b.input; });
+  }
+
+  if (options.curve_points > 0) out.curves = rc.curves(scene);
+
+  out.simulations = rc.simulations();
+  out.numerical_failures = rc.numerical_failures();
+  if (out.numerical_failures > 0) {
+    out.message += " " + std::to_string(out.numerical_failures) +
+                   " simulations ended in a numerical failure and were counted as breaking the limit.";
+  }
+  out.tolerances.rtol = options.simulation.rtol;
+  out.tolerances.atol = options.simulation.atol;
+  out.tolerances.event_tol_s = options.simulation.event_tol_s;
+  out.tolerances.zeno_tail_s = options.simulation.zeno_tail_s;
+  out.tolerances.rocking = options.simulation.rocking;
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace plinth

@@ -1,0 +1,241 @@
+// `plinth recommend` end to end through the built binary: the JSON result, spec errors with
+// their JSON paths, atomic outputs, the embedded pad catalogue, and the HTML report rendered in
+// headless Chromium (skipped when /usr/bin/chromium is absent).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "plinth/objects/spec.hpp"
+#include "recommend_spec.hpp"
+
+namespace plinth {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kSource = PLINTH_SOURCE_DIR;
+
+struct RecTempDir {
+  fs::path path;
+  RecTempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path = fs::temp_directory_path() / (std::string("plinth_rec_") + info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~RecTempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name) << text;
+    return path / name;
+  }
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+CliRun run_shell(const std::string& command, const fs::path& scratch) {
+  const std::string cmd = command + " > " + q((scratch / "stdout").string()) + " 2> " + q((scratch / "stderr").string());
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(scratch / "stdout");
+  r.err = read_text(scratch / "stderr");
+  return r;
+}
+
+CliRun recommend(const std::string& args, const fs::path& scratch) {
+  return run_shell(q(PLINTH_BINARY) + " recommend " + args, scratch);
+}
+
+// A quick spec: a b/h = 0.4 block under a 0.5 g harmonic and a rectangular pulse.
+const char* kQuickSpec = R"({
+  "object": {"shape": "block", "width": 0.2, "height": 0.5, "mass": 10},
+  "clearance": 0.1,
+  "motions": [{"type": "harmonic", "acceleration_amplitude": 0.5, "units": "g", "frequency": 2, "duration": 3},
+              {"type": "inline", "dt": 0.4, "accel": [0.3, 0.3], "units": "g", "name": "step"}],
+  "pad": {"scatter": 0.1},
+  "options": {"sensitivity": false, "after_motion": 3}
+})";
+
+TEST(RecommendCli, QuickSpecGivesTheShentonWindowAsJson) {
+  RecTempDir dir;
+  const fs::path spec = dir.write("spec.json", kQuickSpec);
+  const CliRun r = recommend(q(spec.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* key : {"feasible", "recommended_mu_s", "mu_s_window", "governing", "pads", "per_motion",
+                          "sensitivity", "reason", "tolerances", "simulations"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  ASSERT_TRUE(j["feasible"].get<bool>());
+  // Rocking bound: b/h / (1 + scatter) = 0.4 / 1.1 to mu_tol = 1e-3.
+  EXPECT_NEAR(j["mu_s_window"][1].get<double>(), 0.4 / 1.1, 1.5e-3);
+  EXPECT_EQ(j["governing"]["upper"]["limit"], "uplift");
+  EXPECT_EQ(j["governing"]["upper"]["motion"], "harmonic_2hz");
+  EXPECT_TRUE(j["governing"]["upper"]["confirmed"].get<bool>());
+  EXPECT_TRUE(j["reason"].is_null());
+  EXPECT_EQ(j["per_motion"].size(), 2u);
+  EXPECT_TRUE(j["per_motion"][0]["harmonic"].get<bool>());
+  EXPECT_FALSE(j["per_motion"][1]["harmonic"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["tolerances"]["mu_tol"].get<double>(), 1e-3);
+  const double mu = j["recommended_mu_s"].get<double>();
+  EXPECT_GT(mu, j["mu_s_window"][0].get<double>());
+  EXPECT_LT(mu, j["mu_s_window"][1].get<double>());
+}
+
+TEST(RecommendCli, SpecErrorsNameTheirJsonPath) {
+  RecTempDir dir;
+  struct Case {
+    std::string patch_key;
+    json value;
+    std::string path;
+  };
+  const std::vector<Case> cases{
+      {"pad", json{{"scatter", 0.7}}, "pad.scatter"},
+      {"pad", json{{"mu_k_ratio", {{"min", 0.9}, {"max", 0.8}}}}, "pad.mu_k_ratio.min"},
+      {"pad", json{{"requirement", "most"}}, "pad.requirement"},
+      {"clearance", json{{"left", 0.1}, {"rigth", 0.1}}, "clearance.rigth"},
+      {"limits", json{{"max_acceleration", 0.3}}, "limits.units"},
+      {"catalogue", json{{"add", json::array({json{{"name", "x"}, {"mu_s_min", 0.5}, {"mu_s_max", 0.4}}})}},
+       "catalogue.add[0].mu_s_min"},
+      {"scale_to", json{{"pga", 0.3}}, "scale_to.units"},
+      {"base_plate", json{{"max_half_width", 0.05}}, "base_plate.max_half_width"},
+      {"options", json{{"polish", "newton"}}, "options.polish"},
+      {"colour", json("red"), "colour"},
+  };
+  for (const auto& c : cases) {
+    json spec = json::parse(kQuickSpec);
+    spec[c.patch_key] = c.value;
+    const fs::path p = dir.write("bad.json", spec.dump());
+    const CliRun r = recommend(q(p.string()) + " --out " + q((dir.path / "out.json").string()), dir.path);
+    EXPECT_EQ(r.code, 2) << c.path << ": " << r.err;
+    EXPECT_NE(r.err.find("error: " + c.path + ":"), std::string::npos) << "expected path " << c.path << " in: " << r.err;
+    EXPECT_FALSE(fs::exists(dir.path / "out.json")) << c.path;
+  }
+}
+
+TEST(RecommendCli, BuiltinCatalogueIsEmbeddedAndCanBeReplaced) {
+  const std::vector<PadMaterial> pads = cli::builtin_pad_catalogue();
+  ASSERT_GE(pads.size(), 10u);
+  for (const auto& p : pads) {
+    EXPECT_GT(p.mu_s_min, 0.0) << p.name;
+    EXPECT_LE(p.mu_s_min, p.mu_s_max) << p.name;
+    EXPECT_FALSE(p.source.empty()) << p.name;  // every entry says where it comes from
+  }
+  // The seed's Table 1 support 1 is in it with its measured range.
+  const auto it = std::find_if(pads.begin(), pads.end(), [](const PadMaterial& p) { return p.name == "seed_support_1"; });
+  ASSERT_NE(it, pads.end());
+  EXPECT_DOUBLE_EQ(it->mu_s_min, 0.30);
+
+  json spec = json::parse(kQuickSpec);
+  spec["catalogue"] = {{"replace", json::array({json{{"name", "mine"}, {"mu_s_min", 0.3}, {"mu_s_max", 0.31}}})}};
+  const cli::RecommendSpec s = cli::parse_recommend_spec(spec, ".");
+  ASSERT_EQ(s.problem.catalogue.size(), 1u);
+  EXPECT_EQ(s.problem.catalogue[0].name, "mine");
+  spec["catalogue"] = {{"add", json::array({json{{"name", "mine"}, {"mu_s_min", 0.3}, {"mu_s_max", 0.31}}})}};
+  EXPECT_EQ(cli::parse_recommend_spec(spec, ".").problem.catalogue.size(), pads.size() + 1);
+}
+
+TEST(RecommendCli, ScaleToSetsEveryMotionsPga) {
+  json spec = json::parse(kQuickSpec);
+  spec["scale_to"] = {{"pga", 0.25}, {"units", "g"}};
+  const cli::RecommendSpec s = cli::parse_recommend_spec(spec, ".");
+  for (const auto& m : s.problem.motions) {
+    double pga = 0.0;
+    for (double a : m.accel_h_mps2) pga = std::max(pga, std::abs(a));
+    EXPECT_NEAR(pga, 0.25 * kStandardGravity, 1e-12) << m.name;
+  }
+}
+
+TEST(RecommendCli, InfeasibleSpecSaysWhyAndWhatWouldOpenIt) {
+  RecTempDir dir;
+  json spec = json::parse(kQuickSpec);
+  spec["clearance"] = 0.001;
+  spec["motions"] = json::array({json{{"type", "harmonic"}, {"acceleration_amplitude", 0.5}, {"units", "g"},
+                                      {"frequency", 1.0}, {"duration", 4}}});
+  const fs::path p = dir.write("spec.json", spec.dump());
+  const fs::path out = dir.path / "result.json";
+  const CliRun r = recommend(q(p.string()) + " --out " + q(out.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;  // an empty window is an answer, not an error
+  EXPECT_TRUE(r.out.empty());
+  const json j = json::parse(read_text(out));
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_TRUE(j["mu_s_window"].is_null());
+  ASSERT_TRUE(j["reason"].is_string());
+  EXPECT_NE(j["reason"].get<std::string>().find("clearance"), std::string::npos);
+  EXPECT_GT(j["clearance_needed"].get<double>(), 0.001);
+  EXPECT_FALSE(j["remedies"].empty());
+  EXPECT_EQ(j["governing"]["upper"]["limit"], "uplift");
+}
+
+TEST(RecommendCli, DefaultExampleRunsWithNoFiles) {
+  RecTempDir dir;
+  const CliRun r = recommend(q((kSource / "examples/recommend_default.json").string()) + " --progress", dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["per_motion"].size(), 8u);  // the built-in set
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["sensitivity"].size(), 10u);
+}
+
+TEST(RecommendCli, ReportIsDrawnInHeadlessChromium) {
+  const fs::path chromium = "/usr/bin/chromium";
+  if (!fs::exists(chromium)) GTEST_SKIP() << "chromium is not installed";
+  RecTempDir dir;
+  json spec = json::parse(kQuickSpec);
+  spec["options"]["curve_points"] = 8;  // a light plot is enough to check the drawing
+  const fs::path p = dir.write("spec.json", spec.dump());
+  const fs::path report = dir.path / "report.html";
+  const CliRun r = recommend(q(p.string()) + " --out " + q((dir.path / "r.json").string()) + " --report " +
+                              q(report.string()),
+                          dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = read_text(report);
+  // Self-contained: nothing fetched (the SVG namespace URI is a name, not a fetch).
+  for (const char* fetch : {"src=", "href=", "<link", "<script", "url(http"}) {
+    EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+  }
+
+  const fs::path profile = dir.path / "profile";
+  const CliRun c = run_shell(q(chromium.string()) +
+                              " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                              " --disable-background-networking --disable-component-update --disable-sync"
+                              " --user-data-dir=" + q(profile.string()) + " --dump-dom " + q("file://" + report.string()),
+                          dir.path);
+  ASSERT_EQ(c.code, 0) << c.err;
+  const std::string& dom = c.out;
+  auto count = [&](const std::string& re) {
+    const std::regex rx(re);
+    return std::distance(std::sregex_iterator(dom.begin(), dom.end(), rx), std::sregex_iterator());
+  };
+  // Two friction plots and two time-history plots, each with its lines drawn.
+  EXPECT_GE(count("<svg[ >]"), 4);
+  // 2 motions x 2 friction plots + clearance line + 2 + 1 history lines.
+  EXPECT_GE(count("<polyline"), 8);
+  EXPECT_NE(dom.find("Use a pad with static friction"), std::string::npos);
+  EXPECT_NE(dom.find("feasible window"), std::string::npos);  // the shaded band's legend
+}
+
+}  // namespace
+}  // namespace plinth

@@ -1,0 +1,348 @@
+// `plinth sweep / merge / fragility`: the sweep driver in memory (spec validation, resume,
+// shards, thread-count independence, the Shenton map against theory) and the binary end to end.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "output.hpp"
+#include "plinth/objects/spec.hpp"
+#include "sweep_commands.hpp"
+#include "sweep_plots.hpp"
+#include "sweep_run.hpp"
+#include "sweep_spec.hpp"
+
+namespace plinth::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+const fs::path kSource = PLINTH_SOURCE_DIR;
+
+struct Scratch {
+  fs::path path;
+  Scratch() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path = fs::temp_directory_path() / ("plinth_sweep_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+struct ProcessResult {
+  int code = -1;
+  std::string out, err;
+};
+
+ProcessResult plinth_run(const std::string& args, const fs::path& dir) {
+  const std::string cmd = std::string("'") + PLINTH_BINARY + "' " + args + " > '" + (dir / "stdout").string() +
+                          "' 2> '" + (dir / "stderr").string() + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir / "stdout"), read(dir / "stderr")};
+}
+
+SweepSpec example_sweep() { return load_sweep_spec(kSource / "examples" / "sweep_mu_gamma.json"); }
+
+// ---- the map against Shenton's theory ---------------------------------------------------------
+
+TEST(SweepMap, ReproducesShentonsRegionsUnderUniformAcceleration) {
+  // A constant base acceleration A g for 0.05 s, mu_k = mu_s (Shenton's setting; both on one
+  // linked axis), three aspect ratios. Away from the boundaries (1e-3 in A or mu) the first
+  // mode must be Shenton's exactly; tests/solver/test_shenton.cpp checks the solver itself,
+  // this checks that the grid, the JSON paths and the map's columns carry it through.
+  const json spec = json::parse(R"({
+    "object": {"shape": "block", "width": 0.1, "height": 0.2, "mass": 1.0},
+    "surface": {"mu_s": 0.3, "mu_k": 0.3},
+    "motion": {"type": "inline", "dt": 0.05, "accel": [1.0, 1.0], "units": "g"},
+    "options": {"stop_at_first_uplift": true, "after_motion": 0},
+    "sweep": {"grid": [{"path": ["surface.mu_s", "surface.mu_k"], "from": 0.05, "to": 1.2, "steps": 24},
+                       {"path": "motion.scale", "from": 0.05, "to": 1.5, "steps": 30},
+                       {"path": "object.width", "values": [0.05, 0.1, 0.2]}],
+              "map": "shenton"}})");
+  const SweepSpec sweep = parse_sweep_spec(spec, ".");
+  ASSERT_EQ(sweep.points, 24u * 30u * 3u);
+  SweepRunOptions o;
+  o.progress = false;
+  const SweepTable table = run_sweep(sweep, o);
+  const auto header = split_csv_line(table.header);
+  auto col = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
+  const auto mu_c = col("surface.mu_s"), a_c = col("motion.pga_g"), mode_c = col("first_mode"), w_c = col("object.width");
+  int checked = 0;
+  std::set<std::string> modes;
+  for (const std::string& row : table.rows) {
+    const auto f = split_csv_line(row);
+    const double mu = std::stod(f[mu_c]), A = std::stod(f[a_c]), gamma = std::stod(f[w_c]) / 0.2;
+    const double edge = std::min({std::abs(A - mu), std::abs(A - gamma), std::abs(mu - gamma),
+                                  std::abs(A - shenton_rock_slide_rock_boundary(gamma, mu))});
+    if (edge < 1e-3) continue;
+    const std::string expected = mode_name(shenton_mode(gamma, mu, A));
+    ASSERT_EQ(f[mode_c], expected) << "gamma=" << gamma << " mu=" << mu << " A=" << A;
+    modes.insert(expected);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1800);
+  EXPECT_EQ(modes, (std::set<std::string>{"rest", "slide", "rock", "slide_rock"}));  // all four regions covered
+
+  Scratch dir;
+  const auto files = write_sweep_plots(sweep, table, dir.path);
+  ASSERT_EQ(files.size(), 3u);  // one Shenton plane per aspect ratio
+  const std::string svg = read(files.front());
+  EXPECT_THAT(svg, HasSubstr("<svg"));
+  EXPECT_THAT(svg, HasSubstr("eq. 3.2"));
+}
+
+TEST(SweepMap, SeedEnlargedRegionEdge) {
+  // Eq. 3.2's edge is A = gamma up to mu = gamma, where it meets A_sr (A_sr(gamma) = gamma).
+  EXPECT_NEAR(shenton_rock_slide_rock_boundary(0.5, 0.5), 0.5, 1e-15);
+  EXPECT_EQ(seed_enlarged_slide_rock_edge(0.5, 0.2), 0.5);
+  EXPECT_EQ(seed_enlarged_slide_rock_edge(0.5, 0.8), shenton_rock_slide_rock_boundary(0.5, 0.8));
+}
+
+// ---- driver ------------------------------------------------------------------------------
+
+TEST(SweepRun, FastOutputCellsEqualTheSummary) {
+  // output_cell skips summary_json for the common keys; both must give the same text.
+  const RigidBody body = make_body({0.2, 0.6, 10.0});
+  const GroundMotion m{"pulse", {0.0, 0.3, 0.6, 3.0}, {0.0, 4.0, 0.0, 0.0}, {}};
+  for (double mu : {0.1, 0.9}) {
+    SimulationOptions o;
+    o.after_motion_s = 1.0;
+    const SimulationResult r = simulate(body, Surface{mu, std::nullopt, std::nullopt}, m, o);
+    const nlohmann::ordered_json summary = summary_json(r, {});
+    for (const auto& item : summary.items()) {
+      std::vector<std::pair<std::string, nlohmann::ordered_json>> leaves;
+      if (item.value().is_object()) {
+        for (const auto& sub : item.value().items()) leaves.emplace_back(item.key() + "." + sub.key(), sub.value());
+      } else {
+        leaves.emplace_back(item.key(), item.value());
+      }
+      for (const auto& [key, v] : leaves) {
+        std::string expected;
+        if (v.is_boolean()) expected = v.get<bool>() ? "true" : "false";
+        else if (v.is_number_float()) expected = value_cell(json(v.get<double>()));
+        else if (v.is_number()) expected = v.dump();
+        else if (v.is_string()) expected = split_csv_line(value_cell(json(v.get<std::string>()))).front();
+        const std::string got = output_cell(key, r, {});
+        EXPECT_EQ(v.is_string() ? split_csv_line(got).front() : got, expected) << key << " mu " << mu;
+      }
+    }
+  }
+}
+
+TEST(SweepRun, TheTableDoesNotDependOnTheThreadCount) {
+  const SweepSpec sweep = example_sweep();
+  SweepRunOptions o;
+  o.progress = false;
+  o.threads = 1;
+  const std::string one = sweep_csv(run_sweep(sweep, o));
+  o.threads = 3;
+  EXPECT_EQ(sweep_csv(run_sweep(sweep, o)), one);
+  EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 2 + 24);
+}
+
+TEST(SweepRun, ResumeAfterAnInterruptionGivesTheSameTable) {
+  Scratch dir;
+  const SweepSpec sweep = example_sweep();
+  SweepRunOptions o;
+  o.progress = false;
+  o.threads = 2;
+  o.csv = dir.path / "rows.csv";
+  const SweepTable full = run_sweep(sweep, o);
+  const std::string reference = read(*o.csv);
+  ASSERT_EQ(reference, sweep_csv(full));
+  // An interrupted run: the file cut mid-line, rows in completion order (shuffled here).
+  auto lines = split_csv_line("");  // reuse as a vector<string>
+  lines.clear();
+  std::istringstream in(reference);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::string cut = lines[0] + "\n" + lines[1] + "\n";
+  for (std::size_t i = lines.size() - 1; i >= 2 && cut.size() < reference.size() / 2; --i) cut += lines[i] + "\n";
+  cut += lines[5].substr(0, lines[5].size() / 2);  // a row cut short by the interruption
+  write(*o.csv, cut);
+  o.resume = true;
+  const SweepTable resumed = run_sweep(sweep, o);
+  EXPECT_GT(resumed.computed, 0u);
+  EXPECT_LT(resumed.computed, 24u);
+  EXPECT_EQ(read(*o.csv), reference);
+  // Resuming a finished table computes nothing.
+  EXPECT_EQ(run_sweep(sweep, o).computed, 0u);
+  // Another spec's CSV is refused.
+  write(*o.csv, "# plinth sweep points=24 rows=24 spec=0000000000000000\n");
+  EXPECT_THROW(run_sweep(sweep, o), std::runtime_error);
+}
+
+TEST(SweepRun, ShardsMergeIntoTheSerialTable) {
+  const SweepSpec sweep = example_sweep();
+  SweepRunOptions o;
+  o.progress = false;
+  const std::string serial = sweep_csv(run_sweep(sweep, o));
+  std::vector<std::pair<std::string, std::string>> parts;
+  for (int i = 0; i < 3; ++i) {
+    o.shard = Shard{i, 3};
+    parts.emplace_back("shard" + std::to_string(i), sweep_csv(run_sweep(sweep, o)));
+    EXPECT_THAT(parts.back().second, HasSubstr("shard=" + std::to_string(i) + "/3"));
+  }
+  std::swap(parts[0], parts[2]);  // order of the files does not matter
+  EXPECT_EQ(merge_sweep_csv(parts), serial);
+  EXPECT_EQ(sweep_json(merge_sweep_csv(parts)), sweep_json(serial));
+  auto missing = parts;
+  missing.pop_back();
+  try {
+    merge_sweep_csv(missing);
+    ADD_FAILURE() << "a missing shard must fail";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("rows are missing"));
+  }
+  auto twice = parts;
+  twice.push_back(parts[1]);
+  EXPECT_THROW(merge_sweep_csv(twice), std::runtime_error);
+}
+
+TEST(SweepSpecs, InvalidPathsAndEmptyRangesFailWithTheirName) {
+  json base = json::parse(read(kSource / "examples" / "sweep_mu_gamma.json"));
+  base["sweep"].erase("plots");  // they name the example's axes
+  auto error_of = [&](const json& grid) {
+    json spec = base;
+    spec["sweep"]["grid"] = grid;
+    try {
+      parse_sweep_spec(spec, kSource / "examples");
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error_of({{"surface.mu", {{"values", {0.1}}}}}), HasSubstr("surface.mu: unknown key"));
+  EXPECT_THAT(error_of({{"surface.mu_s.x", {{"values", {0.1}}}}}), HasSubstr("surface.mu_s is a value"));
+  EXPECT_THAT(error_of({{"objekt.width", {{"values", {0.1}}}}}), HasSubstr("objekt"));
+  EXPECT_THAT(error_of({{"motions[2].scale", {{"values", {0.1}}}}}), HasSubstr("motions"));
+  EXPECT_THAT(error_of({{"surface..mu_s", {{"values", {0.1}}}}}), HasSubstr("not a field path"));
+  EXPECT_THAT(error_of({{"surface.mu_s", {{"from", 0.1}, {"to", 0.5}, {"steps", 0}}}}),
+              HasSubstr("sweep.grid.surface.mu_s.steps"));
+  EXPECT_THAT(error_of({{"surface.mu_s", {{"values", json::array()}}}}), HasSubstr("empty range"));
+  EXPECT_THAT(error_of({{"surface.mu_s", json::array()}}), HasSubstr("sweep.grid.surface.mu_s: is an empty range"));
+  // A value that is invalid at one point names the point.
+  EXPECT_THAT(error_of({{"surface.mu_s", {{"values", {0.3, -1.0}}}}}), HasSubstr("point 1 (surface.mu_s=-1)"));
+  json bad_output = base;
+  bad_output["sweep"]["outputs"] = {"max_theta"};
+  EXPECT_THROW(parse_sweep_spec(bad_output, "."), SpecError);
+  bad_output["sweep"]["outputs"] = {"time_in_mode"};
+  EXPECT_THROW(parse_sweep_spec(bad_output, "."), SpecError);
+}
+
+// ---- the binary ----------------------------------------------------------------------------
+
+TEST(SweepBinary, SweepShardMergeResumeAndJson) {
+  Scratch dir;
+  const std::string spec = "'" + (kSource / "examples" / "sweep_mu_gamma.json").string() + "'";
+  const fs::path d = dir.path;
+  ProcessResult r = plinth_run("sweep " + spec + " --out-csv " + (d / "s.csv").string() + " --out-json " +
+                         (d / "s.json").string() + " --plots " + (d / "plots").string() + " --threads 2",
+                     d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
+  EXPECT_TRUE(fs::exists(d / "plots" / "rocking_vs_mu.svg"));
+  const json j = json::parse(read(d / "s.json"));
+  ASSERT_EQ(j["rows"].size(), 24u);
+  EXPECT_EQ(j["rows"][0]["point"], 0);
+  EXPECT_TRUE(j["rows"][0]["outputs"]["overturned"].is_boolean());
+  for (int i = 0; i < 2; ++i) {
+    r = plinth_run("sweep " + spec + " --shard " + std::to_string(i) + "/2 --out-csv " +
+                       (d / ("p" + std::to_string(i) + ".csv")).string(),
+                   d);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  r = plinth_run("merge " + (d / "p1.csv").string() + " " + (d / "p0.csv").string() + " --out " + (d / "m.csv").string() +
+                     " --out-json " + (d / "m.json").string(),
+                 d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read(d / "m.csv"), read(d / "s.csv"));
+  EXPECT_EQ(read(d / "m.json"), read(d / "s.json"));
+  r = plinth_run("merge " + (d / "p1.csv").string() + " --out " + (d / "x.csv").string(), d);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("missing"));
+  // Resume: cut the finished CSV in the middle of a line and continue.
+  const std::string full = read(d / "s.csv");
+  write(d / "s.csv", full.substr(0, full.size() * 2 / 3));
+  r = plinth_run("sweep " + spec + " --resume --out-csv " + (d / "s.csv").string(), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read(d / "s.csv"), full);
+  // JSON to stdout when no file is asked for.
+  r = plinth_run("sweep " + spec + " --threads 1", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, read(d / "s.json"));
+}
+
+TEST(SweepBinary, ShentonMapExampleWritesItsPlane) {
+  Scratch dir;
+  const ProcessResult r = plinth_run("sweep '" + (kSource / "examples" / "map_shenton.json").string() + "' --out-csv " +
+                                         (dir.path / "map.csv").string() + " --plots " + (dir.path / "plots").string(),
+                                     dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir.path / "plots" / "shenton_gamma_0.5.svg"));
+  const std::string csv = read(dir.path / "map.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2 + 60 * 60);
+}
+
+TEST(SweepBinary, InvalidSweepFailsBeforeAnyWork) {
+  Scratch dir;
+  json spec = json::parse(read(kSource / "examples" / "sweep_mu_gamma.json"));
+  spec["sweep"].erase("plots");
+  spec["sweep"]["grid"] = {{"surface.mu_s", {{"values", {0.1, 0.2}}}}, {"object.widht", {{"values", {0.1}}}}};
+  write(dir.path / "bad.json", spec.dump());
+  ProcessResult r = plinth_run("sweep " + (dir.path / "bad.json").string() + " --out-csv " + (dir.path / "o.csv").string(), dir.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("object.widht"));
+  EXPECT_FALSE(fs::exists(dir.path / "o.csv"));  // nothing written, nothing run
+  r = plinth_run("sweep " + (kSource / "examples" / "sweep_mu_gamma.json").string() + " --shard 2/2", dir.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--shard"));
+}
+
+TEST(SweepBinary, FragilityOfTheDefaultSet) {
+  Scratch dir;
+  const fs::path d = dir.path;
+  const ProcessResult r = plinth_run("fragility '" + (kSource / "examples" / "fragility_default.json").string() + "' --out-csv " +
+                               (d / "f.csv").string() + " --out-json " + (d / "f.json").string() + " --plots " +
+                               (d / "plots").string(),
+                           d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(read(d / "f.json"));
+  ASSERT_EQ(j["levels"].size(), 8u);
+  ASSERT_EQ(j["records"].size(), 8u);
+  ASSERT_EQ(j["limit_states"].size(), 4u);
+  const auto& uplift = j["limit_states"][0]["fraction"];
+  const auto& overturn = j["limit_states"][2]["fraction"];
+  for (std::size_t l = 0; l < 8; ++l) {
+    EXPECT_GE(uplift[l].get<double>(), overturn[l].get<double>());  // overturning needs uplift
+  }
+  // Below the uplift acceleration g b/h = 0.33 g nothing can rock.
+  EXPECT_EQ(uplift[0].get<double>(), 0.0);
+  EXPECT_EQ(uplift[2].get<double>(), 0.0);
+  EXPECT_EQ(j["runs"].size(), 64u);
+  EXPECT_TRUE(fs::exists(d / "plots" / "fragility.svg"));
+  const std::string csv = read(d / "f.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
+}
+
+}  // namespace
+}  // namespace plinth::cli
