@@ -11,45 +11,10 @@ namespace plinth::cli {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-std::string mode_name(Mode m) {
-  switch (m) {
-    case Mode::Rest: return "rest";
-    case Mode::Slide: return "slide";
-    case Mode::Rock: return "rock";
-    case Mode::SlideRock: return "slide_rock";
-    case Mode::Flight: return "flight";
-  }
-  return "unknown";
-}
-
-std::string event_name(EventKind k) {
-  switch (k) {
-    case EventKind::Slip: return "slip";
-    case EventKind::Stick: return "stick";
-    case EventKind::Reverse: return "reverse";
-    case EventKind::Uplift: return "uplift";
-    case EventKind::Impact: return "impact";
-    case EventKind::Landing: return "landing";
-    case EventKind::Liftoff: return "liftoff";
-    case EventKind::PivotSlip: return "pivot_slip";
-    case EventKind::PivotStick: return "pivot_stick";
-    case EventKind::Overturn: return "overturn";
-    case EventKind::ZenoRest: return "zeno_rest";
-    case EventKind::EndOfMotion: return "end_of_motion";
-  }
-  return "unknown";
-}
-
-std::string termination_name(Termination t) {
-  switch (t) {
-    case Termination::EndOfMotion: return "end_of_motion";
-    case Termination::Overturned: return "overturned";
-    case Termination::FirstUplift: return "first_uplift";
-    case Termination::EventCapReached: return "event_cap_reached";
-    case Termination::NumericalFailure: return "numerical_failure";
-  }
-  return "unknown";
-}
+// The solver's own names (already snake_case) are the JSON vocabulary.
+std::string mode_name(Mode m) { return to_string(m); }
+std::string event_name(EventKind k) { return to_string(k); }
+std::string termination_name(Termination t) { return to_string(t); }
 
 namespace {
 
