@@ -117,7 +117,7 @@ class Simulation {
  public:
   Simulation(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
              const SimulationOptions& options)
-      : model_(make_model(body, surface, options)), body_(body), motion_(motion), opt_(options) {
+      : model_(make_model(body, surface, options)), motion_(motion), opt_(options) {
     t_ = motion.start_time();
     t_record_end_ = motion.end_time();
     t_final_ = t_record_end_ + options.after_motion_s;
@@ -134,7 +134,6 @@ class Simulation {
  private:
   // --- state ---------------------------------------------------------------------------
   Model model_;
-  const RigidBody& body_;
   const GroundMotion& motion_;
   const SimulationOptions& opt_;
   SimulationResult res_;

@@ -2,9 +2,9 @@
 // (random_scenes.hpp): every run ends cleanly with finite results, its energy report closes,
 // mirroring the ground motion mirrors the response, and the mass does not change the motion.
 // A failure tallies the kinds of failure and prints the first scenes as the code that rebuilds
-// them. Scenes the solver failed are pinned one by one at the end of the file (SolverFindings:
-// failing now; PropertyRegressions: fixed since). Runs are bounded in time by a watchdog, so a
-// hang is reported as a failure of its scene instead of stalling the test binary.
+// them. Scenes the solver failed are pinned one by one at the end of the file
+// (PropertyRegressions once fixed, SolverFindings while open). Runs are bounded in time by a
+// watchdog, so a hang is reported as a failure of its scene instead of stalling the binary.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,10 +26,10 @@ using testing::Scene;
 
 constexpr std::uint64_t kSeed = 0x706c696e7468;  // "plinth"
 
-// Scene counts. A scene costs ~20 us median and ~1 ms on average in Release (long rocking
-// sequences with e = 1 take ~0.1 s, a run to the event cap ~0.3 s), so the file runs in a few
-// seconds to ~25 s while scenes reach the cap; under ASan+UBSan (10-20x slower) a tenth of
-// the scenes keep each test to seconds too.
+// Scene counts. A scene costs ~20 us median and ~2 ms on average in Release, watchdog thread
+// included (long rocking sequences with e = 1 take ~0.1 s; a run to the event cap, when a solver
+// bug causes one, ~0.3 s), so the file runs in ~12 s; under ASan+UBSan (10-20x slower) a fifth
+// of the scenes keep each test to seconds.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;
 #elif defined(__has_feature)
@@ -41,7 +41,7 @@ constexpr bool kSanitized = false;
 #else
 constexpr bool kSanitized = false;
 #endif
-constexpr int kCountDivisor = kSanitized ? 10 : 1;
+constexpr int kCountDivisor = kSanitized ? 5 : 1;
 constexpr int kScenes = 3000 / kCountDivisor;
 constexpr int kMirrorScenes = 1500 / kCountDivisor;
 constexpr int kMassScenes = 1000 / kCountDivisor;
@@ -289,8 +289,8 @@ TEST(RandomScenes, MassChangesNoKinematicsAndScalesTheEnergies) {
 // Scenes on which the solver failed a property above, pinned one per kind of failure so that each
 // can be run and debugged alone (a failed random scene's description is the code that rebuilds
 // it; scene numbers are those of RandomScenes.FiniteCleanlyTerminatedAndEnergyBalanced). They
-// state the same properties as the random tests. SolverFindings fail until the solver is fixed;
-// PropertyRegressions failed on an earlier solver and pass now.
+// state the same properties as the random tests. Each failed on an earlier solver during this
+// work and passes now (PropertyRegressions); a scene that fails today goes in SolverFindings.
 
 Scene pinned(RigidBody body, Surface surface, GroundMotion motion, const char* what) {
   Scene s;
@@ -318,13 +318,13 @@ using testing::with_vertical;
 // An off-centre body: I_O about the right corner (b_r = 0.2 m) exceeds I_O about the left one.
 const RigidBody kOffCentre{0.1, 0.2, 0.5, 10.0, 10.0 * 0.1 * 0.1, 1.0};
 
-TEST(SolverFindings, ZenoTailIsNotSummedWhenAGivenRestitutionIsOne) {
-  // A given e = 1 is now capped per impact at the energy-conserving ratio, so rocking of an
-  // off-centre body decays (by e_LR^2 each cycle) and its impacts accumulate in finite time. The
-  // Zeno tail is only summed when both ratios are below 1, so the run grinds through impacts of
-  // vanishing size and stops at the event cap (199999 impacts by t = 12.9 s, 1e-16 J left)
-  // instead of resting at the accumulation time. 31 of the random scenes (off-centre bodies,
-  // e = 1 given) end at the event cap this way, scene 230 already at t = 0.41 s of shaking.
+TEST(PropertyRegressions, ZenoTailWithAGivenRestitutionOfOne) {
+  // Once a given e = 1 was capped per impact at the energy-conserving ratio, rocking of an
+  // off-centre body decayed (by e_LR^2 each cycle) and its impacts accumulated in finite time, but
+  // the Zeno tail was only summed when both ratios were below 1: the run ground through impacts
+  // of vanishing size to the event cap (199999 impacts by t = 12.9 s, 1e-16 J left) instead of
+  // resting at the accumulation time. 31 random scenes (off-centre bodies, e = 1 given) ended at
+  // the event cap so, scene 230 already at t = 0.41 s of shaking.
   SimulationOptions o;
   o.initial.theta = -0.5 * corner_alpha(kOffCentre, Corner::Left);
   o.after_motion_s = 0.0;
@@ -342,9 +342,9 @@ TEST(SolverFindings, ZenoTailIsNotSummedWhenAGivenRestitutionIsOne) {
       "scene 230: off-centre body, mu_s 1.41, e 1, Kanai-Tajimi 2.2 g"));
 }
 
-TEST(SolverFindings, NoProgressAtOneInstantWithAGivenRestitutionOfOne) {
-  // Scene 657: NumericalFailure "no progress: more than 1000 mode changes at one instant" (6 of
-  // the random scenes, all off-centre bodies with e = 1 given).
+TEST(PropertyRegressions, NoProgressAtOneInstantWithAGivenRestitutionOfOne) {
+  // Scene 657 ended in NumericalFailure "no progress: more than 1000 mode changes at one instant"
+  // (6 of the random scenes, all off-centre bodies with e = 1 given, after the e cap).
   expect_properties_hold(pinned(
       RigidBody{0.030439297220795376, 0.024208781092655059, 0.12739736565815316, 17.86254787963988,
                 0.047304907402313676, 0.2954306261581382},

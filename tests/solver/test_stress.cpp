@@ -288,8 +288,7 @@ TEST(StressSampleStep, FromATenthOfAMillisecondToFiftyMilliseconds) {
     const double w = 2 * std::numbers::pi * f;
     return testing::sampled([&](double t) { return A * std::sin(w * t); }, 4.0, dt);
   };
-  // mu_k = 0.88 mu_s (the default): mu_k = mu_s chatters at slip onsets, see
-  // SolverFindings.StickSlipChatterWhenMuKEqualsMuS in test_properties.cpp.
+  // mu_k = 0.88 mu_s, the default (mu_k = mu_s at every dt: PropertyRegressions.StickSlipAtMuKEqualsMuS).
   const Surface slide_pad{0.3, std::nullopt, std::nullopt}, rock_pad{0.8, std::nullopt, std::nullopt};
   const SimulationResult slide_ref = simulate(squat, slide_pad, motion(0.5 * kG, 1.0, 1e-4));
   const SimulationResult rock_ref = simulate(slender, rock_pad, motion(0.3 * kG, 2.0, 1e-4));
