@@ -858,8 +858,10 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
       dy[4] = -y[5] * y[1];
       dy[5] = y[4] * y[1];
       dy[6] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
-      dy[7] = model_.mu_k * std::max(0.0, d.contact_force.y) * std::abs(y[3]);
-      dy[8] = std::abs(y[3]);
+      // sigma x' rather than |x'|: equal while the mode holds, and smooth through the stick
+      // event, so the dense output is exact where a step is cut there.
+      dy[7] = model_.mu_k * std::max(0.0, d.contact_force.y) * sigma_ * y[3];
+      dy[8] = sigma_ * y[3];
       return std::isfinite(dy[1]) && std::isfinite(dy[3]);
     }
     case Mode::Flight:

@@ -378,15 +378,15 @@ TEST(StressFriction, ExactlyAtTheRockingThreshold) {
     const SimulationResult r = simulate(body, s, m);
     EXPECT_TRUE(clean(r)) << "seed " << seed << ": " << r.message;
     EXPECT_TRUE(finite_summary(r));
-    if (seed == 3) continue;  // its energy balance is an open finding, pinned below
     EXPECT_LE(std::abs(r.energy.balance_error_j), testing::energy_tolerance(body, m, r, 1e-8)) << "seed " << seed;
   }
 }
 
-TEST(SolverFindings, DISABLED_EnergyBalanceAtTheDoubleThreshold) {
-  // Open: at mu_s = mu_k = b/h under Kanai-Tajimi seed 3 the balance error is 1.6e-5 J against a
-  // tolerance of 8.1e-6 J; it shrinks only slowly with rtol (as in some real-record slide-rock
-  // runs with Zeno rests), which points at an event-related term. Enable when fixed.
+TEST(PropertyRegressions, EnergyBalanceAtTheDoubleThreshold) {
+  // At mu_s = mu_k = b/h under Kanai-Tajimi seed 3 the balance error was 1.6e-5 J (tolerance
+  // 8.1e-6 J) at any rtol: slide-rock integrated friction as mu_k N |x'|, whose kink at the stick
+  // event sat inside the step that the event cut, so the dense output of the friction was wrong
+  // there. It is integrated as mu_k N sigma x' now (smooth, equal while the mode holds).
   const RigidBody body = block(0.2, 0.5, 10.0);
   const double mu = 0.2 / 0.5;
   const GroundMotion m = testing::kanai_tajimi_motion(15.6, 0.6, 0.6 * kG, 8.0, 0.005, 3);
