@@ -3,6 +3,9 @@
 // rectangular pulse).
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -74,13 +77,17 @@ TEST(SweepPool, ResultsDoNotDependOnTheThreadCount) {
 
 TEST(SweepPool, FirstExceptionStopsAndIsRethrown) {
   std::atomic<int> ran{0};
+  // Each task takes 0.1 ms, so the 10000 would take 0.5 s per thread: once task 10 throws, the
+  // pool must stop well before (trivial tasks let the other thread finish them all first, as
+  // happened under ASan).
   EXPECT_THROW(parallel_for(10000, ParallelOptions{2},
                             [&](std::size_t i) {
                               ++ran;
                               if (i == 10) throw std::runtime_error("boom");
+                              std::this_thread::sleep_for(std::chrono::microseconds(100));
                             }),
                std::runtime_error);
-  EXPECT_LT(ran.load(), 10000);  // stopped handing out tasks
+  EXPECT_LT(ran.load(), 5000);  // stopped handing out tasks
 }
 
 // ---- MLE ---------------------------------------------------------------------------------
