@@ -20,4 +20,4 @@ ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow
 scripts/fuzz.sh
 scripts/test-mpi.sh
-echo "test.sh: all tests passed (Release and ASan+UBSan)"
+echo "test.sh: all tests passed (Release, ASan+UBSan, fuzzers, 2-rank MPI sweep)"
