@@ -18,14 +18,6 @@ using namespace plinth::json_fields;
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
-std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
 int whole_or(const json& j, const std::string& key, const std::string& path, int fallback, int lo, int hi) {
   if (!j.contains(key)) return fallback;
   const double x = get_number(j, key, path);

@@ -17,14 +17,6 @@ using namespace plinth::json_fields;
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
-std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
 double units_factor(const json& j, const std::string& path, const std::string& for_key) {
   if (!j.contains("units")) {
     throw SpecError(join(path, "units"), "is required with \"" + for_key + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");

@@ -15,12 +15,6 @@ using namespace plinth::json_fields;
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
 double non_negative_or(const json& j, const std::string& key, const std::string& path, double fallback) {
   const double x = get_number_or(j, key, path, fallback);
   if (x < 0.0) throw SpecError(join(path, key), "must be zero or positive, got " + num(x));

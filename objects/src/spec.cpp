@@ -18,6 +18,14 @@ using nlohmann::json;
 
 namespace json_fields {
 
+std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+std::string num(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
 std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
@@ -110,14 +118,6 @@ std::string get_string(const json& j, const std::string& key, const std::string&
 namespace {
 
 using namespace json_fields;
-
-std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
-std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 // Optional positive number: absent -> nullopt.
 std::optional<double> opt_positive(const json& j, const std::string& key, const std::string& path) {

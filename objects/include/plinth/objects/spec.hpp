@@ -58,6 +58,8 @@ bool get_bool_or(const nlohmann::json& j, const std::string& key, const std::str
                  bool fallback);
 std::string get_string(const nlohmann::json& j, const std::string& key, const std::string& path);
 std::string join(const std::string& path, const std::string& key);  // "a" + "b" -> "a.b"
+std::string index_path(const std::string& path, std::size_t i);      // "a", 2 -> "a[2]"
+std::string num(double x);  // a number as error messages print it (ostream default format)
 }  // namespace json_fields
 
 }  // namespace plinth
