@@ -73,6 +73,8 @@ ordered_json summary_json(const SimulationResult& r, const std::vector<BodyPoint
   j["overturned"] = r.overturned;
   j["overturn_time"] = r.overturned ? number_or_null(r.overturn_time_s) : ordered_json(nullptr);
   j["max_abs_slide"] = number_or_null(r.max_abs_slide);
+  j["max_slide_right"] = number_or_null(r.max_slide_right);
+  j["max_slide_left"] = number_or_null(r.max_slide_left);
   j["residual_slide"] = number_or_null(r.residual_slide);
   j["slide_path"] = number_or_null(r.slide_path);
   j["impacts"] = r.impacts;

@@ -189,6 +189,7 @@ class Simulation {
   void emit_outputs_until(double t_end, bool inclusive, const auto& state_at);
   void write_row(double t, const Kinematics& k, const Forcing& f);
   double slide_x() const;
+  void observe_slide(double x);
 
   // --- modes ---------------------------------------------------------------------------
   void start();
@@ -253,6 +254,12 @@ State Simulation::current_state() const {
 
 double Simulation::slide_x() const { return current_state().x; }
 
+void Simulation::observe_slide(double x) {
+  res_.max_slide_right = std::max(res_.max_slide_right, x);
+  res_.max_slide_left = std::max(res_.max_slide_left, -x);
+  res_.max_abs_slide = std::max(res_.max_slide_right, res_.max_slide_left);
+}
+
 Kinematics Simulation::kinematics(const Forcing& f) const {
   Kinematics k;
   const Vec2 load{f.a_h, f.g_eff(model_)};
@@ -313,7 +320,7 @@ void Simulation::observe(const Kinematics& k, const Forcing& f) {
   res_.max_abs_theta = std::max(res_.max_abs_theta, abs_theta);
   const Corner c = k.theta >= 0 ? Corner::Right : Corner::Left;
   res_.max_theta_over_alpha = std::max(res_.max_theta_over_alpha, abs_theta / model_.alpha[index(c)]);
-  res_.max_abs_slide = std::max(res_.max_abs_slide, std::abs(slide_x()));
+  observe_slide(slide_x());
   res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, std::abs(k.G_acc.x + f.a_h));
   for (std::size_t i = 0; i < opt_.points.size(); ++i) {
     // Body point relative to the CG; absolute acceleration = G'' + theta'' dRot r - theta'^2 Rot r + a_base
@@ -789,7 +796,7 @@ void Simulation::advance_slide(const Segment& s) {
   xd_ = tau == tau_stick ? 0.0 : v1;
   const Forcing f1 = s.at(t_);
   // Translation only: every point of the body has the absolute acceleration -sigma mu_k g_eff.
-  res_.max_abs_slide = std::max(res_.max_abs_slide, std::abs(x_));
+  observe_slide(x_);
   const double peak = model_.mu_k * std::max(f0.g_eff(model_), f1.g_eff(model_));
   res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, peak);
   for (double& p : res_.peak_point_acceleration_mps2) p = std::max(p, peak);

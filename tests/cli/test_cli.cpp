@@ -79,7 +79,7 @@ RunResult plinth(const std::string& args) {
 
 const std::vector<std::string> kSummaryKeys{
     "max_abs_theta",  "max_theta_over_alpha", "overturned",      "overturn_time",     "max_abs_slide",
-    "residual_slide", "slide_path",           "impacts",         "time_in_mode",      "first_mode",
+    "max_slide_right", "max_slide_left", "residual_slide", "slide_path",           "impacts",         "time_in_mode",      "first_mode",
     "first_slip_time", "first_uplift_time",   "peak_abs_acceleration", "peak_point_acceleration", "energy",
     "tolerances",     "termination",          "message",         "end_time"};
 

@@ -28,6 +28,12 @@ TEST(Newmark, RectangularPulseDisplacement) {
     // 1e-8: the 1e-9 s ramp adds A 1e-9 / 2 to the velocity, ~4e-9 of d after deceleration.
     EXPECT_NEAR(r.residual_slide, -d, 1e-8 * d) << "mu = " << mu;  // base pushed +x, block lags
     EXPECT_NEAR(r.max_abs_slide, d, 1e-8 * d);
+    // It only ever moves left (x < 0): the left excursion is the slide, the right one zero.
+    EXPECT_NEAR(r.max_slide_left, d, 1e-8 * d);
+    EXPECT_EQ(r.max_slide_right, 0.0);
+    const SimulationResult mirrored = simulate(kSquat, testing::surface(mu, mu), rectangular_pulse(-A, td, 3.0));
+    EXPECT_NEAR(mirrored.max_slide_right, d, 1e-8 * d);
+    EXPECT_EQ(mirrored.max_slide_left, 0.0);
     EXPECT_NEAR(r.slide_path, d, 1e-8 * d);
     EXPECT_NEAR(r.first_slip_time_s, 0.0, 0.0);
     EXPECT_NEAR(r.time_in_mode.slide, td * A / (mu * kG), 1e-8);

@@ -143,6 +143,9 @@ struct SimulationResult {
   bool overturned = false;
   double overturn_time_s = NAN;
   double max_abs_slide = 0.0;
+  // The largest excursions of x to the right (x > 0) and to the left (-x), both >= 0, m:
+  // for a clearance that differs by direction. max_abs_slide = the larger of the two.
+  double max_slide_right = 0.0, max_slide_left = 0.0;
   double residual_slide = 0.0;  // x at the end
   double slide_path = 0.0;      // total distance slid (integral of |x_dot|)
   int impacts = 0;
