@@ -13,3 +13,5 @@ target_include_directories(plinth_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(plinth_objects
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE plinth_warnings)
+# Only the `#pragma omp simd` loop of motion validation: no OpenMP runtime is linked.
+target_compile_options(plinth_objects PRIVATE -fopenmp-simd)

@@ -6,3 +6,5 @@ add_library(plinth::solver ALIAS plinth_solver)
 target_include_directories(plinth_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(plinth_solver PUBLIC plinth::objects PRIVATE plinth_warnings)
+# Only the `#pragma omp simd` loops (the rest fast path): no OpenMP runtime is linked.
+target_compile_options(plinth_solver PRIVATE -fopenmp-simd)

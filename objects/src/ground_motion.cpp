@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,25 @@ void check_finite(const GroundMotion& m, const std::vector<double>& v, const cha
       throw std::invalid_argument(prefix(m) + field + "[" + std::to_string(i) + "] = " + num(v[i]) +
                                   " is not finite; every sample must be a finite number");
   }
+}
+
+// Every sample finite and the times strictly increasing, in one branch-free pass that
+// vectorises: every simulate() validates its motion, and this keeps that well under the cost
+// of the rest fast path. The detailed checks that name the bad sample run only when it fails.
+bool samples_valid(const GroundMotion& m) {
+  const std::size_t n = m.time_s.size();
+  const double* t = m.time_s.data();
+  const double* ah = m.accel_h_mps2.data();
+  const double* av = m.accel_v_mps2.empty() ? ah : m.accel_v_mps2.data();
+  // x - x is 0 for a finite x and NaN otherwise, so `probe` stays 0 only if all are finite.
+  double min_step = std::numeric_limits<double>::infinity();
+  double probe = (t[0] - t[0]) + (ah[0] - ah[0]) + (av[0] - av[0]);
+#pragma omp simd reduction(min : min_step) reduction(+ : probe)
+  for (std::size_t i = 1; i < n; ++i) {
+    min_step = std::min(min_step, t[i] - t[i - 1]);
+    probe += (t[i] - t[i]) + (ah[i] - ah[i]) + (av[i] - av[i]);
+  }
+  return min_step > 0.0 && probe == 0.0;
 }
 
 // Piecewise-linear interpolation on a validated grid; zero outside [t_0, t_n-1]. The negated
@@ -53,6 +73,7 @@ void validate(const GroundMotion& m) {
     throw std::invalid_argument(prefix(m) + "accel_v_mps2 has " + std::to_string(m.accel_v_mps2.size()) +
                                 " samples but time_s has " + std::to_string(n) +
                                 "; give the same number, or none for no vertical motion");
+  if (samples_valid(m)) return;
   check_finite(m, m.time_s, "time_s");
   check_finite(m, m.accel_h_mps2, "accel_h_mps2");
   check_finite(m, m.accel_v_mps2, "accel_v_mps2");

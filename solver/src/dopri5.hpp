@@ -28,6 +28,10 @@ struct DenseStep {
     for (int i = 0; i < n; ++i)
       y[i] = r1[i] + s * (r2[i] + s1 * (r3[i] + s * (r4[i] + s1 * r5[i])));
   }
+  // An upper bound of |y_i| on the whole step: with s, 1 - s in [0, 1] and s (1 - s) <= 1/4.
+  double bound(int i) const {
+    return std::abs(r1[i]) + std::abs(r2[i]) + 0.25 * (std::abs(r3[i]) + std::abs(r4[i]) + std::abs(r5[i]));
+  }
   double eval_component(double t, int i) const {
     const double s = h > 0.0 ? (t - t0) / h : 0.0;
     const double s1 = 1.0 - s;
@@ -39,12 +43,15 @@ struct StepperStats {
   int accepted = 0, rejected = 0, rhs = 0;
 };
 
-// One adaptive step attempt loop from (t, y, dydt) with proposed size h (<= h_max).
+// One adaptive step attempt loop from (t, y, dydt) with proposed size h (<= h_max), for a
+// state of n components of which the first `controlled` are error-controlled (compile-time
+// sizes, so that the stage loops unroll).
 // On return: `out` holds the dense step, y/dydt the new state (FSAL), h the proposed next size.
 // Returns false when the step size underflows or the RHS fails.
-template <class Rhs>
-bool dopri5_step(Rhs& rhs, int n, int controlled, double rtol, double atol, double& t, StateVec& y,
-                 StateVec& dydt, double& h, double h_max, DenseStep& out, StepperStats& stats) {
+template <int n, int controlled, class Rhs>
+bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, StateVec& dydt, double& h,
+                 double h_max, DenseStep& out, StepperStats& stats) {
+  static_assert(0 < controlled && controlled <= n && n <= kMaxState);
   constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
   constexpr double a21 = 1.0 / 5;
   constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
@@ -95,7 +102,10 @@ bool dopri5_step(Rhs& rhs, int n, int controlled, double rtol, double atol, doub
     }
     if (!std::isfinite(err)) err = 1e10;
     // Elementary controller with safety 0.9 and factor limits [0.2, 5] (Hairer's defaults).
-    const double factor = std::clamp(0.9 * std::pow(std::max(err, 1e-10), -0.2), 0.2, 5.0);
+    // Below (0.9 / 5)^5 the factor is clamped at 5 anyway: no pow (steps cut at the samples
+    // are often far more accurate than asked).
+    constexpr double kErrAtMaxGrowth = 0.18 * 0.18 * 0.18 * 0.18 * 0.18;
+    const double factor = err <= kErrAtMaxGrowth ? 5.0 : std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0);
     if (err <= 1.0) {
       out.t0 = t;
       out.h = h;

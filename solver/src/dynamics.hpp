@@ -116,6 +116,33 @@ inline PivotDynamics rock_dynamics(const Model& model, Corner pivot, double thet
                                    const Forcing& f) {
   return rock_dynamics(model, pivot, Angle::of(theta), theta_dot, f);
 }
+// Linearised rocking (K2) about `pivot` with no vertical motion, in closed form on an interval
+// where a_h = a0 + a1 (t - t0):  theta'' - p^2 theta = -p^2 theta_p(t) with
+// theta_p = s_c alpha_c + a_h(t) / g (linear in t, so also the particular solution), hence
+//   theta(t) = theta_p(t) + A e^{p tau} + B e^{-p tau},  tau = t - t0,  p^2 = m R_c g / I_O,c
+// (docs/physics.md eq. K3). Exact; the only error left is round-off.
+struct LinearRocking {
+  double t0 = 0.0, p = 0.0;
+  double q0 = 0.0, q1 = 0.0;  // theta_p = q0 + q1 tau
+  double A = 0.0, B = 0.0;
+  LinearRocking() = default;
+  LinearRocking(const Model& model, Corner pivot, double t_start, double a0, double a1, double theta,
+                double theta_dot)
+      : t0(t_start), p(std::sqrt(model.m * model.radius[index(pivot)] * model.g / model.inertia_corner[index(pivot)])) {
+    q0 = side(pivot) * model.alpha[index(pivot)] + a0 / model.g;
+    q1 = a1 / model.g;
+    const double c1 = theta - q0, c2 = (theta_dot - q1) / p;  // cosh and sinh coefficients
+    A = 0.5 * (c1 + c2);
+    B = 0.5 * (c1 - c2);
+  }
+  void eval(double t, double& theta, double& theta_dot) const {
+    const double tau = t - t0;
+    const double ep = std::exp(p * tau), em = 1.0 / ep;
+    theta = q0 + q1 * tau + A * ep + B * em;
+    theta_dot = q1 + p * (A * ep - B * em);
+  }
+};
+
 // Rotation with the pivot slipping in direction sigma under kinetic friction.
 // Returns false (Painlevé-type inconsistency) when the effective inertia is not positive.
 bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, const Angle& theta, double theta_dot,

@@ -103,6 +103,13 @@ struct Quadrature {
   double work_in = 0.0, friction = 0.0, path = 0.0;
 };
 
+// Integrated states: rock [theta, theta', cos, sin | work]; slide-rock [theta, theta', x, x',
+// cos, sin | work, friction, path]; flight [X, Y, theta, X', Y', theta' | work, 0, 0]. The
+// components after the controlled ones are quadratures.
+constexpr int kRockStates = 5, kRockControlled = 4;
+constexpr int kStates = 9, kControlled = 6;
+static_assert(kStates <= kMaxState);
+
 // Events of the integrated modes, each a function that is positive while the mode holds.
 enum class Guard { Impact, Overturn, Lift, PivotSlip, PivotStick, LandLeft, LandRight, Turn, Count };
 constexpr int kGuards = static_cast<int>(Guard::Count);
@@ -200,6 +207,7 @@ class Simulation {
   void advance_slide(const Segment& s);
   void advance_integrated(const Segment& s);
   void integrate(const Segment& s, StepperStats& stats);
+  double linear_rocking_work(const LinearRocking& exact, const Segment& s, double a, double b) const;
   void rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f);
   void landing(Corner c, const Forcing& f);
   void lift_off(Corner c);
@@ -218,6 +226,19 @@ class Simulation {
   void pack(StateVec& y) const;
   void unpack(const StateVec& y);
   bool derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const;
+  // The rock case of derivatives(), inline: the integrator's hot loop.
+  bool rock_derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const {
+    const Forcing f = s.at(t);
+    const Angle a{y[0], y[2], y[3]};
+    const Vec2 t_c = rotate_derivative(a, model_.corner_vector(pivot_));
+    const Vec2 Gv = -y[1] * t_c;
+    dy[0] = y[1];
+    dy[1] = rock_theta_ddot(model_, pivot_, a, t_c, f);
+    dy[2] = -y[3] * y[1];
+    dy[3] = y[2] * y[1];
+    dy[4] = -model_.m * (f.a_h * Gv.x + f.a_v * Gv.y);
+    return std::isfinite(dy[1]);
+  }
   void probe(const Segment& s, double t, const StateVec& y, Probe& p) const;
   double guard_floor(Guard g) const;
   // Integrator state carried from one sample interval to the next within a mode.
@@ -638,18 +659,48 @@ bool rest_holds(const Model& model, double a_h, double g_eff) {
          model.mu_s * g_eff >= std::abs(a_h);
 }
 
+// The smallest rest margin over the samples [j, j + n) against bounds shrunk by 1e-12
+// relative, -k_lo g_eff < a_h < k_hi g_eff with k = min(mu_s, b/h), and g_eff > 0; a margin
+// > 0 means every one of them certainly rests. Branch-free, so that it vectorises. Also the
+// peak |a_h| over them.
+template <bool kVertical>
+double rest_margin(const Model& model, const double* ah, const double* av, std::size_t j, std::size_t n,
+                   double& peak) {
+  constexpr double kShrink = 1.0 - 1e-12;
+  const double k_hi = kShrink * std::min(model.mu_s, model.b[0] / model.h);
+  const double k_lo = kShrink * std::min(model.mu_s, model.b[1] / model.h);
+  double margin = kInf, p = peak;
+#pragma omp simd reduction(min : margin) reduction(max : p)
+  for (std::size_t i = j; i < j + n; ++i) {
+    const double g_eff = kVertical ? model.g + av[i] : model.g;
+    margin = std::min(margin, std::min(kVertical ? g_eff : kInf, std::min(k_hi * g_eff - ah[i], ah[i] + k_lo * g_eff)));
+    p = std::max(p, std::abs(ah[i]));
+  }
+  peak = p;
+  return margin;
+}
+
 // The rest fast path: from a sample where it rests, run over the following samples while the
 // body keeps resting at each of them (then it rests in between: the constraints are linear in
-// t). Costs one pass over the samples; nothing is integrated.
+// t). Costs one pass over the samples; nothing is integrated. Blocks that certainly rest
+// (rest_margin) are passed whole; the first block that may not is scanned with the exact test.
 void Simulation::skip_resting_samples() {
   const auto& ts = motion_.time_s;
-  const auto& ah = motion_.accel_h_mps2;
-  const bool vertical = motion_.has_vertical();
+  const double* ah = motion_.accel_h_mps2.data();
+  const double* av = motion_.has_vertical() ? motion_.accel_v_mps2.data() : nullptr;
   const std::size_t n = ts.size();
+  constexpr std::size_t kBlock = 32;
   std::size_t j = k_;
   double peak = 0.0;
+  for (; j + kBlock <= n; j += kBlock) {
+    double block_peak = peak;
+    const double margin = av ? rest_margin<true>(model_, ah, av, j, kBlock, block_peak)
+                             : rest_margin<false>(model_, ah, av, j, kBlock, block_peak);
+    if (!(margin > 0.0)) break;
+    peak = block_peak;
+  }
   for (; j < n; ++j) {
-    const double g_eff = model_.g + (vertical ? motion_.accel_v_mps2[j] : 0.0);
+    const double g_eff = model_.g + (av ? av[j] : 0.0);
     if (!rest_holds(model_, ah[j], g_eff)) break;
     peak = std::max(peak, std::abs(ah[j]));
   }
@@ -815,8 +866,8 @@ void Simulation::advance_slide(const Segment& s) {
 // W, D, path are quadratures (work input, friction dissipation, slid path), not error-controlled;
 // a pivot that sticks neither dissipates by friction nor slides, so rock carries W only.
 
-int Simulation::state_size() const { return mode_ == Mode::Rock ? 5 : 9; }
-int Simulation::controlled_size() const { return mode_ == Mode::Rock ? 4 : 6; }
+int Simulation::state_size() const { return mode_ == Mode::Rock ? kRockStates : kStates; }
+int Simulation::controlled_size() const { return mode_ == Mode::Rock ? kRockControlled : kControlled; }
 
 void Simulation::pack(StateVec& y) const {
   y.fill(0.0);
@@ -842,17 +893,7 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
   const Forcing f = s.at(t);
   const double m = model_.m;
   switch (mode_) {
-    case Mode::Rock: {
-      const Angle a{y[0], y[2], y[3]};
-      const Vec2 t_c = rotate_derivative(a, model_.corner_vector(pivot_));
-      const Vec2 Gv = -y[1] * t_c;
-      dy[0] = y[1];
-      dy[1] = rock_theta_ddot(model_, pivot_, a, t_c, f);
-      dy[2] = -y[3] * y[1];
-      dy[3] = y[2] * y[1];
-      dy[4] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
-      return std::isfinite(dy[1]);
-    }
+    case Mode::Rock: return rock_derivatives(s, t, y, dy);
     case Mode::SlideRock: {
       const Angle a{y[0], y[4], y[5]};
       PivotDynamics d;
@@ -899,6 +940,7 @@ void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) 
     case Mode::Rock:
     case Mode::SlideRock: {
       const int sd = side(pivot_);
+      // Impact and Turn are also evaluated alone in integrate()'s root finder.
       g[static_cast<int>(Guard::Impact)] = sd * y[0];
       g[static_cast<int>(Guard::Overturn)] = limit - sd * y[0];
       g[static_cast<int>(Guard::Turn)] = sd * y[1];  // moving away from theta = 0
@@ -948,10 +990,30 @@ void Simulation::advance_integrated(const Segment& s) {
   res_.tolerances.rhs_evaluations += stats.rhs;
 }
 
+// Work input of the base's inertial load on [a, b] of a closed-form rocking step: the
+// integrand of the Dormand-Prince quadrature, m a_h theta' t_c.x, by 5-point Gauss-Legendre
+// (smooth and at most 0.2 / p long: its error is below round-off).
+double Simulation::linear_rocking_work(const LinearRocking& exact, const Segment& s, double a, double b) const {
+  static constexpr std::array<double, 5> node{-0.9061798459386640, -0.5384693101056831, 0.0,
+                                              0.5384693101056831, 0.9061798459386640};
+  static constexpr std::array<double, 5> weight{0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                                0.4786286704993665, 0.2369268850561891};
+  const Vec2 r = model_.corner_vector(pivot_);
+  double work = 0.0;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const double t = 0.5 * (a + b) + 0.5 * (b - a) * node[i];
+    double theta = 0.0, theta_dot = 0.0;
+    exact.eval(t, theta, theta_dot);
+    work += weight[i] * model_.m * s.at(t).a_h * theta_dot * rotate_derivative(theta, r).x;
+  }
+  return 0.5 * (b - a) * work;
+}
+
 void Simulation::integrate(const Segment& s, StepperStats& stats) {
   const int n = state_size();
   const int nc = controlled_size();
   auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
+  auto rock_rhs = [&](double t, const StateVec& yy, StateVec& d) { return rock_derivatives(s, t, yy, d); };
   // Across a sample the forcing is continuous, so the last step's derivative and guards carry
   // over (only cos/sin are renormalised); at the record's end the forcing may jump.
   StateVec& y = carry_.y;
@@ -983,6 +1045,12 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       d1 = std::max(d1, std::abs(dy[i]) / sc);
     }
     h_next_ = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    // Leaving theta = 0 after an impact, that estimate sees a zero state and starts from 1e-6 s,
+    // and the steps take ~6 doublings to recover. The motion's own scale there is the coming
+    // lobe, 2 |theta'| / |theta''| at constant theta''; a quarter of it keeps the return
+    // bracketed (the guard scan needs the lobe to span several of its 16 points).
+    if (mode_ != Mode::Flight && y[0] == 0.0 && dy[1] * y[1] < 0.0)
+      h_next_ = std::max(h_next_, 0.5 * std::abs(y[1] / dy[1]));
   }
 
   // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
@@ -990,22 +1058,56 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
   DenseStep& step = carry_.step;
   Probe& p1 = carry_.p1;
   Probe& pm = carry_.pm;
+  // Linearised rocking without vertical motion is advanced in closed form: one exact step per
+  // sample interval, at most 0.2 / p long so that no guard can cross and recross inside it.
+  const bool closed_form = mode_ == Mode::Rock && model_.linearized && !motion_.has_vertical();
+  LinearRocking exact;
+  auto interpolate = [&](double t, StateVec& yy) {
+    if (!closed_form) return step.eval(t, yy);
+    exact.eval(t, yy[0], yy[1]);
+    yy[2] = std::cos(yy[0]);
+    yy[3] = std::sin(yy[0]);
+  };
   while (t_ < s.t1 && !done_) {
     const double t_start = t_;
-    double h = h_next_;
-    if (!dopri5_step(rhs, n, nc, opt_.rtol, opt_.atol, t_, y, dy, h, s.t1 - t_, step, stats)) {
-      unpack(y);  // a failed step leaves t_ and y unchanged
-      return fail("step size underflow in mode " + std::string(to_string(mode_)));
+    if (closed_form) {
+      exact = LinearRocking(model_, pivot_, t_, s.at(t_).a_h, s.sh, y[0], y[1]);
+      double h = std::min(s.t1 - t_, 0.2 / exact.p);
+      // Just after an impact (theta = 0) the first step stays within a quarter of the coming
+      // lobe, 2 |theta'| / |theta''| at constant theta'', so that the return is bracketed.
+      if (!(p0.guard[static_cast<int>(Guard::Impact)] > 0.0) && dy[1] * y[1] < 0.0)
+        h = std::min(h, 0.5 * std::abs(y[1] / dy[1]));
+      t_ = h == s.t1 - t_ ? s.t1 : t_ + h;
+      interpolate(t_, y);
+      y[4] = linear_rocking_work(exact, s, t_start, t_);
+      ++stats.accepted;
+      ++stats.rhs;
+      if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
+    } else {
+      double h = h_next_;
+      const bool ok =
+          mode_ == Mode::Rock
+              ? dopri5_step<kRockStates, kRockControlled>(rock_rhs, opt_.rtol, opt_.atol, t_, y, dy, h, s.t1 - t_, step, stats)
+              : dopri5_step<kStates, kControlled>(rhs, opt_.rtol, opt_.atol, t_, y, dy, h, s.t1 - t_, step, stats);
+      if (!ok) {
+        unpack(y);  // a failed step leaves t_ and y unchanged
+        return fail("step size underflow in mode " + std::string(to_string(mode_)));
+      }
+      if (s.t1 - t_ < 1e-14 * std::max(1.0, std::abs(t_))) t_ = s.t1;
+      h_next_ = h;
     }
-    if (s.t1 - t_ < 1e-14 * std::max(1.0, std::abs(t_))) t_ = s.t1;
-    h_next_ = h;
     probe(s, t_, y, p1);
     if (pivot_held_ && p1.guard[static_cast<int>(Guard::PivotSlip)] > 0.0) pivot_held_ = false;
 
     // Earliest guard crossing in (t_start, t_].
     auto guard_at = [&](int i, double t) {
+      // The angle guards of rock and slide-rock need one component, not the whole probe.
+      if (!closed_form && mode_ != Mode::Flight) {
+        if (i == static_cast<int>(Guard::Impact)) return side(pivot_) * step.eval_component(t, 0);
+        if (i == static_cast<int>(Guard::Turn)) return side(pivot_) * step.eval_component(t, 1);
+      }
       StateVec yy{};
-      step.eval(t, yy);
+      interpolate(t, yy);
       probe(s, t, yy, pm);
       return pm.guard[static_cast<std::size_t>(i)];
     };
@@ -1015,7 +1117,13 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       const double g_end = p1.guard[static_cast<std::size_t>(i)];
       if (!(g_end <= 0.0)) continue;
       double ga = p0.guard[static_cast<std::size_t>(i)];
-      if (i == static_cast<int>(Guard::Turn) && !(ga > 0.0)) continue;  // only away -> back
+      if (i == static_cast<int>(Guard::Turn)) {
+        if (!(ga > 0.0)) continue;  // only away -> back
+        // A turning point is located only for the largest |theta|: most lobes (a Zeno
+        // sequence's) cannot exceed the maximum so far, and locating them costs a root each.
+        const double bound = closed_form || mode_ != Mode::Rock ? kInf : step.bound(0);
+        if (bound <= res_.max_abs_theta && bound <= res_.max_theta_over_alpha * model_.alpha[index(pivot_)]) continue;
+      }
       if (i == static_cast<int>(Guard::PivotSlip) && pivot_held_) continue;
       // A guard that starts at zero and stays within round-off of it (a grazing start, e.g. a
       // corner that has just lifted off with zero normal velocity and acceleration) is not an
@@ -1069,14 +1177,15 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
     const double t_stop = std::min(t_event, t_);
     StateVec y_stop = y;
     if (t_stop < t_) {
-      step.eval(t_stop, y_stop);
+      interpolate(t_stop, y_stop);
+      if (closed_form) y_stop[4] = linear_rocking_work(exact, s, t_start, t_stop);
       probe(s, t_stop, y_stop, p1);
     }
 
     // Outputs and observation up to the stop.
     emit_outputs_until(t_stop, false, [&](double t) {
       StateVec yy{};
-      step.eval(t, yy);
+      interpolate(t, yy);
       unpack(yy);
       return s.at(t);
     });

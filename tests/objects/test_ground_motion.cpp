@@ -86,6 +86,36 @@ TEST(GroundMotion, UniformMotionAndScaling) {
   EXPECT_NE(error_of([] { make_uniform_motion("u", 0.01, {1.0}); }).find("at least 2"), std::string::npos);
 }
 
+TEST(GroundMotion, ValidationFindsABadSampleAnywhereInALongRecord) {
+  // validate() first runs one vectorised pass and names the sample only when it fails; a bad
+  // value at any position (vector lanes, the loop's remainder, the ends) must be caught.
+  const std::size_t n = 1001;
+  GroundMotion good{"long", {}, {}, {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    good.time_s.push_back(0.01 * static_cast<double>(i));
+    good.accel_h_mps2.push_back(std::sin(0.1 * static_cast<double>(i)));
+    good.accel_v_mps2.push_back(0.5 * std::cos(0.1 * static_cast<double>(i)));
+  }
+  EXPECT_NO_THROW(validate(good));
+  for (std::size_t i : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{500},
+                        std::size_t{501}, n - 2, n - 1}) {
+    for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+      for (int field = 0; field < 3; ++field) {
+        GroundMotion m = good;
+        std::vector<double>& v = field == 0 ? m.time_s : (field == 1 ? m.accel_h_mps2 : m.accel_v_mps2);
+        v[i] = bad;
+        const char* name = field == 0 ? "time_s[" : (field == 1 ? "accel_h_mps2[" : "accel_v_mps2[");
+        const std::string message = error_of([&] { validate(m); });
+        EXPECT_NE(message.find(name + std::to_string(i) + "]"), std::string::npos) << message;
+      }
+    }
+    if (i == 0) continue;
+    GroundMotion m = good;
+    m.time_s[i] = m.time_s[i - 1];
+    EXPECT_NE(error_of([&] { validate(m); }).find("duplicates"), std::string::npos) << "i = " << i;
+  }
+}
+
 TEST(GroundMotion, ValidationNamesSampleIndices) {
   GroundMotion m = irregular();
   m.accel_h_mps2[3] = std::nan("");
