@@ -78,9 +78,8 @@ long allocations_of(const RigidBody& body, const Surface& surface, const GroundM
 }  // namespace
 
 int main() {
-  // Beyond what validate(options) costs (measured apart below), the result struct may own a
-  // message string and a few vectors: a handful of allocations. Per sample or per step even one
-  // would show as hundreds here.
+  // The result struct may own a message string and a few vectors: a handful of allocations.
+  // Per sample or per step even one would show as hundreds here.
   constexpr long kMaxAllocations = 4;
   struct Case {
     const char* name;
@@ -95,20 +94,19 @@ int main() {
       {"slide_rock", make_body({2.0, 5.0, 10.0}), Surface{0.42, std::nullopt, std::nullopt}, 0.8},
   };
   const SimulationOptions options;  // summary only: no histories, no events
-  // simulate() validates its options first; count that call on its own so the check below is
-  // about the simulation (validate builds its error messages even when nothing is wrong).
+  // simulate() validates its options first; that must not allocate when they are valid.
   const long before = g_allocations.load();
   validate(options);
   const long n_validate = g_allocations.load() - before;
-  bool ok = true;
-  std::printf("allocations inside simulate() (no histories, no events); validate(options) alone: %ld\n",
-              n_validate);
+  bool ok = n_validate == 0;
+  std::printf("allocations inside simulate() (no histories, no events); validate(options) alone: %ld%s\n",
+              n_validate, ok ? "" : " (FAIL: must be 0)");
   for (const Case& c : cases) {
     SimulationResult a, b;
     const GroundMotion short_record = noise(1000, c.pga_g), long_record = noise(100000, c.pga_g);
     const long n_short = allocations_of(c.body, c.surface, short_record, options, a);
     const long n_long = allocations_of(c.body, c.surface, long_record, options, b);
-    const bool pass = n_short == n_long && n_long - n_validate <= kMaxAllocations;
+    const bool pass = n_short == n_long && n_long <= kMaxAllocations;
     ok = ok && pass;
     std::printf("  %-10s 1e3 samples: %ld, 1e5 samples: %ld  (long run: %d impacts, %d steps, slid %.1f s, "
                 "rocked %.1f s, slide-rocked %.1f s, %s)  %s\n",
@@ -122,8 +120,8 @@ int main() {
   const long n_events = allocations_of(cases[2].body, cases[2].surface, noise(100000, 0.3), with_events, r);
   std::printf("  with record_events (rock, 1e5 samples): %ld allocations for %zu events (vector growth)\n",
               n_events, r.events.size());
-  std::printf(ok ? "alloc_check: passed (equal counts, <= validate + %ld)\n"
-                 : "alloc_check: FAILED (counts must be equal and <= validate + %ld)\n",
+  std::printf(ok ? "alloc_check: passed (validate 0, equal counts, <= %ld)\n"
+                 : "alloc_check: FAILED (validate must not allocate; counts must be equal and <= %ld)\n",
               kMaxAllocations);
   return ok ? 0 : 1;
 }

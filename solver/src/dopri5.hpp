@@ -102,10 +102,12 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
     }
     if (!std::isfinite(err)) err = 1e10;
     // Elementary controller with safety 0.9 and factor limits [0.2, 5] (Hairer's defaults).
-    // Below (0.9 / 5)^5 the factor is clamped at 5 anyway: no pow (steps cut at the samples
-    // are often far more accurate than asked).
+    // Below (0.9 / 5)^5 the factor is clamped at 5 anyway (steps cut at the samples are often
+    // far more accurate than asked); above, single precision is ample for a step-size factor
+    // and powf costs half of pow, which is a tenth of a rocking step.
     constexpr double kErrAtMaxGrowth = 0.18 * 0.18 * 0.18 * 0.18 * 0.18;
-    const double factor = err <= kErrAtMaxGrowth ? 5.0 : std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0);
+    const double factor =
+        err <= kErrAtMaxGrowth ? 5.0 : std::clamp(0.9 * std::pow(static_cast<float>(err), -0.2f), 0.2, 5.0);
     if (err <= 1.0) {
       out.t0 = t;
       out.h = h;

@@ -48,25 +48,6 @@ FlatForces slide_forces(const Model& model, const Forcing& f, int sigma) {
   return {(model.h * Fx + model.b[1] * N) / width, (model.b[0] * N - model.h * Fx) / width, Fx};
 }
 
-PivotDynamics rock_dynamics(const Model& model, Corner pivot, const Angle& theta, double theta_dot,
-                            const Forcing& f) {
-  const Vec2 r = model.corner_vector(pivot);
-  const Vec2 t = rotate_derivative(theta, r);
-  const Vec2 load{f.a_h, f.g_eff(model)};
-  PivotDynamics d;
-  d.theta_ddot = rock_theta_ddot(model, pivot, theta, t, f);
-  if (model.linearized) {
-    // Small angles: the contact force follows from the same linearised kinematics (t at
-    // theta = 0, no centripetal term), so friction and lift-off checks stay consistent with it.
-    d.contact_force = model.m * (load - d.theta_ddot * rotate_derivative(Angle{}, r));
-    return d;
-  }
-  // The pivot is fixed: G'' = -theta'' t - kappa with kappa = -theta'^2 Rot(theta) r.
-  const Vec2 kappa = -(theta_dot * theta_dot) * rotate(theta, r);
-  d.contact_force = model.m * (load - d.theta_ddot * t - kappa);
-  return d;
-}
-
 bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, const Angle& theta, double theta_dot,
                          const Forcing& f, PivotDynamics& out) {
   const Vec2 r = model.corner_vector(pivot);

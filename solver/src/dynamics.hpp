@@ -98,10 +98,6 @@ struct PivotDynamics {
   double pivot_acc_x = 0.0;  // horizontal acceleration of the pivot (0 while it sticks)
   Vec2 contact_force;        // force of the base on the body at the pivot
 };
-// (I_G + m R_c^2) theta'' = m t_c . (a_h, g_eff), t_c = dRot(theta) r_c  (seed eq. 2.5);
-// linearised: I_O theta'' = -m R_c (a_h + s_c g_eff (alpha_c - s_c theta)).
-PivotDynamics rock_dynamics(const Model& model, Corner pivot, const Angle& theta, double theta_dot,
-                            const Forcing& f);
 // theta'' alone (the integrator's right-hand side), given t = dRot(theta) r_c.
 inline double rock_theta_ddot(const Model& model, Corner pivot, const Angle& theta, Vec2 t, const Forcing& f) {
   const int i = index(pivot);
@@ -111,6 +107,27 @@ inline double rock_theta_ddot(const Model& model, Corner pivot, const Angle& the
            model.inertia_corner[i];
   }
   return model.m_over_inertia_corner[i] * (t.x * f.a_h + t.y * f.g_eff(model));
+}
+// (I_G + m R_c^2) theta'' = m t_c . (a_h, g_eff), t_c = dRot(theta) r_c  (seed eq. 2.5);
+// linearised: I_O theta'' = -m R_c (a_h + s_c g_eff (alpha_c - s_c theta)). Inline: it is
+// evaluated at every step end of the rocking integration.
+inline PivotDynamics rock_dynamics(const Model& model, Corner pivot, const Angle& theta, double theta_dot,
+                                   const Forcing& f) {
+  const Vec2 r = model.corner_vector(pivot);
+  const Vec2 t = rotate_derivative(theta, r);
+  const Vec2 load{f.a_h, f.g_eff(model)};
+  PivotDynamics d;
+  d.theta_ddot = rock_theta_ddot(model, pivot, theta, t, f);
+  if (model.linearized) {
+    // Small angles: the contact force follows from the same linearised kinematics (t at
+    // theta = 0, no centripetal term), so friction and lift-off checks stay consistent with it.
+    d.contact_force = model.m * (load - d.theta_ddot * rotate_derivative(Angle{}, r));
+    return d;
+  }
+  // The pivot is fixed: G'' = -theta'' t - kappa with kappa = -theta'^2 Rot(theta) r.
+  const Vec2 kappa = -(theta_dot * theta_dot) * rotate(theta, r);
+  d.contact_force = model.m * (load - d.theta_ddot * t - kappa);
+  return d;
 }
 inline PivotDynamics rock_dynamics(const Model& model, Corner pivot, double theta, double theta_dot,
                                    const Forcing& f) {

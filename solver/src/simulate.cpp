@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "dopri5.hpp"
 #include "dynamics.hpp"
@@ -56,11 +57,18 @@ const char* to_string(Termination t) {
 }
 
 void validate(const SimulationOptions& o) {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument(what);
+  // The message is built only on failure: simulate() validates on every call.
+  auto require = [](bool ok, auto&& message) {
+    if (ok) return;
+    if constexpr (std::is_invocable_v<decltype(message)>) {
+      throw std::invalid_argument(message());
+    } else {
+      throw std::invalid_argument(message);
+    }
   };
-  require(std::isfinite(o.rtol) && o.rtol > 0 && o.rtol < 1, "rtol must be in (0, 1), got " + std::to_string(o.rtol));
-  require(std::isfinite(o.atol) && o.atol > 0, "atol must be positive, got " + std::to_string(o.atol));
+  require(std::isfinite(o.rtol) && o.rtol > 0 && o.rtol < 1,
+          [&] { return "rtol must be in (0, 1), got " + std::to_string(o.rtol); });
+  require(std::isfinite(o.atol) && o.atol > 0, [&] { return "atol must be positive, got " + std::to_string(o.atol); });
   require(std::isfinite(o.event_tol_s) && o.event_tol_s > 0, "event_tol must be positive");
   require(o.max_events > 0, "max_events must be positive");
   require(std::isfinite(o.gravity_mps2) && o.gravity_mps2 > 0, "gravity must be positive");
@@ -80,7 +88,7 @@ void validate(const SimulationOptions& o) {
                 (r.point >= 0 && r.point < static_cast<int>(o.points.size())),
             "history of a point acceleration names a point that is not in options.points");
   for (const BodyPoint& p : o.points)
-    require(std::isfinite(p.x_m) && std::isfinite(p.y_m), "point '" + p.name + "' must be finite");
+    require(std::isfinite(p.x_m) && std::isfinite(p.y_m), [&] { return "point '" + p.name + "' must be finite"; });
 }
 
 namespace {
