@@ -48,9 +48,11 @@ ordered_json window_bound_json(const RecommendSpec& spec, const WindowBound& b, 
 // Prints "recommend: <stage> 42%" over itself on stderr, starting only after a second.
 class Progress {
  public:
-  explicit Progress(bool enabled) : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  Progress(bool enabled, bool terminal)
+      : enabled_(enabled), terminal_(terminal), start_(std::chrono::steady_clock::now()) {}
   ~Progress() {
-    if (printed_) std::cerr << "\r\033[K" << std::flush;
+    // A terminal gets its line back; a log file (--progress) keeps the last state on its own line.
+    if (printed_) std::cerr << (terminal_ ? "\r\033[K" : "\n") << std::flush;
   }
   void operator()(const std::string& stage, double f) {
     if (!enabled_) return;
@@ -64,7 +66,7 @@ class Progress {
   }
 
  private:
-  bool enabled_;
+  bool enabled_, terminal_;
   bool printed_ = false;
   std::chrono::steady_clock::time_point start_, last_;
 };
@@ -91,6 +93,24 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
                                                      : ordered_json(nullptr);
   j["best_mu_s"] = optional_json(r.best_mu_s);
   j["base_plate_half_width"] = optional_json(r.base_plate_half_width_m);
+  if (r.base_plate) {
+    const PlateDesign& d = *r.base_plate;
+    j["base_plate"] = {{"half_width", d.half_width_m},
+                       {"total_width", 2 * d.half_width_m},
+                       {"search_range", {d.lower_m, d.upper_m}},
+                       {"narrowest_feasible_half_width", d.narrowest_feasible_half_width_m},
+                       {"tolerance", d.tol_m},
+                       {"windows_evaluated", d.windows_evaluated},
+                       {"set_by_enlarged_criterion", d.set_by_enlarged_criterion},
+                       {"objective",
+                        {{"value", d.objective},
+                         {"margin", d.margin},
+                         {"plate_cost", d.cost},
+                         {"cost_weight", d.cost_weight},
+                         {"normalised_width", d.normalised_width}}}};
+  } else {
+    j["base_plate"] = nullptr;
+  }
   j["pads"] = ordered_json::array();
   for (const auto& pad : r.pads) {
     j["pads"].push_back({{"name", pad.name}, {"mu_s_min", pad.mu_s_min}, {"mu_s_max", pad.mu_s_max}, {"source", pad.source}});
@@ -101,6 +121,7 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
     e["name"] = m.name;
     e["pga"] = m.pga_mps2;
     e["pga_g"] = m.pga_mps2 / kStandardGravity;
+    e["demand_ratio"] = number_or_null(m.demand_ratio);
     e["rock_bound"] = bound_json(m.rock_bound);
     e["rock_limit"] = m.rock_limit.empty() ? ordered_json(nullptr) : ordered_json(m.rock_limit);
     e["slide_bound"] = bound_json(m.slide_bound);
@@ -113,6 +134,7 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
       e["at_reference"] = {{"mu_s", r.reference_mu_s},
                            {"mode_reached", c.mode_reached},
                              {"max_slide", c.max_slide_m},
+                             {"max_slide_sides", {{"left", c.max_slide_left_m}, {"right", c.max_slide_right_m}}},
                              {"max_theta_over_alpha", c.max_theta_over_alpha},
                              {"peak_abs_acceleration", c.peak_abs_acceleration_mps2},
                              {"passes", c.passes}};
@@ -140,13 +162,19 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
                   {"rocking_limit", p.limits.max_theta_over_alpha ? ordered_json(*p.limits.max_theta_over_alpha)
                                                                   : ordered_json("no_uplift")},
                   {"max_acceleration", optional_json(p.limits.max_abs_acceleration_mps2)},
-                  {"enlarged_slide_rock", p.limits.enlarged_slide_rock}};
+                  {"enlarged_slide_rock", p.limits.enlarged_slide_rock},
+                  {"base_plate", p.base_plate ? ordered_json{{"min_half_width", p.base_plate->min_half_width_m},
+                                                             {"max_half_width", p.base_plate->max_half_width_m},
+                                                             {"cost_weight", p.base_plate->cost_weight}}
+                                              : ordered_json(nullptr)}};
   j["tolerances"] = {{"mu_tol", r.mu_tol},
                      {"rtol", r.tolerances.rtol},
                      {"atol", r.tolerances.atol},
                      {"event_tol", r.tolerances.event_tol_s},
                      {"zeno_tail", r.tolerances.zeno_tail_s},
                      {"scan_points", spec.options.scan_points},
+                     {"base_plate_tol", spec.options.base_plate_tol_m},
+                     {"base_plate_points", spec.options.base_plate_points},
                      {"polish", spec.options.polish == BoundPolish::NloptDirect ? "nlopt_direct" : "bisection"}};
   j["simulations"] = r.simulations;
   j["numerical_failures"] = r.numerical_failures;
@@ -159,7 +187,8 @@ int run_recommend(const RecommendCommand& cmd) {
   spec.options.threads = cmd.threads;
   // The report's friction plots need the curves; a spec may ask for its own number of points.
   if (cmd.report && spec.options.curve_points == 0) spec.options.curve_points = 25;
-  Progress progress(cmd.progress || ::isatty(STDERR_FILENO) == 1);
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  Progress progress(cmd.progress || terminal, terminal);
   spec.options.progress = [&progress](const std::string& stage, double f) { progress(stage, f); };
   const Recommendation r = recommend(spec.problem, spec.options);
   spec.options.progress = nullptr;

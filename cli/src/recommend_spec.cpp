@@ -170,7 +170,7 @@ void parse_options(const json& j, RecommendSpec& s) {
   reject_unknown_keys(j, path,
                       {"rtol", "atol", "event_tol", "max_events", "after_motion", "scan_points", "mu_tol", "polish",
                        "polish_max_evaluations", "sensitivity", "sensitivity_step", "sensitivity_band", "curve_points",
-                       "base_plate_tol"});
+                       "base_plate_tol", "base_plate_points"});
   // The simulator's own keys go through the simulate parser (same rules, same messages).
   json sim = json::object();
   for (const char* k : {"rtol", "atol", "event_tol", "max_events", "after_motion"}) {
@@ -192,6 +192,7 @@ void parse_options(const json& j, RecommendSpec& s) {
   o.sensitivity_band = fraction_in(j, "sensitivity_band", path, 1.0, 100.0, false, o.sensitivity_band);
   o.curve_points = whole_or(j, "curve_points", path, 0, 400, o.curve_points);
   o.base_plate_tol_m = fraction_in(j, "base_plate_tol", path, 0.0, 1.0, true, o.base_plate_tol_m);
+  o.base_plate_points = whole_or(j, "base_plate_points", path, 2, 100, o.base_plate_points);
 }
 
 bool default_member_is_harmonic(const GroundMotion& m) { return m.name.rfind("harmonic_", 0) == 0; }

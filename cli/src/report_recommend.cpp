@@ -62,7 +62,9 @@ std::string friction_plot(const RecommendSpec& spec, const Recommendation& r, bo
   }
   if (!theta) {
     const double cl = std::min(spec.problem.clearance_left_m, spec.problem.clearance_right_m);
-    f.series.push_back(plot::Series{"clearance", {c.mu_s.front(), c.mu_s.back()}, {cl, cl}, "#000000", true, false, {}, true});
+    const bool sides = spec.problem.clearance_left_m != spec.problem.clearance_right_m;
+    f.series.push_back(plot::Series{sides ? "clearance (smaller side)" : "clearance", {c.mu_s.front(), c.mu_s.back()},
+                                    {cl, cl}, "#000000", true, false, {}, true});
     // Slides of metres at low friction would flatten the interesting part: cap the axis.
     f.axes.y_max = 3 * cl;
   }
@@ -83,7 +85,9 @@ std::string history_plots(const RecommendSpec& spec, const Recommendation& r, st
   so.history_dt_s = std::max(m.end_time() - m.start_time() + so.after_motion_s, 1e-3) / 2000.0;
   const double ratio = 0.5 * (spec.problem.pad.mu_k_ratio_min + spec.problem.pad.mu_k_ratio_max);
   const Surface s{mu, ratio * mu, spec.problem.pad.restitution_max};
-  const SimulationResult res = simulate(spec.problem.body, s, m, so);
+  // On the chosen base plate, when there is one: the object as it would stand.
+  const RigidBody body = r.base_plate ? on_base_plate(spec.problem.body, r.base_plate->half_width_m) : spec.problem.body;
+  const SimulationResult res = simulate(body, s, m, so);
   caption = "Motion " + m.name + " at mu_s = " + fmt(mu) + " (nominal pad, mu_k = " + fmt(ratio, 2) +
             " mu_s): max slide " + fmt(res.max_abs_slide) + " m, max |theta|/alpha " + fmt(res.max_theta_over_alpha) +
             ", termination " + to_string(res.termination) + ".";
@@ -96,8 +100,7 @@ std::string history_plots(const RecommendSpec& spec, const Recommendation& r, st
   };
   const std::vector<double> t = column("t");
   std::vector<double> theta = column("theta");
-  const double alpha = std::atan(std::min(spec.problem.body.half_width_left_m, spec.problem.body.half_width_right_m) /
-                                 spec.problem.body.cg_height_m);
+  const double alpha = std::atan(std::min(body.half_width_left_m, body.half_width_right_m) / body.cg_height_m);
   for (double& x : theta) x /= alpha;
   std::vector<double> ag = column("ground_acceleration");
   for (double& x : ag) x /= kStandardGravity;
@@ -147,6 +150,17 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
     << "; the window rests on the " << (r.criterion == "rigid" ? "rigid-body model" : "enlarged slide-rock criterion (seed eq. 3.2)")
     << ". " << r.simulations << " simulations, " << fmt(r.wall_time_s, 2) << " s; bounds to &plusmn;" << fmt(r.mu_tol)
     << " in mu_s.</p>\n";
+
+  if (r.base_plate) {
+    const PlateDesign& d = *r.base_plate;
+    h << "<h2>Base plate</h2>\n<p>The object is mounted on a base plate of half-width " << fmt(d.half_width_m)
+      << " m (total width " << fmt(2 * d.half_width_m) << " m), chosen in " << fmt(d.lower_m) << "&ndash;"
+      << fmt(d.upper_m) << " m together with mu_s to maximise the margin minus the plate cost: margin "
+      << fmt(d.margin) << " &minus; cost " << fmt(d.cost) << " (cost weight " << fmt(d.cost_weight)
+      << " &times; normalised width " << fmt(d.normalised_width) << ") = " << fmt(d.objective)
+      << ". The narrowest plate that gives any window has half-width " << fmt(d.narrowest_feasible_half_width_m)
+      << " m; widths to &plusmn;" << fmt(d.tol_m) << " m, " << d.windows_evaluated << " window solves.</p>\n";
+  }
 
   if (!r.feasible) {
     h << "<h2>Why no friction works, and what would</h2>\n<p>" << esc(r.reason) << ".</p>\n<ul>\n";

@@ -118,17 +118,14 @@ class Recommender {
     return "";
   }
 
-  SimulationOptions slide_options(const Scene& sc, const GroundMotion& m) const {
+  // The clearance needs only the summary: the solver reports the excursions to either side
+  // exactly (at the stick events), so no history is recorded.
+  SimulationOptions slide_options() const {
     SimulationOptions so = o_.simulation;
     so.record_events = false;
     so.stop_on_overturn = true;
     so.stop_at_first_uplift = false;
     so.histories.clear();
-    if (sc.clearance_left_m != sc.clearance_right_m) {
-      // Signed extremes need the slide history (sampled at the record's step).
-      so.histories = {{Channel::X, -1}};
-      so.history_dt_s = m.time_s.size() > 1 ? m.time_s[1] - m.time_s[0] : 0.0;
-    }
     return so;
   }
   // Worst slide beyond the clearance: > 0 means the clearance is exceeded (m).
@@ -137,33 +134,15 @@ class Recommender {
       ++failures_;
       return kInf;
     }
-    if (sc.clearance_left_m == sc.clearance_right_m) return r.max_abs_slide - sc.clearance_right_m;
-    double lo = std::min(0.0, r.residual_slide), hi = std::max(0.0, r.residual_slide);
-    for (std::size_t c = 0; c < r.history.names.size(); ++c) {
-      if (r.history.names[c] != "x") continue;
-      for (double x : r.history.columns[c]) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
-    }
-    return std::max(hi - sc.clearance_right_m, -lo - sc.clearance_left_m);
+    return std::max(r.max_slide_right - sc.clearance_right_m, r.max_slide_left - sc.clearance_left_m);
   }
   bool slide_fails(const Scene& sc, const GroundMotion& m, double mu) {
-    return slide_excess(sc, run(sc.body, slide_surface(sc, mu), m, slide_options(sc, m))) > 0.0;
+    return slide_excess(sc, run(sc.body, slide_surface(sc, mu), m, slide_options())) > 0.0;
   }
   // The largest excursions to the right (x > 0) and to the left at the low corner, m.
   std::pair<double, double> worst_slide(const Scene& sc, const GroundMotion& m, double mu) {
-    const SimulationResult r = run(sc.body, slide_surface(sc, mu), m, slide_options(sc, m));
-    if (sc.clearance_left_m == sc.clearance_right_m) return {r.max_abs_slide, r.max_abs_slide};
-    double lo = std::min(0.0, r.residual_slide), hi = std::max(0.0, r.residual_slide);
-    for (std::size_t c = 0; c < r.history.names.size(); ++c) {
-      if (r.history.names[c] != "x") continue;
-      for (double x : r.history.columns[c]) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
-    }
-    return {hi, -lo};
+    const SimulationResult r = run(sc.body, slide_surface(sc, mu), m, slide_options());
+    return {r.max_slide_right, r.max_slide_left};
   }
 
   std::vector<double> grid() const {
@@ -180,11 +159,11 @@ class Recommender {
                                   o_.polish_max_evaluations);
   }
 
+  // Eq. 3.2 with the apparent gravity g + a_v(t): uplift whenever the demand ratio exceeds b/h
+  // (docs/recommend.md). The narrower side's b/h is the one that lifts first.
   bool enlarged_uplift(const Scene& sc, std::size_t i) const {
     const double gamma = std::min(sc.body.half_width_left_m, sc.body.half_width_right_m) / sc.body.cg_height_m;
-    double pga = 0.0;
-    for (double a : sc.motions[i].accel_h_mps2) pga = std::max(pga, std::abs(a));
-    return enlarged_criterion_uplift(gamma, gamma, pga / o_.simulation.gravity_mps2);
+    return enlarged_criterion_uplift(gamma, gamma, peak_demand_ratio(sc.motions[i], o_.simulation.gravity_mps2));
   }
   bool is_harmonic(std::size_t i) const { return i < p_.harmonic.size() && p_.harmonic[i]; }
 
@@ -446,7 +425,7 @@ class Recommender {
     so.histories.clear();
     so.record_events = false;
     const SimulationResult hi = run(sc.body, rock_surface(sc, mu), sc.motions[i], so);
-    const SimulationResult lo = run(sc.body, slide_surface(sc, mu), sc.motions[i], slide_options(sc, sc.motions[i]));
+    const SimulationResult lo = run(sc.body, slide_surface(sc, mu), sc.motions[i], slide_options());
     auto severity = [](const SimulationResult& r) {
       if (r.overturned) return 5;
       if (r.time_in_mode.flight > 0) return 4;
@@ -459,6 +438,8 @@ class Recommender {
     MotionCheck c;
     c.mode_reached = names[std::max(severity(hi), severity(lo))];
     c.max_slide_m = std::max(lo.max_abs_slide, hi.max_abs_slide);
+    c.max_slide_left_m = std::max(lo.max_slide_left, hi.max_slide_left);
+    c.max_slide_right_m = std::max(lo.max_slide_right, hi.max_slide_right);
     c.max_theta_over_alpha = std::max(hi.max_theta_over_alpha, lo.max_theta_over_alpha);
     c.peak_abs_acceleration_mps2 = std::max(hi.peak_abs_acceleration_mps2, lo.peak_abs_acceleration_mps2);
     const bool enlarged = p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i);
@@ -510,6 +491,128 @@ class Recommender {
     return b;
   }
 
+  // One plate half-width evaluated: its bounds, window and objective (-inf when infeasible).
+  struct PlateEval {
+    double b = NAN;
+    std::vector<MotionBounds> bounds;
+    Window w;
+    double margin = -kInf, objective = -kInf;
+  };
+
+  // Chooses the plate half-width together with mu_s (docs/recommend.md "Base plate"): a grid of
+  // base_plate_points widths (each warm-started from the nearest plate's bounds), bisection for
+  // the narrowest plate that opens the window, then a branch and bound by bisection to
+  // base_plate_tol. Ties within the margin's resolution (mu_tol / mu_s) go to the narrower plate.
+  // Returns nullopt when no plate in range opens the window; *evaluated counts window solves.
+  std::optional<std::pair<PlateEval, PlateDesign>> design_plate(const Scene& sc, int* evaluated) {
+    const BasePlate& bp = *p_.base_plate;
+    const double lower = std::max(bp.min_half_width_m, std::min(sc.body.half_width_left_m, sc.body.half_width_right_m));
+    const double upper = std::max(bp.max_half_width_m, lower);
+    const double span = upper - lower;
+    auto u_of = [&](double b) { return span > 0 ? (b - lower) / span : 0.0; };
+    std::vector<PlateEval> seen;  // every evaluation, for hints and the final choice
+    auto eval = [&](double b) -> const PlateEval& {
+      const std::vector<MotionBounds>* hint = nullptr;
+      double nearest = kInf;
+      for (const auto& e : seen) {
+        if (std::abs(e.b - b) < nearest) {
+          nearest = std::abs(e.b - b);
+          hint = &e.bounds;
+        }
+      }
+      PlateEval e;
+      e.b = b;
+      Scene s2 = sc;
+      s2.body = on_base_plate(sc.body, b);
+      // Progress per window solve ("plate 7": the seventh plate width tried).
+      e.bounds = all_bounds(s2, hint, nullptr, "plate " + std::to_string(*evaluated + 1));
+      e.w = window(e.bounds);
+      if (e.w.feasible) {
+        e.margin = 1 - std::sqrt(e.w.lo / e.w.hi);
+        e.objective = e.margin - bp.cost_weight * u_of(b);
+      }
+      ++*evaluated;
+      seen.push_back(std::move(e));
+      return seen.back();
+    };
+    // a is preferred to c: a larger objective beyond the margin's resolution, or a tie and narrower.
+    auto better = [&](const PlateEval& a, const PlateEval& c) {
+      if (!std::isfinite(a.objective)) return false;
+      if (!std::isfinite(c.objective)) return true;
+      const double res = o_.mu_tol / std::min(std::sqrt(a.w.lo * a.w.hi), std::sqrt(c.w.lo * c.w.hi));
+      if (std::abs(a.objective - c.objective) <= res) return a.b < c.b;
+      return a.objective > c.objective;
+    };
+
+    const int k_n = span > 0 ? std::max(2, o_.base_plate_points) : 1;
+    std::vector<double> grid_b;
+    for (int k = 0; k < k_n; ++k) grid_b.push_back(k_n == 1 ? lower : lower + span * double(k) / (k_n - 1));
+    int first_ok = -1;
+    for (int k = 0; k < k_n; ++k) {
+      if (eval(grid_b[static_cast<std::size_t>(k)]).w.feasible && first_ok < 0) first_ok = k;
+    }
+    if (first_ok < 0) return std::nullopt;
+    // The narrowest plate that opens the window (a closed, c open).
+    double edge = grid_b[static_cast<std::size_t>(first_ok)];
+    if (first_ok > 0) {
+      double a = grid_b[static_cast<std::size_t>(first_ok - 1)], c = edge;
+      while (c - a > o_.base_plate_tol_m) {
+        const double mid = 0.5 * (a + c);
+        (eval(mid).w.feasible ? c : a) = mid;
+      }
+      edge = c;
+    }
+    // Branch and bound on the cells between evaluated plates. A wider plate lifts later, so the
+    // margin does not decrease with b_p and on a cell [a, c] J <= margin(c) - w u(a). A cell is
+    // split at its midpoint while that bound could beat the best J beyond the margin's
+    // resolution, or tie it with a narrower plate; the cell with the largest bound goes first.
+    auto best_of = [&] {
+      const PlateEval* best = nullptr;
+      for (const auto& e : seen) {
+        if (!best || better(e, *best)) best = &e;
+      }
+      return *best;
+    };
+    constexpr int kMaxPlateWindows = 80;  // hang guard: every window is N x ~25 simulations
+    while (*evaluated < kMaxPlateWindows) {
+      std::sort(seen.begin(), seen.end(), [](const PlateEval& x, const PlateEval& y) { return x.b < y.b; });
+      const PlateEval best = best_of();
+      const double res = o_.mu_tol / std::sqrt(best.w.lo * best.w.hi);
+      double split_at = NAN, top = -kInf;
+      for (std::size_t k = 0; k + 1 < seen.size(); ++k) {
+        const PlateEval &a = seen[k], &c = seen[k + 1];
+        if (c.b - a.b <= o_.base_plate_tol_m || !c.w.feasible) continue;
+        const double bound = c.margin - bp.cost_weight * u_of(a.b);
+        const bool may_beat = bound > best.objective + res;
+        const bool may_tie_narrower = bound >= best.objective - res && a.b < best.b;
+        if ((may_beat || may_tie_narrower) && bound > top) {
+          top = bound;
+          split_at = 0.5 * (a.b + c.b);
+        }
+      }
+      if (std::isnan(split_at)) break;
+      eval(split_at);
+    }
+    PlateEval chosen = best_of();
+    PlateDesign d;
+    d.half_width_m = chosen.b;
+    d.lower_m = lower;
+    d.upper_m = upper;
+    d.cost_weight = bp.cost_weight;
+    d.normalised_width = u_of(chosen.b);
+    d.margin = chosen.margin;
+    d.cost = bp.cost_weight * d.normalised_width;
+    d.objective = chosen.objective;
+    d.narrowest_feasible_half_width_m = edge;
+    d.tol_m = o_.base_plate_tol_m;
+    d.windows_evaluated = *evaluated;
+    for (const auto& e : seen) {
+      if (e.b >= chosen.b) continue;
+      for (const auto& b : e.bounds) d.set_by_enlarged_criterion |= b.rock_limit == "enlarged_slide_rock";
+    }
+    return std::make_pair(std::move(chosen), d);
+  }
+
   const RecommendProblem& p_;
   const RecommendOptions& o_;
   std::atomic<long> sims_{0};
@@ -546,6 +649,16 @@ RigidBody widened_body(RigidBody b, double k) {
 double shenton_slide_rock_boundary(double gamma, double mu) {
   const double den = 1 + 4 * gamma * gamma - 3 * gamma * mu;
   return den > 0 ? (mu * (4 + gamma * gamma) - 3 * gamma) / den : kInf;
+}
+
+double peak_demand_ratio(const GroundMotion& motion, double gravity_mps2) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < motion.accel_h_mps2.size(); ++k) {
+    const double g_eff = gravity_mps2 + (motion.has_vertical() ? motion.accel_v_mps2[k] : 0.0);
+    if (!(g_eff > 0)) return kInf;  // the base falls faster than g: nothing holds the body down
+    d = std::max(d, std::abs(motion.accel_h_mps2[k]) / g_eff);
+  }
+  return d;
 }
 
 bool enlarged_criterion_uplift(double gamma, double mu, double pga_g) {
@@ -609,12 +722,14 @@ void validate(const RecommendProblem& p, const RecommendOptions& o) {
   if (!(o.sensitivity_band >= 1)) bad("options.sensitivity_band", "must be >= 1");
   if (o.curve_points < 0 || o.curve_points > 400) bad("options.curve_points", "must be in [0, 400]");
   if (!(o.base_plate_tol_m > 0)) bad("options.base_plate_tol", "must be positive");
+  if (o.base_plate_points < 2 || o.base_plate_points > 100) bad("options.base_plate_points", "must be in [2, 100]");
   validate(o.simulation);
 }
 
 std::string Recommendation::brief_report() const {
   std::ostringstream os;
   if (feasible) {
+    if (base_plate) os << "base plate half-width " << fmt(base_plate->half_width_m) << " m, ";
     os << "mu_s = " << fmt(recommended_mu_s) << " (window " << fmt(mu_lo) << " .. " << fmt(mu_hi) << ", "
        << simulations << " simulations, " << fmt(wall_time_s, 2) << " s)";
   } else {
@@ -627,15 +742,31 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   validate(problem, options);
   const auto t0 = std::chrono::steady_clock::now();
   Recommender rc(problem, options);
-  const Scene scene = scene_of(problem);
+  Scene scene = scene_of(problem);
   const std::size_t n = problem.motions.size();
 
   Recommendation out;
   out.mu_tol = options.mu_tol;
   out.required_motions = static_cast<int>(n) - rc.allowed_failures();
 
-  const std::vector<MotionBounds> bs = rc.all_bounds(scene, nullptr, nullptr, "bounds");
-  const Window w = rc.window(bs);
+  // With a base plate the plate half-width is chosen first (with its window); everything below
+  // (confirmation, re-simulation, sensitivity, curves) is then for the object on that plate.
+  std::vector<MotionBounds> bs;
+  Window w;
+  int plate_windows = 0;
+  if (problem.base_plate) {
+    if (auto design = rc.design_plate(scene, &plate_windows)) {
+      scene.body = on_base_plate(problem.body, design->second.half_width_m);
+      bs = std::move(design->first.bounds);
+      w = design->first.w;
+      out.base_plate = design->second;
+      out.base_plate_half_width_m = design->second.half_width_m;
+    }
+  }
+  if (!out.base_plate) {
+    bs = rc.all_bounds(scene, nullptr, nullptr, "bounds");
+    w = rc.window(bs);
+  }
   auto name_of = [&](int i) { return i >= 0 ? problem.motions[static_cast<std::size_t>(i)].name : std::string("-"); };
 
   out.per_motion.resize(n);
@@ -644,6 +775,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
     MotionOutcome& mo = out.per_motion[i];
     mo.name = problem.motions[i].name;
     for (double a : problem.motions[i].accel_h_mps2) mo.pga_mps2 = std::max(mo.pga_mps2, std::abs(a));
+    mo.demand_ratio = peak_demand_ratio(problem.motions[i], options.simulation.gravity_mps2);
     mo.rock_bound = bs[i].rock_ok;
     mo.slide_bound = bs[i].slide_ok;
     mo.rock_limit = bs[i].rock_limit;
@@ -653,6 +785,8 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
       if (problem.limits.enlarged_slide_rock && *mo.enlarged_uplift) enlarged_changed = true;
     }
   }
+  // With a plate, eq. 3.2 may have ruled out the narrower plates though not the chosen one.
+  if (out.base_plate && out.base_plate->set_by_enlarged_criterion) enlarged_changed = true;
   out.criterion = enlarged_changed ? "enlarged_slide_rock" : "rigid";
 
   if (w.feasible) {
@@ -671,7 +805,20 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
       if (pad.mu_s_min >= w.lo && pad.mu_s_max <= w.hi) out.pads.push_back(pad);
     }
     std::ostringstream msg;
-    msg << "Use a pad with static friction mu_s = " << fmt(out.recommended_mu_s, 2) << " (acceptable "
+    // A plate no wider than the object's narrower half-width changes nothing: none is needed.
+    const bool plate_widens =
+        out.base_plate &&
+        out.base_plate->half_width_m > std::min(problem.body.half_width_left_m, problem.body.half_width_right_m);
+    if (out.base_plate && !plate_widens) {
+      msg << "No base plate is needed (the object's own footprint gives the best margin net of plate cost): use";
+    } else if (out.base_plate) {
+      msg << "Mount it on a base plate of half-width " << fmt(out.base_plate->half_width_m) << " m (total width "
+          << fmt(2 * out.base_plate->half_width_m) << " m; margin " << fmt(out.base_plate->margin, 2) << " - plate cost "
+          << fmt(out.base_plate->cost, 2) << ") and use";
+    } else {
+      msg << "Use";
+    }
+    msg << " a pad with static friction mu_s = " << fmt(out.recommended_mu_s, 2) << " (acceptable "
         << fmt(w.lo, 2) << " to " << fmt(w.hi, 2) << "): above " << fmt(w.hi, 2) << " "
         << (w.hi_motion >= 0 ? "motion " + name_of(w.hi_motion) + " makes it " +
                                    (w.hi_limit == "acceleration" ? "exceed the acceleration limit" : "rock")
@@ -703,25 +850,25 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
       out.best_mu_s = best;
       std::vector<std::pair<double, double>> ex(n);
       detail::parallel_for(n, options.threads, [&](std::size_t i) { ex[i] = rc.worst_slide(scene, problem.motions[i], best); });
-      // Needed clearance per side: the (m+1)-th largest excursion, so that m motions may fail.
+      // The m motions short of room by most may fail; the others must fit, so the clearance needed
+      // on each side is the largest slide among them (with equal clearances: the (m+1)-th largest
+      // max |x|). The one short by most among them governs.
       const std::size_t k = static_cast<std::size_t>(rc.allowed_failures());
-      auto kth = [&](bool right, std::size_t* who) {
-        std::vector<std::size_t> order(n);
-        for (std::size_t i = 0; i < n; ++i) order[i] = i;
-        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-          return (right ? ex[a].first : ex[a].second) > (right ? ex[b].first : ex[b].second);
-        });
-        *who = order[std::min(k, n - 1)];
-        return right ? ex[*who].first : ex[*who].second;
-      };
-      std::size_t gov_r = 0, gov_l = 0;
-      const double need_r = kth(true, &gov_r), need_l = kth(false, &gov_l);
-      const bool symmetric = problem.clearance_left_m == problem.clearance_right_m;
-      // The side that is short by more names the governing motion.
-      const bool right_worse = need_r - problem.clearance_right_m >= need_l - problem.clearance_left_m;
-      const std::size_t gov = right_worse ? gov_r : gov_l;
-      const double slide = right_worse ? need_r : need_l;
-      const double room = right_worse ? problem.clearance_right_m : problem.clearance_left_m;
+      const double cr = problem.clearance_right_m, cl = problem.clearance_left_m;
+      auto shortfall = [&](std::size_t i) { return std::max(ex[i].first - cr, ex[i].second - cl); };
+      std::vector<std::size_t> order(n);
+      for (std::size_t i = 0; i < n; ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return shortfall(a) > shortfall(b); });
+      double need_r = 0.0, need_l = 0.0;
+      for (std::size_t r = std::min(k, n - 1); r < n; ++r) {
+        need_r = std::max(need_r, ex[order[r]].first);
+        need_l = std::max(need_l, ex[order[r]].second);
+      }
+      const std::size_t gov = order[std::min(k, n - 1)];
+      const bool symmetric = cl == cr;
+      const bool right_worse = ex[gov].first - cr >= ex[gov].second - cl;
+      const double slide = right_worse ? ex[gov].first : ex[gov].second;
+      const double room = right_worse ? cr : cl;
       out.clearance_needed_m = std::max(need_r, need_l);
       out.clearance_needed_left_m = need_l;
       out.clearance_needed_right_m = need_r;
@@ -744,11 +891,12 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
       out.lower.limit = "clearance";
     }
     out.reason = why.str();
-    // The base plate that would open it (given bounds, or up to 5x the current half-width).
+    // The base plate that would open it: with the spec's base_plate the design search above found
+    // none in its range; otherwise search up to 5x the current half-width.
     const double b0 = std::max(problem.body.half_width_left_m, problem.body.half_width_right_m);
-    const double plo = problem.base_plate ? problem.base_plate->min_half_width_m : b0;
     const double phi = problem.base_plate ? problem.base_plate->max_half_width_m : 5 * b0;
-    const std::optional<double> plate = rc.plate_needed(scene, std::max(plo, b0), phi);
+    const std::optional<double> plate =
+        problem.base_plate ? std::nullopt : rc.plate_needed(scene, b0, phi);
     if (plate) {
       out.base_plate_half_width_m = plate;
       out.remedies.push_back("a base plate of half-width " + fmt(*plate) + " m (total width " + fmt(2 * *plate) +

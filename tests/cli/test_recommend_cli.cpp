@@ -197,6 +197,54 @@ TEST(RecommendCli, DefaultExampleRunsWithNoFiles) {
   EXPECT_EQ(j["per_motion"].size(), 8u);  // the built-in set
   EXPECT_TRUE(j["feasible"].get<bool>());
   EXPECT_EQ(j["sensitivity"].size(), 10u);
+  // --progress: one updating line on stderr once the run has taken a second, nothing before.
+  // wall_time is measured inside recommend(), so 0.9-1.1 s is left undecided (process start-up).
+  const double wall = j["wall_time"].get<double>();
+  if (wall > 1.1) {
+    EXPECT_NE(r.err.find("recommend: "), std::string::npos) << "wall " << wall << " s, stderr: " << r.err;
+  } else if (wall < 0.9) {
+    EXPECT_EQ(r.err.find("recommend: "), std::string::npos) << "wall " << wall << " s, stderr: " << r.err;
+  }
+}
+
+TEST(RecommendCli, BasePlateIsChosenAndReportedWithItsObjective) {
+  // A b/h = 0.2 block under a 0.3 g step: no window without a plate; with cost_weight 0 the plate
+  // at b_p = A h = 0.15 m stops it lifting at any friction (tests/optimizer/test_recommend.cpp
+  // "RecommendBasePlate" derives the numbers).
+  RecTempDir dir;
+  const json spec = json::parse(R"({
+    "object": {"shape": "block", "width": 0.2, "height": 1.0, "mass": 10},
+    "clearance": 0.15,
+    "motions": [{"type": "inline", "dt": 0.3, "accel": [0.3, 0.3], "units": "g", "name": "step"}],
+    "pad": {"scatter": 0.1, "mu_k_ratio": {"min": 0.8, "max": 0.95}},
+    "base_plate": {"min_half_width": 0.1, "max_half_width": 0.3, "cost_weight": 0},
+    "options": {"sensitivity": false, "after_motion": 5, "curve_points": 4}
+  })");
+  const fs::path p = dir.write("spec.json", spec.dump());
+  const fs::path report = dir.path / "report.html";
+  const CliRun r = recommend(q(p.string()) + " --report " + q(report.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_TRUE(j["feasible"].get<bool>());
+  const json& bp = j["base_plate"];
+  ASSERT_TRUE(bp.is_object());
+  EXPECT_NEAR(bp["half_width"].get<double>(), 0.15, 2.5e-3);  // base_plate_tol 1 mm + the jump's bracket
+  EXPECT_DOUBLE_EQ(j["base_plate_half_width"].get<double>(), bp["half_width"].get<double>());
+  EXPECT_DOUBLE_EQ(bp["total_width"].get<double>(), 2 * bp["half_width"].get<double>());
+  EXPECT_LT(bp["narrowest_feasible_half_width"].get<double>(), bp["half_width"].get<double>() - 0.03);
+  const json& o = bp["objective"];
+  for (const char* key : {"value", "margin", "plate_cost", "cost_weight", "normalised_width"}) {
+    EXPECT_TRUE(o.contains(key)) << key;
+  }
+  EXPECT_DOUBLE_EQ(o["value"].get<double>(), o["margin"].get<double>() - o["plate_cost"].get<double>());
+  const double lo = j["mu_s_window"][0].get<double>(), hi = j["mu_s_window"][1].get<double>();
+  EXPECT_NEAR(o["margin"].get<double>(), 1 - std::sqrt(lo / hi), 1e-12);
+  EXPECT_EQ(j["problem"]["base_plate"]["max_half_width"].get<double>(), 0.3);
+  EXPECT_NE(j["message"].get<std::string>().find("base plate of half-width"), std::string::npos);
+  for (const auto& m : j["per_motion"]) EXPECT_TRUE(m["at_reference"]["passes"].get<bool>());
+  const std::string html = read_text(report);
+  EXPECT_NE(html.find("<h2>Base plate</h2>"), std::string::npos);
+  EXPECT_NE(html.find("Mount it on a base plate"), std::string::npos);
 }
 
 TEST(RecommendCli, ReportIsDrawnInHeadlessChromium) {

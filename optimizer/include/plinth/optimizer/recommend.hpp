@@ -12,7 +12,9 @@
 // and the sliding bound (highest mu_s below it at which the slide exceeds the clearance, at the
 // low corner) are bracketed by a coarse log-spaced scan and polished with NLopt's DIRECT-L (a
 // global derivative-free search inside the bracket) until the bracket is below mu_tol; the
-// window is the friction range where no more motions fail than the requirement allows.
+// window is the friction range where no more motions fail than the requirement allows. With a
+// BasePlate the plate half-width is chosen first (a 1-D branch and bound on margin - cost), and
+// the window and everything after it are for the object on that plate.
 
 #include <functional>
 #include <optional>
@@ -54,21 +56,23 @@ struct RecommendLimits {
   // with friction, so it caps mu_s from above like the rocking limit.
   std::optional<double> max_abs_acceleration_mps2;
   // The seed's enlarged slide-rock region for harmonic input (eq. 3.2, gamma convention fixed:
-  // docs/recommend.md): uplift is predicted whenever PGA > g b/h, whatever mu_s. Applied to the
-  // motions marked harmonic in RecommendProblem::harmonic; conservative.
+  // docs/recommend.md): uplift is predicted whenever the peak demand ratio
+  // max_t |a_h(t)| / (g + a_v(t)) exceeds b/h, whatever mu_s (with no vertical channel: PGA > g b/h).
+  // Applied to the motions marked harmonic in RecommendProblem::harmonic; conservative.
   bool enlarged_slide_rock = false;
   bool operator==(const RecommendLimits&) const = default;
 };
 
 // Optional design variable: a thin, massless base plate centred under the CG that widens the
 // footprint to half-width b_p on both sides (a wider footprint lifts at a larger acceleration).
+// With it, recommend() chooses b_p in [max(min_half_width, narrower half-width), max_half_width]
+// together with mu_s, maximising  J(b_p) = margin(b_p) - cost_weight * u(b_p), where margin is the
+// smaller normalised margin of the window at b_p (1 - sqrt(mu_lo / mu_hi), at mu_s = sqrt(mu_lo
+// mu_hi)) and u = (b_p - lower bound) / (upper bound - lower bound) in [0, 1] (docs/recommend.md).
 struct BasePlate {
   double min_half_width_m = 0.0;
   double max_half_width_m = 0.0;
-  // Cost per metre of half-width. Reserved for trading width against margin; for now the
-  // narrowest plate that opens the window is reported, which is the optimum for any weight when
-  // the margin is not traded.
-  double cost_weight = 0.0;
+  double cost_weight = 0.0;  // margin given up per unit of normalised plate width u (>= 0)
   bool operator==(const BasePlate&) const = default;
 };
 
@@ -105,7 +109,8 @@ struct RecommendOptions {
   // sensitivity runs; the others keep their nominal bound (they are far from governing).
   double sensitivity_band = 1.5;
   int curve_points = 0;            // > 0: max theta/alpha and slide vs mu_s for every motion (report)
-  double base_plate_tol_m = 1e-3;  // the needed base-plate half-width is found to within this
+  double base_plate_tol_m = 1e-3;  // the needed / chosen base-plate half-width, to within this
+  int base_plate_points = 9;       // plate half-widths of the coarse grid before the 1-D refinement
   int threads = 0;                 // over motions; 0 = hardware concurrency
   // Called from the calling thread's workers (serialised) with a stage name and 0..1.
   std::function<void(const std::string& stage, double fraction)> progress;
@@ -130,6 +135,7 @@ struct MotionCheck {
   std::string mode_reached;   // most severe: rest, slide, rock, slide_rock, flight, overturned
   double max_slide_m = 0.0;
   double max_theta_over_alpha = 0.0;
+  double max_slide_left_m = 0.0, max_slide_right_m = 0.0;  // per direction (low corner), exact
   double peak_abs_acceleration_mps2 = 0.0;
   bool passes = false;
 };
@@ -137,6 +143,9 @@ struct MotionCheck {
 struct MotionOutcome {
   std::string name;
   double pga_mps2 = 0.0;
+  // max_t |a_h(t)| / (g + a_v(t)): the peak acceleration in g under the apparent gravity (= PGA / g
+  // without a vertical channel); eq. 3.2 compares it with b/h. +inf if g + a_v <= 0 at a sample.
+  double demand_ratio = 0.0;
   // This motion's own bounds (nominal mu_s): it breaks the upper limit at rock_bound and above
   // (+inf: not in the search range) and the clearance at slide_bound and below (-inf: never).
   double rock_bound = 0.0, slide_bound = 0.0;
@@ -162,6 +171,22 @@ struct FrictionCurve {  // nominal pad (mid mu_k ratio), full simulation at each
   std::vector<std::vector<double>> max_slide_m;           // [motion][k]
 };
 
+// The base plate chosen with mu_s (RecommendProblem::base_plate given and some plate opens the
+// window). The objective J = margin - cost_weight * normalised_width is maximised.
+struct PlateDesign {
+  double half_width_m = 0.0;                    // chosen b_p
+  double lower_m = 0.0, upper_m = 0.0;          // the range searched
+  double cost_weight = 0.0;
+  double normalised_width = 0.0;                // u = (b_p - lower) / (upper - lower)
+  double margin = 0.0;                          // 1 - sqrt(mu_lo / mu_hi) at b_p
+  double cost = 0.0;                            // cost_weight * u
+  double objective = 0.0;                       // margin - cost
+  double narrowest_feasible_half_width_m = 0.0;  // where the window first opens (to tol_m)
+  double tol_m = 0.0;
+  int windows_evaluated = 0;                    // full window solves the plate search needed
+  bool set_by_enlarged_criterion = false;       // eq. 3.2 closed the window of a narrower plate
+};
+
 enum class RecommendTermination {
   Feasible,    // a window exists; recommended_mu_s inside it
   Infeasible,  // no friction in the search range meets every limit; see reason / remedies
@@ -180,7 +205,8 @@ struct Recommendation {
   WindowBound lower, upper;
   // Normalised margins at the recommendation: mu_hi / mu - 1 and 1 - mu_lo / mu.
   double margin_upper = NAN, margin_lower = NAN;
-  std::string criterion = "rigid";  // "rigid" or "enlarged_slide_rock": what the window rests on
+  // "rigid" or "enlarged_slide_rock": what the window (and a chosen plate's width) rests on.
+  std::string criterion = "rigid";
   std::vector<PadMaterial> pads;    // catalogue entries whose range lies inside the window
   std::vector<MotionOutcome> per_motion;
   std::vector<SensitivityRow> sensitivity;
@@ -192,7 +218,10 @@ struct Recommendation {
   std::optional<double> clearance_needed_m;        // at the best friction (just below mu_hi), both sides
   std::optional<double> clearance_needed_left_m, clearance_needed_right_m;
   std::optional<double> best_mu_s;                 // the friction used for clearance_needed_m
-  std::optional<double> base_plate_half_width_m;   // needed (or chosen) plate half-width
+  // Infeasible: the plate half-width that would open the window (searched up to 5x the object's
+  // half-width when the problem has no base_plate). Feasible with a base_plate: the chosen one.
+  std::optional<double> base_plate_half_width_m;
+  std::optional<PlateDesign> base_plate;           // the design, when a plate was chosen
 
   int required_motions = 0;  // how many must pass
   long simulations = 0;      // simulator calls
@@ -212,8 +241,12 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
 double shenton_slide_rock_boundary(double gamma, double mu);
 // The seed's eq. 3.2 (enlarged slide-rock region, harmonic input): uplift (rock or slide-rock)
 // is predicted when A > gamma and A > A_sr(gamma, mu); for mu < gamma, A_sr < gamma, so this
-// is A > gamma for every mu. A in g.
+// is A > gamma for every mu. A in g; with a vertical channel A is peak_demand_ratio().
 bool enlarged_criterion_uplift(double gamma, double mu, double pga_g);
+
+// Peak demand ratio max_k |a_h(t_k)| / (g + a_v(t_k)) over the samples (exact for piecewise-linear
+// input: the ratio of two linear functions is monotone on each segment). +inf when g + a_v <= 0.
+double peak_demand_ratio(const GroundMotion& motion, double gravity_mps2 = kStandardGravity);
 
 // The body on a base plate of half-width b_p (massless, thin, centred under the CG).
 RigidBody on_base_plate(const RigidBody& body, double half_width_m);
