@@ -5,10 +5,15 @@
 // run `mpirun -np 2 build-mpi/cli/plinth sweep <spec>` on the spec this writes.
 //
 //   bench_sweep [results_dir]   (writes bench_sweep.json and bench_sweep_spec.json there)
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,16 +28,25 @@ namespace {
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-template <class F>
-double best_of(int repeats, F&& f) {
-  double best = 1e300;
-  for (int i = 0; i < repeats; ++i) {
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Wall and CPU time of one call (CPU: all threads of the process, so that on a shared machine
+// the work done is measured apart from the waiting for a core).
+struct Timing {
+  double wall = 1e300, cpu = 1e300;
+  template <class F>
+  void best(F&& f) {
+    const double c0 = process_cpu_s();
     const auto t0 = Clock::now();
     f();
-    best = std::min(best, seconds_since(t0));
+    wall = std::min(wall, seconds_since(t0));
+    cpu = std::min(cpu, process_cpu_s() - c0);
   }
-  return best;
-}
+};
 
 }  // namespace
 
@@ -53,39 +67,69 @@ int main(int argc, char** argv) {
   const SweepSpec sweep = parse_sweep_spec(spec, ".");
   const double parse_s = seconds_since(t0);
 
-  // Bare: the same parsed scenes, one thread, results kept (as the sweep keeps rows).
+  // Bare: the same parsed scenes, results kept (as the sweep keeps rows), on `threads` threads
+  // taking points from a shared counter like the sweep's pool.
   std::vector<SimulationResult> bare(sweep.points);
-  const double bare_s = best_of(3, [&] {
-    for (std::size_t p = 0; p < sweep.points; ++p) {
-      const SimulateSpec& s = sweep.point_specs[p];
-      bare[p] = simulate(s.body, s.surface, sweep.motions[0], s.options);
-    }
-  });
-  SweepRunOptions o;
-  o.progress = false;
-  o.threads = 1;
-  const double one_s = best_of(3, [&] { run_sweep(sweep, o); });
-  o.threads = 2;
-  const double two_s = best_of(3, [&] { run_sweep(sweep, o); });
-  o.threads = 1;
-  o.csv = out_dir / "bench_sweep_rows.csv";
-  const double csv_s = best_of(3, [&] { run_sweep(sweep, o); });
-  std::filesystem::remove(*o.csv);
+  auto run_bare = [&](int threads) {
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+      for (std::size_t p = next++; p < sweep.points; p = next++) {
+        const SimulateSpec& s = sweep.point_specs[p];
+        bare[p] = simulate(s.body, s.surface, sweep.motions[0], s.options);
+      }
+    };
+    std::vector<std::jthread> pool;
+    for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+    worker();
+  };
+  const std::filesystem::path csv = out_dir / "bench_sweep_rows.csv";
+  auto run = [&](int threads, bool streamed) {
+    SweepRunOptions o;
+    o.progress = false;
+    o.threads = threads;
+    if (streamed) o.csv = csv;
+    run_sweep(sweep, o);
+  };
+  // The machine may be shared: the variants alternate, and each keeps its best of `repeats`,
+  // so that a burst of other load does not land on one variant only.
+  const int repeats = 7;
+  Timing bare1, bare2, one, two, one_csv, two_csv;
+  for (int i = 0; i < repeats; ++i) {
+    bare1.best([&] { run_bare(1); });
+    one.best([&] { run(1, false); });
+    one_csv.best([&] { run(1, true); });
+    bare2.best([&] { run_bare(2); });
+    two.best([&] { run(2, false); });
+    two_csv.best([&] { run(2, true); });
+  }
+  std::filesystem::remove(csv);
 
   const double n = static_cast<double>(sweep.rows);
+  auto timing = [](const Timing& t) { return nlohmann::ordered_json{{"wall_s", t.wall}, {"cpu_s", t.cpu}}; };
+  auto ratio = [](const Timing& sweep_t, const Timing& bare_t) {
+    return nlohmann::ordered_json{{"wall", sweep_t.wall / bare_t.wall - 1.0}, {"cpu", sweep_t.cpu / bare_t.cpu - 1.0}};
+  };
   const nlohmann::ordered_json result = {
       {"simulations", sweep.rows},
+      {"repeats", repeats},
       {"validate_and_parse_s", parse_s},
-      {"bare_simulate_s", bare_s},
-      {"sweep_1_thread_s", one_s},
-      {"sweep_2_threads_s", two_s},
-      {"sweep_1_thread_streamed_csv_s", csv_s},
-      {"points_per_s_bare", n / bare_s},
-      {"points_per_s_1_thread", n / one_s},
-      {"points_per_s_2_threads", n / two_s},
-      {"overhead_1_thread", one_s / bare_s - 1.0},
-      {"overhead_1_thread_streamed_csv", csv_s / bare_s - 1.0},
-      {"speedup_2_threads", one_s / two_s}};
+      {"bare_1_thread", timing(bare1)},
+      {"sweep_1_thread", timing(one)},
+      {"sweep_1_thread_streamed_csv", timing(one_csv)},
+      {"bare_2_threads", timing(bare2)},
+      {"sweep_2_threads", timing(two)},
+      {"sweep_2_threads_streamed_csv", timing(two_csv)},
+      {"points_per_s_bare_1_thread", n / bare1.wall},
+      {"points_per_s_1_thread", n / one_csv.wall},
+      {"points_per_s_2_threads", n / two_csv.wall},
+      // The target of issue 7: the sweep machinery's cost over the bare simulations, < 5 %.
+      {"overhead_1_thread", ratio(one, bare1)},
+      {"overhead_1_thread_streamed_csv", ratio(one_csv, bare1)},
+      {"overhead_2_threads", ratio(two, bare2)},
+      {"overhead_2_threads_streamed_csv", ratio(two_csv, bare2)},
+      // Validating and parsing every point up front (once per run, before any simulation).
+      {"parse_over_bare_1_thread", parse_s / bare1.wall},
+      {"speedup_2_threads", one_csv.wall / two_csv.wall}};
   std::ofstream(out_dir / "bench_sweep.json") << result.dump(2) << "\n";
   std::printf("%s\n", result.dump(2).c_str());
   return 0;

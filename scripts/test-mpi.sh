@@ -1,22 +1,77 @@
 #!/usr/bin/env bash
-# The optional MPI build: only the plinth binary, in build-mpi/, then a 2-rank sweep that must
-# equal the serial result byte for byte (CSV and JSON). Needs libopenmpi-dev and openmpi-bin.
+# The optional MPI build: only the plinth binary, in build-mpi/, then 2-rank runs that must
+# equal the serial result byte for byte (CSV and JSON): a sweep, a sweep resumed under 2 ranks
+# from an interrupted one (rows of both ranks stream to the CSV as they finish), and a
+# fragility run. Needs libopenmpi-dev and openmpi-bin.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${PLINTH_MPI_BUILD_DIR:-build-mpi}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPLINTH_MPI=ON -DPLINTH_BUILD_TESTS=OFF \
   -DPLINTH_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build_dir" --target plinth -j "$(nproc)"
+cmake --build "$build_dir" --target plinth -j 2
+plinth="$build_dir/cli/plinth"
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 mpi_flags=(--oversubscribe)
 [ "$(id -u)" -ne 0 ] || mpi_flags+=(--allow-run-as-root)
+run() { mpirun "${mpi_flags[@]}" -np "$@"; }
+
 spec=examples/sweep_mu_gamma.json
-mpirun "${mpi_flags[@]}" -np 1 "$build_dir/cli/plinth" sweep "$spec" --threads 1 \
-  --out-csv "$out/serial.csv" --out-json "$out/serial.json"
-mpirun "${mpi_flags[@]}" -np 2 "$build_dir/cli/plinth" sweep "$spec" --threads 1 \
-  --out-csv "$out/mpi.csv" --out-json "$out/mpi.json"
+run 1 "$plinth" sweep "$spec" --threads 1 --out-csv "$out/serial.csv" --out-json "$out/serial.json"
+run 2 "$plinth" sweep "$spec" --threads 1 --out-csv "$out/mpi.csv" --out-json "$out/mpi.json"
 cmp "$out/serial.csv" "$out/mpi.csv"
 cmp "$out/serial.json" "$out/mpi.json"
 echo "test-mpi.sh: 2-rank sweep equals the serial one ($(($(wc -l < "$out/mpi.csv") - 2)) rows)"
+
+# Interrupt a 2-rank sweep once rows have reached the CSV, check that both ranks' rows are there
+# (rank 1 has the odd points), then resume it under 2 ranks.
+big="$out/long_sweep.json"  # 300 points of a 20 s record: seconds serial, long enough to interrupt
+cat > "$big" <<'JSON'
+{"object": {"shape": "block", "width": 0.1, "height": 0.2, "mass": 5.0}, "surface": {"mu_s": 0.3},
+ "motion": {"type": "harmonic", "displacement_amplitude": 0.0015, "frequency": 9.2, "duration": 20.0, "ramp": 0.2},
+ "sweep": {"grid": {"surface.mu_s": {"from": 0.1, "to": 0.8, "steps": 100}, "object.width": {"values": [0.05, 0.1, 0.2]}}}}
+JSON
+t0=$(date +%s.%N)
+run 1 "$plinth" sweep "$big" --threads 1 --out-csv "$out/big_serial.csv"
+t1=$(date +%s.%N)
+rows=$(($(wc -l < "$out/big_serial.csv") - 2))
+run 2 "$plinth" sweep "$big" --threads 1 --out-csv "$out/big.csv" &
+pid=$!
+for _ in $(seq 1 400); do
+  [ ! -f "$out/big.csv" ] || [ "$(wc -l < "$out/big.csv")" -lt 40 ] || break
+  sleep 0.01
+done
+kill -TERM "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+kept=$(($(wc -l < "$out/big.csv") - 2))
+odd=$(awk -F, 'NR > 2 && $1 % 2 == 1' "$out/big.csv" | wc -l)
+if [ "$kept" -ge "$rows" ]; then
+  echo "test-mpi.sh: the sweep finished before the interruption; resume is checked on a complete file"
+elif [ "$odd" -eq 0 ]; then
+  echo "test-mpi.sh: FAIL: the interrupted 2-rank CSV has no rows of rank 1" >&2
+  exit 1
+fi
+t2=$(date +%s.%N)
+run 2 "$plinth" sweep "$big" --threads 1 --resume --out-csv "$out/big.csv"
+t3=$(date +%s.%N)
+cmp "$out/big_serial.csv" "$out/big.csv"
+echo "test-mpi.sh: interrupted 2-rank sweep kept $kept of $rows rows ($odd from rank 1); resumed under 2 ranks it equals the serial one"
+
+# Throughput of the bench_sweep spec (10^4 simulations) at 1 and 2 ranks, 1 thread each.
+if [ -f "${PLINTH_BENCH_SPEC:-}" ]; then
+  for np in 1 2; do
+    s=$(date +%s.%N)
+    run "$np" "$plinth" sweep "$PLINTH_BENCH_SPEC" --threads 1 --out-csv "$out/bench_$np.csv"
+    e=$(date +%s.%N)
+    echo "test-mpi.sh: bench spec, $np rank(s): $(echo "$e - $s" | bc) s wall (mpirun start-up and parse included)"
+  done
+  cmp "$out/bench_1.csv" "$out/bench_2.csv"
+fi
+
+frag=examples/fragility_default.json
+run 1 "$plinth" fragility "$frag" --threads 1 --runs-csv "$out/f_serial.csv" --out-json "$out/f_serial.json"
+run 2 "$plinth" fragility "$frag" --threads 1 --runs-csv "$out/f_mpi.csv" --out-json "$out/f_mpi.json"
+cmp "$out/f_serial.csv" "$out/f_mpi.csv"
+cmp "$out/f_serial.json" "$out/f_mpi.json"
+echo "test-mpi.sh: 2-rank fragility equals the serial one (serial sweep $(echo "$t1 - $t0" | bc) s, resume $(echo "$t3 - $t2" | bc) s)"

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   swp->add_option("--shard", sweep.shard, "Run shard i of N (points with index % N == i), e.g. 0/4");
 
   plinth::cli::MergeCommand merge;
-  CLI::App* mrg = app.add_subcommand("merge", "Merge the CSVs of sweep shards into the serial CSV");
+  CLI::App* mrg = app.add_subcommand("merge", "Merge the CSVs of sweep (or fragility --runs-csv) shards into the serial CSV");
   mrg->add_option("inputs", merge.inputs, "Shard CSVs")->required();
   mrg->add_option("--out", merge.out, "Merged CSV")->required();
   mrg->add_option("--out-json", merge.out_json, "Also write the merged JSON");
@@ -72,6 +72,9 @@ int main(int argc, char** argv) {
   frg->add_option("--out-json", fragility.out_json, "JSON result (stdout when absent)");
   frg->add_option("--plots", fragility.plots, "Folder for fragility.svg");
   frg->add_option("--threads", fragility.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  frg->add_option("--runs-csv", fragility.runs_csv, "CSV of every record x level run, flushed as they finish (resumable)");
+  frg->add_flag("--resume", fragility.resume, "Keep the runs already in --runs-csv and simulate only the missing ones");
+  frg->add_option("--shard", fragility.shard, "Run shard i of N (records with index % N == i), e.g. 0/4; needs --runs-csv");
 
   plinth::cli::MotionInfoCommand info;
   CLI::App* motion = app.add_subcommand("motion", "Inspect ground motions");

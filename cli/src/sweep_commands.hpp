@@ -11,6 +11,7 @@
 
 #include "plinth/optimizer/sweep.hpp"
 #include "spec_options.hpp"
+#include "sweep_run.hpp"
 
 namespace plinth::cli {
 
@@ -33,7 +34,12 @@ int run_merge_command(const MergeCommand& cmd);
 struct FragilityCommand {
   std::filesystem::path spec;
   std::optional<std::filesystem::path> out_csv, out_json, plots;
+  // Every run (record x level) streamed here as it finishes: --resume continues it, --shard
+  // writes only it, and `plinth merge` joins the shards' (docs/sweep.md).
+  std::optional<std::filesystem::path> runs_csv;
+  bool resume = false;
   int threads = 0;
+  std::string shard;  // "i/N", "" = every record
 };
 int run_fragility_command(const FragilityCommand& cmd);
 
@@ -42,12 +48,19 @@ Shard parse_shard(const std::string& text);
 
 // The fragility spec: a simulate spec plus "fragility" (docs/sweep.md).
 struct FragilitySpec {
+  std::string hash;  // spec_hash of the whole spec
   SimulateSpec sim;
   FragilityOptions options;   // levels in SI
   std::vector<double> levels; // as written, in `units`
   std::string units;
 };
 FragilitySpec parse_fragility_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+// The per-run table: one point per level, one row per record (rows split over shards and MPI
+// ranks by record); the analysis is computed from these rows, so that a resumed or merged
+// table gives the serial result exactly.
+RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& record_intensity);
+FragilityResult fragility_from_table(const FragilitySpec& spec, const std::vector<double>& record_intensity,
+                                     const SweepTable& table);
 // JSON and CSV of a finished analysis.
 nlohmann::ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& result);
 std::string fragility_csv(const FragilitySpec& spec, const FragilityResult& result);

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <set>
 
@@ -10,6 +11,7 @@
 #include "plinth/objects/spec.hpp"
 #include "svg_plot.hpp"
 #include "sweep_commands.hpp"
+#include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
 #include "sweep_spec.hpp"
 
@@ -61,6 +63,7 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
   json base = spec;
   base.erase("fragility");
   FragilitySpec out;
+  out.hash = spec_hash(spec);
   out.sim = parse_simulate_spec(base, base_dir);
   const std::string path = "fragility";
   const json& f = require_object(spec.at("fragility"), path);
@@ -118,7 +121,17 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
         s.threshold = get_positive(ls[i], "threshold", p);
       } else if (kind == "slide") {
         s.kind = LimitKind::Slide;
-        s.threshold = get_positive(ls[i], "clearance", p);
+        // As recommend's clearance: one value, or {"left", "right"} for the signed slide
+        // (x > 0 to the right), the motions' polarity taken as given.
+        const json* c = ls[i].contains("clearance") ? &ls[i].at("clearance") : nullptr;
+        if (c && c->is_object()) {
+          const std::string cp = join(p, "clearance");
+          reject_unknown_keys(*c, cp, {"left", "right"});
+          s.threshold = get_positive(*c, "right", cp);
+          s.threshold_left = get_positive(*c, "left", cp);
+        } else {
+          s.threshold = get_positive(ls[i], "clearance", p);
+        }
       } else {
         throw SpecError(join(p, "kind"), "unknown value \"" + kind + "\"; accepted: \"uplift\", \"theta_over_alpha\", \"overturn\", \"slide\"");
       }
@@ -167,7 +180,10 @@ ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& r)
     e["name"] = ls.name;
     e["kind"] = kind_name(ls.kind);
     if (ls.kind == LimitKind::ThetaOverAlpha) e["threshold"] = ls.threshold;
-    if (ls.kind == LimitKind::Slide) e["clearance"] = ls.threshold;
+    if (ls.kind == LimitKind::Slide && std::isnan(ls.threshold_left)) e["clearance"] = ls.threshold;
+    if (ls.kind == LimitKind::Slide && !std::isnan(ls.threshold_left)) {
+      e["clearance"] = {{"left", ls.threshold_left}, {"right", ls.threshold}};
+    }
     e["exceed"] = r.exceed_count[s];
     std::vector<double> frac;
     for (int k : r.exceed_count[s]) frac.push_back(static_cast<double>(k) / static_cast<double>(spec.sim.motions.size()));
@@ -196,6 +212,8 @@ ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& r)
                         {"scale", run.scale},
                         {"max_theta_over_alpha", num_or_null(run.max_theta_over_alpha)},
                         {"max_abs_slide", num_or_null(run.max_abs_slide)},
+                        {"max_slide_right", num_or_null(run.max_slide_right)},
+                        {"max_slide_left", num_or_null(run.max_slide_left)},
                         {"uplift", run.uplift},
                         {"overturned", run.overturned}};
       ordered_json ex = ordered_json::object();
@@ -284,16 +302,89 @@ plot::Figure fragility_figure(const FragilitySpec& spec, const FragilityResult& 
 
 }  // namespace
 
+RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& record_intensity) {
+  const std::size_t L = spec.levels.size(), R = spec.sim.motions.size();
+  RowJob job;
+  job.kind = "fragility";
+  job.hash = spec.hash;
+  job.points = L;
+  for (std::size_t l = 0; l <= L; ++l) job.row_offset.push_back(l * R);
+  job.header = "point,level,motion_index,motion,scale,max_theta_over_alpha,max_abs_slide,max_slide_right,max_slide_left,"
+               "uplift,overturned";
+  job.parameter_columns = 1;
+  job.columns = 11;
+  job.split_by_motion = true;  // records are the many: shards and ranks split them
+  job.row = [&spec, &record_intensity](std::size_t l, std::size_t r, std::string& out) {
+    const double scale = spec.options.levels[l] / record_intensity[r];
+    const FragilityRun run =
+        fragility_run(spec.sim.body, spec.sim.surface, spec.sim.motions[r], scale, spec.sim.options, {});
+    out += std::to_string(l);
+    out += ',';
+    out += number_cell(spec.levels[l]);
+    out += ',';
+    out += std::to_string(r);
+    out += ',';
+    append_csv_field(out, spec.sim.motions[r].name);
+    for (double x : {run.scale, run.max_theta_over_alpha, run.max_abs_slide, run.max_slide_right, run.max_slide_left}) {
+      out += ',';
+      out += number_cell(x);
+    }
+    out += run.uplift ? ",true" : ",false";
+    out += run.overturned ? ",true" : ",false";
+  };
+  return job;
+}
+
+FragilityResult fragility_from_table(const FragilitySpec& spec, const std::vector<double>& record_intensity,
+                                     const SweepTable& table) {
+  const std::size_t L = spec.levels.size(), R = spec.sim.motions.size();
+  std::vector<std::vector<FragilityRun>> runs(L, std::vector<FragilityRun>(R));
+  auto number = [](const std::string& cell) { return cell.empty() ? NAN : std::strtod(cell.c_str(), nullptr); };
+  for (std::size_t l = 0; l < L; ++l) {
+    for (std::size_t r = 0; r < R; ++r) {
+      const std::string& line = table.rows.at(l * R + r);
+      if (line.empty()) throw std::runtime_error("fragility: level " + std::to_string(l) + " record " + std::to_string(r) + " has no run");
+      // The cells read back to the simulated doubles exactly (shortest round-trip text).
+      const auto f = split_csv_line(line);
+      FragilityRun& run = runs[l][r];
+      run.scale = number(f[4]);
+      run.max_theta_over_alpha = number(f[5]);
+      run.max_abs_slide = number(f[6]);
+      run.max_slide_right = number(f[7]);
+      run.max_slide_left = number(f[8]);
+      run.uplift = f[9] == "true";
+      run.overturned = f[10] == "true";
+      for (const LimitState& ls : spec.options.limit_states) run.exceeded.push_back(exceeds(run, ls) ? 1 : 0);
+    }
+  }
+  return fragility_from_runs(spec.options, record_intensity, std::move(runs));
+}
+
 int run_fragility_command(const FragilityCommand& cmd) {
+  MpiContext mpi;
   const FragilitySpec spec =
       parse_fragility_spec(read_json_file(cmd.spec), cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path());
-  FragilityOptions options = spec.options;
-  options.parallel.threads = cmd.threads;
-  ProgressBar bar(spec.levels.size() * spec.sim.motions.size(), "fragility");
-  options.progress = [&](std::size_t, std::size_t) { bar.tick(); };
-  const FragilityResult result =
-      fragility_analysis(spec.sim.body, spec.sim.surface, spec.sim.motions, spec.sim.options, options);
-  bar.finish();
+  SweepRunOptions run;
+  run.threads = cmd.threads;
+  if (!cmd.shard.empty()) run.shard = parse_shard(cmd.shard);
+  run.csv = cmd.runs_csv;
+  run.resume = cmd.resume;
+  run.mpi = &mpi;
+  if (run.shard.count > 1 && (!cmd.runs_csv || cmd.out_csv || cmd.out_json || cmd.plots)) {
+    throw std::invalid_argument("--shard: a shard writes only its runs (--runs-csv FILE); merge the shards' runs with "
+                                "`plinth merge`, then `plinth fragility SPEC --runs-csv merged.csv --resume` fits the curves");
+  }
+  const std::vector<double> intensity = record_intensities(spec.sim.motions, spec.options.measure);
+  SweepTable table;
+  try {
+    table = run_rows(fragility_job(spec, intensity), run);
+  } catch (const std::exception& e) {
+    if (mpi.size() == 1) throw;
+    std::cerr << "plinth: error (rank " << mpi.rank() << "): " << e.what() << std::endl;
+    mpi.abort(1);
+  }
+  if (mpi.rank() != 0 || run.shard.count > 1) return 0;
+  const FragilityResult result = fragility_from_table(spec, intensity, table);
   const std::string text = fragility_json(spec, result).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.out_csv) files.emplace_back(*cmd.out_csv, fragility_csv(spec, result));

@@ -1,6 +1,8 @@
 #include "sweep_mpi.hpp"
 
 #include <cstdlib>
+#include <limits>
+#include <stdexcept>
 
 #ifdef PLINTH_HAVE_MPI
 #include <mpi.h>
@@ -27,28 +29,6 @@ MpiContext::~MpiContext() {
   if (owner_) MPI_Finalize();
 }
 
-std::vector<std::string> MpiContext::gather(const std::string& mine) const {
-  if (size_ == 1) return {mine};
-  int len = static_cast<int>(mine.size());
-  std::vector<int> lens(rank_ == 0 ? size_ : 0), offsets;
-  MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::string all;
-  if (rank_ == 0) {
-    long total = 0;
-    for (int l : lens) {
-      offsets.push_back(static_cast<int>(total));
-      total += l;
-    }
-    all.resize(static_cast<std::size_t>(total));
-  }
-  MPI_Gatherv(mine.data(), len, MPI_CHAR, all.data(), lens.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
-  std::vector<std::string> out;
-  if (rank_ == 0) {
-    for (int r = 0; r < size_; ++r) out.push_back(all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lens[r])));
-  }
-  return out;
-}
-
 std::string MpiContext::broadcast(const std::string& from_root) const {
   if (size_ == 1) return from_root;
   long len = rank_ == 0 ? static_cast<long>(from_root.size()) : 0;
@@ -56,6 +36,28 @@ std::string MpiContext::broadcast(const std::string& from_root) const {
   std::string out = rank_ == 0 ? from_root : std::string(static_cast<std::size_t>(len), '\0');
   MPI_Bcast(out.data(), static_cast<int>(len), MPI_CHAR, 0, MPI_COMM_WORLD);
   return out;
+}
+
+void MpiContext::send_to_root(int tag, const std::string& text) const {
+  if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw std::runtime_error("MPI message of " + std::to_string(text.size()) + " bytes is too long");
+  }
+  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, tag, MPI_COMM_WORLD);
+}
+
+std::optional<MpiContext::Message> MpiContext::try_receive() const {
+  int flag = 0;
+  MPI_Status status;
+  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  if (!flag) return std::nullopt;
+  int len = 0;
+  MPI_Get_count(&status, MPI_CHAR, &len);
+  Message m;
+  m.source = status.MPI_SOURCE;
+  m.tag = status.MPI_TAG;
+  m.text.resize(static_cast<std::size_t>(len));
+  MPI_Recv(m.text.data(), len, MPI_CHAR, m.source, m.tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return m;
 }
 
 void MpiContext::abort(int code) const {
@@ -67,8 +69,9 @@ void MpiContext::abort(int code) const {
 
 MpiContext::MpiContext() = default;
 MpiContext::~MpiContext() = default;
-std::vector<std::string> MpiContext::gather(const std::string& mine) const { return {mine}; }
 std::string MpiContext::broadcast(const std::string& from_root) const { return from_root; }
+void MpiContext::send_to_root(int, const std::string&) const {}
+std::optional<MpiContext::Message> MpiContext::try_receive() const { return std::nullopt; }
 void MpiContext::abort(int code) const { std::exit(code); }
 
 #endif

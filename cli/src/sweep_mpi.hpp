@@ -1,7 +1,10 @@
 #pragma once
-// The optional MPI layer of `plinth sweep` (CMake option PLINTH_MPI): ranks split the grid
-// points, rank 0 gathers the rows and writes every output. Without MPI (or outside mpirun)
-// this is a single rank and every call is a no-op copy.
+// The optional MPI layer of `plinth sweep` and `plinth fragility` (CMake option PLINTH_MPI):
+// ranks split the rows, every rank sends its finished rows to rank 0 as it goes (point to
+// point messages, polled by rank 0's main thread), and rank 0 streams them to the CSV and
+// writes every output. Without MPI (or outside mpirun) this is a single rank and the calls are
+// no-ops.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,11 +19,20 @@ class MpiContext {
 
   int rank() const { return rank_; }
   int size() const { return size_; }
-  // Rank 0 receives every rank's text, in rank order; other ranks get an empty list.
-  std::vector<std::string> gather(const std::string& mine) const;
   // Rank 0's text on every rank.
   std::string broadcast(const std::string& from_root) const;
-  // Ends every rank (a failure on one rank must not leave the others waiting in a gather).
+
+  // Point-to-point text messages to rank 0 (only the thread that initialised MPI calls these:
+  // MPI_THREAD_FUNNELED). `tag` says what the text is (sweep_run.cpp: rows, or "finished").
+  void send_to_root(int tag, const std::string& text) const;
+  struct Message {
+    int source = 0, tag = 0;
+    std::string text;
+  };
+  // A pending message from any rank, without blocking; nullopt when there is none.
+  std::optional<Message> try_receive() const;
+
+  // Ends every rank (a failure on one rank must not leave the others waiting).
   [[noreturn]] void abort(int code) const;
 
  private:

@@ -40,6 +40,21 @@ std::string fmt(double x) {
   return buf;
 }
 
+// Axis labels in the terms of the closed forms for the dimensionless axes and common outputs.
+std::string label_of(const std::string& key) {
+  if (key.ends_with("frequency_ratio")) return "omega_p / p (pulse frequency / frequency parameter of the block)";
+  if (key.ends_with("amplitude_ratio")) return "A_p / (g tan alpha)";
+  if (key == "max_theta_over_alpha") return "max |theta| / alpha";
+  if (key.ends_with(".frequency")) return key + " (Hz)";
+  return key;
+}
+
+std::string short_label_of(const std::string& key) {
+  if (key.ends_with("frequency_ratio")) return "omega_p/p";
+  if (key.ends_with("amplitude_ratio")) return "A_p/(g tan alpha)";
+  return key;
+}
+
 }  // namespace
 
 double shenton_rock_slide_rock_boundary(double gamma, double mu) {
@@ -170,14 +185,14 @@ std::vector<std::pair<std::string, plot::Figure>> sweep_figures(const SweepSpec&
       if (line.empty()) continue;
       const auto f = split_csv_line(line);
       std::string label = sweep.rows > sweep.points ? f[mc] : std::string();
-      if (sc != std::string::npos) label = p.series + " = " + f[sc] + (label.empty() ? "" : ", " + label);
+      if (sc != std::string::npos) label = short_label_of(p.series) + " = " + f[sc] + (label.empty() ? "" : ", " + label);
       if (!lines.count(label)) order.push_back(label);
       lines[label].emplace_back(number(f[xc]), number(f[yc]));
     }
     plot::Figure fig;
-    fig.axes.title = p.y + " vs " + p.x;
-    fig.axes.x_label = p.x;
-    fig.axes.y_label = p.y;
+    fig.axes.title = short_label_of(p.y) + " vs " + short_label_of(p.x);
+    fig.axes.x_label = label_of(p.x);
+    fig.axes.y_label = label_of(p.y);
     fig.axes.log_x = p.log_x;
     fig.axes.log_y = p.log_y;
     for (const std::string& label : order) {

@@ -2,12 +2,18 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <atomic>
 #include <charconv>
+#include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
 #include <sstream>
 #include <stdexcept>
 
@@ -87,16 +93,21 @@ ordered_json typed(const std::string& s) {
 }
 
 struct Meta {
+  std::string kind;  // "sweep", "fragility"
   std::size_t points = 0, rows = 0;
   std::string spec;
   std::string shard;  // "" when not a shard
 };
 
 Meta parse_meta(const std::string& line, const std::string& origin) {
-  const std::string prefix = "# plinth sweep ";
-  if (!line.starts_with(prefix)) throw std::runtime_error(origin + ": not a plinth sweep CSV (first line must start with \"" + prefix + "\")");
+  const std::string prefix = "# plinth ";
+  const auto bad = [&] {
+    return std::runtime_error(origin + ": not a plinth sweep or fragility CSV (first line must start with \"# plinth sweep \" or \"# plinth fragility \")");
+  };
+  if (!line.starts_with(prefix)) throw bad();
   Meta m;
   std::istringstream in(line.substr(prefix.size()));
+  if (!(in >> m.kind) || (m.kind != "sweep" && m.kind != "fragility")) throw bad();
   std::string item;
   while (in >> item) {
     const auto eq = item.find('=');
@@ -151,32 +162,154 @@ std::size_t axis_columns(const std::vector<std::string>& header, const std::stri
 
 std::string num_cell(double x) { return std::isfinite(x) ? format_double(x) : std::string(); }
 
+void append_number(std::string& out, double x) {
+  if (!std::isfinite(x)) return;
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  if (ec == std::errc()) out.append(buf, end);
+}
+
+// The summary keys written straight from the result (a sweep of microsecond simulations
+// would otherwise spend its time building summaries); the others go through summary_json.
+// Tests check every one against summary_json.
+using CellWriter = void (*)(const SimulationResult&, std::string&);
+CellWriter fast_writer(const std::string& key) {
+  static const std::map<std::string, CellWriter> writers{
+      {"max_theta_over_alpha", [](const SimulationResult& r, std::string& o) { append_number(o, r.max_theta_over_alpha); }},
+      {"max_abs_theta", [](const SimulationResult& r, std::string& o) { append_number(o, r.max_abs_theta); }},
+      {"overturned", [](const SimulationResult& r, std::string& o) { o += r.overturned ? "true" : "false"; }},
+      {"overturn_time", [](const SimulationResult& r, std::string& o) { if (r.overturned) append_number(o, r.overturn_time_s); }},
+      {"max_abs_slide", [](const SimulationResult& r, std::string& o) { append_number(o, r.max_abs_slide); }},
+      {"max_slide_right", [](const SimulationResult& r, std::string& o) { append_number(o, r.max_slide_right); }},
+      {"max_slide_left", [](const SimulationResult& r, std::string& o) { append_number(o, r.max_slide_left); }},
+      {"residual_slide", [](const SimulationResult& r, std::string& o) { append_number(o, r.residual_slide); }},
+      {"slide_path", [](const SimulationResult& r, std::string& o) { append_number(o, r.slide_path); }},
+      {"impacts", [](const SimulationResult& r, std::string& o) { o += std::to_string(r.impacts); }},
+      {"first_mode", [](const SimulationResult& r, std::string& o) { o += mode_name(r.first_mode); }},
+      {"first_slip_time", [](const SimulationResult& r, std::string& o) { append_number(o, r.first_slip_time_s); }},
+      {"first_uplift_time", [](const SimulationResult& r, std::string& o) { append_number(o, r.first_uplift_time_s); }},
+      {"peak_abs_acceleration", [](const SimulationResult& r, std::string& o) { append_number(o, r.peak_abs_acceleration_mps2); }},
+      {"termination", [](const SimulationResult& r, std::string& o) { o += termination_name(r.termination); }},
+      {"end_time", [](const SimulationResult& r, std::string& o) { append_number(o, r.end_time_s); }},
+      {"time_in_mode.rest", [](const SimulationResult& r, std::string& o) { append_number(o, r.time_in_mode.rest); }},
+      {"time_in_mode.slide", [](const SimulationResult& r, std::string& o) { append_number(o, r.time_in_mode.slide); }},
+      {"time_in_mode.rock", [](const SimulationResult& r, std::string& o) { append_number(o, r.time_in_mode.rock); }},
+      {"time_in_mode.slide_rock", [](const SimulationResult& r, std::string& o) { append_number(o, r.time_in_mode.slide_rock); }},
+      {"time_in_mode.flight", [](const SimulationResult& r, std::string& o) { append_number(o, r.time_in_mode.flight); }},
+  };
+  const auto it = writers.find(key);
+  return it == writers.end() ? nullptr : it->second;
+}
+
+// The motion.* cells of one motion.
+std::string motion_cells(const GroundMotion& motion, const std::vector<std::string>& outputs) {
+  std::string cells;
+  std::optional<IntensityMeasures> im;
+  for (const std::string& key : outputs) {
+    if (!key.starts_with("motion.")) continue;
+    if (!im) im = intensity_measures(motion);
+    cells += ',';
+    if (key == "motion.pga") append_number(cells, im->pga_mps2);
+    else if (key == "motion.pga_g") append_number(cells, im->pga_mps2 / kStandardGravity);
+    else if (key == "motion.pgv") append_number(cells, im->pgv_mps);
+    else if (key == "motion.duration") append_number(cells, im->duration_s);
+  }
+  return cells;
+}
+
+// The row builder of a sweep: output keys resolved once, the shared motions' names and
+// measures formatted once, so that a row costs a simulation plus a few number conversions.
+class SweepRows {
+ public:
+  explicit SweepRows(const SweepSpec& sweep) : sweep_(sweep) {
+    for (const std::string& key : sweep.outputs) {
+      Column c;
+      c.key = key;
+      c.motion = key.starts_with("motion.");
+      c.fast = c.motion ? nullptr : fast_writer(key);
+      columns_.push_back(std::move(c));
+    }
+    if (!sweep.motions_vary) {
+      for (const GroundMotion& m : sweep.motions) shared_.push_back(prepare(m));
+    }
+  }
+
+  void operator()(std::size_t point, std::size_t motion_index, std::string& row) const {
+    const SimulateSpec& ps = sweep_.point_specs[point];
+    std::vector<GroundMotion> own;
+    if (sweep_.motions_vary) own = parse_simulate_spec(point_json(sweep_, point), sweep_.base_dir).motions;
+    const GroundMotion& motion = sweep_.motions_vary ? own.at(motion_index) : sweep_.motions.at(motion_index);
+    const SimulationResult r = simulate(ps.body, ps.surface, motion, ps.options);
+    const Prepared prepared = sweep_.motions_vary ? prepare(motion) : Prepared{};
+    const Prepared& m = sweep_.motions_vary ? prepared : shared_.at(motion_index);
+
+    row += std::to_string(point);
+    std::size_t index = point;  // mixed radix, last axis fastest (grid_point without allocating)
+    const std::size_t A = sweep_.axes.size();
+    std::size_t on_stack[16];
+    std::vector<std::size_t> many(A > 16 ? A : 0);
+    std::size_t* idx = A > 16 ? many.data() : on_stack;
+    for (std::size_t k = A; k-- > 0;) {
+      idx[k] = index % sweep_.axes[k].values.size();
+      index /= sweep_.axes[k].values.size();
+    }
+    for (std::size_t k = 0; k < A; ++k) {
+      row += ',';
+      row += sweep_.axes[k].cells[idx[k]];
+    }
+    row += ',';
+    row += std::to_string(motion_index);
+    row += ',';
+    row += m.name;
+    std::size_t next_motion_cell = 0;
+    for (const Column& c : columns_) {
+      if (c.motion) {
+        row += m.cells[next_motion_cell++];
+        continue;
+      }
+      row += ',';
+      if (c.fast) c.fast(r, row);
+      else row += output_cell(c.key, r, ps.options.points);
+    }
+  }
+
+ private:
+  struct Column {
+    std::string key;
+    bool motion = false;
+    CellWriter fast = nullptr;
+  };
+  struct Prepared {
+    std::string name;                // CSV field of the motion's name
+    std::vector<std::string> cells;  // ",<value>" of each motion.* output, in order
+  };
+  Prepared prepare(const GroundMotion& m) const {
+    Prepared p;
+    append_csv_field(p.name, m.name);
+    for (const Column& c : columns_) {
+      if (c.motion) p.cells.push_back(motion_cells(m, {c.key}));
+    }
+    return p;
+  }
+
+  const SweepSpec& sweep_;
+  std::vector<Column> columns_;
+  std::vector<Prepared> shared_;
+};
+
 }  // namespace
+
+std::string number_cell(double x) { return num_cell(x); }
+void append_csv_field(std::string& out, const std::string& s) { out += csv_field(s); }
 
 std::string value_cell(const json& value) { return cell(value); }
 
 std::string output_cell(const std::string& key, const SimulationResult& r, const std::vector<BodyPoint>& points) {
-  // The frequent keys directly (a sweep of microsecond simulations would otherwise spend most
-  // of its time building summaries); tests check them against summary_json.
-  if (key == "max_theta_over_alpha") return num_cell(r.max_theta_over_alpha);
-  if (key == "max_abs_theta") return num_cell(r.max_abs_theta);
-  if (key == "overturned") return r.overturned ? "true" : "false";
-  if (key == "overturn_time") return r.overturned ? num_cell(r.overturn_time_s) : std::string();
-  if (key == "max_abs_slide") return num_cell(r.max_abs_slide);
-  if (key == "residual_slide") return num_cell(r.residual_slide);
-  if (key == "slide_path") return num_cell(r.slide_path);
-  if (key == "impacts") return std::to_string(r.impacts);
-  if (key == "first_mode") return mode_name(r.first_mode);
-  if (key == "first_slip_time") return num_cell(r.first_slip_time_s);
-  if (key == "first_uplift_time") return num_cell(r.first_uplift_time_s);
-  if (key == "peak_abs_acceleration") return num_cell(r.peak_abs_acceleration_mps2);
-  if (key == "termination") return termination_name(r.termination);
-  if (key == "end_time") return num_cell(r.end_time_s);
-  if (key == "time_in_mode.rest") return num_cell(r.time_in_mode.rest);
-  if (key == "time_in_mode.slide") return num_cell(r.time_in_mode.slide);
-  if (key == "time_in_mode.rock") return num_cell(r.time_in_mode.rock);
-  if (key == "time_in_mode.slide_rock") return num_cell(r.time_in_mode.slide_rock);
-  if (key == "time_in_mode.flight") return num_cell(r.time_in_mode.flight);
+  if (const CellWriter fast = fast_writer(key)) {
+    std::string out;
+    fast(r, out);
+    return out;
+  }
   const ordered_json summary = summary_json(r, points);
   const ordered_json* v = find_key(summary, key);
   return v ? cell(*v) : std::string();
@@ -210,11 +343,16 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return out;
 }
 
-std::string sweep_meta(const SweepSpec& sweep, const Shard& shard) {
-  std::string m = "# plinth sweep points=" + std::to_string(sweep.points) + " rows=" + std::to_string(sweep.rows) +
-                  " spec=" + sweep.hash;
+std::string table_meta(const std::string& kind, std::size_t points, std::size_t rows, const std::string& hash,
+                       const Shard& shard) {
+  std::string m = "# plinth " + kind + " points=" + std::to_string(points) + " rows=" + std::to_string(rows) +
+                  " spec=" + hash;
   if (shard.count > 1) m += " shard=" + std::to_string(shard.index) + "/" + std::to_string(shard.count);
   return m;
+}
+
+std::string sweep_meta(const SweepSpec& sweep, const Shard& shard) {
+  return table_meta("sweep", sweep.points, sweep.rows, sweep.hash, shard);
 }
 
 std::string sweep_header(const SweepSpec& sweep) {
@@ -232,58 +370,54 @@ std::string sweep_header(const SweepSpec& sweep) {
 }
 
 std::string sweep_row(const SweepSpec& sweep, std::size_t point, std::size_t motion_index) {
-  const SimulateSpec& ps = sweep.point_specs[point];
-  std::vector<GroundMotion> own;
-  if (sweep.motions_vary) own = parse_simulate_spec(point_json(sweep, point), sweep.base_dir).motions;
-  const GroundMotion& motion = sweep.motions_vary ? own.at(motion_index) : sweep.motions.at(motion_index);
-  const SimulationResult r = simulate(ps.body, ps.surface, motion, ps.options);
-
-  std::string row = std::to_string(point);
-  std::size_t index = point;  // mixed radix, last axis fastest (grid_point without allocating)
-  std::size_t cells_at[16];
-  const std::size_t A = sweep.axes.size();
-  std::vector<std::size_t> many(A > 16 ? A : 0);
-  std::size_t* idx = A > 16 ? many.data() : cells_at;
-  for (std::size_t k = A; k-- > 0;) {
-    idx[k] = index % sweep.axes[k].values.size();
-    index /= sweep.axes[k].values.size();
-  }
-  for (std::size_t k = 0; k < A; ++k) {
-    row += ',';
-    row += sweep.axes[k].cells[idx[k]];
-  }
-  row += ',';
-  row += std::to_string(motion_index);
-  row += ',';
-  row += csv_field(motion.name);
-  std::optional<IntensityMeasures> im;
-  for (const std::string& key : sweep.outputs) {
-    row += ',';
-    if (key.starts_with("motion.")) {
-      if (!im) im = intensity_measures(motion);
-      if (key == "motion.pga") row += format_double(im->pga_mps2);
-      else if (key == "motion.pga_g") row += format_double(im->pga_mps2 / kStandardGravity);
-      else if (key == "motion.pgv") row += format_double(im->pgv_mps);
-      else if (key == "motion.duration") row += format_double(im->duration_s);
-      continue;
-    }
-    row += output_cell(key, r, ps.options.points);
-  }
+  std::string row;
+  const SweepRows rows{sweep};
+  rows(point, motion_index, row);
   return row;
 }
 
-SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options) {
+RowJob sweep_job(const SweepSpec& sweep) {
+  RowJob job;
+  job.kind = "sweep";
+  job.hash = sweep.hash;
+  job.points = sweep.points;
+  job.row_offset = sweep.row_offset;
+  job.header = sweep_header(sweep);
+  job.parameter_columns = sweep.axes.size();
+  job.columns = 3 + sweep.axes.size() + sweep.outputs.size();
+  job.row = [rows = std::make_shared<SweepRows>(sweep)](std::size_t p, std::size_t k, std::string& out) { (*rows)(p, k, out); };
+  return job;
+}
+
+SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options) { return run_rows(sweep_job(sweep), options); }
+
+namespace {
+
+// MPI tags of the messages to rank 0: finished rows ("line\n..."), and "this rank is done".
+constexpr int kRowsTag = 1, kFinishedTag = 2;
+
+// How long finished rows may wait before they reach the CSV (or rank 0): one write and flush
+// per batch instead of per row, which for microsecond simulations was most of the overhead.
+constexpr auto kFlushInterval = std::chrono::milliseconds(100);
+
+}  // namespace
+
+SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
   validate(options.shard);
-  if (options.resume && !options.csv) throw std::invalid_argument("--resume needs --out-csv (the file to resume)");
+  if (options.resume && !options.csv) throw std::invalid_argument(std::string("--resume needs the CSV to resume: ") + (job.kind == "sweep" ? "--out-csv" : "--runs-csv") + " FILE");
   const int rank = options.mpi ? options.mpi->rank() : 0;
   const int ranks = options.mpi ? options.mpi->size() : 1;
+  const std::size_t total_rows = job.row_offset.at(job.points);
 
   SweepTable table;
-  table.meta = sweep_meta(sweep, options.shard);
-  table.header = sweep_header(sweep);
-  table.rows.assign(sweep.rows, std::string());
-  auto row_id = [&](std::size_t p, std::size_t k) { return sweep.row_offset[p] + k; };
-  auto in_this_shard = [&](std::size_t p) { return p < sweep.points && in_shard(p, options.shard); };
+  table.meta = table_meta(job.kind, job.points, total_rows, job.hash, options.shard);
+  table.header = job.header;
+  table.rows.assign(total_rows, std::string());
+  auto row_id = [&](std::size_t p, std::size_t k) { return job.row_offset[p] + k; };
+  auto rows_of = [&](std::size_t p) { return job.row_offset[p + 1] - job.row_offset[p]; };
+  auto unit_of = [&](std::size_t p, std::size_t k) { return job.split_by_motion ? k : p; };
+  const auto shard_count = static_cast<std::size_t>(options.shard.count);
+  auto in_this_shard = [&](std::size_t p, std::size_t k) { return p < job.points && in_shard(unit_of(p, k), options.shard); };
 
   // Rank 0 owns the CSV: read what a resumed run keeps, then rewrite it with exactly those rows.
   std::FILE* out = nullptr;
@@ -302,22 +436,21 @@ SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options) {
           throw std::runtime_error(origin + ": cannot resume: its header differs from this spec's");
         }
       }
-      const std::size_t axes = sweep.axes.size();
       for (std::size_t i = 2; i < lines.size(); ++i) {
         // An interrupted write leaves at most the last line cut short: drop it.
         if (i + 1 == lines.size() && !complete) break;
         const auto fields = split_csv_line(lines[i]);
-        bool ok = fields.size() == 3 + axes + sweep.outputs.size();
+        bool ok = fields.size() == job.columns;
         std::size_t p = 0, k = 0;
         if (ok) {
           try {
-            std::tie(p, k) = row_key(fields, axes);
-            ok = in_this_shard(p) && k < sweep.row_offset[p + 1] - sweep.row_offset[p];
+            std::tie(p, k) = row_key(fields, job.parameter_columns);
+            ok = p < job.points && k < rows_of(p) && in_this_shard(p, k);
           } catch (const std::exception&) {
             ok = false;
           }
         }
-        if (!ok) throw std::runtime_error(origin + ": line " + std::to_string(i + 1) + " is not a row of this sweep");
+        if (!ok) throw std::runtime_error(origin + ": line " + std::to_string(i + 1) + " is not a row of this " + job.kind);
         table.rows[row_id(p, k)] = lines[i];
         done_text += std::to_string(row_id(p, k)) + "\n";
       }
@@ -329,6 +462,7 @@ SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options) {
     write_files_atomically({{*options.csv, kept}});
     out = std::fopen(options.csv->c_str(), "ab");
     if (!out) throw std::runtime_error(options.csv->string() + ": cannot open for appending");
+    std::setvbuf(out, nullptr, _IOFBF, std::size_t{1} << 16);
   }
   struct Closer {
     std::FILE* f;
@@ -337,66 +471,141 @@ SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options) {
     }
   } closer{out};
   if (options.mpi) done_text = options.mpi->broadcast(done_text);
-  if (rank != 0) {
+  std::vector<char> kept(total_rows, 0);
+  {
     std::istringstream in(done_text);
-    for (std::size_t id; in >> id;) table.rows[id] = "(done)";  // placeholder: rank 0 holds the text
+    for (std::size_t id; in >> id;) kept[id] = 1;
   }
 
-  // This process's tasks: rows of its shard (and of its rank: every ranks-th point of the shard).
+  // This process's tasks: missing rows of its shard and of its rank (every ranks-th unit).
   std::vector<std::pair<std::size_t, std::size_t>> tasks;
-  for (std::size_t p = 0; p < sweep.points; ++p) {
-    if (!in_this_shard(p)) continue;
-    if ((p / static_cast<std::size_t>(options.shard.count)) % static_cast<std::size_t>(ranks) != static_cast<std::size_t>(rank)) continue;
-    for (std::size_t k = 0; k < sweep.row_offset[p + 1] - sweep.row_offset[p]; ++k) {
-      if (table.rows[row_id(p, k)].empty()) tasks.emplace_back(p, k);
+  std::size_t missing = 0;  // over all ranks, for the progress bar
+  for (std::size_t p = 0; p < job.points; ++p) {
+    for (std::size_t k = 0; k < rows_of(p); ++k) {
+      if (!in_this_shard(p, k) || kept[row_id(p, k)]) continue;
+      ++missing;
+      if ((unit_of(p, k) / shard_count) % static_cast<std::size_t>(ranks) == static_cast<std::size_t>(rank)) {
+        tasks.emplace_back(p, k);
+      }
     }
   }
-  std::vector<std::string> results(tasks.size());
-  ProgressBar bar(tasks.size(), "sweep", options.progress && rank == 0 && isatty(STDERR_FILENO));
-  std::string mine;  // rows of a rank > 0, sent to rank 0 at the end
-  parallel_for(
-      tasks.size(), ParallelOptions{options.threads},
-      [&](std::size_t t) { results[t] = sweep_row(sweep, tasks[t].first, tasks[t].second); },
-      [&](std::size_t t) {
-        const std::string line = results[t] + "\n";
-        if (out) {
-          // One write and a flush per row: an interruption loses at most the row being written.
-          if (std::fwrite(line.data(), 1, line.size(), out) != line.size() || std::fflush(out) != 0) {
-            throw std::runtime_error(options.csv->string() + ": write failed");
-          }
-        }
-        if (rank != 0) mine += line;
-        table.rows[row_id(tasks[t].first, tasks[t].second)] = std::move(results[t]);
+
+  // Worker threads compute rows and queue their ids; this thread writes them to the CSV (rank
+  // 0) or sends them to rank 0, at least every kFlushInterval, and on rank 0 receives the
+  // other ranks' rows. Only this thread calls MPI (MPI_THREAD_FUNNELED).
+  ProgressBar bar(rank == 0 ? missing : 0, job.kind, options.progress && rank == 0 && isatty(STDERR_FILENO));
+  std::mutex mutex;  // guards queued, finished, failure and the progress bar
+  std::condition_variable wake;
+  std::vector<std::size_t> queued;
+  bool finished = false;
+  std::exception_ptr failure;
+  std::atomic<bool> cancel{false};
+  std::jthread compute([&] {
+    try {
+      parallel_for(tasks.size(), ParallelOptions{options.threads}, [&](std::size_t t) {
+        if (cancel.load(std::memory_order_relaxed)) return;
+        const auto [p, k] = tasks[t];
+        std::string& row = table.rows[row_id(p, k)];  // each task owns its slot
+        row.reserve(160);
+        job.row(p, k, row);
+        std::lock_guard lock(mutex);
+        queued.push_back(row_id(p, k));
         bar.tick();
       });
-  bar.finish();
-  table.computed = tasks.size();
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      failure = std::current_exception();
+    }
+    std::lock_guard lock(mutex);
+    finished = true;
+    wake.notify_all();
+  });
+  struct Canceller {  // an exception below must not wait for the whole computation
+    std::atomic<bool>& flag;
+    ~Canceller() { flag = true; }
+  } canceller{cancel};
 
-  if (options.mpi && ranks > 1) {
-    const auto parts = options.mpi->gather(mine);
-    for (std::size_t r = 1; r < parts.size(); ++r) {
-      for (const std::string& line : lines_of(parts[r])) {
-        const auto [p, k] = row_key(split_csv_line(line), sweep.axes.size());
-        table.rows[row_id(p, k)] = line;
-        ++table.computed;
-        if (out) {
-          const std::string l = line + "\n";
-          std::fwrite(l.data(), 1, l.size(), out);
+  std::string batch;
+  std::vector<std::size_t> ids;
+  // Whether the file is already sorted: its rows were appended in increasing row order (a
+  // 1-thread run without resume), so the final rewrite can be skipped.
+  std::size_t next_in_order = 0;
+  for (std::size_t id = 0; id < total_rows; ++id) {
+    if (kept[id]) next_in_order = id + 1;
+  }
+  bool in_order = true;
+  auto note_written = [&](std::size_t id) {
+    in_order = in_order && id >= next_in_order;
+    next_in_order = id + 1;
+  };
+  auto write_out = [&](const std::string& text) {
+    if (!out || text.empty()) return;
+    if (std::fwrite(text.data(), 1, text.size(), out) != text.size() || std::fflush(out) != 0) {
+      throw std::runtime_error(options.csv->string() + ": write failed");
+    }
+  };
+  int ranks_finished = 1;  // rank 0 counts itself once its own rows are done
+  std::size_t received = 0;
+  for (bool done = false; !done;) {
+    bool local_finished = false;
+    {
+      std::unique_lock lock(mutex);
+      wake.wait_for(lock, ranks > 1 && rank == 0 ? kFlushInterval / 5 : kFlushInterval, [&] { return finished; });
+      local_finished = finished;
+      ids.swap(queued);
+      if (failure) std::rethrow_exception(failure);
+    }
+    batch.clear();
+    for (std::size_t id : ids) {
+      if (out) {  // straight into the stdio buffer; flushed once per batch
+        const std::string& r = table.rows[id];
+        if (std::fwrite(r.data(), 1, r.size(), out) != r.size() || std::fputc('\n', out) == EOF) {
+          throw std::runtime_error(options.csv->string() + ": write failed");
+        }
+      } else if (rank != 0) {
+        batch += table.rows[id];
+        batch += '\n';
+      }
+      note_written(id);
+    }
+    ids.clear();
+    if (out && std::fflush(out) != 0) throw std::runtime_error(options.csv->string() + ": write failed");
+    if (rank == 0) {
+      std::string incoming;
+      while (ranks > 1) {
+        auto message = options.mpi->try_receive();
+        if (!message) break;
+        if (message->tag == kFinishedTag) {
+          ++ranks_finished;
+          continue;
+        }
+        for (std::string& line : lines_of(message->text)) {
+          const auto [p, k] = row_key(split_csv_line(line), job.parameter_columns);
+          incoming += line;
+          incoming += '\n';
+          table.rows[row_id(p, k)] = std::move(line);
+          note_written(row_id(p, k));
+          ++received;
+          std::lock_guard lock(mutex);
+          bar.tick();
         }
       }
-    }
-    if (out) std::fflush(out);
-    if (rank != 0) {
-      for (auto& r : table.rows) {
-        if (r == "(done)") r.clear();
-      }
+      write_out(incoming);
+      done = local_finished && ranks_finished == ranks;
+    } else {
+      if (!batch.empty()) options.mpi->send_to_root(kRowsTag, batch);
+      if (local_finished) options.mpi->send_to_root(kFinishedTag, "");
+      done = local_finished;
     }
   }
+  compute.join();
+  bar.finish();
+  table.computed = tasks.size() + received;
 
   if (rank == 0 && options.csv) {
     std::fclose(out);
     closer.f = nullptr;
-    write_files_atomically({{*options.csv, sweep_csv(table)}});
+    if (!in_order) write_files_atomically({{*options.csv, sweep_csv(table)}});
   }
   return table;
 }
@@ -438,7 +647,7 @@ ordered_json sweep_json(const std::string& csv_text) {
     row["outputs"] = outs;
     rows.push_back(std::move(row));
   }
-  return {{"sweep", info}, {"rows", rows}};
+  return {{meta.kind, info}, {"rows", rows}};
 }
 
 std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files) {
@@ -456,10 +665,10 @@ std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string
     if (f == 0) {
       first = m;
       header = lines[1];
-      meta_line = "# plinth sweep points=" + std::to_string(m.points) + " rows=" + std::to_string(m.rows) + " spec=" + m.spec;
+      meta_line = table_meta(m.kind, m.points, m.rows, m.spec, Shard{});
     } else {
-      if (m.spec != first.spec || m.points != first.points || m.rows != first.rows) {
-        throw std::runtime_error(name + ": comes from another sweep spec than " + files[0].first + " (\"" + lines[0] + "\")");
+      if (m.kind != first.kind || m.spec != first.spec || m.points != first.points || m.rows != first.rows) {
+        throw std::runtime_error(name + ": comes from another " + first.kind + " spec than " + files[0].first + " (\"" + lines[0] + "\")");
       }
       if (lines[1] != header) throw std::runtime_error(name + ": its header differs from " + files[0].first + "'s");
     }
@@ -469,9 +678,9 @@ std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string
       try {
         key = row_key(split_csv_line(lines[i]), axes);
       } catch (const std::exception&) {
-        throw std::runtime_error(name + ": line " + std::to_string(i + 1) + " is not a sweep row");
+        throw std::runtime_error(name + ": line " + std::to_string(i + 1) + " is not a " + first.kind + " row");
       }
-      if (key.first >= first.points) throw std::runtime_error(name + ": line " + std::to_string(i + 1) + ": point " + std::to_string(key.first) + " is outside the grid");
+      if (key.first >= first.points) throw std::runtime_error(name + ": line " + std::to_string(i + 1) + ": point " + std::to_string(key.first) + " is outside the table");
       const auto [it, inserted] = rows.emplace(key, std::make_pair(lines[i], name));
       if (!inserted) {
         throw std::runtime_error(name + ": point " + std::to_string(key.first) + " motion " + std::to_string(key.second) +

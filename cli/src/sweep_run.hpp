@@ -10,6 +10,7 @@
 //   0,0.1,...,0,harmonic_9.2hz,...
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,7 +28,8 @@ class MpiContext;
 struct SweepRunOptions {
   int threads = 0;  // per process; 0 = all cores
   Shard shard;
-  // Rows are appended here (and flushed) as they finish; at the end the file is rewritten
+  // Rows are appended here as they finish (written and flushed at least every 0.1 s, so an
+  // interruption loses at most the last 0.1 s of work); at the end the file is rewritten
   // sorted. Without a path the rows stay in memory only.
   std::optional<std::filesystem::path> csv;
   bool resume = false;       // keep the rows already in `csv` (same spec and shard) and skip them
@@ -42,21 +44,46 @@ struct SweepTable {
   std::size_t computed = 0;       // rows simulated by this run (the rest came from --resume)
 };
 
+// A table of rows keyed by (point, motion_index), the engine under `plinth sweep` and
+// `plinth fragility`: rows computed over threads and MPI ranks, streamed to the CSV, resumable,
+// shardable and mergeable. Columns: point, <parameter columns>, motion_index, motion, <outputs>.
+struct RowJob {
+  std::string kind;  // first word of the metadata line: "sweep", "fragility"
+  std::string hash;  // of the spec: resume and merge refuse a different one
+  std::size_t points = 0;
+  std::vector<std::size_t> row_offset;  // first row of each point; row_offset[points] = rows
+  std::string header;
+  std::size_t parameter_columns = 0;
+  std::size_t columns = 0;  // fields of a row
+  // The unit that shards and ranks split: the point (a sweep), or the motion (fragility: one
+  // point per level, and the records are the many).
+  bool split_by_motion = false;
+  // Appends row (point, motion_index) without its newline. Called from several threads.
+  std::function<void(std::size_t point, std::size_t motion_index, std::string& out)> row;
+};
+// "# plinth <kind> points=.. rows=.. spec=..[ shard=i/N]"
+std::string table_meta(const std::string& kind, std::size_t points, std::size_t rows, const std::string& hash,
+                       const Shard& shard);
+// Runs the rows of the shard that are not yet in the CSV (all of them on MPI rank 0, which
+// receives the other ranks' rows as they finish). Throws std::runtime_error when a resumed CSV
+// belongs to another spec or shard or is damaged.
+SweepTable run_rows(const RowJob& job, const SweepRunOptions& options);
+
 // One row (no newline): point index, axis values, motion index, motion name, outputs.
 std::string sweep_row(const SweepSpec& sweep, std::size_t point, std::size_t motion_index);
 std::string sweep_meta(const SweepSpec& sweep, const Shard& shard);
 std::string sweep_header(const SweepSpec& sweep);
+RowJob sweep_job(const SweepSpec& sweep);
 
-// Runs the rows of the shard (all of them on MPI rank 0 after the gather). Throws
-// std::runtime_error when a resumed CSV belongs to another spec or shard or is damaged.
+// run_rows over the sweep's grid points x motions.
 SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options);
 
 // Meta, header and the present rows in order, each line ending in '\n'.
 std::string sweep_csv(const SweepTable& table);
-// The JSON form of a sweep CSV: {"sweep": {...}, "rows": [...]}, typed from the CSV cells so
+// The JSON form of a sweep CSV: {"sweep": {...}, "rows": [...]} ("fragility" for those), typed from the CSV cells so
 // that a merged CSV gives the same JSON as a serial run.
 nlohmann::ordered_json sweep_json(const std::string& csv_text);
-// Merges shard CSVs (name, text) into the serial CSV. Throws std::runtime_error naming the file
+// Merges shard CSVs (name, text) of a sweep or a fragility run into the serial CSV. Throws std::runtime_error naming the file
 // when metadata or headers differ, a row is duplicated, or rows are missing.
 std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files);
 
@@ -65,6 +92,10 @@ std::string value_cell(const nlohmann::json& value);
 // The CSV text of one output of a result: the value summary_json(result, points) gives at that
 // dotted key (null -> empty), without building the whole summary for the common keys.
 std::string output_cell(const std::string& key, const SimulationResult& result, const std::vector<BodyPoint>& points);
+// The shortest text that reads back to the same double ("" for NaN and infinities).
+std::string number_cell(double x);
+// Appends a CSV field (quoted when it holds a comma, quote or newline).
+void append_csv_field(std::string& out, const std::string& s);
 
 // RFC 4180 fields of one line (quotes, doubled quotes).
 std::vector<std::string> split_csv_line(const std::string& line);

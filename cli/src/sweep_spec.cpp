@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 
 #include "output.hpp"
+#include "plinth/objects/body.hpp"
 #include "plinth/objects/spec.hpp"
 #include "plinth/optimizer/sweep.hpp"
 #include "sweep_run.hpp"
@@ -166,6 +168,8 @@ std::vector<std::string> string_list(const json& j, const std::string& path) {
 
 }  // namespace
 
+std::string spec_hash(const json& spec) { return fnv1a(spec.dump()); }
+
 const std::vector<std::string>& default_sweep_outputs() {
   static const std::vector<std::string> keys{"first_mode", "max_theta_over_alpha", "overturned", "max_abs_slide",
                                              "residual_slide", "termination"};
@@ -223,7 +227,7 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
   out.base = spec;
   out.base.erase("sweep");
   out.base_dir = base_dir;
-  out.hash = fnv1a(spec.dump());
+  out.hash = spec_hash(spec);
   const json& s = require_object(spec.at("sweep"), "sweep");
   reject_unknown_keys(s, "sweep", {"grid", "outputs", "map", "plots"});
   if (!s.contains("grid")) throw SpecError("sweep.grid", "is required: {\"<field path>\": {\"from\", \"to\", \"steps\"}}");
@@ -269,7 +273,26 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
       const auto toks = path_tokens(path, where);
       const std::string& top = toks.front();
       if (top == "sweep" || top == "description") throw SpecError(where, "\"" + top + "\" cannot be swept");
-      check_settable(out.base, toks, path, where);
+      const std::string& last = toks.back();
+      if (last == "frequency_ratio" || last == "amplitude_ratio") {
+        const std::vector<std::string> parent(toks.begin(), toks.end() - 1);
+        const bool is_motion = (parent.size() == 1 && parent[0] == "motion") ||
+                               (parent.size() == 2 && parent[0] == "motions" && is_index(parent[1]));
+        if (!is_motion || entry.paths.size() > 1) {
+          throw SpecError(where, "\"" + path + "\": " + last + " is a ratio of a motion: write \"motion." + last +
+                                     "\" or \"motions[i]." + last + "\", on an axis of its own");
+        }
+        check_settable(out.base, parent, path, where);
+        const json::json_pointer mp = to_pointer(parent);
+        if (!out.base.contains(mp) || !out.base.at(mp).is_object()) {
+          throw SpecError(where, "\"" + path + "\": the spec's " + (parent.size() == 1 ? parent[0] : parent[0] + "[" + parent[1] + "]") +
+                                     " must be a motion object {\"type\": ...}");
+        }
+        axis.ratio = last == "frequency_ratio" ? SweepAxis::Ratio::Frequency : SweepAxis::Ratio::Amplitude;
+        axis.motion_tokens = parent;
+      } else {
+        check_settable(out.base, toks, path, where);
+      }
       const json::json_pointer ptr = to_pointer(toks);
       axis.motion = axis.motion || top == "motion" || top == "motions";
       for (std::size_t o = 0; o < all_pointers.size(); ++o) {
@@ -294,6 +317,21 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
     sizes.push_back(axis.values.size());
     out.motions_vary = out.motions_vary || axis.motion;
     out.axes.push_back(std::move(axis));
+  }
+  for (const SweepAxis& r : out.axes) {
+    if (r.ratio == SweepAxis::Ratio::None) continue;
+    const std::string base_ptr = to_pointer(r.motion_tokens).to_string();
+    const std::vector<std::string> fields = r.ratio == SweepAxis::Ratio::Frequency
+                                                ? std::vector<std::string>{"frequency", "duration"}
+                                                : std::vector<std::string>{"amplitude", "acceleration_amplitude", "displacement_amplitude", "units"};
+    for (std::size_t o = 0; o < all_pointers.size(); ++o) {
+      for (const std::string& f : fields) {
+        if (all_pointers[o].to_string() == base_ptr + "/" + f) {
+          throw SpecError("sweep.grid." + r.path, "\"" + r.path + "\" sets the motion's " + f + "; \"" + all_paths[o] +
+                                                    "\" cannot vary it as well");
+        }
+      }
+    }
   }
   try {
     out.points = grid_size(sizes);
@@ -421,8 +459,28 @@ json point_json(const SweepSpec& sweep, std::size_t point) {
     set_path(j, tokens, value);
   };
   for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+    if (sweep.axes[k].ratio != SweepAxis::Ratio::None) continue;
     set(sweep.axes[k].pointer, values[k]);
     for (const auto& p : sweep.axes[k].linked) set(p, values[k]);
+  }
+  // Ratios last: they depend on the body, which other axes may set.
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+    const SweepAxis& a = sweep.axes[k];
+    if (a.ratio == SweepAxis::Ratio::None) continue;
+    if (!values[k].is_number()) throw SpecError("sweep.grid." + a.path, "must be a number");
+    const double ratio = values[k].get<double>();
+    const RigidBody body = parse_body(j.contains("object") ? j.at("object") : json::object());
+    const Corner c = corner_alpha(body, Corner::Right) <= corner_alpha(body, Corner::Left) ? Corner::Right : Corner::Left;
+    json& m = j.at(to_pointer(a.motion_tokens));
+    const bool harmonic = m.contains("type") && m.at("type") == "harmonic";
+    if (a.ratio == SweepAxis::Ratio::Frequency) {
+      m.erase("duration");  // pulses take a frequency or a duration
+      m["frequency"] = ratio * frequency_parameter(body, c) / (2.0 * std::numbers::pi);
+    } else {
+      for (const char* key : {"amplitude", "acceleration_amplitude", "displacement_amplitude"}) m.erase(key);
+      m[harmonic ? "acceleration_amplitude" : "amplitude"] = ratio * std::tan(corner_alpha(body, c));
+      m["units"] = "g";
+    }
   }
   return j;
 }

@@ -20,6 +20,12 @@ struct SweepAxis {
   std::vector<nlohmann::json> values;     // numbers, or any JSON scalar from a "values" list
   std::vector<std::string> cells;         // the CSV text of each value
   bool motion = false;                    // under "motion"/"motions": motions differ per point
+  // A dimensionless motion axis (docs/sweep.md): "<motion>.frequency_ratio" = omega_p / p sets
+  // the motion's frequency to ratio * p / (2 pi), "<motion>.amplitude_ratio" = A_p / (g tan alpha)
+  // its acceleration amplitude, with p and alpha of the point's body (its corner of smaller
+  // alpha), so that a rocking spectrum is a grid in the terms of the pulse closed forms.
+  enum class Ratio { None, Frequency, Amplitude } ratio = Ratio::None;
+  std::vector<std::string> motion_tokens;  // the motion object the ratio sets, e.g. {"motion"}
   // Further fields that take the same value (a list "path": e.g. mu_s and mu_k together);
   // the CSV column is named after `path`, the first of them.
   std::vector<std::string> linked_paths;
@@ -61,6 +67,9 @@ const std::vector<std::string>& motion_output_keys();
 
 SweepSpec parse_sweep_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir);
 SweepSpec load_sweep_spec(const std::filesystem::path& path);
+
+// FNV-1a of the spec's text (16 hex digits): the "spec=" of a sweep or fragility CSV.
+std::string spec_hash(const nlohmann::json& spec);
 
 // The spec JSON of one grid point (the base with every axis set to its value).
 nlohmann::json point_json(const SweepSpec& sweep, std::size_t point);

@@ -247,57 +247,105 @@ double intensity_of(const GroundMotion& motion, const IntensityMeasureSpec& im) 
   return 0.0;
 }
 
-bool exceeds(const SimulationResult& r, const LimitState& limit) {
+bool exceeds(const FragilityRun& r, const LimitState& limit) {
   switch (limit.kind) {
-    case LimitKind::Uplift: return !std::isnan(r.first_uplift_time_s);
+    case LimitKind::Uplift: return r.uplift;
     case LimitKind::ThetaOverAlpha: return r.overturned || r.max_theta_over_alpha > limit.threshold;
     case LimitKind::Overturn: return r.overturned;
-    case LimitKind::Slide: return r.max_abs_slide > limit.threshold;
+    case LimitKind::Slide:
+      return r.max_slide_right > limit.threshold ||
+             r.max_slide_left > (std::isnan(limit.threshold_left) ? limit.threshold : limit.threshold_left);
   }
   return false;
 }
 
-FragilityResult fragility_analysis(const RigidBody& body, const Surface& surface, const std::vector<GroundMotion>& records,
-                                   const SimulationOptions& sim, const FragilityOptions& options) {
-  if (records.empty()) throw std::invalid_argument("fragility: no records");
+namespace {
+
+FragilityRun run_of(const SimulationResult& res, double scale) {
+  FragilityRun run;
+  run.scale = scale;
+  run.max_theta_over_alpha = res.max_theta_over_alpha;
+  run.max_abs_slide = res.max_abs_slide;
+  run.max_slide_right = res.max_slide_right;
+  run.max_slide_left = res.max_slide_left;
+  run.overturned = res.overturned;
+  run.uplift = !std::isnan(res.first_uplift_time_s);
+  return run;
+}
+
+}  // namespace
+
+bool exceeds(const SimulationResult& r, const LimitState& limit) { return exceeds(run_of(r, 1.0), limit); }
+
+std::vector<double> record_intensities(const std::vector<GroundMotion>& records, const IntensityMeasureSpec& measure) {
+  std::vector<double> out;
+  for (const GroundMotion& m : records) {
+    const double im = intensity_of(m, measure);
+    if (!(im > 0.0) || !std::isfinite(im)) {
+      throw std::invalid_argument("fragility: record \"" + m.name + "\" has " + intensity_name(measure) + " = " +
+                                  num(im) + "; it cannot be scaled to a level");
+    }
+    out.push_back(im);
+  }
+  return out;
+}
+
+FragilityRun fragility_run(const RigidBody& body, const Surface& surface, const GroundMotion& record, double scale,
+                           const SimulationOptions& sim, const std::vector<LimitState>& limit_states) {
+  FragilityRun run = run_of(simulate(body, surface, scaled(record, scale), sim), scale);
+  for (const LimitState& ls : limit_states) run.exceeded.push_back(exceeds(run, ls) ? 1 : 0);
+  return run;
+}
+
+namespace {
+
+void check_options(const FragilityOptions& options) {
   if (options.levels.empty()) throw std::invalid_argument("fragility: no intensity levels");
   for (double l : options.levels) {
     if (!(l > 0.0) || !std::isfinite(l)) throw std::invalid_argument("fragility: level " + num(l) + " must be positive");
   }
   if (options.limit_states.empty()) throw std::invalid_argument("fragility: no limit states");
   if (options.bootstrap_samples < 0) throw std::invalid_argument("fragility: bootstrap samples must be >= 0");
+}
 
-  FragilityResult out;
-  for (const GroundMotion& m : records) {
-    const double im = intensity_of(m, options.measure);
-    if (!(im > 0.0) || !std::isfinite(im)) {
-      throw std::invalid_argument("fragility: record \"" + m.name + "\" has " + intensity_name(options.measure) +
-                                  " = " + num(im) + "; it cannot be scaled to a level");
-    }
-    out.record_intensity.push_back(im);
-  }
-  const std::size_t L = options.levels.size(), R = records.size(), S = options.limit_states.size();
-  out.runs.assign(L, std::vector<FragilityRun>(R));
+}  // namespace
+
+FragilityResult fragility_analysis(const RigidBody& body, const Surface& surface, const std::vector<GroundMotion>& records,
+                                   const SimulationOptions& sim, const FragilityOptions& options) {
+  if (records.empty()) throw std::invalid_argument("fragility: no records");
+  check_options(options);
+  const std::vector<double> intensity = record_intensities(records, options.measure);
+  const std::size_t L = options.levels.size(), R = records.size();
+  std::vector<std::vector<FragilityRun>> runs(L, std::vector<FragilityRun>(R));
   std::size_t finished = 0;
   parallel_for(
       L * R, options.parallel,
       [&](std::size_t task) {
         const std::size_t l = task / R, r = task % R;
-        FragilityRun run;
-        run.scale = options.levels[l] / out.record_intensity[r];
-        const SimulationResult res = simulate(body, surface, scaled(records[r], run.scale), sim);
-        run.max_theta_over_alpha = res.max_theta_over_alpha;
-        run.max_abs_slide = res.max_abs_slide;
-        run.overturned = res.overturned;
-        run.uplift = !std::isnan(res.first_uplift_time_s);
-        for (const LimitState& ls : options.limit_states) run.exceeded.push_back(exceeds(res, ls) ? 1 : 0);
-        out.runs[l][r] = std::move(run);
+        runs[l][r] = fragility_run(body, surface, records[r], options.levels[l] / intensity[r], sim, options.limit_states);
       },
       [&](std::size_t) {
         ++finished;
         if (options.progress) options.progress(finished, L * R);
       });
+  return fragility_from_runs(options, intensity, std::move(runs));
+}
 
+FragilityResult fragility_from_runs(const FragilityOptions& options, std::vector<double> record_intensity,
+                                    std::vector<std::vector<FragilityRun>> runs) {
+  check_options(options);
+  const std::size_t L = options.levels.size(), R = record_intensity.size(), S = options.limit_states.size();
+  if (R == 0) throw std::invalid_argument("fragility: no records");
+  if (runs.size() != L) throw std::invalid_argument("fragility: runs are not one list per level");
+  for (const auto& level : runs) {
+    if (level.size() != R) throw std::invalid_argument("fragility: runs are not one per record at every level");
+    for (const FragilityRun& run : level) {
+      if (run.exceeded.size() != S) throw std::invalid_argument("fragility: a run lacks its limit-state flags");
+    }
+  }
+  FragilityResult out;
+  out.record_intensity = std::move(record_intensity);
+  out.runs = std::move(runs);
   auto counts_of = [&](const std::vector<std::size_t>& picks, std::size_t s) {
     std::vector<int> k(L, 0);
     for (std::size_t l = 0; l < L; ++l)

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <numbers>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -247,6 +249,130 @@ TEST(SweepSpecs, InvalidPathsAndEmptyRangesFailWithTheirName) {
   EXPECT_THROW(parse_sweep_spec(bad_output, "."), SpecError);
   bad_output["sweep"]["outputs"] = {"time_in_mode"};
   EXPECT_THROW(parse_sweep_spec(bad_output, "."), SpecError);
+}
+
+// ---- rocking spectra in the terms of the closed forms ---------------------------------------
+
+// The linearised one-sine overturning threshold without impact (tests/solver/test_pulses.cpp,
+// Zhang & Makris 2001): phi' + p (phi - alpha) >= 0 at the end of the pulse, bisection on A.
+double one_sine_threshold(double alpha, double p, double w) {
+  const double g = kStandardGravity;
+  auto margin = [&](double A) {
+    const double t0 = std::asin(g * alpha / A) / w;
+    const double K = p * p * A / (g * (w * w + p * p));
+    const double C1 = -alpha + K * std::sin(w * t0), C2 = K * w * std::cos(w * t0) / p;
+    const double T = 2 * M_PI / w, u = T - t0;
+    const double phi = alpha - K * std::sin(w * T) + C1 * std::cosh(p * u) + C2 * std::sinh(p * u);
+    const double dphi = -K * w * std::cos(w * T) + p * (C1 * std::sinh(p * u) + C2 * std::cosh(p * u));
+    return dphi + p * (phi - alpha);
+  };
+  double lo = g * alpha * 1.0000001, hi = 100 * g * alpha;
+  while (hi - lo > 1e-12 * hi) (margin(0.5 * (lo + hi)) >= 0 ? hi : lo) = 0.5 * (lo + hi);
+  return hi;
+}
+
+TEST(SweepSpectrum, RatioAxesReachTheOneSineOverturningThreshold) {
+  // A block of b = 0.1, h = 1 (as in test_pulses.cpp), linearised rocking, one-sine pulse at
+  // omega_p / p = 4: 1 % below the closed-form amplitude it does not overturn without an impact,
+  // 1 % above it does (the solver meets the closed form to 1e-4 there).
+  const RigidBody body = make_body({0.2, 2.0, 1.0});
+  const double alpha = corner_alpha(body, Corner::Right), p = frequency_parameter(body, Corner::Right);
+  const double ratio = 4.0, w = ratio * p;
+  const double exact = one_sine_threshold(alpha, p, w) / (kStandardGravity * std::tan(alpha));
+  json spec = json::parse(R"({
+    "object": {"shape": "block", "width": 0.2, "height": 2.0, "mass": 1.0},
+    "surface": {"mu_s": 2.0, "mu_k": 2.0, "restitution": 0.9},
+    "motion": {"type": "one_sine", "amplitude": 0.1, "units": "g", "duration": 1.0},
+    "options": {"rocking": "linearized", "rtol": 1e-10, "atol": 1e-12, "after_motion": 0.5},
+    "sweep": {"grid": [{"path": "motion.frequency_ratio", "values": [4.0]},
+                       {"path": "motion.amplitude_ratio", "values": []}],
+              "outputs": ["overturned", "impacts", "max_theta_over_alpha"],
+              "plots": [{"x": "motion.frequency_ratio", "y": "max_theta_over_alpha", "series": "motion.amplitude_ratio"}]}})");
+  spec["motion"]["dt"] = 2 * M_PI / w / 2000;
+  spec["sweep"]["grid"][1]["values"] = {0.99 * exact, 1.01 * exact};
+  const SweepSpec sweep = parse_sweep_spec(spec, ".");
+  // The ratio becomes the frequency (Hz) and the amplitude (g) of the point's motion.
+  const json point = point_json(sweep, 1);
+  EXPECT_NEAR(point["motion"]["frequency"].get<double>() * 2 * M_PI, w, 1e-12 * w);
+  EXPECT_NEAR(point["motion"]["amplitude"].get<double>(), 1.01 * exact * std::tan(alpha), 1e-15);
+  EXPECT_FALSE(point["motion"].contains("duration"));
+  SweepRunOptions o;
+  o.progress = false;
+  const SweepTable table = run_sweep(sweep, o);
+  ASSERT_EQ(table.rows.size(), 2u);
+  const auto below = split_csv_line(table.rows[0]), above = split_csv_line(table.rows[1]);
+  EXPECT_FALSE(below[5] == "true" && below[6] == "0") << table.rows[0];
+  EXPECT_EQ(above[5], "true") << table.rows[1];
+  EXPECT_EQ(above[6], "0") << table.rows[1];
+  const auto figures = sweep_figures(sweep, table);
+  ASSERT_EQ(figures.size(), 1u);
+  EXPECT_THAT(figures[0].second.axes.x_label, HasSubstr("omega_p / p"));
+  // A plain field of the same motion cannot vary as well.
+  spec["sweep"]["grid"].push_back({{"path", "motion.frequency"}, {"values", {1.0}}});
+  EXPECT_THROW(parse_sweep_spec(spec, "."), SpecError);
+}
+
+// ---- fragility: streamed, resumed, sharded --------------------------------------------------
+
+TEST(FragilityRuns, ResumeAndShardsPlusMergeEqualTheSerialRun) {
+  Scratch dir;
+  const fs::path spec_path = kSource / "examples" / "fragility_default.json";
+  json text = read_json_file(spec_path);
+  text["fragility"]["levels"] = {0.3, 0.8};  // 16 runs: enough to resume and shard, fast under ASan
+  const FragilitySpec spec = parse_fragility_spec(text, kSource / "examples");
+  const std::vector<double> im = record_intensities(spec.sim.motions, spec.options.measure);
+  SweepRunOptions o;
+  o.progress = false;
+  o.threads = 2;
+  o.csv = dir.path / "runs.csv";
+  const SweepTable serial = run_rows(fragility_job(spec, im), o);
+  const std::string reference = read(*o.csv);
+  const std::string reference_json = fragility_json(spec, fragility_from_table(spec, im, serial)).dump();
+  ASSERT_EQ(std::count(reference.begin(), reference.end(), '\n'), 2 + 16);
+
+  // Interrupted: a third of the runs in completion order, the last one cut short.
+  std::vector<std::string> lines;
+  std::istringstream in(reference);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::string cut = lines[0] + "\n" + lines[1] + "\n";
+  for (std::size_t i = 17; i >= 12; --i) cut += lines[i] + "\n";
+  cut += lines[7].substr(0, 20);
+  write(*o.csv, cut);
+  o.resume = true;
+  const SweepTable resumed = run_rows(fragility_job(spec, im), o);
+  EXPECT_EQ(resumed.computed, 16u - 6u);
+  EXPECT_EQ(read(*o.csv), reference);
+  EXPECT_EQ(fragility_json(spec, fragility_from_table(spec, im, resumed)).dump(), reference_json);
+
+  // Shards split the records; their merge is the serial table and gives the serial analysis.
+  std::vector<std::pair<std::string, std::string>> parts;
+  o.resume = false;
+  for (int i = 0; i < 3; ++i) {
+    o.shard = Shard{i, 3};
+    o.csv = dir.path / ("runs" + std::to_string(i) + ".csv");
+    run_rows(fragility_job(spec, im), o);
+    parts.emplace_back(o.csv->string(), read(*o.csv));
+  }
+  const std::string merged = merge_sweep_csv(parts);
+  EXPECT_EQ(merged, reference);
+  EXPECT_EQ(sweep_json(merged).begin().key(), "fragility");
+}
+
+TEST(FragilityRuns, SlideClearanceByDirection) {
+  FragilityRun run;
+  run.max_slide_right = 0.03;
+  run.max_slide_left = 0.01;
+  EXPECT_TRUE(exceeds(run, {"edge", LimitKind::Slide, 0.02}));
+  EXPECT_TRUE(exceeds(run, {"edge", LimitKind::Slide, 0.05, 0.005}));  // the left one is exceeded
+  EXPECT_FALSE(exceeds(run, {"edge", LimitKind::Slide, 0.05, 0.02}));
+  json spec = json::parse(read(kSource / "examples" / "fragility_default.json"));
+  spec["fragility"]["limit_states"] = {{{"kind", "slide"}, {"clearance", {{"left", 0.02}, {"right", 0.1}}}}};
+  const FragilitySpec f = parse_fragility_spec(spec, kSource / "examples");
+  ASSERT_EQ(f.options.limit_states.size(), 1u);
+  EXPECT_EQ(f.options.limit_states[0].threshold, 0.1);
+  EXPECT_EQ(f.options.limit_states[0].threshold_left, 0.02);
+  spec["fragility"]["limit_states"][0]["clearance"] = {{"left", 0.02}};
+  EXPECT_THROW(parse_fragility_spec(spec, kSource / "examples"), SpecError);
 }
 
 // ---- the binary ----------------------------------------------------------------------------

@@ -122,13 +122,26 @@ enum class LimitKind {
   Uplift,          // any uplift (first_uplift_time is finite)
   ThetaOverAlpha,  // max |theta| / alpha > threshold
   Overturn,        // overturned
-  Slide,           // max |slide| > threshold (the clearance, m)
+  Slide,           // slid beyond the clearance: max_slide_right > threshold or max_slide_left > threshold_left
 };
 struct LimitState {
   std::string name;
   LimitKind kind = LimitKind::Overturn;
-  double threshold = 0.0;
+  double threshold = 0.0;  // theta/alpha, or the clearance to the right (m, x > 0)
+  // Slide only: the clearance to the left (m); NaN = the same as to the right.
+  double threshold_left = NAN;
 };
+
+struct FragilityRun {  // one record scaled to one level
+  double scale = 1.0;
+  double max_theta_over_alpha = 0.0;
+  double max_abs_slide = 0.0;
+  double max_slide_right = 0.0, max_slide_left = 0.0;  // m, both >= 0
+  bool overturned = false;
+  bool uplift = false;
+  std::vector<char> exceeded;  // per limit state
+};
+bool exceeds(const FragilityRun& run, const LimitState& limit);
 bool exceeds(const SimulationResult& result, const LimitState& limit);
 
 struct FragilityOptions {
@@ -145,21 +158,22 @@ struct FragilityOptions {
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
-struct FragilityRun {  // one record scaled to one level
-  double scale = 1.0;
-  double max_theta_over_alpha = 0.0;
-  double max_abs_slide = 0.0;
-  bool overturned = false;
-  bool uplift = false;
-  std::vector<char> exceeded;  // per limit state
-};
-
 struct FragilityResult {
   std::vector<double> record_intensity;                // IM of each unscaled record (SI)
   std::vector<std::vector<FragilityRun>> runs;         // [level][record]
   std::vector<std::vector<int>> exceed_count;          // [limit state][level]
   std::vector<FragilityFit> fits;                      // per limit state
 };
+
+// The IM of each record (SI); throws std::invalid_argument for a record whose IM is zero.
+std::vector<double> record_intensities(const std::vector<GroundMotion>& records, const IntensityMeasureSpec& measure);
+// One record scaled by `scale` and simulated; `exceeded` filled for each limit state.
+FragilityRun fragility_run(const RigidBody& body, const Surface& surface, const GroundMotion& record, double scale,
+                           const SimulationOptions& sim, const std::vector<LimitState>& limit_states);
+// Exceedance counts, fits (and bootstrap intervals) from finished runs ([level][record]); the
+// second half of fragility_analysis, for runs computed elsewhere (streamed, resumed, merged).
+FragilityResult fragility_from_runs(const FragilityOptions& options, std::vector<double> record_intensity,
+                                    std::vector<std::vector<FragilityRun>> runs);
 
 // Scales every record to every level (factor = level / IM(record)) and simulates it.
 // Throws std::invalid_argument for a record whose IM is zero or options out of range.
