@@ -1055,10 +1055,11 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
     h_next_ = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
     // Leaving theta = 0 after an impact, that estimate sees a zero state and starts from 1e-6 s,
     // and the steps take ~6 doublings to recover. The motion's own scale there is the coming
-    // lobe, 2 |theta'| / |theta''| at constant theta''; a quarter of it keeps the return
-    // bracketed (the guard scan needs the lobe to span several of its 16 points).
+    // lobe, 2 |theta'| / |theta''| at constant theta''. A step of 1.25 lobes usually ends just
+    // past the return, so one step covers the lobe (the event scan below brackets the return:
+    // the lobe spans most of its 16 points); error control shortens it where needed.
     if (mode_ != Mode::Flight && y[0] == 0.0 && dy[1] * y[1] < 0.0)
-      h_next_ = std::max(h_next_, 0.5 * std::abs(y[1] / dy[1]));
+      h_next_ = std::max(h_next_, 2.5 * std::abs(y[1] / dy[1]));
   }
 
   // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
@@ -1136,7 +1137,9 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       // A guard that starts at zero and stays within round-off of it (a grazing start, e.g. a
       // corner that has just lifted off with zero normal velocity and acceleration) is not an
       // event: only a clear move out of the mode is.
-      if (!(ga > 0.0) && g_end > -guard_floor(static_cast<Guard>(i))) continue;
+      // Just after an impact theta = 0 with theta' into the mode: that start is not grazing.
+      const bool entering = i == static_cast<int>(Guard::Impact) && side(pivot_) * p0.kin.theta_dot > 0.0;
+      if (!(ga > 0.0) && !entering && g_end > -guard_floor(static_cast<Guard>(i))) continue;
       double a = t_start, b = t_;
       if (!(ga > 0.0)) {
         // Started at (or numerically just below) zero: find an interior point where it is positive.
