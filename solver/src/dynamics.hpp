@@ -140,12 +140,14 @@ inline PivotDynamics rock_dynamics(const Model& model, Corner pivot, double thet
 // (docs/physics.md eq. K3). Exact; the only error left is round-off.
 struct LinearRocking {
   double t0 = 0.0, p = 0.0;
+  double a0 = 0.0, a1 = 0.0, theta0 = 0.0;
   double q0 = 0.0, q1 = 0.0;  // theta_p = q0 + q1 tau
   double A = 0.0, B = 0.0;
   LinearRocking() = default;
-  LinearRocking(const Model& model, Corner pivot, double t_start, double a0, double a1, double theta,
+  LinearRocking(const Model& model, Corner pivot, double t_start, double a_start, double a_slope, double theta,
                 double theta_dot)
-      : t0(t_start), p(std::sqrt(model.m * model.radius[index(pivot)] * model.g / model.inertia_corner[index(pivot)])) {
+      : t0(t_start), p(std::sqrt(model.g * model.m_over_inertia_corner[index(pivot)] * model.radius[index(pivot)])),
+        a0(a_start), a1(a_slope), theta0(theta) {
     q0 = side(pivot) * model.alpha[index(pivot)] + a0 / model.g;
     q1 = a1 / model.g;
     const double c1 = theta - q0, c2 = (theta_dot - q1) / p;  // cosh and sinh coefficients
@@ -157,6 +159,16 @@ struct LinearRocking {
     const double ep = std::exp(p * tau), em = 1.0 / ep;
     theta = q0 + q1 * tau + A * ep + B * em;
     theta_dot = q1 + p * (A * ep - B * em);
+  }
+  // Work input on [t0, t] of the base's inertial load with the small-angle kinematics of K2,
+  // m a_h theta' t_x (t_x = h-component of t_c at theta = 0), by parts:
+  // int a theta' = a theta | - a1 int theta, and int theta in closed form.
+  double work_input(double m, double t_x, double t) const {
+    const double tau = t - t0;
+    double theta = 0.0, theta_dot = 0.0;
+    eval(t, theta, theta_dot);
+    const double int_theta = q0 * tau + 0.5 * q1 * tau * tau + (A * std::expm1(p * tau) - B * std::expm1(-p * tau)) / p;
+    return m * t_x * ((a0 + a1 * tau) * theta - a0 * theta0 - a1 * int_theta);
   }
 };
 

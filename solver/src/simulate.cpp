@@ -115,6 +115,8 @@ struct Quadrature {
 // cos, sin | work, friction, path]; flight [X, Y, theta, X', Y', theta' | work, 0, 0]. The
 // components after the controlled ones are quadratures.
 constexpr int kRockStates = 5, kRockControlled = 4;
+// The first step after an impact, in units of |theta' / theta''|: 1.25 lobes of 2 |theta'/theta''|.
+constexpr double kFirstLobeSteps = 2.5;
 constexpr int kStates = 9, kControlled = 6;
 static_assert(kStates <= kMaxState);
 
@@ -215,7 +217,6 @@ class Simulation {
   void advance_slide(const Segment& s);
   void advance_integrated(const Segment& s);
   void integrate(const Segment& s, StepperStats& stats);
-  double linear_rocking_work(const LinearRocking& exact, const Segment& s, double a, double b) const;
   void rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f);
   void landing(Corner c, const Forcing& f);
   void lift_off(Corner c);
@@ -238,8 +239,10 @@ class Simulation {
   bool rock_derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const {
     const Forcing f = s.at(t);
     const Angle a{y[0], y[2], y[3]};
-    const Vec2 t_c = rotate_derivative(a, model_.corner_vector(pivot_));
-    const Vec2 Gv = -y[1] * t_c;
+    const Vec2 r = model_.corner_vector(pivot_);
+    const Vec2 t_c = rotate_derivative(a, r);
+    // The work integrand with the model's own kinematics (K2: t_c at theta = 0).
+    const Vec2 Gv = -y[1] * (model_.linearized ? rotate_derivative(Angle{}, r) : t_c);
     dy[0] = y[1];
     dy[1] = rock_theta_ddot(model_, pivot_, a, t_c, f);
     dy[2] = -y[3] * y[1];
@@ -998,25 +1001,6 @@ void Simulation::advance_integrated(const Segment& s) {
   res_.tolerances.rhs_evaluations += stats.rhs;
 }
 
-// Work input of the base's inertial load on [a, b] of a closed-form rocking step: the
-// integrand of the Dormand-Prince quadrature, m a_h theta' t_c.x, by 5-point Gauss-Legendre
-// (smooth and at most 0.2 / p long: its error is below round-off).
-double Simulation::linear_rocking_work(const LinearRocking& exact, const Segment& s, double a, double b) const {
-  static constexpr std::array<double, 5> node{-0.9061798459386640, -0.5384693101056831, 0.0,
-                                              0.5384693101056831, 0.9061798459386640};
-  static constexpr std::array<double, 5> weight{0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                                                0.4786286704993665, 0.2369268850561891};
-  const Vec2 r = model_.corner_vector(pivot_);
-  double work = 0.0;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    const double t = 0.5 * (a + b) + 0.5 * (b - a) * node[i];
-    double theta = 0.0, theta_dot = 0.0;
-    exact.eval(t, theta, theta_dot);
-    work += weight[i] * model_.m * s.at(t).a_h * theta_dot * rotate_derivative(theta, r).x;
-  }
-  return 0.5 * (b - a) * work;
-}
-
 void Simulation::integrate(const Segment& s, StepperStats& stats) {
   const int n = state_size();
   const int nc = controlled_size();
@@ -1059,7 +1043,7 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
     // past the return, so one step covers the lobe (the event scan below brackets the return:
     // the lobe spans most of its 16 points); error control shortens it where needed.
     if (mode_ != Mode::Flight && y[0] == 0.0 && dy[1] * y[1] < 0.0)
-      h_next_ = std::max(h_next_, 2.5 * std::abs(y[1] / dy[1]));
+      h_next_ = std::max(h_next_, kFirstLobeSteps * std::abs(y[1] / dy[1]));
   }
 
   // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
@@ -1071,24 +1055,28 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
   // sample interval, at most 0.2 / p long so that no guard can cross and recross inside it.
   const bool closed_form = mode_ == Mode::Rock && model_.linearized && !motion_.has_vertical();
   LinearRocking exact;
+  // K2's kinematics are those at theta = 0, and so is its work input (also in rock_derivatives).
+  const double t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
+  // cos, sin and the work (y[2..4]) are not needed by K2's event functions: they are set at
+  // step ends and stops only.
   auto interpolate = [&](double t, StateVec& yy) {
     if (!closed_form) return step.eval(t, yy);
     exact.eval(t, yy[0], yy[1]);
-    yy[2] = std::cos(yy[0]);
-    yy[3] = std::sin(yy[0]);
   };
   while (t_ < s.t1 && !done_) {
     const double t_start = t_;
     if (closed_form) {
       exact = LinearRocking(model_, pivot_, t_, s.at(t_).a_h, s.sh, y[0], y[1]);
       double h = std::min(s.t1 - t_, 0.2 / exact.p);
-      // Just after an impact (theta = 0) the first step stays within a quarter of the coming
-      // lobe, 2 |theta'| / |theta''| at constant theta'', so that the return is bracketed.
+      // Just after an impact (theta = 0) the first step is at most 1.25 of the coming lobes,
+      // as for Dormand-Prince below, so that the return is bracketed by the event scan.
       if (!(p0.guard[static_cast<int>(Guard::Impact)] > 0.0) && dy[1] * y[1] < 0.0)
-        h = std::min(h, 0.5 * std::abs(y[1] / dy[1]));
+        h = std::min(h, kFirstLobeSteps * std::abs(y[1] / dy[1]));
       t_ = h == s.t1 - t_ ? s.t1 : t_ + h;
       interpolate(t_, y);
-      y[4] = linear_rocking_work(exact, s, t_start, t_);
+      y[2] = std::cos(y[0]);
+      y[3] = std::sin(y[0]);
+      y[4] = exact.work_input(model_.m, t_x, t_);
       ++stats.accepted;
       ++stats.rhs;
       if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
@@ -1189,7 +1177,7 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
     StateVec y_stop = y;
     if (t_stop < t_) {
       interpolate(t_stop, y_stop);
-      if (closed_form) y_stop[4] = linear_rocking_work(exact, s, t_start, t_stop);
+      if (closed_form) y_stop[4] = exact.work_input(model_.m, t_x, t_stop);
       probe(s, t_stop, y_stop, p1);
     }
 
