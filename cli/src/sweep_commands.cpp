@@ -34,25 +34,35 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
+SweepRunOptions table_run_options(int threads, const std::string& shard, const std::optional<std::filesystem::path>& csv,
+                                  bool resume, MpiContext& mpi) {
+  SweepRunOptions options;
+  options.threads = threads;
+  if (!shard.empty()) options.shard = parse_shard(shard);
+  options.csv = csv;
+  options.resume = resume;
+  options.mpi = &mpi;
+  return options;
+}
+
+SweepTable run_table_on_ranks(const RowJob& job, const SweepRunOptions& options) {
+  try {
+    return run_rows(job, options);
+  } catch (const std::exception& e) {
+    if (options.mpi == nullptr || options.mpi->size() == 1) throw;
+    // The other ranks may be waiting in a collective: end them all.
+    std::cerr << "plinth: error (rank " << options.mpi->rank() << "): " << e.what() << std::endl;
+    options.mpi->abort(1);
+  }
+  return {};
+}
+
 int run_sweep_command(const SweepCommand& cmd) {
   MpiContext mpi;
   // Everything is validated before any simulation: spec, grid points, outputs, shard.
   const SweepSpec sweep = load_sweep_spec(cmd.spec);
-  SweepRunOptions options;
-  options.threads = cmd.threads;
-  if (!cmd.shard.empty()) options.shard = parse_shard(cmd.shard);
-  options.csv = cmd.out_csv;
-  options.resume = cmd.resume;
-  options.mpi = &mpi;
-  SweepTable table;
-  try {
-    table = run_sweep(sweep, options);
-  } catch (const std::exception& e) {
-    if (mpi.size() == 1) throw;
-    // The other ranks may be waiting in a collective: end them all.
-    std::cerr << "plinth: error (rank " << mpi.rank() << "): " << e.what() << std::endl;
-    mpi.abort(1);
-  }
+  const SweepRunOptions options = table_run_options(cmd.threads, cmd.shard, cmd.out_csv, cmd.resume, mpi);
+  const SweepTable table = run_table_on_ranks(sweep_job(sweep), options);
   if (mpi.rank() != 0) return 0;
 
   const std::string json_text = sweep_json(sweep_csv(table)).dump(2) + "\n";

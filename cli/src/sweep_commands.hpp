@@ -46,6 +46,12 @@ int run_fragility_command(const FragilityCommand& cmd);
 // "i/N" -> Shard (SpecError-free: std::invalid_argument with the fix).
 Shard parse_shard(const std::string& text);
 
+// The run options of a streamed table (sweep rows, fragility runs) from the flags they share.
+SweepRunOptions table_run_options(int threads, const std::string& shard, const std::optional<std::filesystem::path>& csv,
+                                  bool resume, MpiContext& mpi);
+// run_rows; under MPI an error ends every rank (the others may be waiting for this one).
+SweepTable run_table_on_ranks(const RowJob& job, const SweepRunOptions& options);
+
 // The fragility spec: a simulate spec plus "fragility" (docs/sweep.md).
 struct FragilitySpec {
   std::string hash;  // spec_hash of the whole spec

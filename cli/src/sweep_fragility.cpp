@@ -364,25 +364,13 @@ int run_fragility_command(const FragilityCommand& cmd) {
   MpiContext mpi;
   const FragilitySpec spec =
       parse_fragility_spec(read_json_file(cmd.spec), cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path());
-  SweepRunOptions run;
-  run.threads = cmd.threads;
-  if (!cmd.shard.empty()) run.shard = parse_shard(cmd.shard);
-  run.csv = cmd.runs_csv;
-  run.resume = cmd.resume;
-  run.mpi = &mpi;
+  const SweepRunOptions run = table_run_options(cmd.threads, cmd.shard, cmd.runs_csv, cmd.resume, mpi);
   if (run.shard.count > 1 && (!cmd.runs_csv || cmd.out_csv || cmd.out_json || cmd.plots)) {
     throw std::invalid_argument("--shard: a shard writes only its runs (--runs-csv FILE); merge the shards' runs with "
                                 "`plinth merge`, then `plinth fragility SPEC --runs-csv merged.csv --resume` fits the curves");
   }
   const std::vector<double> intensity = record_intensities(spec.sim.motions, spec.options.measure);
-  SweepTable table;
-  try {
-    table = run_rows(fragility_job(spec, intensity), run);
-  } catch (const std::exception& e) {
-    if (mpi.size() == 1) throw;
-    std::cerr << "plinth: error (rank " << mpi.rank() << "): " << e.what() << std::endl;
-    mpi.abort(1);
-  }
+  const SweepTable table = run_table_on_ranks(fragility_job(spec, intensity), run);
   if (mpi.rank() != 0 || run.shard.count > 1) return 0;
   const FragilityResult result = fragility_from_table(spec, intensity, table);
   const std::string text = fragility_json(spec, result).dump(2) + "\n";
