@@ -3,15 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "calibrate_spec.hpp"
+#include "cli_helpers.hpp"
 #include "plinth/objects/spec.hpp"
 
 namespace plinth {
@@ -21,59 +16,20 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using namespace plinth::testing;
 
 const fs::path kExamples = fs::path(PLINTH_SOURCE_DIR) / "examples";
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CalRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CalRun run_plinth(const std::string& args) {
-  static int counter = 0;
-  const fs::path base = fs::temp_directory_path() / ("plinth_cal_run_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  const std::string cmd = std::string("'") + PLINTH_BINARY + "' " + args + " > '" + base.string() + ".out' 2> '" + base.string() + ".err'";
-  const int status = std::system(cmd.c_str());
-  CalRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_all(base.string() + ".out");
-  r.err = read_all(base.string() + ".err");
-  fs::remove(base.string() + ".out");
-  fs::remove(base.string() + ".err");
-  return r;
-}
-
-struct CalTempDir {
-  fs::path path;
-  CalTempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() / (std::string("plinth_cal_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~CalTempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 // The example: synthetic top-face accelerometer at mu_k = 0.88 * 0.30 = 0.264, clock offset 8 ms,
 // 0.02 g noise (examples/data/calibrate_seed_cp_top.csv).
 TEST(CalibrateCli, ExampleRecoversSeedReductionAndWritesReport) {
-  CalTempDir dir;
+  TempDir dir;
   const fs::path out = dir.path / "result.json", report = dir.path / "report.html";
-  const CalRun r = run_plinth("calibrate '" + (kExamples / "calibrate_seed_cp.json").string() + "' --out '" + out.string() +
+  const RunResult r = run_plinth("calibrate '" + (kExamples / "calibrate_seed_cp.json").string() + "' --out '" + out.string() +
                               "' --report '" + report.string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());  // --out given: nothing on stdout
-  const json j = json::parse(read_all(out));
+  const json j = json::parse(read_file(out));
   EXPECT_EQ(j["termination"], "converged");
   const double mu_k = j["parameters"]["mu_k"]["estimate"], se = j["parameters"]["mu_k"]["standard_error"];
   EXPECT_LT(std::abs(mu_k - 0.264), 3 * se);
@@ -81,7 +37,7 @@ TEST(CalibrateCli, ExampleRecoversSeedReductionAndWritesReport) {
   EXPECT_LT(std::abs(tau - 0.008), 3 * se_tau);
   EXPECT_NEAR(j["kinetic_reduction"].get<double>(), 0.12, 0.01);  // the seed's 12 %
   EXPECT_EQ(j["channels"][0]["units"], "m/s2");
-  const std::string html = read_all(report);
+  const std::string html = read_file(report);
   EXPECT_THAT(html, StartsWith("<!DOCTYPE html>"));
   EXPECT_THAT(html, HasSubstr("<svg"));
   EXPECT_THAT(html, ::testing::Not(HasSubstr("src=\"http")));  // self-contained
@@ -89,13 +45,13 @@ TEST(CalibrateCli, ExampleRecoversSeedReductionAndWritesReport) {
 }
 
 TEST(CalibrateCli, NonIdentifiableRestitutionIsNullInJson) {
-  CalTempDir dir;
-  json spec = json::parse(read_all(kExamples / "calibrate_seed_cp.json"));
+  TempDir dir;
+  json spec = json::parse(read_file(kExamples / "calibrate_seed_cp.json"));
   spec["measured"][0]["path"] = (kExamples / "data" / "calibrate_seed_cp_top.csv").string();
   spec["free"]["e"] = {{"min", 0.5}, {"max", 1.0}, {"start", 0.8}};
   spec["options"]["multi_starts"] = 1;
-  std::ofstream(dir.path / "spec.json") << spec.dump();
-  const CalRun r = run_plinth("calibrate '" + (dir.path / "spec.json").string() + "'");
+  dir.write("spec.json", spec.dump());
+  const RunResult r = run_plinth("calibrate '" + (dir.path / "spec.json").string() + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_FALSE(j["parameters"]["e"]["identifiable"].get<bool>());
@@ -106,9 +62,9 @@ TEST(CalibrateCli, NonIdentifiableRestitutionIsNullInJson) {
 
 // Bad specs: exit code 2, one line naming the JSON path, and no output file left behind.
 TEST(CalibrateCli, BadSpecsNameThePath) {
-  CalTempDir dir;
+  TempDir dir;
   const json base = [] {
-    json s = json::parse(read_all(kExamples / "calibrate_seed_cp.json"));
+    json s = json::parse(read_file(kExamples / "calibrate_seed_cp.json"));
     s["measured"] = json::array({{{"channel", "x"}, {"units", "mm"}, {"time", {0.0, 0.1, 0.2, 0.3}}, {"values", {0, 0.1, 0.2, 0.1}}}});
     s.erase("window");
     return s;
@@ -137,9 +93,9 @@ TEST(CalibrateCli, BadSpecsNameThePath) {
     SCOPED_TRACE(c.name);
     json s = base;
     c.edit(s);
-    std::ofstream(dir.path / "spec.json") << s.dump();
+    dir.write("spec.json", s.dump());
     const fs::path out = dir.path / "out.json";
-    const CalRun r = run_plinth("calibrate '" + (dir.path / "spec.json").string() + "' --out '" + out.string() + "'");
+    const RunResult r = run_plinth("calibrate '" + (dir.path / "spec.json").string() + "' --out '" + out.string() + "'");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_THAT(r.err, HasSubstr(c.fragment));
     EXPECT_THAT(r.err, StartsWith("plinth: error: "));
@@ -148,7 +104,7 @@ TEST(CalibrateCli, BadSpecsNameThePath) {
 }
 
 TEST(CalibrateSpec, ParsesUnitsPointsAndOptions) {
-  json s = json::parse(read_all(kExamples / "calibrate_seed_cp.json"));
+  json s = json::parse(read_file(kExamples / "calibrate_seed_cp.json"));
   s["measured"].push_back({{"channel", "theta"}, {"units", "deg"}, {"time", {0.0, 0.5, 1.0}}, {"values", {0.0, 1.0, 0.0}},
                            {"weight", 2.0}, {"sampling", "average"}});
   s["filter"] = {{"lowpass_hz", 0.4}};  // below the 1 Hz Nyquist of the theta channel

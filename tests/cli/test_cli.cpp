@@ -3,8 +3,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -12,8 +10,9 @@
 
 #include "output.hpp"
 #include "plinth/objects/spec.hpp"
-#include "test_support.hpp"
+#include "cli_helpers.hpp"
 #include "spec_options.hpp"
+#include "test_support.hpp"
 
 namespace plinth {
 namespace {
@@ -22,60 +21,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-
-using plinth::testing::records_dir;
-
-const fs::path kSource = PLINTH_SOURCE_DIR;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           (std::string("plinth_cli_") + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name) << text;
-    return path / name;
-  }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-// Runs the binary with `args` (already shell-quoted where needed), capturing both streams.
-RunResult plinth(const std::string& args) {
-  static int counter = 0;
-  const fs::path base = fs::temp_directory_path() / ("plinth_cli_run_" + std::to_string(::getpid()) + "_" +
-                                                     std::to_string(counter++));
-  const std::string cmd = quote(PLINTH_BINARY) + " " + args + " > " + quote(base.string() + ".out") + " 2> " +
-                          quote(base.string() + ".err");
-  const int status = std::system(cmd.c_str());
-  RunResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(base.string() + ".out");
-  r.err = slurp(base.string() + ".err");
-  fs::remove(base.string() + ".out");
-  fs::remove(base.string() + ".err");
-  return r;
-}
+using namespace plinth::testing;
 
 const std::vector<std::string> kSummaryKeys{
     "max_abs_theta",  "max_theta_over_alpha", "overturned",      "overturn_time",     "max_abs_slide",
@@ -100,19 +46,19 @@ void expect_summary(const json& s) {
 // --- the binary ------------------------------------------------------------------------
 
 TEST(CliBinary, Version) {
-  const RunResult r = plinth("--version");
+  const RunResult r = run_plinth("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_TRUE(std::regex_match(r.out, std::regex("plinth [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << r.out;
 }
 
 TEST(CliBinary, UsageErrorsExitTwo) {
-  RunResult r = plinth("");
+  RunResult r = run_plinth("");
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, StartsWith("plinth: error: "));
-  r = plinth("simulate --bogus x.json");
+  r = run_plinth("simulate --bogus x.json");
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, StartsWith("plinth: error: "));
-  r = plinth("frobnicate");
+  r = run_plinth("frobnicate");
   EXPECT_EQ(r.code, 2);
 }
 
@@ -125,18 +71,18 @@ TEST(CliBinary, SimulateEveryExample) {
     // Only simulate specs: the other commands' examples have keys simulate rejects and are
     // run by their own tests.
     bool simulate_spec = true;
-    const json example = json::parse(slurp(entry.path()));
+    const json example = json::parse(read_file(entry.path()));
     for (const auto& [key, value] : example.items())
       simulate_spec &= key == "object" || key == "surface" || key == "motion" || key == "motions" ||
                        key == "options" || key == "initial" || key == "description";
     if (!simulate_spec) continue;
-    const bool reads_records = slurp(entry.path()).find("shared/records") != std::string::npos;
+    const bool reads_records = read_file(entry.path()).find("shared/records") != std::string::npos;
     if (reads_records && !fs::exists(kSource / ".." / "shared" / "records" / "MANIFEST.csv")) continue;
-    const RunResult r = plinth("simulate " + quote(entry.path().string()));
+    const RunResult r = run_plinth("simulate " + quote(entry.path().string()));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
     const json out = json::parse(r.out);
-    const json spec = json::parse(slurp(entry.path()));
+    const json spec = json::parse(read_file(entry.path()));
     if (spec.contains("motions")) {
       ASSERT_TRUE(out["motions"].is_array());
       ASSERT_FALSE(out["motions"].empty());
@@ -159,14 +105,14 @@ TEST(CliBinary, EveryOtherExampleRunsWithItsCommand) {
   for (const auto& entry : fs::directory_iterator(kSource / "examples")) {
     if (entry.path().extension() != ".json") continue;
     SCOPED_TRACE(entry.path().string());
-    const json example = json::parse(slurp(entry.path()));
+    const json example = json::parse(read_file(entry.path()));
     std::string command;
     if (example.contains("clearance")) command = "recommend";
     if (example.contains("measured")) command = "calibrate";
     if (example.contains("sweep")) command = "sweep";
     if (example.contains("fragility")) command = "fragility";
     if (command.empty()) continue;
-    const RunResult r = plinth(command + " " + quote(entry.path().string()) + (command == "calibrate" ? "" : " --threads 2"));
+    const RunResult r = run_plinth(command + " " + quote(entry.path().string()) + (command == "calibrate" ? "" : " --threads 2"));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(json::accept(r.out)) << command;
     ++ran;
@@ -177,18 +123,18 @@ TEST(CliBinary, EveryOtherExampleRunsWithItsCommand) {
 TEST(CliBinary, OutAndHistoriesWriteFiles) {
   TempDir dir;
   const fs::path out = dir.path / "summary.json", csv = dir.path / "h.csv";
-  const RunResult r = plinth("simulate " + quote((kSource / "examples/seed_rocking_bp1.json").string()) + " --out " +
+  const RunResult r = run_plinth("simulate " + quote((kSource / "examples/seed_rocking_bp1.json").string()) + " --out " +
                        quote(out.string()) + " --histories " + quote(csv.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "");  // the summary went to the file
-  const json s = json::parse(slurp(out));
+  const json s = json::parse(read_file(out));
   expect_summary(s);
   EXPECT_TRUE(s["peak_point_acceleration"].contains("top"));  // added by "top_acceleration"
   ASSERT_TRUE(s.contains("events"));
   for (const auto& k : {"time", "kind", "mode_before", "mode_after", "pivot_before", "pivot_after", "state"}) {
     EXPECT_TRUE(s["events"][0].contains(k)) << k;
   }
-  std::istringstream lines(slurp(csv));
+  std::istringstream lines(read_file(csv));
   std::string header, row;
   std::getline(lines, header);
   EXPECT_THAT(header, StartsWith("t,"));
@@ -209,13 +155,13 @@ TEST(CliBinary, SeveralMotionsShareOneHistoryFileWithAMotionColumn) {
       {"type": "harmonic", "name": "b", "frequency": 3, "acceleration_amplitude": 0.1, "units": "g", "duration": 1}],
     "options": {"histories": ["theta", "x"], "after_motion": 0}})");
   const fs::path csv = dir.path / "h.csv";
-  const RunResult r = plinth("simulate " + quote(spec.string()) + " --histories " + quote(csv.string()));
+  const RunResult r = run_plinth("simulate " + quote(spec.string()) + " --histories " + quote(csv.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   const json out = json::parse(r.out);
   ASSERT_EQ(out["motions"].size(), 2u);
   EXPECT_EQ(out["motions"][0]["name"], "a");
   EXPECT_EQ(out["motions"][1]["name"], "b");
-  const std::string text = slurp(csv);
+  const std::string text = read_file(csv);
   EXPECT_THAT(text, StartsWith("motion,t,"));
   EXPECT_THAT(text, HasSubstr("\na,"));
   EXPECT_THAT(text, HasSubstr("\nb,"));
@@ -228,7 +174,7 @@ TEST(CliBinary, BadSpecExitsTwoNamesThePathAndWritesNothing) {
     "surface": {"mu_s": 0.35, "mu_k": 0.5},
     "motion": {"type": "harmonic", "frequency": 2, "displacement_amplitude": 0.001, "duration": 1}})");
   const fs::path out = dir.path / "out.json", csv = dir.path / "h.csv";
-  const RunResult r = plinth("simulate " + quote(spec.string()) + " --out " + quote(out.string()) + " --histories " +
+  const RunResult r = run_plinth("simulate " + quote(spec.string()) + " --out " + quote(out.string()) + " --histories " +
                        quote(csv.string()));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "plinth: error: surface.mu_k: 0.5 is larger than mu_s 0.35; kinetic friction must not exceed "
@@ -243,7 +189,7 @@ TEST(CliBinary, InputErrorsExitTwoWithOneLine) {
   TempDir dir;
   const auto check = [&](const std::string& args, const std::string& part) {
     SCOPED_TRACE(args);
-    const RunResult r = plinth(args);
+    const RunResult r = run_plinth(args);
     EXPECT_EQ(r.code, 2);
     EXPECT_THAT(r.err, StartsWith("plinth: error: "));
     EXPECT_THAT(r.err, HasSubstr(part));
@@ -265,7 +211,7 @@ TEST(CliBinary, InputErrorsExitTwoWithOneLine) {
 TEST(CliBinary, FailedWriteExitsOneAndLeavesNoFile) {
   TempDir dir;
   const fs::path csv = dir.path / "h.csv";
-  const RunResult r = plinth("simulate " + quote((kSource / "examples/free_rocking.json").string()) + " --histories " +
+  const RunResult r = run_plinth("simulate " + quote((kSource / "examples/free_rocking.json").string()) + " --histories " +
                        quote(csv.string()) + " --out " + quote((dir.path / "no/such/dir/out.json").string()));
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.err, StartsWith("plinth: error: "));
@@ -276,7 +222,7 @@ TEST(CliBinary, FailedWriteExitsOneAndLeavesNoFile) {
 TEST(CliBinary, MotionInfoOnARealAt2Record) {
   const auto records = records_dir();
   if (!records) GTEST_SKIP() << "shared records folder not found";
-  const RunResult r = plinth("motion info " + quote((*records / "at2/RSN763_LOMAP_GIL067.AT2").string()));
+  const RunResult r = run_plinth("motion info " + quote((*records / "at2/RSN763_LOMAP_GIL067.AT2").string()));
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["name"], "RSN763_LOMAP_GIL067");
@@ -288,19 +234,19 @@ TEST(CliBinary, MotionInfoOnARealAt2Record) {
     EXPECT_TRUE(j[k].is_number()) << k;
   }
   // Explicit units agree with the header; the wrong ones are an input error.
-  EXPECT_EQ(plinth("motion info " + quote((*records / "at2/RSN763_LOMAP_GIL067.AT2").string()) + " --units g").code, 0);
-  EXPECT_EQ(plinth("motion info " + quote((*records / "at2/RSN763_LOMAP_GIL067.AT2").string()) + " --units m/s2").code,
+  EXPECT_EQ(run_plinth("motion info " + quote((*records / "at2/RSN763_LOMAP_GIL067.AT2").string()) + " --units g").code, 0);
+  EXPECT_EQ(run_plinth("motion info " + quote((*records / "at2/RSN763_LOMAP_GIL067.AT2").string()) + " --units m/s2").code,
             2);
 }
 
 TEST(CliBinary, MotionInfoOnASpec) {
-  RunResult r = plinth("motion info " + quote((kSource / "examples/default_set.json").string()));
+  RunResult r = run_plinth("motion info " + quote((kSource / "examples/default_set.json").string()));
   ASSERT_EQ(r.code, 0) << r.err;
   json j = json::parse(r.out);
   ASSERT_TRUE(j["motions"].is_array());
   EXPECT_EQ(j["motions"].size(), 8u);
   for (const auto& m : j["motions"]) EXPECT_NEAR(m["pga_g"].get<double>(), 0.3, 1e-9);
-  r = plinth("motion info " + quote((kSource / "examples/seed_rocking_bp1.json").string()));
+  r = run_plinth("motion info " + quote((kSource / "examples/seed_rocking_bp1.json").string()));
   ASSERT_EQ(r.code, 0) << r.err;
   j = json::parse(r.out);
   // 1.5 mm at 9.2 Hz: (2 pi f)^2 D.
@@ -507,7 +453,7 @@ TEST(CliOutput, AtomicWriteLeavesNothingOnFailure) {
   EXPECT_FALSE(fs::exists(a));
   EXPECT_FALSE(fs::exists(a.string() + ".tmp"));
   cli::write_files_atomically({{a, "one"}});
-  EXPECT_EQ(slurp(a), "one");
+  EXPECT_EQ(read_file(a), "one");
 }
 
 }  // namespace

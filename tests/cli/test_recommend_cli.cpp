@@ -3,14 +3,10 @@
 // headless Chromium (skipped when /usr/bin/chromium is absent).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
+#include "cli_helpers.hpp"
 #include "plinth/objects/spec.hpp"
 #include "recommend_spec.hpp"
 
@@ -19,54 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using namespace plinth::testing;
 
-const fs::path kSource = PLINTH_SOURCE_DIR;
-
-struct RecTempDir {
-  fs::path path;
-  RecTempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() / (std::string("plinth_rec_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~RecTempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name) << text;
-    return path / name;
-  }
-};
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string q(const std::string& s) { return "'" + s + "'"; }
-
-CliRun run_shell(const std::string& command, const fs::path& scratch) {
-  const std::string cmd = command + " > " + q((scratch / "stdout").string()) + " 2> " + q((scratch / "stderr").string());
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(scratch / "stdout");
-  r.err = read_text(scratch / "stderr");
-  return r;
-}
-
-CliRun recommend(const std::string& args, const fs::path& scratch) {
-  return run_shell(q(PLINTH_BINARY) + " recommend " + args, scratch);
-}
+// `plinth recommend <args>`, its streams captured in `scratch`.
+RunResult recommend(const std::string& args, const fs::path& scratch) { return run_plinth("recommend " + args, scratch); }
 
 // A quick spec: a b/h = 0.4 block under a 0.5 g harmonic and a rectangular pulse.
 const char* kQuickSpec = R"({
@@ -79,9 +31,9 @@ const char* kQuickSpec = R"({
 })";
 
 TEST(RecommendCli, QuickSpecGivesTheShentonWindowAsJson) {
-  RecTempDir dir;
+  TempDir dir;
   const fs::path spec = dir.write("spec.json", kQuickSpec);
-  const CliRun r = recommend(q(spec.string()), dir.path);
+  const RunResult r = recommend(quote(spec.string()), dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* key : {"feasible", "recommended_mu_s", "mu_s_window", "governing", "pads", "per_motion",
@@ -105,7 +57,7 @@ TEST(RecommendCli, QuickSpecGivesTheShentonWindowAsJson) {
 }
 
 TEST(RecommendCli, SpecErrorsNameTheirJsonPath) {
-  RecTempDir dir;
+  TempDir dir;
   struct Case {
     std::string patch_key;
     json value;
@@ -128,7 +80,7 @@ TEST(RecommendCli, SpecErrorsNameTheirJsonPath) {
     json spec = json::parse(kQuickSpec);
     spec[c.patch_key] = c.value;
     const fs::path p = dir.write("bad.json", spec.dump());
-    const CliRun r = recommend(q(p.string()) + " --out " + q((dir.path / "out.json").string()), dir.path);
+    const RunResult r = recommend(quote(p.string()) + " --out " + quote((dir.path / "out.json").string()), dir.path);
     EXPECT_EQ(r.code, 2) << c.path << ": " << r.err;
     EXPECT_NE(r.err.find("error: " + c.path + ":"), std::string::npos) << "expected path " << c.path << " in: " << r.err;
     EXPECT_FALSE(fs::exists(dir.path / "out.json")) << c.path;
@@ -169,17 +121,17 @@ TEST(RecommendCli, ScaleToSetsEveryMotionsPga) {
 }
 
 TEST(RecommendCli, InfeasibleSpecSaysWhyAndWhatWouldOpenIt) {
-  RecTempDir dir;
+  TempDir dir;
   json spec = json::parse(kQuickSpec);
   spec["clearance"] = 0.001;
   spec["motions"] = json::array({json{{"type", "harmonic"}, {"acceleration_amplitude", 0.5}, {"units", "g"},
                                       {"frequency", 1.0}, {"duration", 4}}});
   const fs::path p = dir.write("spec.json", spec.dump());
   const fs::path out = dir.path / "result.json";
-  const CliRun r = recommend(q(p.string()) + " --out " + q(out.string()), dir.path);
+  const RunResult r = recommend(quote(p.string()) + " --out " + quote(out.string()), dir.path);
   ASSERT_EQ(r.code, 0) << r.err;  // an empty window is an answer, not an error
   EXPECT_TRUE(r.out.empty());
-  const json j = json::parse(read_text(out));
+  const json j = json::parse(read_file(out));
   EXPECT_FALSE(j["feasible"].get<bool>());
   EXPECT_TRUE(j["mu_s_window"].is_null());
   ASSERT_TRUE(j["reason"].is_string());
@@ -190,8 +142,8 @@ TEST(RecommendCli, InfeasibleSpecSaysWhyAndWhatWouldOpenIt) {
 }
 
 TEST(RecommendCli, DefaultExampleRunsWithNoFiles) {
-  RecTempDir dir;
-  const CliRun r = recommend(q((kSource / "examples/recommend_default.json").string()) + " --progress", dir.path);
+  TempDir dir;
+  const RunResult r = recommend(quote((kSource / "examples/recommend_default.json").string()) + " --progress", dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["per_motion"].size(), 8u);  // the built-in set
@@ -211,7 +163,7 @@ TEST(RecommendCli, BasePlateIsChosenAndReportedWithItsObjective) {
   // A b/h = 0.2 block under a 0.3 g step: no window without a plate; with cost_weight 0 the plate
   // at b_p = A h = 0.15 m stops it lifting at any friction (tests/optimizer/test_recommend.cpp
   // "RecommendBasePlate" derives the numbers).
-  RecTempDir dir;
+  TempDir dir;
   const json spec = json::parse(R"({
     "object": {"shape": "block", "width": 0.2, "height": 1.0, "mass": 10},
     "clearance": 0.15,
@@ -222,7 +174,7 @@ TEST(RecommendCli, BasePlateIsChosenAndReportedWithItsObjective) {
   })");
   const fs::path p = dir.write("spec.json", spec.dump());
   const fs::path report = dir.path / "report.html";
-  const CliRun r = recommend(q(p.string()) + " --report " + q(report.string()), dir.path);
+  const RunResult r = recommend(quote(p.string()) + " --report " + quote(report.string()), dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   ASSERT_TRUE(j["feasible"].get<bool>());
@@ -242,7 +194,7 @@ TEST(RecommendCli, BasePlateIsChosenAndReportedWithItsObjective) {
   EXPECT_EQ(j["problem"]["base_plate"]["max_half_width"].get<double>(), 0.3);
   EXPECT_NE(j["message"].get<std::string>().find("base plate of half-width"), std::string::npos);
   for (const auto& m : j["per_motion"]) EXPECT_TRUE(m["at_reference"]["passes"].get<bool>());
-  const std::string html = read_text(report);
+  const std::string html = read_file(report);
   EXPECT_NE(html.find("<h2>Base plate</h2>"), std::string::npos);
   EXPECT_NE(html.find("Mount it on a base plate"), std::string::npos);
 }
@@ -250,26 +202,26 @@ TEST(RecommendCli, BasePlateIsChosenAndReportedWithItsObjective) {
 TEST(RecommendCli, ReportIsDrawnInHeadlessChromium) {
   const fs::path chromium = "/usr/bin/chromium";
   if (!fs::exists(chromium)) GTEST_SKIP() << "chromium is not installed";
-  RecTempDir dir;
+  TempDir dir;
   json spec = json::parse(kQuickSpec);
   spec["options"]["curve_points"] = 8;  // a light plot is enough to check the drawing
   const fs::path p = dir.write("spec.json", spec.dump());
   const fs::path report = dir.path / "report.html";
-  const CliRun r = recommend(q(p.string()) + " --out " + q((dir.path / "r.json").string()) + " --report " +
-                              q(report.string()),
+  const RunResult r = recommend(quote(p.string()) + " --out " + quote((dir.path / "r.json").string()) + " --report " +
+                              quote(report.string()),
                           dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string html = read_text(report);
+  const std::string html = read_file(report);
   // Self-contained: nothing fetched (the SVG namespace URI is a name, not a fetch).
   for (const char* fetch : {"src=", "href=", "<link", "<script", "url(http"}) {
     EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
   }
 
   const fs::path profile = dir.path / "profile";
-  const CliRun c = run_shell(q(chromium.string()) +
+  const RunResult c = run_shell(quote(chromium.string()) +
                               " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                               " --disable-background-networking --disable-component-update --disable-sync"
-                              " --user-data-dir=" + q(profile.string()) + " --dump-dom " + q("file://" + report.string()),
+                              " --user-data-dir=" + quote(profile.string()) + " --dump-dom " + quote("file://" + report.string()),
                           dir.path);
   ASSERT_EQ(c.code, 0) << c.err;
   const std::string& dom = c.out;

@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli_helpers.hpp"
 #include "svg_plot.hpp"
 
 namespace plinth::plot {
@@ -263,10 +263,7 @@ TEST(SvgPlot, LegendGoesToTheRequestedCornerOrNowhere) {
 TEST(SvgPlot, WriteSvgWritesTheFileAndThrowsWhenItCannot) {
   const auto path = std::filesystem::temp_directory_path() / "plinth_test_svg_plot.svg";
   write_svg(path, simple_figure());
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(text.str(), render_svg(simple_figure()));
+  EXPECT_EQ(plinth::testing::read_file(path), render_svg(simple_figure()));
   std::filesystem::remove(path);
   EXPECT_THROW(write_svg("/nonexistent-dir/x.svg", simple_figure()), std::runtime_error);
 }

@@ -3,15 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <numbers>
 #include <set>
-#include <fstream>
 #include <sstream>
 
+#include "cli_helpers.hpp"
+#include "closed_forms.hpp"
 #include "output.hpp"
 #include "plinth/objects/spec.hpp"
 #include "sweep_commands.hpp"
@@ -25,43 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
-
-const fs::path kSource = PLINTH_SOURCE_DIR;
-
-struct Scratch {
-  fs::path path;
-  Scratch() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() / ("plinth_sweep_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
-struct ProcessResult {
-  int code = -1;
-  std::string out, err;
-};
-
-ProcessResult plinth_run(const std::string& args, const fs::path& dir) {
-  const std::string cmd = std::string("'") + PLINTH_BINARY + "' " + args + " > '" + (dir / "stdout").string() +
-                          "' 2> '" + (dir / "stderr").string() + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(dir / "stdout"), read(dir / "stderr")};
-}
+using namespace plinth::testing;
 
 SweepSpec example_sweep() { return load_sweep_spec(kSource / "examples" / "sweep_mu_gamma.json"); }
 
@@ -105,10 +67,10 @@ TEST(SweepMap, ReproducesShentonsRegionsUnderUniformAcceleration) {
   EXPECT_GT(checked, 1800);
   EXPECT_EQ(modes, (std::set<std::string>{"rest", "slide", "rock", "slide_rock"}));  // all four regions covered
 
-  Scratch dir;
+  TempDir dir;
   const auto files = write_sweep_plots(sweep, table, dir.path);
   ASSERT_EQ(files.size(), 3u);  // one Shenton plane per aspect ratio
-  const std::string svg = read(files.front());
+  const std::string svg = read_file(files.front());
   EXPECT_THAT(svg, HasSubstr("<svg"));
   EXPECT_THAT(svg, HasSubstr("eq. 3.2"));
 }
@@ -163,14 +125,14 @@ TEST(SweepRun, TheTableDoesNotDependOnTheThreadCount) {
 }
 
 TEST(SweepRun, ResumeAfterAnInterruptionGivesTheSameTable) {
-  Scratch dir;
+  TempDir dir;
   const SweepSpec sweep = example_sweep();
   SweepRunOptions o;
   o.progress = false;
   o.threads = 2;
   o.csv = dir.path / "rows.csv";
   const SweepTable full = run_sweep(sweep, o);
-  const std::string reference = read(*o.csv);
+  const std::string reference = read_file(*o.csv);
   ASSERT_EQ(reference, sweep_csv(full));
   // An interrupted run: the file cut mid-line, rows in completion order (shuffled here).
   auto lines = split_csv_line("");  // reuse as a vector<string>
@@ -180,16 +142,16 @@ TEST(SweepRun, ResumeAfterAnInterruptionGivesTheSameTable) {
   std::string cut = lines[0] + "\n" + lines[1] + "\n";
   for (std::size_t i = lines.size() - 1; i >= 2 && cut.size() < reference.size() / 2; --i) cut += lines[i] + "\n";
   cut += lines[5].substr(0, lines[5].size() / 2);  // a row cut short by the interruption
-  write(*o.csv, cut);
+  write_file(*o.csv, cut);
   o.resume = true;
   const SweepTable resumed = run_sweep(sweep, o);
   EXPECT_GT(resumed.computed, 0u);
   EXPECT_LT(resumed.computed, 24u);
-  EXPECT_EQ(read(*o.csv), reference);
+  EXPECT_EQ(read_file(*o.csv), reference);
   // Resuming a finished table computes nothing.
   EXPECT_EQ(run_sweep(sweep, o).computed, 0u);
   // Another spec's CSV is refused.
-  write(*o.csv, "# plinth sweep points=24 rows=24 spec=0000000000000000\n");
+  write_file(*o.csv, "# plinth sweep points=24 rows=24 spec=0000000000000000\n");
   EXPECT_THROW(run_sweep(sweep, o), std::runtime_error);
 }
 
@@ -221,7 +183,7 @@ TEST(SweepRun, ShardsMergeIntoTheSerialTable) {
 }
 
 TEST(SweepSpecs, InvalidPathsAndEmptyRangesFailWithTheirName) {
-  json base = json::parse(read(kSource / "examples" / "sweep_mu_gamma.json"));
+  json base = json::parse(read_file(kSource / "examples" / "sweep_mu_gamma.json"));
   base["sweep"].erase("plots");  // they name the example's axes
   auto error_of = [&](const json& grid) {
     json spec = base;
@@ -253,24 +215,6 @@ TEST(SweepSpecs, InvalidPathsAndEmptyRangesFailWithTheirName) {
 
 // ---- rocking spectra in the terms of the closed forms ---------------------------------------
 
-// The linearised one-sine overturning threshold without impact (tests/solver/test_pulses.cpp,
-// Zhang & Makris 2001): phi' + p (phi - alpha) >= 0 at the end of the pulse, bisection on A.
-double one_sine_threshold(double alpha, double p, double w) {
-  const double g = kStandardGravity;
-  auto margin = [&](double A) {
-    const double t0 = std::asin(g * alpha / A) / w;
-    const double K = p * p * A / (g * (w * w + p * p));
-    const double C1 = -alpha + K * std::sin(w * t0), C2 = K * w * std::cos(w * t0) / p;
-    const double T = 2 * M_PI / w, u = T - t0;
-    const double phi = alpha - K * std::sin(w * T) + C1 * std::cosh(p * u) + C2 * std::sinh(p * u);
-    const double dphi = -K * w * std::cos(w * T) + p * (C1 * std::sinh(p * u) + C2 * std::cosh(p * u));
-    return dphi + p * (phi - alpha);
-  };
-  double lo = g * alpha * 1.0000001, hi = 100 * g * alpha;
-  while (hi - lo > 1e-12 * hi) (margin(0.5 * (lo + hi)) >= 0 ? hi : lo) = 0.5 * (lo + hi);
-  return hi;
-}
-
 TEST(SweepSpectrum, RatioAxesReachTheOneSineOverturningThreshold) {
   // A block of b = 0.1, h = 1 (as in test_pulses.cpp), linearised rocking, one-sine pulse at
   // omega_p / p = 4: 1 % below the closed-form amplitude it does not overturn without an impact,
@@ -278,7 +222,7 @@ TEST(SweepSpectrum, RatioAxesReachTheOneSineOverturningThreshold) {
   const RigidBody body = make_body({0.2, 2.0, 1.0});
   const double alpha = corner_alpha(body, Corner::Right), p = frequency_parameter(body, Corner::Right);
   const double ratio = 4.0, w = ratio * p;
-  const double exact = one_sine_threshold(alpha, p, w) / (kStandardGravity * std::tan(alpha));
+  const double exact = one_sine_no_impact_threshold(alpha, p, w) / (kStandardGravity * std::tan(alpha));
   json spec = json::parse(R"({
     "object": {"shape": "block", "width": 0.2, "height": 2.0, "mass": 1.0},
     "surface": {"mu_s": 2.0, "mu_k": 2.0, "restitution": 0.9},
@@ -315,7 +259,7 @@ TEST(SweepSpectrum, RatioAxesReachTheOneSineOverturningThreshold) {
 // ---- fragility: streamed, resumed, sharded --------------------------------------------------
 
 TEST(FragilityRuns, ResumeAndShardsPlusMergeEqualTheSerialRun) {
-  Scratch dir;
+  TempDir dir;
   const fs::path spec_path = kSource / "examples" / "fragility_default.json";
   json text = read_json_file(spec_path);
   text["fragility"]["levels"] = {0.3, 0.8};  // 16 runs: enough to resume and shard, fast under ASan
@@ -326,7 +270,7 @@ TEST(FragilityRuns, ResumeAndShardsPlusMergeEqualTheSerialRun) {
   o.threads = 2;
   o.csv = dir.path / "runs.csv";
   const SweepTable serial = run_rows(fragility_job(spec, im), o);
-  const std::string reference = read(*o.csv);
+  const std::string reference = read_file(*o.csv);
   const std::string reference_json = fragility_json(spec, fragility_from_table(spec, im, serial)).dump();
   ASSERT_EQ(std::count(reference.begin(), reference.end(), '\n'), 2 + 16);
 
@@ -337,11 +281,11 @@ TEST(FragilityRuns, ResumeAndShardsPlusMergeEqualTheSerialRun) {
   std::string cut = lines[0] + "\n" + lines[1] + "\n";
   for (std::size_t i = 17; i >= 12; --i) cut += lines[i] + "\n";
   cut += lines[7].substr(0, 20);
-  write(*o.csv, cut);
+  write_file(*o.csv, cut);
   o.resume = true;
   const SweepTable resumed = run_rows(fragility_job(spec, im), o);
   EXPECT_EQ(resumed.computed, 16u - 6u);
-  EXPECT_EQ(read(*o.csv), reference);
+  EXPECT_EQ(read_file(*o.csv), reference);
   EXPECT_EQ(fragility_json(spec, fragility_from_table(spec, im, resumed)).dump(), reference_json);
 
   // Shards split the records; their merge is the serial table and gives the serial analysis.
@@ -351,7 +295,7 @@ TEST(FragilityRuns, ResumeAndShardsPlusMergeEqualTheSerialRun) {
     o.shard = Shard{i, 3};
     o.csv = dir.path / ("runs" + std::to_string(i) + ".csv");
     run_rows(fragility_job(spec, im), o);
-    parts.emplace_back(o.csv->string(), read(*o.csv));
+    parts.emplace_back(o.csv->string(), read_file(*o.csv));
   }
   const std::string merged = merge_sweep_csv(parts);
   EXPECT_EQ(merged, reference);
@@ -365,7 +309,7 @@ TEST(FragilityRuns, SlideClearanceByDirection) {
   EXPECT_TRUE(exceeds(run, {"edge", LimitKind::Slide, 0.02}));
   EXPECT_TRUE(exceeds(run, {"edge", LimitKind::Slide, 0.05, 0.005}));  // the left one is exceeded
   EXPECT_FALSE(exceeds(run, {"edge", LimitKind::Slide, 0.05, 0.02}));
-  json spec = json::parse(read(kSource / "examples" / "fragility_default.json"));
+  json spec = json::parse(read_file(kSource / "examples" / "fragility_default.json"));
   spec["fragility"]["limit_states"] = {{{"kind", "slide"}, {"clearance", {{"left", 0.02}, {"right", 0.1}}}}};
   const FragilitySpec f = parse_fragility_spec(spec, kSource / "examples");
   ASSERT_EQ(f.options.limit_states.size(), 1u);
@@ -378,81 +322,81 @@ TEST(FragilityRuns, SlideClearanceByDirection) {
 // ---- the binary ----------------------------------------------------------------------------
 
 TEST(SweepBinary, SweepShardMergeResumeAndJson) {
-  Scratch dir;
+  TempDir dir;
   const std::string spec = "'" + (kSource / "examples" / "sweep_mu_gamma.json").string() + "'";
   const fs::path d = dir.path;
-  ProcessResult r = plinth_run("sweep " + spec + " --out-csv " + (d / "s.csv").string() + " --out-json " +
+  RunResult r = run_plinth("sweep " + spec + " --out-csv " + (d / "s.csv").string() + " --out-json " +
                          (d / "s.json").string() + " --plots " + (d / "plots").string() + " --threads 2",
                      d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
   EXPECT_TRUE(fs::exists(d / "plots" / "rocking_vs_mu.svg"));
-  const json j = json::parse(read(d / "s.json"));
+  const json j = json::parse(read_file(d / "s.json"));
   ASSERT_EQ(j["rows"].size(), 24u);
   EXPECT_EQ(j["rows"][0]["point"], 0);
   EXPECT_TRUE(j["rows"][0]["outputs"]["overturned"].is_boolean());
   for (int i = 0; i < 2; ++i) {
-    r = plinth_run("sweep " + spec + " --shard " + std::to_string(i) + "/2 --out-csv " +
+    r = run_plinth("sweep " + spec + " --shard " + std::to_string(i) + "/2 --out-csv " +
                        (d / ("p" + std::to_string(i) + ".csv")).string(),
                    d);
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  r = plinth_run("merge " + (d / "p1.csv").string() + " " + (d / "p0.csv").string() + " --out " + (d / "m.csv").string() +
+  r = run_plinth("merge " + (d / "p1.csv").string() + " " + (d / "p0.csv").string() + " --out " + (d / "m.csv").string() +
                      " --out-json " + (d / "m.json").string(),
                  d);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(read(d / "m.csv"), read(d / "s.csv"));
-  EXPECT_EQ(read(d / "m.json"), read(d / "s.json"));
-  r = plinth_run("merge " + (d / "p1.csv").string() + " --out " + (d / "x.csv").string(), d);
+  EXPECT_EQ(read_file(d / "m.csv"), read_file(d / "s.csv"));
+  EXPECT_EQ(read_file(d / "m.json"), read_file(d / "s.json"));
+  r = run_plinth("merge " + (d / "p1.csv").string() + " --out " + (d / "x.csv").string(), d);
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.err, HasSubstr("missing"));
   // Resume: cut the finished CSV in the middle of a line and continue.
-  const std::string full = read(d / "s.csv");
-  write(d / "s.csv", full.substr(0, full.size() * 2 / 3));
-  r = plinth_run("sweep " + spec + " --resume --out-csv " + (d / "s.csv").string(), d);
+  const std::string full = read_file(d / "s.csv");
+  write_file(d / "s.csv", full.substr(0, full.size() * 2 / 3));
+  r = run_plinth("sweep " + spec + " --resume --out-csv " + (d / "s.csv").string(), d);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(read(d / "s.csv"), full);
+  EXPECT_EQ(read_file(d / "s.csv"), full);
   // JSON to stdout when no file is asked for.
-  r = plinth_run("sweep " + spec + " --threads 1", d);
+  r = run_plinth("sweep " + spec + " --threads 1", d);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.out, read(d / "s.json"));
+  EXPECT_EQ(r.out, read_file(d / "s.json"));
 }
 
 TEST(SweepBinary, ShentonMapExampleWritesItsPlane) {
-  Scratch dir;
-  const ProcessResult r = plinth_run("sweep '" + (kSource / "examples" / "map_shenton.json").string() + "' --out-csv " +
+  TempDir dir;
+  const RunResult r = run_plinth("sweep '" + (kSource / "examples" / "map_shenton.json").string() + "' --out-csv " +
                                          (dir.path / "map.csv").string() + " --plots " + (dir.path / "plots").string(),
                                      dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir.path / "plots" / "shenton_gamma_0.5.svg"));
-  const std::string csv = read(dir.path / "map.csv");
+  const std::string csv = read_file(dir.path / "map.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2 + 60 * 60);
 }
 
 TEST(SweepBinary, InvalidSweepFailsBeforeAnyWork) {
-  Scratch dir;
-  json spec = json::parse(read(kSource / "examples" / "sweep_mu_gamma.json"));
+  TempDir dir;
+  json spec = json::parse(read_file(kSource / "examples" / "sweep_mu_gamma.json"));
   spec["sweep"].erase("plots");
   spec["sweep"]["grid"] = {{"surface.mu_s", {{"values", {0.1, 0.2}}}}, {"object.widht", {{"values", {0.1}}}}};
-  write(dir.path / "bad.json", spec.dump());
-  ProcessResult r = plinth_run("sweep " + (dir.path / "bad.json").string() + " --out-csv " + (dir.path / "o.csv").string(), dir.path);
+  write_file(dir.path / "bad.json", spec.dump());
+  RunResult r = run_plinth("sweep " + (dir.path / "bad.json").string() + " --out-csv " + (dir.path / "o.csv").string(), dir.path);
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr("object.widht"));
   EXPECT_FALSE(fs::exists(dir.path / "o.csv"));  // nothing written, nothing run
-  r = plinth_run("sweep " + (kSource / "examples" / "sweep_mu_gamma.json").string() + " --shard 2/2", dir.path);
+  r = run_plinth("sweep " + (kSource / "examples" / "sweep_mu_gamma.json").string() + " --shard 2/2", dir.path);
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr("--shard"));
 }
 
 TEST(SweepBinary, FragilityOfTheDefaultSet) {
-  Scratch dir;
+  TempDir dir;
   const fs::path d = dir.path;
-  const ProcessResult r = plinth_run("fragility '" + (kSource / "examples" / "fragility_default.json").string() + "' --out-csv " +
+  const RunResult r = run_plinth("fragility '" + (kSource / "examples" / "fragility_default.json").string() + "' --out-csv " +
                                (d / "f.csv").string() + " --out-json " + (d / "f.json").string() + " --plots " +
                                (d / "plots").string(),
                            d);
   ASSERT_EQ(r.code, 0) << r.err;
-  const json j = json::parse(read(d / "f.json"));
+  const json j = json::parse(read_file(d / "f.json"));
   ASSERT_EQ(j["levels"].size(), 8u);
   ASSERT_EQ(j["records"].size(), 8u);
   ASSERT_EQ(j["limit_states"].size(), 4u);
@@ -466,7 +410,7 @@ TEST(SweepBinary, FragilityOfTheDefaultSet) {
   EXPECT_EQ(uplift[2].get<double>(), 0.0);
   EXPECT_EQ(j["runs"].size(), 64u);
   EXPECT_TRUE(fs::exists(d / "plots" / "fragility.svg"));
-  const std::string csv = read(d / "f.csv");
+  const std::string csv = read_file(d / "f.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
 }
 

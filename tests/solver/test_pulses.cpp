@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "closed_forms.hpp"
 #include "scenes.hpp"
 
 namespace plinth {
@@ -48,26 +49,6 @@ TEST(Pulses, HousnerRectangularPulseOverturningAmplitude) {
   }
 }
 
-// Linearised one-sine pulse a = A sin(w t) on [0, 2 pi / w]: uplift at sin(w t0) = g alpha / A,
-// then phi = alpha - K sin(w t) + C1 cosh p(t - t0) + C2 sinh p(t - t0), K = p^2 A / (g (w^2 + p^2)).
-// Overturning without an impact when phi' + p (phi - alpha) >= 0 at the end of the pulse.
-// pulse_cycles = 1 for the one-sine pulse, 0.5 for Housner's half-sine pulse (the same
-// sine, ending at T = pi / w).
-double one_sine_no_impact_threshold(double alpha, double p, double w, double pulse_cycles = 1.0) {
-  auto margin = [&](double A) {
-    const double t0 = std::asin(kG * alpha / A) / w;
-    const double K = p * p * A / (kG * (w * w + p * p));
-    const double C1 = -alpha + K * std::sin(w * t0), C2 = K * w * std::cos(w * t0) / p;
-    const double T = pulse_cycles * 2 * M_PI / w, u = T - t0;
-    const double phi = alpha - K * std::sin(w * T) + C1 * std::cosh(p * u) + C2 * std::sinh(p * u);
-    const double dphi = -K * w * std::cos(w * T) + p * (C1 * std::sinh(p * u) + C2 * std::cosh(p * u));
-    return dphi + p * (phi - alpha);
-  };
-  double lo = kG * alpha * 1.0000001, hi = 100 * kG * alpha;
-  while (hi - lo > 1e-12 * hi) (margin(0.5 * (lo + hi)) >= 0 ? hi : lo) = 0.5 * (lo + hi);
-  return hi;
-}
-
 TEST(Pulses, OneSinePulseOverturningWithoutImpactMatchesClosedForm) {
   const RigidBody body = testing::block(0.1, 1.0);
   const double alpha = corner_alpha(body, Corner::Right), p = frequency_parameter(body, Corner::Right);
@@ -81,7 +62,7 @@ TEST(Pulses, OneSinePulseOverturningWithoutImpactMatchesClosedForm) {
       const SimulationResult r = simulate(body, s, m, o);
       return r.overturned && r.impacts == 0;
     };
-    const double exact = one_sine_no_impact_threshold(alpha, p, w);
+    const double exact = testing::one_sine_no_impact_threshold(alpha, p, w);
     const double A = bisect_amplitude(0.8 * exact, 1.25 * exact, overturns_without_impact);
     // The pulse is sampled at T/4000; its piecewise-linear interpolation lowers the sine by
     // ~(w dt)^2 / 8 ~ 3e-7 relative; the bar is 1 %, this holds to 1e-4.
@@ -103,7 +84,7 @@ TEST(Pulses, HalfSinePulseOverturningMatchesClosedForm) {
       const SimulationResult r = simulate(body, s, m, linearised());
       return r.overturned && r.impacts == 0;
     };
-    const double exact = one_sine_no_impact_threshold(alpha, p, w, 0.5);
+    const double exact = testing::one_sine_no_impact_threshold(alpha, p, w, 0.5);
     const double A = bisect_amplitude(0.8 * exact, 1.25 * exact, overturns_without_impact);
     EXPECT_NEAR(A, exact, 1e-4 * exact) << "omega_p/p = " << ratio;  // as for the one-sine pulse
   }
@@ -116,7 +97,7 @@ TEST(Pulses, LinearisedAndNonlinearThresholdsAgreeForASlenderBlock) {
   const double p = frequency_parameter(body, Corner::Right);
   const double w = 4 * p, T = 2 * M_PI / w;
   const Surface s = testing::surface(2.0, 2.0, 0.9);
-  const double exact_linear = one_sine_no_impact_threshold(corner_alpha(body, Corner::Right), p, w);
+  const double exact_linear = testing::one_sine_no_impact_threshold(corner_alpha(body, Corner::Right), p, w);
   auto threshold = [&](RockingModel model) {
     SimulationOptions o = linearised();
     o.rocking = model;
