@@ -26,6 +26,9 @@ find_package(Threads REQUIRED)
 # Warnings and sanitizers apply to plinth's own targets only (fmt's CMake style).
 add_library(plinth_warnings INTERFACE)
 target_compile_options(plinth_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# Clang 14 (the fuzz build) does not vectorise floating-point min/max reductions even under
+# `#pragma omp simd` and says so; those loops are correct as scalar loops there.
+target_compile_options(plinth_warnings INTERFACE $<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>)
 if(PLINTH_SANITIZE)
   # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function)
   # when instrumented; the Release build keeps the warning.

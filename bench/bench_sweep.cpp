@@ -48,21 +48,10 @@ struct Timing {
   }
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const std::filesystem::path out_dir = argc > 1 ? argv[1] : ".";
-  std::filesystem::create_directories(out_dir);
-  const nlohmann::json spec = nlohmann::json::parse(R"({
-    "object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 10.0},
-    "surface": {"mu_s": 0.3},
-    "motion": {"type": "harmonic", "acceleration_amplitude": 0.25, "units": "g", "frequency": 3.0, "duration": 5.0},
-    "options": {"after_motion": 0.5},
-    "sweep": {"grid": {"surface.mu_s": {"from": 0.1, "to": 0.6, "steps": 100},
-                       "object.width": {"from": 0.3, "to": 0.6, "steps": 100}},
-              "outputs": ["first_mode", "max_abs_slide", "residual_slide", "max_theta_over_alpha"]}})");
-  std::ofstream(out_dir / "bench_sweep_spec.json") << spec.dump(2) << "\n";
-
+// One sweep spec measured: bare simulate() calls on its parsed scenes against run_sweep (in
+// memory and streaming the CSV) at 1 and 2 threads, and the end-to-end cost with the up-front
+// validation and parsing of every point included.
+nlohmann::ordered_json measure(const nlohmann::json& spec, const std::filesystem::path& out_dir, int repeats) {
   auto t0 = Clock::now();
   const SweepSpec sweep = parse_sweep_spec(spec, ".");
   const double parse_s = seconds_since(t0);
@@ -92,7 +81,6 @@ int main(int argc, char** argv) {
   };
   // The machine may be shared: the variants alternate, and each keeps its best of `repeats`,
   // so that a burst of other load does not land on one variant only.
-  const int repeats = 7;
   Timing bare1, bare2, one, two, one_csv, two_csv;
   for (int i = 0; i < repeats; ++i) {
     bare1.best([&] { run_bare(1); });
@@ -109,9 +97,10 @@ int main(int argc, char** argv) {
   auto ratio = [](const Timing& sweep_t, const Timing& bare_t) {
     return nlohmann::ordered_json{{"wall", sweep_t.wall / bare_t.wall - 1.0}, {"cpu", sweep_t.cpu / bare_t.cpu - 1.0}};
   };
-  const nlohmann::ordered_json result = {
+  return {
       {"simulations", sweep.rows},
       {"repeats", repeats},
+      {"bare_us_per_simulation", 1e6 * bare1.cpu / n},
       {"validate_and_parse_s", parse_s},
       {"bare_1_thread", timing(bare1)},
       {"sweep_1_thread", timing(one)},
@@ -127,9 +116,42 @@ int main(int argc, char** argv) {
       {"overhead_1_thread_streamed_csv", ratio(one_csv, bare1)},
       {"overhead_2_threads", ratio(two, bare2)},
       {"overhead_2_threads_streamed_csv", ratio(two_csv, bare2)},
-      // Validating and parsing every point up front (once per run, before any simulation).
-      {"parse_over_bare_1_thread", parse_s / bare1.wall},
+      // The whole command's machinery: validating and parsing every point up front (serial,
+      // once per run) plus the streamed run, against the bare simulations (CPU).
+      {"overhead_end_to_end_1_thread", (parse_s + one_csv.cpu) / bare1.cpu - 1.0},
+      {"parse_over_bare_1_thread", parse_s / bare1.cpu},
       {"speedup_2_threads", one_csv.wall / two_csv.wall}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::filesystem::path out_dir = argc > 1 ? argv[1] : ".";
+  std::filesystem::create_directories(out_dir);
+  // (a) 10^4 cheap simulations (~10 us: a block resting or sliding under a 5 s table motion):
+  // the machinery at its most visible.
+  const nlohmann::json cheap = nlohmann::json::parse(R"({
+    "object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 10.0},
+    "surface": {"mu_s": 0.3},
+    "motion": {"type": "harmonic", "acceleration_amplitude": 0.25, "units": "g", "frequency": 3.0, "duration": 5.0},
+    "options": {"after_motion": 0.5},
+    "sweep": {"grid": {"surface.mu_s": {"from": 0.1, "to": 0.6, "steps": 100},
+                       "object.width": {"from": 0.3, "to": 0.6, "steps": 100}},
+              "outputs": ["first_mode", "max_abs_slide", "residual_slide", "max_theta_over_alpha"]}})");
+  // (b) 10^4 simulations of what a sweep is for: blocks that rest, slide, rock and slide-rock
+  // under a 20 s Kanai-Tajimi record at 100 Hz.
+  const nlohmann::json record = nlohmann::json::parse(R"({
+    "object": {"shape": "block", "width": 0.3, "height": 1.2, "mass": 50.0},
+    "surface": {"mu_s": 0.3},
+    "motion": {"type": "kanai_tajimi", "duration": 20.0, "dt": 0.01, "seed": 3, "pga": 0.3, "units": "g"},
+    "options": {"after_motion": 2.0},
+    "sweep": {"grid": {"surface.mu_s": {"from": 0.1, "to": 0.6, "steps": 100},
+                       "object.width": {"from": 0.2, "to": 0.8, "steps": 100}},
+              "outputs": ["first_mode", "max_abs_slide", "residual_slide", "max_theta_over_alpha"]}})");
+  std::ofstream(out_dir / "bench_sweep_spec.json") << cheap.dump(2) << "\n";
+  std::ofstream(out_dir / "bench_sweep_record_spec.json") << record.dump(2) << "\n";
+  const nlohmann::ordered_json result = {{"cheap_table_motion", measure(cheap, out_dir, 7)},
+                                         {"kanai_tajimi_record", measure(record, out_dir, 3)}};
   std::ofstream(out_dir / "bench_sweep.json") << result.dump(2) << "\n";
   std::printf("%s\n", result.dump(2).c_str());
   return 0;

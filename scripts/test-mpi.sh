@@ -38,8 +38,11 @@ t1=$(date +%s.%N)
 rows=$(($(wc -l < "$out/big_serial.csv") - 2))
 run 2 "$plinth" sweep "$big" --threads 1 --out-csv "$out/big.csv" &
 pid=$!
-for _ in $(seq 1 400); do
-  [ ! -f "$out/big.csv" ] || [ "$(wc -l < "$out/big.csv")" -lt 40 ] || break
+# Wait until rank 1's rows have reached the CSV (at most 0.1 s after each finishes, but a loaded
+# machine may delay them), then interrupt; give up after 20 s or when the sweep ends by itself.
+for _ in $(seq 1 2000); do
+  kill -0 "$pid" 2>/dev/null || break
+  if [ -f "$out/big.csv" ] && [ "$(awk -F, 'NR > 2 && $1 % 2 == 1' "$out/big.csv" | wc -l)" -gt 0 ]; then break; fi
   sleep 0.01
 done
 kill -TERM "$pid" 2>/dev/null || true
@@ -49,7 +52,7 @@ odd=$(awk -F, 'NR > 2 && $1 % 2 == 1' "$out/big.csv" | wc -l)
 if [ "$kept" -ge "$rows" ]; then
   echo "test-mpi.sh: the sweep finished before the interruption; resume is checked on a complete file"
 elif [ "$odd" -eq 0 ]; then
-  echo "test-mpi.sh: FAIL: the interrupted 2-rank CSV has no rows of rank 1" >&2
+  echo "test-mpi.sh: FAIL: no row of rank 1 reached the CSV in 20 s of a 2-rank sweep" >&2
   exit 1
 fi
 t2=$(date +%s.%N)
