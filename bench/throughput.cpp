@@ -78,7 +78,12 @@ int main(int argc, char** argv) {
   std::vector<Scene> scenes = {
       {"rest", squat, Surface{0.6, std::nullopt, std::nullopt}, base, 0.0, 3.0},
       {"slide", squat, Surface{0.15, std::nullopt, std::nullopt}, base, 100.0, 0.0},
+      // Its Zeno-heavy episodes are chaotic: round-off-level changes of the step sequence move
+      // max theta/alpha between 0.11 and 0.59 and the cost with it (docs/physics.md section 8).
       {"rock", slender, Surface{0.8, std::nullopt, std::nullopt}, base, 1000.0, 0.0},
+      // The same record, a block whose response is the same at every rtol from 1e-7 to 1e-11
+      // (max theta/alpha 0.434, 20 s of rocking, ~1660 impacts).
+      {"rock_robust", make_body({0.4, 2.0, 100.0}), Surface{0.8, std::nullopt, std::nullopt}, base, 1000.0, 0.0},
       {"overturn", make_body({0.2, 1.6, 100.0}), Surface{0.8, std::nullopt, std::nullopt}, base, 0.0, 0.0},
   };
   std::printf("record: Kanai-Tajimi, %zu samples at %.0f Hz (%.0f s), PGA 0.3 g (0.6 g for overturn)\n",
@@ -86,7 +91,7 @@ int main(int argc, char** argv) {
   for (const Scene& s : scenes) {
     const GroundMotion& m = s.name == "overturn" ? strong : motion;
     const SimulationResult r = simulate(s.body, s.surface, m, s.options);
-    std::printf("  %-9s time in rest %.2f s, slide %.2f s, rock %.2f s, slide-rock %.2f s; impacts %d, "
+    std::printf("  %-11s time in rest %.2f s, slide %.2f s, rock %.2f s, slide-rock %.2f s; impacts %d, "
                 "max theta/alpha %.3f, max slide %.3g m, %s at %.2f s; %d steps (%d rejected), %d RHS evaluations\n",
                 s.name.c_str(), r.time_in_mode.rest, r.time_in_mode.slide, r.time_in_mode.rock,
                 r.time_in_mode.slide_rock, r.impacts, r.max_theta_over_alpha, r.max_abs_slide,
@@ -109,7 +114,7 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
 
   Csv csv(dir / "throughput.csv", "scene,simulate_us,floor_us,ratio_to_floor,simulations_per_s,target,met");
-  std::printf("\n%-9s %12s %10s %9s %12s  %s\n", "scene", "simulate", "floor", "ratio", "sims/s", "target");
+  std::printf("\n%-11s %12s %10s %9s %12s  %s\n", "scene", "simulate", "floor", "ratio", "sims/s", "target");
   for (const Scene& s : scenes) {
     const auto sim = capture.best_us.find("simulate/" + s.name), floor = capture.best_us.find("floor/" + s.name);
     if (sim == capture.best_us.end() || floor == capture.best_us.end()) continue;  // filtered out
@@ -123,7 +128,7 @@ int main(int argc, char** argv) {
       target = "< " + std::to_string(static_cast<int>(s.target_us)) + " us";
       met = sim->second < s.target_us;
     }
-    std::printf("%-9s %9.2f us %7.2f us %8.1fx %12.0f  %s%s\n", s.name.c_str(), sim->second, floor->second, ratio,
+    std::printf("%-11s %9.2f us %7.2f us %8.1fx %12.0f  %s%s\n", s.name.c_str(), sim->second, floor->second, ratio,
                 1e6 / sim->second, target.c_str(), target == "-" ? "" : (met ? " (met)" : " (MISSED)"));
     csv.row(s.name, sim->second, floor->second, ratio, 1e6 / sim->second, target, target == "-" ? "" : (met ? "yes" : "no"));
   }
