@@ -509,7 +509,7 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
         row.reserve(160);
         job.row(p, k, row);
         std::lock_guard lock(mutex);
-        queued.push_back(row_id(p, k));
+        queued.push_back(t);
         bar.tick();
       });
     } catch (...) {
@@ -544,6 +544,27 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
       throw std::runtime_error(options.csv->string() + ": write failed");
     }
   };
+  // Rows are written in task (= row) order as far as they are complete, so that a run without
+  // resume or other ranks needs no sorting rewrite at the end; a row that has waited a whole
+  // interval for an earlier one is written anyway (and the file sorted at the end), so nothing
+  // finished waits more than about two intervals.
+  std::vector<char> task_done(tasks.size(), 0), task_written(tasks.size(), 0);
+  std::size_t next_task = 0;
+  std::vector<std::size_t> held, still_held;
+  auto write_task = [&](std::size_t t) {
+    const std::size_t id = row_id(tasks[t].first, tasks[t].second);
+    if (out) {  // straight into the stdio buffer; flushed once per batch
+      const std::string& r = table.rows[id];
+      if (std::fwrite(r.data(), 1, r.size(), out) != r.size() || std::fputc('\n', out) == EOF) {
+        throw std::runtime_error(options.csv->string() + ": write failed");
+      }
+    } else if (rank != 0) {
+      batch += table.rows[id];
+      batch += '\n';
+    }
+    note_written(id);
+    task_written[t] = 1;
+  };
   int ranks_finished = 1;  // rank 0 counts itself once its own rows are done
   std::size_t received = 0;
   for (bool done = false; !done;) {
@@ -556,18 +577,18 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
       if (failure) std::rethrow_exception(failure);
     }
     batch.clear();
-    for (std::size_t id : ids) {
-      if (out) {  // straight into the stdio buffer; flushed once per batch
-        const std::string& r = table.rows[id];
-        if (std::fwrite(r.data(), 1, r.size(), out) != r.size() || std::fputc('\n', out) == EOF) {
-          throw std::runtime_error(options.csv->string() + ": write failed");
-        }
-      } else if (rank != 0) {
-        batch += table.rows[id];
-        batch += '\n';
-      }
-      note_written(id);
+    for (std::size_t t : ids) task_done[t] = 1;
+    for (; next_task < tasks.size() && task_done[next_task]; ++next_task) {
+      if (!task_written[next_task]) write_task(next_task);
     }
+    for (std::size_t t : held) {
+      if (!task_written[t]) write_task(t);
+    }
+    still_held.clear();
+    for (std::size_t t : ids) {
+      if (!task_written[t]) still_held.push_back(t);
+    }
+    held.swap(still_held);
     ids.clear();
     if (out && std::fflush(out) != 0) throw std::runtime_error(options.csv->string() + ": write failed");
     if (rank == 0) {
