@@ -2,7 +2,7 @@
 # Builds plinth in Release (build-bench/) and runs every benchmark in bench/, writing CSV files,
 # SVG plots and the console output of each into a results folder (see bench/README.md).
 # Usage: scripts/bench.sh [results_dir]      default: bench/results/ (gitignored)
-# Takes about 2-3 minutes on 2 cores. Real records are read from ../shared/records (or
+# Takes about 3-4 minutes on 2 cores. Real records are read from ../shared/records (or
 # $PLINTH_RECORDS_DIR); without them the slide-rock work-precision scene is skipped.
 set -euo pipefail
 out=${1:-bench/results}
@@ -13,7 +13,7 @@ build=${PLINTH_BENCH_BUILD_DIR:-build-bench}
 jobs=$(nproc)
 
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLINTH_BUILD_BENCH=ON -DPLINTH_BUILD_TESTS=OFF >/dev/null
-targets=(bench_work_precision bench_scaling bench_alloc_check)
+targets=(bench_work_precision bench_scaling bench_alloc_check bench_recommend bench_sweep)
 if grep -q '^benchmark_DIR:PATH=/' "$build/CMakeCache.txt"; then
   targets+=(bench_throughput)
 else
@@ -40,4 +40,6 @@ run bench_alloc_check
 run bench_work_precision "$out"
 [[ -x "$build/bench/bench_throughput" ]] && run bench_throughput "$out" --benchmark_color=false
 run bench_scaling "$out"
+run bench_recommend "$out"
+run bench_sweep "$out"
 echo "bench.sh: results in $out"
