@@ -935,12 +935,17 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
       Scene scene;
     };
     std::vector<Variant> variants;
+    // Size and aspect ratio vary the object; a chosen plate stays as it is (it is massless, and
+    // widening the plated footprint would add inertia the object does not have).
+    auto on_chosen_plate = [&](const RigidBody& object) {
+      return out.base_plate ? on_base_plate(object, out.base_plate->half_width_m) : object;
+    };
     for (double d : {-options.sensitivity_step, options.sensitivity_step}) {
       Scene s = scene;
-      s.body = scaled_body(scene.body, 1 + d);
+      s.body = on_chosen_plate(scaled_body(problem.body, 1 + d));
       variants.push_back({"size", d, s});
       s = scene;
-      s.body = widened_body(scene.body, 1 + d);
+      s.body = on_chosen_plate(widened_body(problem.body, 1 + d));
       variants.push_back({"aspect_ratio", d, s});
       s = scene;
       s.clearance_left_m *= 1 + d;

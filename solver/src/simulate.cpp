@@ -115,10 +115,10 @@ struct Quadrature {
 // cos, sin | work, friction, path]; flight [X, Y, theta, X', Y', theta' | work, 0, 0]. The
 // components after the controlled ones are quadratures.
 constexpr int kRockStates = 5, kRockControlled = 4;
-// The first step after an impact, in units of |theta' / theta''|: 1.25 lobes of 2 |theta'/theta''|.
-constexpr double kFirstLobeSteps = 2.5;
 constexpr int kStates = 9, kControlled = 6;
 static_assert(kStates <= kMaxState);
+// The first step after an impact, in units of |theta' / theta''|: 1.25 lobes of 2 |theta'/theta''|.
+constexpr double kFirstLobeSteps = 2.5;
 
 // Events of the integrated modes, each a function that is positive while the mode holds.
 enum class Guard { Impact, Overturn, Lift, PivotSlip, PivotStick, LandLeft, LandRight, Turn, Count };

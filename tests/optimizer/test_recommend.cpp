@@ -317,6 +317,42 @@ TEST(RecommendBasePlate, CostlyPlateIsTheNarrowestThatOpensTheWindow) {
   for (const auto& m : r.per_motion) EXPECT_TRUE(m.at_reference.passes) << m.name;
 }
 
+TEST(RecommendBasePlate, SensitivityVariesTheObjectNotThePlate) {
+  // On the narrowest plate the rock bound is quasi-static, mu_hi = (b_p / h) / (r (1 + s)) with
+  // the plate's b_p, and mu_lo is Newmark's (no geometry). Widening the object by +-10 % inside
+  // the fixed, massless plate changes neither; a 10 % smaller object (h x 0.9 on the same plate)
+  // divides mu_hi by 0.9. Both to 2 mu_tol (two bracketed bounds).
+  // The object is 0.16 m wide here (half-width 0.08), so that +10 % stays inside the plate.
+  const PlateCase pc;
+  RecommendOptions o = fast_options();
+  o.sensitivity = true;
+  RecommendProblem p = pc.problem(10.0);
+  p.body = block(0.16, 2 * pc.h);
+  const Recommendation r = recommend(p, o);
+  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.base_plate.has_value());
+  ASSERT_LT(0.08 * 1.1, r.base_plate->half_width_m) << "the widened object must stay inside the plate";
+  int checked = 0;
+  for (const SensitivityRow& row : r.sensitivity) {
+    if (row.input == "aspect_ratio") {
+      EXPECT_NEAR(row.mu_hi, r.mu_hi, 2e-3) << "change " << row.change;
+      EXPECT_NEAR(row.mu_lo, r.mu_lo, 2e-3) << "change " << row.change;
+      ++checked;
+    }
+    if (row.input == "size") {
+      // 10 % smaller: mu_hi / 0.9. 10 % larger: mu_hi / 1.1 = 0.179 falls below mu_lo = 0.196
+      // (this plate was chosen to just open the window), so the window closes.
+      if (row.change < 0) {
+        EXPECT_NEAR(row.mu_hi, r.mu_hi / (1 + row.change), 2e-3);
+      } else {
+        EXPECT_FALSE(row.feasible);
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 4);
+}
+
 TEST(RecommendBasePlate, AModerateCostStillBuysTheJumpInMargin) {
   // J is not unimodal here: from b_f it falls (the margin 1 - sqrt(mu_lo r_max (1 + s) h / b_p)
   // rises at 4.9 per m, slower than the cost w / 0.2 m), then jumps at b_p = A h = 0.15 m to
