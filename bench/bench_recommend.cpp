@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <thread>
+#include <utility>
 
 #include "bench_common.hpp"
 #include "plinth/objects/generators.hpp"
@@ -32,14 +33,17 @@ int main(int argc, char** argv) {
   std::ofstream csv(dir / "recommend.csv");
   csv << "threads,sensitivity,base_plate,feasible,mu_lo,mu_hi,plate_half_width,simulations,wall_s\n";
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  auto timed = [&](int threads, bool sensitivity) {
+    RecommendOptions o;
+    o.threads = threads;
+    o.sensitivity = sensitivity;
+    const auto t0 = std::chrono::steady_clock::now();
+    Recommendation r = recommend(p, o);
+    return std::pair{std::move(r), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  };
   for (int threads : {1, hw}) {
     for (bool sensitivity : {false, true}) {
-      RecommendOptions o;
-      o.threads = threads;
-      o.sensitivity = sensitivity;
-      const auto t0 = std::chrono::steady_clock::now();
-      const Recommendation r = recommend(p, o);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const auto [r, wall] = timed(threads, sensitivity);
       std::printf("threads %d, sensitivity %-3s: %s; window [%.4f, %.4f], %ld simulations, %.3f s (%.1f us/simulation)\n",
                   threads, sensitivity ? "yes" : "no", r.feasible ? "feasible" : "infeasible", r.mu_lo, r.mu_hi,
                   r.simulations, wall, 1e6 * wall * threads / static_cast<double>(r.simulations));
@@ -49,12 +53,7 @@ int main(int argc, char** argv) {
   }
   // The plate chosen with mu_s: half-width 0.15-0.45 m, the widest worth a margin of 0.5.
   p.base_plate = BasePlate{0.15, 0.45, 0.5};
-  RecommendOptions o;
-  o.threads = hw;
-  o.sensitivity = false;
-  const auto t0 = std::chrono::steady_clock::now();
-  const Recommendation r = recommend(p, o);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto [r, wall] = timed(hw, false);
   const double plate = r.base_plate ? r.base_plate->half_width_m : NAN;
   std::printf("threads %d, base plate: %s; plate half-width %.4f m (%d windows), window [%.4f, %.4f], %ld simulations, "
               "%.3f s\n",
