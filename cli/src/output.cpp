@@ -32,17 +32,6 @@ std::string format_value(double x) {
   return buf;
 }
 
-// RFC 4180 quoting, for motion names that contain separators.
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 void append_rows(std::string& out, const History& h, const std::string& prefix) {
   const std::size_t rows = h.columns.empty() ? 0 : h.columns.front().size();
   for (std::size_t r = 0; r < rows; ++r) {
@@ -65,6 +54,17 @@ std::string header(const History& h) {
 }
 
 }  // namespace
+
+// RFC 4180 quoting, for motion names that contain separators.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
 
 ordered_json summary_json(const SimulationResult& r, const std::vector<BodyPoint>& points, bool with_events) {
   ordered_json j;

@@ -18,6 +18,9 @@ std::string mode_name(Mode m);
 std::string event_name(EventKind k);
 std::string termination_name(Termination t);
 
+// A CSV field, quoted (RFC 4180) when it contains a separator, quote or line break.
+std::string csv_field(const std::string& s);
+
 // The summary; `points` names the entries of peak_point_acceleration (SimulationOptions::points).
 // NaN times (never happened) are null. "events" (possibly empty) only when with_events, i.e.
 // when the options asked for them (SimulationOptions::record_events).

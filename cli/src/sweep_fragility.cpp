@@ -324,7 +324,7 @@ RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& recor
     out += ',';
     out += std::to_string(r);
     out += ',';
-    append_csv_field(out, spec.sim.motions[r].name);
+    out += csv_field(spec.sim.motions[r].name);
     for (double x : {run.scale, run.max_theta_over_alpha, run.max_abs_slide, run.max_slide_right, run.max_slide_left}) {
       out += ',';
       out += number_cell(x);

@@ -37,15 +37,6 @@ std::string format_double(double x) {
   return ec == std::errc() ? std::string(buf, end) : std::string();
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 template <class J>
 std::string cell(const J& v) {
@@ -60,18 +51,6 @@ std::string cell(const J& v) {
   return csv_field(v.dump());
 }
 
-const ordered_json* find_key(const ordered_json& j, const std::string& key) {
-  const ordered_json* cur = &j;
-  std::size_t i = 0;
-  while (i <= key.size()) {
-    const std::size_t dot = std::min(key.find('.', i), key.size());
-    const std::string part = key.substr(i, dot - i);
-    if (!cur->is_object() || !cur->contains(part)) return nullptr;
-    cur = &cur->at(part);
-    i = dot + 1;
-  }
-  return cur;
-}
 
 // A CSV cell back to a typed JSON value: empty -> null, true/false, integers, doubles (the
 // 17-digit text round-trips), anything else a string.
@@ -285,7 +264,7 @@ class SweepRows {
   };
   Prepared prepare(const GroundMotion& m) const {
     Prepared p;
-    append_csv_field(p.name, m.name);
+    p.name = csv_field(m.name);
     for (const Column& c : columns_) {
       if (c.motion) p.cells.push_back(motion_cells(m, {c.key}));
     }
@@ -300,7 +279,6 @@ class SweepRows {
 }  // namespace
 
 std::string number_cell(double x) { return num_cell(x); }
-void append_csv_field(std::string& out, const std::string& s) { out += csv_field(s); }
 
 std::string value_cell(const json& value) { return cell(value); }
 

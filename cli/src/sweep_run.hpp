@@ -95,7 +95,6 @@ std::string output_cell(const std::string& key, const SimulationResult& result, 
 // The shortest text that reads back to the same double ("" for NaN and infinities).
 std::string number_cell(double x);
 // Appends a CSV field (quoted when it holds a comma, quote or newline).
-void append_csv_field(std::string& out, const std::string& s);
 
 // RFC 4180 fields of one line (quotes, doubled quotes).
 std::vector<std::string> split_csv_line(const std::string& line);

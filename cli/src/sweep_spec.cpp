@@ -135,19 +135,6 @@ std::string fnv1a(const std::string& s) {
   return buf;
 }
 
-// Resolves a dotted key in a summary; nullptr when absent.
-const nlohmann::ordered_json* find_key(const nlohmann::ordered_json& j, const std::string& key) {
-  const nlohmann::ordered_json* cur = &j;
-  std::size_t i = 0;
-  while (i <= key.size()) {
-    const std::size_t dot = std::min(key.find('.', i), key.size());
-    const std::string part = key.substr(i, dot - i);
-    if (!cur->is_object() || !cur->contains(part)) return nullptr;
-    cur = &cur->at(part);
-    i = dot + 1;
-  }
-  return cur;
-}
 
 // A placeholder that stands in for the shared motions while a point's other fields are
 // parsed (the motions are parsed once, from the base).
@@ -167,6 +154,19 @@ std::vector<std::string> string_list(const json& j, const std::string& path) {
 }
 
 }  // namespace
+
+const nlohmann::ordered_json* find_key(const nlohmann::ordered_json& j, const std::string& key) {
+  const nlohmann::ordered_json* cur = &j;
+  std::size_t i = 0;
+  while (i <= key.size()) {
+    const std::size_t dot = std::min(key.find('.', i), key.size());
+    const std::string part = key.substr(i, dot - i);
+    if (!cur->is_object() || !cur->contains(part)) return nullptr;
+    cur = &cur->at(part);
+    i = dot + 1;
+  }
+  return cur;
+}
 
 std::string spec_hash(const json& spec) { return fnv1a(spec.dump()); }
 

@@ -71,6 +71,9 @@ SweepSpec load_sweep_spec(const std::filesystem::path& path);
 // FNV-1a of the spec's text (16 hex digits): the "spec=" of a sweep or fragility CSV.
 std::string spec_hash(const nlohmann::json& spec);
 
+// Resolves a dotted key ("energy.input") in a summary; nullptr when absent.
+const nlohmann::ordered_json* find_key(const nlohmann::ordered_json& j, const std::string& key);
+
 // The spec JSON of one grid point (the base with every axis set to its value).
 nlohmann::json point_json(const SweepSpec& sweep, std::size_t point);
 // The axis values of a point, one per axis.
