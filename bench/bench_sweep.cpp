@@ -37,24 +37,32 @@ double process_cpu_s() {
 // Wall and CPU time of one call (CPU: all threads of the process, so that on a shared machine
 // the work done is measured apart from the waiting for a core).
 struct Timing {
-  double wall = 1e300, cpu = 1e300;
-  template <class F>
-  void best(F&& f) {
-    const double c0 = process_cpu_s();
-    const auto t0 = Clock::now();
-    f();
-    wall = std::min(wall, seconds_since(t0));
-    cpu = std::min(cpu, process_cpu_s() - c0);
-  }
+  double wall = 0.0, cpu = 0.0;
 };
+
+template <class F>
+Timing timed(F&& f) {
+  const double c0 = process_cpu_s();
+  const auto t0 = Clock::now();
+  f();
+  return {seconds_since(t0), process_cpu_s() - c0};
+}
+
+double median(std::vector<double> x) {
+  std::sort(x.begin(), x.end());
+  const std::size_t n = x.size();
+  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
 
 // One sweep spec measured: bare simulate() calls on its parsed scenes against run_sweep (in
 // memory and streaming the CSV) at 1 and 2 threads, and the end-to-end cost with the up-front
-// validation and parsing of every point included.
-nlohmann::ordered_json measure(const nlohmann::json& spec, const std::filesystem::path& out_dir, int repeats) {
-  auto t0 = Clock::now();
-  const SweepSpec sweep = parse_sweep_spec(spec, ".");
-  const double parse_s = seconds_since(t0);
+// validation and parsing of every point included. The machine may be shared and its speed
+// drifts by 10-20 % over seconds, so each round times every variant back to back, a ratio is
+// taken within a round, and the report gives the median over rounds.
+nlohmann::ordered_json measure(const nlohmann::json& spec, const std::filesystem::path& out_dir, int rounds) {
+  SweepSpec sweep;
+  std::vector<double> parse_s;
+  for (int i = 0; i < 3; ++i) parse_s.push_back(timed([&] { sweep = parse_sweep_spec(spec, "."); }).cpu);
 
   // Bare: the same parsed scenes, results kept (as the sweep keeps rows), on `threads` threads
   // taking points from a shared counter like the sweep's pool.
@@ -79,48 +87,62 @@ nlohmann::ordered_json measure(const nlohmann::json& spec, const std::filesystem
     if (streamed) o.csv = csv;
     run_sweep(sweep, o);
   };
-  // The machine may be shared: the variants alternate, and each keeps its best of `repeats`,
-  // so that a burst of other load does not land on one variant only.
-  Timing bare1, bare2, one, two, one_csv, two_csv;
-  for (int i = 0; i < repeats; ++i) {
-    bare1.best([&] { run_bare(1); });
-    one.best([&] { run(1, false); });
-    one_csv.best([&] { run(1, true); });
-    bare2.best([&] { run_bare(2); });
-    two.best([&] { run(2, false); });
-    two_csv.best([&] { run(2, true); });
+  enum { kBare1, kOne, kOneCsv, kBare2, kTwo, kTwoCsv, kVariants };
+  std::vector<std::vector<Timing>> t(kVariants);
+  for (int i = 0; i < rounds; ++i) {
+    t[kBare1].push_back(timed([&] { run_bare(1); }));
+    t[kOne].push_back(timed([&] { run(1, false); }));
+    t[kOneCsv].push_back(timed([&] { run(1, true); }));
+    t[kBare2].push_back(timed([&] { run_bare(2); }));
+    t[kTwo].push_back(timed([&] { run(2, false); }));
+    t[kTwoCsv].push_back(timed([&] { run(2, true); }));
   }
   std::filesystem::remove(csv);
 
-  const double n = static_cast<double>(sweep.rows);
-  auto timing = [](const Timing& t) { return nlohmann::ordered_json{{"wall_s", t.wall}, {"cpu_s", t.cpu}}; };
-  auto ratio = [](const Timing& sweep_t, const Timing& bare_t) {
-    return nlohmann::ordered_json{{"wall", sweep_t.wall / bare_t.wall - 1.0}, {"cpu", sweep_t.cpu / bare_t.cpu - 1.0}};
+  auto med = [&](int v, double Timing::*field) {
+    std::vector<double> x;
+    for (const Timing& r : t[v]) x.push_back(r.*field);
+    return median(x);
   };
+  // Median over rounds of (sweep / bare - 1), wall and CPU.
+  auto overhead = [&](int v, int bare_v) {
+    std::vector<double> wall, cpu;
+    for (int i = 0; i < rounds; ++i) {
+      wall.push_back(t[v][i].wall / t[bare_v][i].wall - 1.0);
+      cpu.push_back(t[v][i].cpu / t[bare_v][i].cpu - 1.0);
+    }
+    return nlohmann::ordered_json{{"wall", median(wall)}, {"cpu", median(cpu)}};
+  };
+  auto timing = [&](int v) { return nlohmann::ordered_json{{"wall_s", med(v, &Timing::wall)}, {"cpu_s", med(v, &Timing::cpu)}}; };
+  const double n = static_cast<double>(sweep.rows);
+  const double parse = median(parse_s);
+  std::vector<double> end_to_end;
+  for (int i = 0; i < rounds; ++i) end_to_end.push_back((parse + t[kOneCsv][i].cpu) / t[kBare1][i].cpu - 1.0);
   return {
       {"simulations", sweep.rows},
-      {"repeats", repeats},
-      {"bare_us_per_simulation", 1e6 * bare1.cpu / n},
-      {"validate_and_parse_s", parse_s},
-      {"bare_1_thread", timing(bare1)},
-      {"sweep_1_thread", timing(one)},
-      {"sweep_1_thread_streamed_csv", timing(one_csv)},
-      {"bare_2_threads", timing(bare2)},
-      {"sweep_2_threads", timing(two)},
-      {"sweep_2_threads_streamed_csv", timing(two_csv)},
-      {"points_per_s_bare_1_thread", n / bare1.wall},
-      {"points_per_s_1_thread", n / one_csv.wall},
-      {"points_per_s_2_threads", n / two_csv.wall},
+      {"rounds", rounds},
+      {"bare_us_per_simulation", 1e6 * med(kBare1, &Timing::cpu) / n},
+      {"validate_and_parse_s", parse},
+      {"validate_and_parse_us_per_point", 1e6 * parse / static_cast<double>(sweep.points)},
+      {"bare_1_thread", timing(kBare1)},
+      {"sweep_1_thread", timing(kOne)},
+      {"sweep_1_thread_streamed_csv", timing(kOneCsv)},
+      {"bare_2_threads", timing(kBare2)},
+      {"sweep_2_threads", timing(kTwo)},
+      {"sweep_2_threads_streamed_csv", timing(kTwoCsv)},
+      {"points_per_s_bare_1_thread", n / med(kBare1, &Timing::wall)},
+      {"points_per_s_1_thread", n / med(kOneCsv, &Timing::wall)},
+      {"points_per_s_2_threads", n / med(kTwoCsv, &Timing::wall)},
       // The target of issue 7: the sweep machinery's cost over the bare simulations, < 5 %.
-      {"overhead_1_thread", ratio(one, bare1)},
-      {"overhead_1_thread_streamed_csv", ratio(one_csv, bare1)},
-      {"overhead_2_threads", ratio(two, bare2)},
-      {"overhead_2_threads_streamed_csv", ratio(two_csv, bare2)},
+      {"overhead_1_thread", overhead(kOne, kBare1)},
+      {"overhead_1_thread_streamed_csv", overhead(kOneCsv, kBare1)},
+      {"overhead_2_threads", overhead(kTwo, kBare2)},
+      {"overhead_2_threads_streamed_csv", overhead(kTwoCsv, kBare2)},
       // The whole command's machinery: validating and parsing every point up front (serial,
       // once per run) plus the streamed run, against the bare simulations (CPU).
-      {"overhead_end_to_end_1_thread", (parse_s + one_csv.cpu) / bare1.cpu - 1.0},
-      {"parse_over_bare_1_thread", parse_s / bare1.cpu},
-      {"speedup_2_threads", one_csv.wall / two_csv.wall}};
+      {"overhead_end_to_end_1_thread", median(end_to_end)},
+      {"parse_over_bare_1_thread", parse / med(kBare1, &Timing::cpu)},
+      {"speedup_2_threads", med(kOneCsv, &Timing::wall) / med(kTwoCsv, &Timing::wall)}};
 }
 
 }  // namespace
@@ -150,8 +172,8 @@ int main(int argc, char** argv) {
               "outputs": ["first_mode", "max_abs_slide", "residual_slide", "max_theta_over_alpha"]}})");
   std::ofstream(out_dir / "bench_sweep_spec.json") << cheap.dump(2) << "\n";
   std::ofstream(out_dir / "bench_sweep_record_spec.json") << record.dump(2) << "\n";
-  const nlohmann::ordered_json result = {{"cheap_table_motion", measure(cheap, out_dir, 7)},
-                                         {"kanai_tajimi_record", measure(record, out_dir, 3)}};
+  const nlohmann::ordered_json result = {{"cheap_table_motion", measure(cheap, out_dir, 9)},
+                                         {"kanai_tajimi_record", measure(record, out_dir, 7)}};
   std::ofstream(out_dir / "bench_sweep.json") << result.dump(2) << "\n";
   std::printf("%s\n", result.dump(2).c_str());
   return 0;

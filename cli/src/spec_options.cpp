@@ -74,6 +74,20 @@ std::vector<BodyPoint> parse_points(const json& j, const std::string& path) {
   return points;
 }
 
+// Checks that no single section can make.
+void check_across_sections(const SimulateSpec& spec) {
+  // A start tilt beyond the point of no return is a spec mistake, not a result.
+  if (std::abs(spec.options.initial.theta) >= spec.options.overturn_angle_rad) {
+    throw SpecError("initial.theta", num(spec.options.initial.theta) + " rad is at or beyond overturn_angle " +
+                                         num(spec.options.overturn_angle_rad) + " rad");
+  }
+  try {
+    validate(spec.options);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError("options", e.what());
+  }
+}
+
 }  // namespace
 
 SimulationOptions parse_simulation_options(const json& j, const RigidBody& body, const std::string& path) {
@@ -179,17 +193,30 @@ SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& 
   out.motion_list = spec.contains("motions");
   if (spec.contains("options")) out.options = parse_simulation_options(spec.at("options"), out.body, "options");
   if (spec.contains("initial")) out.options.initial = parse_initial_state(spec.at("initial"), "initial");
-  // A start tilt beyond the point of no return is a spec mistake, not a result.
-  if (std::abs(out.options.initial.theta) >= out.options.overturn_angle_rad) {
-    throw SpecError("initial.theta", num(out.options.initial.theta) + " rad is at or beyond overturn_angle " +
-                                         num(out.options.overturn_angle_rad) + " rad");
-  }
-  try {
-    validate(out.options);
-  } catch (const std::invalid_argument& e) {
-    throw SpecError("options", e.what());
-  }
+  check_across_sections(out);
   return out;
+}
+
+void reparse_sections(SimulateSpec& spec, const json& sections) {
+  reject_unknown_keys(sections, "", simulate_spec_keys());
+  // Keys come in alphabetical order (initial, object, options, surface): the body is read
+  // before the options that depend on it, and a re-read of the options keeps the start state.
+  for (const auto& [key, value] : sections.items()) {
+    if (key == "object") {
+      spec.body = parse_body(value, "object");
+    } else if (key == "surface") {
+      spec.surface = parse_surface(value, "surface");
+    } else if (key == "options") {
+      const InitialState initial = spec.options.initial;
+      spec.options = parse_simulation_options(value, spec.body, "options");
+      spec.options.initial = initial;
+    } else if (key == "initial") {
+      spec.options.initial = parse_initial_state(value, "initial");
+    } else {
+      throw std::logic_error("reparse_sections: \"" + key + "\" is not a section it re-reads");
+    }
+  }
+  check_across_sections(spec);
 }
 
 SimulateSpec load_simulate_spec(const std::filesystem::path& path) {

@@ -35,6 +35,12 @@ struct SimulateSpec {
 SimulateSpec parse_simulate_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir);
 SimulateSpec load_simulate_spec(const std::filesystem::path& path);
 
+// Re-reads the sections present in `sections` ("object", "surface", "options", "initial") into
+// `spec`, keeps the rest, and checks the result as parse_simulate_spec does: what a sweep point
+// costs instead of a whole parse. The options depend on the body, so a new "object" must come
+// with the spec's "options" when it has them.
+void reparse_sections(SimulateSpec& spec, const nlohmann::json& sections);
+
 // The top-level keys a simulate spec accepts (also used by `plinth motion info SPEC`).
 const std::vector<std::string>& simulate_spec_keys();
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <set>
 #include <stdexcept>
@@ -136,13 +137,6 @@ std::string fnv1a(const std::string& s) {
 }
 
 
-// A placeholder that stands in for the shared motions while a point's other fields are
-// parsed (the motions are parsed once, from the base).
-const json& placeholder_motion() {
-  static const json m = {{"type", "inline"}, {"accel", {0.0, 0.0}}, {"dt", 1.0}, {"units", "m/s2"}};
-  return m;
-}
-
 std::vector<std::string> string_list(const json& j, const std::string& path) {
   if (!j.is_array()) throw SpecError(path, "must be a list of strings");
   std::vector<std::string> out;
@@ -151,6 +145,35 @@ std::vector<std::string> string_list(const json& j, const std::string& path) {
     out.push_back(j[i].get<std::string>());
   }
   return out;
+}
+
+// Sets every axis of `point` in `j`: the whole spec, or (without motion axes) the sections
+// the axes touch.
+void set_point_values(json& j, const SweepSpec& sweep, std::size_t point) {
+  const auto values = point_values(sweep, point);
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+    if (sweep.axes[k].ratio != SweepAxis::Ratio::None) continue;
+    for (const auto& tokens : sweep.axes[k].field_tokens) set_path(j, tokens, values[k]);
+  }
+  // Ratios last: they depend on the body, which other axes may set.
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+    const SweepAxis& a = sweep.axes[k];
+    if (a.ratio == SweepAxis::Ratio::None) continue;
+    if (!values[k].is_number()) throw SpecError("sweep.grid." + a.path, "must be a number");
+    const double ratio = values[k].get<double>();
+    const RigidBody body = parse_body(j.contains("object") ? j.at("object") : json::object());
+    const Corner c = corner_alpha(body, Corner::Right) <= corner_alpha(body, Corner::Left) ? Corner::Right : Corner::Left;
+    json& m = j.at(to_pointer(a.motion_tokens));
+    const bool harmonic = m.contains("type") && m.at("type") == "harmonic";
+    if (a.ratio == SweepAxis::Ratio::Frequency) {
+      m.erase("duration");  // pulses take a frequency or a duration
+      m["frequency"] = ratio * frequency_parameter(body, c) / (2.0 * std::numbers::pi);
+    } else {
+      for (const char* key : {"amplitude", "acceleration_amplitude", "displacement_amplitude"}) m.erase(key);
+      m[harmonic ? "acceleration_amplitude" : "amplitude"] = ratio * std::tan(corner_alpha(body, c));
+      m["units"] = "g";
+    }
+  }
 }
 
 }  // namespace
@@ -303,12 +326,8 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
       }
       all_pointers.push_back(ptr);
       all_paths.push_back(path);
-      if (n == 0) {
-        axis.pointer = ptr;
-      } else {
-        axis.linked.push_back(ptr);
-        axis.linked_paths.push_back(path);
-      }
+      axis.field_tokens.push_back(toks);
+      if (n > 0) axis.linked_paths.push_back(path);
     }
     json r = *entry.range;
     if (grid.is_array()) r.erase("path");
@@ -402,25 +421,57 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
     }
   }
 
-  // Every point is parsed now, so that a bad combination fails before any simulation.
+  // Every point is parsed now, so that a bad combination fails before any simulation. Without
+  // motion axes a point re-reads only the sections whose axes changed since the previous point
+  // (the options also when the body did: they depend on it) into that point's parsed spec.
   if (!out.motions_vary) out.motions = base.motions;
+  json sections = json::object();           // the base's sections that some axis sets
+  std::map<std::string, std::vector<std::size_t>> section_axes;  // the axes that set each
+  if (!out.motions_vary) {
+    for (std::size_t k = 0; k < out.axes.size(); ++k) {
+      for (const auto& tokens : out.axes[k].field_tokens) {
+        sections[tokens.front()] = out.base.value(tokens.front(), json::object());
+        section_axes[tokens.front()].push_back(k);
+      }
+    }
+    if (sections.contains("object") && out.base.contains("options")) {
+      sections["options"] = out.base.at("options");
+      for (std::size_t k : section_axes["object"]) section_axes["options"].push_back(k);
+    }
+  }
+  SimulateSpec current = std::move(base);
+  current.motions.clear();
+  current.motions.shrink_to_fit();
+  std::vector<std::size_t> previous;
   out.point_specs.reserve(out.points);
   out.row_offset.reserve(out.points + 1);
   for (std::size_t p = 0; p < out.points; ++p) {
-    json j = point_json(out, p);
-    if (!out.motions_vary) {
-      j.erase("motions");
-      j["motion"] = placeholder_motion();
-    }
+    const std::vector<std::size_t> index = grid_point(p, sizes);
     SimulateSpec ps;
     try {
-      ps = parse_simulate_spec(j, base_dir);
+      if (out.motions_vary) {
+        ps = parse_simulate_spec(point_json(out, p), base_dir);
+      } else {
+        json changed = json::object();
+        for (const auto& [section, axes] : section_axes) {
+          if (p > 0 && std::all_of(axes.begin(), axes.end(), [&](std::size_t k) { return index[k] == previous[k]; })) continue;
+          json& j = changed[section] = sections.at(section);
+          for (std::size_t k = 0; k < out.axes.size(); ++k) {
+            for (const auto& tokens : out.axes[k].field_tokens) {
+              if (tokens.front() == section) set_path(j, {tokens.begin() + 1, tokens.end()}, out.axes[k].values[index[k]]);
+            }
+          }
+        }
+        reparse_sections(current, changed);
+        ps = current;
+      }
     } catch (const SpecError& e) {
       throw SpecError("sweep.grid", "point " + std::to_string(p) + " (" + describe_point(out, p) + "): " + e.what());
     } catch (const std::invalid_argument& e) {
       throw SpecError("sweep.grid", "point " + std::to_string(p) + " (" + describe_point(out, p) + "): " + e.what());
     }
-    ps.motion_list = base.motion_list;
+    previous = index;
+    ps.motion_list = current.motion_list;
     out.row_offset.push_back(out.rows);
     out.rows += out.motions_vary ? ps.motions.size() : out.motions.size();
     ps.motions.clear();
@@ -447,41 +498,7 @@ std::vector<json> point_values(const SweepSpec& sweep, std::size_t point) {
 
 json point_json(const SweepSpec& sweep, std::size_t point) {
   json j = sweep.base;
-  const auto values = point_values(sweep, point);
-  auto set = [&](const json::json_pointer& pointer, const json& value) {
-    std::vector<std::string> tokens;
-    const std::string ptr = pointer.to_string();
-    // Unescaped tokens of the pointer (paths never contain '~' or '/').
-    for (std::size_t i = 1, next; i <= ptr.size(); i = next + 1) {
-      next = std::min(ptr.find('/', i), ptr.size());
-      tokens.push_back(ptr.substr(i, next - i));
-    }
-    set_path(j, tokens, value);
-  };
-  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
-    if (sweep.axes[k].ratio != SweepAxis::Ratio::None) continue;
-    set(sweep.axes[k].pointer, values[k]);
-    for (const auto& p : sweep.axes[k].linked) set(p, values[k]);
-  }
-  // Ratios last: they depend on the body, which other axes may set.
-  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
-    const SweepAxis& a = sweep.axes[k];
-    if (a.ratio == SweepAxis::Ratio::None) continue;
-    if (!values[k].is_number()) throw SpecError("sweep.grid." + a.path, "must be a number");
-    const double ratio = values[k].get<double>();
-    const RigidBody body = parse_body(j.contains("object") ? j.at("object") : json::object());
-    const Corner c = corner_alpha(body, Corner::Right) <= corner_alpha(body, Corner::Left) ? Corner::Right : Corner::Left;
-    json& m = j.at(to_pointer(a.motion_tokens));
-    const bool harmonic = m.contains("type") && m.at("type") == "harmonic";
-    if (a.ratio == SweepAxis::Ratio::Frequency) {
-      m.erase("duration");  // pulses take a frequency or a duration
-      m["frequency"] = ratio * frequency_parameter(body, c) / (2.0 * std::numbers::pi);
-    } else {
-      for (const char* key : {"amplitude", "acceleration_amplitude", "displacement_amplitude"}) m.erase(key);
-      m[harmonic ? "acceleration_amplitude" : "amplitude"] = ratio * std::tan(corner_alpha(body, c));
-      m["units"] = "g";
-    }
-  }
+  set_point_values(j, sweep, point);
   return j;
 }
 

@@ -16,7 +16,6 @@ namespace plinth::cli {
 
 struct SweepAxis {
   std::string path;                       // as written, e.g. "surface.mu_s"
-  nlohmann::json::json_pointer pointer;   // "/surface/mu_s"
   std::vector<nlohmann::json> values;     // numbers, or any JSON scalar from a "values" list
   std::vector<std::string> cells;         // the CSV text of each value
   bool motion = false;                    // under "motion"/"motions": motions differ per point
@@ -29,7 +28,7 @@ struct SweepAxis {
   // Further fields that take the same value (a list "path": e.g. mu_s and mu_k together);
   // the CSV column is named after `path`, the first of them.
   std::vector<std::string> linked_paths;
-  std::vector<nlohmann::json::json_pointer> linked;
+  std::vector<std::vector<std::string>> field_tokens;  // {"surface", "mu_s"}: of `path`, then of each linked path
 };
 
 // "plots": line plots of an output against an axis (e.g. a rocking spectrum: max theta/alpha

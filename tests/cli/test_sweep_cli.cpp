@@ -213,6 +213,47 @@ TEST(SweepSpecs, InvalidPathsAndEmptyRangesFailWithTheirName) {
   EXPECT_THROW(parse_sweep_spec(bad_output, "."), SpecError);
 }
 
+TEST(SweepSpecs, PointsReReadOnlyTheirSectionsYetEqualAWholeParse) {
+  // Without motion axes a point re-reads only the sections its axes set (object, surface,
+  // options, initial) into the parsed base; each must equal a whole parse of its point JSON.
+  // The height axis moves the "top" point the options derive from the body.
+  const json spec = json::parse(R"({
+    "object": {"shape": "block", "width": 0.3, "height": 1.0, "mass": 20.0},
+    "surface": {"mu_s": 0.5, "mu_k": 0.4},
+    "motion": {"type": "one_sine", "amplitude": 0.4, "units": "g", "frequency": 2.0},
+    "options": {"after_motion": 1.0, "histories": ["theta", "top_acceleration"], "history_dt": 0.05},
+    "initial": {"theta": 0.01},
+    "sweep": {"grid": [{"path": "object.height", "values": [0.8, 1.5]},
+                       {"path": ["surface.mu_s", "surface.mu_k"], "values": [0.15, 0.6]},
+                       {"path": "options.rtol", "values": [1e-6, 1e-9]},
+                       {"path": "initial.x_dot", "values": [0.0, 0.05]}],
+              "outputs": ["first_mode", "max_theta_over_alpha", "max_abs_slide"]}})");
+  json height_only = spec;  // the options are then re-read only because the body changed
+  height_only["sweep"]["grid"] = json::array({spec["sweep"]["grid"][0]});
+  for (const json& s : {spec, height_only}) {
+    const SweepSpec sweep = parse_sweep_spec(s, ".");
+    ASSERT_EQ(sweep.points, s["sweep"]["grid"].size() == 4 ? 16u : 2u);
+    for (std::size_t p = 0; p < sweep.points; ++p) {
+      const SimulateSpec whole = parse_simulate_spec(point_json(sweep, p), ".");
+      const SimulateSpec& read = sweep.point_specs[p];
+      const SimulationResult a = simulate(whole.body, whole.surface, whole.motions[0], whole.options);
+      const SimulationResult b = simulate(read.body, read.surface, sweep.motions[0], read.options);
+      EXPECT_EQ(summary_json(b, read.options.points).dump(), summary_json(a, whole.options.points).dump()) << p;
+      EXPECT_EQ(b.history.names, a.history.names) << p;
+      EXPECT_EQ(b.history.columns, a.history.columns) << p;
+    }
+  }
+  // A combination that only the cross-section checks catch still fails with its point.
+  json bad = spec;
+  bad["sweep"]["grid"] = json::array({{{"path", "options.overturn_angle"}, {"values", {0.5, 0.0078125}}}});
+  try {
+    parse_sweep_spec(bad, ".");
+    ADD_FAILURE() << "no error";
+  } catch (const SpecError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("point 1 (options.overturn_angle=0.0078125): initial.theta"));
+  }
+}
+
 // ---- rocking spectra in the terms of the closed forms ---------------------------------------
 
 TEST(SweepSpectrum, RatioAxesReachTheOneSineOverturningThreshold) {
