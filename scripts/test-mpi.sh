@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 build_dir=${PLINTH_MPI_BUILD_DIR:-build-mpi}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPLINTH_MPI=ON -DPLINTH_BUILD_TESTS=OFF \
   -DPLINTH_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build_dir" --target plinth -j 2
+cmake --build "$build_dir" --target plinth -j 2 >/dev/null
 plinth="$build_dir/cli/plinth"
 
 out=$(mktemp -d)
@@ -61,13 +61,16 @@ t3=$(date +%s.%N)
 cmp "$out/big_serial.csv" "$out/big.csv"
 echo "test-mpi.sh: interrupted 2-rank sweep kept $kept of $rows rows ($odd from rank 1); resumed under 2 ranks it equals the serial one"
 
-# Throughput of the bench_sweep spec (10^4 simulations) at 1 and 2 ranks, 1 thread each.
+# Throughput of the bench_sweep spec (10^4 simulations) at 1 and 2 ranks, 1 thread each. MPI
+# start-up (~0.4 s here) is timed apart, on a one-point shard of the same spec, and taken off.
 if [ -f "${PLINTH_BENCH_SPEC:-}" ]; then
+  wall() { local s e; s=$(date +%s.%N); "$@"; e=$(date +%s.%N); echo "$e - $s" | bc; }
   for np in 1 2; do
-    s=$(date +%s.%N)
-    run "$np" "$plinth" sweep "$PLINTH_BENCH_SPEC" --threads 1 --out-csv "$out/bench_$np.csv"
-    e=$(date +%s.%N)
-    echo "test-mpi.sh: bench spec, $np rank(s): $(echo "$e - $s" | bc) s wall (mpirun start-up and parse included)"
+    full=$(wall run "$np" "$plinth" sweep "$PLINTH_BENCH_SPEC" --threads 1 --out-csv "$out/bench_$np.csv")
+    fixed=$(wall run "$np" "$plinth" sweep "$PLINTH_BENCH_SPEC" --threads 1 --shard 1/1000000 --out-csv "$out/bench_fixed.csv")
+    rows=$(($(wc -l < "$out/bench_$np.csv") - 2))
+    echo "test-mpi.sh: bench spec, $np rank(s): $full s wall, $fixed s of it start-up and parse;" \
+         "$(echo "$rows / ($full - $fixed)" | bc) rows/s after start-up"
   done
   cmp "$out/bench_1.csv" "$out/bench_2.csv"
 fi
