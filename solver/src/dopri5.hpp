@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace plinth::detail {
@@ -32,12 +34,55 @@ struct DenseStep {
   double bound(int i) const {
     return std::abs(r1[i]) + std::abs(r2[i]) + 0.25 * (std::abs(r3[i]) + std::abs(r4[i]) + std::abs(r5[i]));
   }
-  double eval_component(double t, int i) const {
-    const double s = h > 0.0 ? (t - t0) / h : 0.0;
-    const double s1 = 1.0 - s;
-    return r1[i] + s * (r2[i] + s1 * (r3[i] + s * (r4[i] + s1 * r5[i])));
+  // sign * y_i as a polynomial in s = (t - t0) / h: coefficients of s^0 ... s^4.
+  std::array<double, 5> component_polynomial(int i, double sign) const {
+    return {sign * r1[i], sign * (r2[i] + r3[i]), sign * (r4[i] + r5[i] - r3[i]), sign * (-r4[i] - 2.0 * r5[i]),
+            sign * r5[i]};
   }
 };
+
+// p(s) and p'(s) of a quartic by Horner's rule.
+inline double quartic(const std::array<double, 5>& c, double s, double& dp) {
+  double p = c[4];
+  dp = 0.0;
+  for (int k = 3; k >= 0; --k) {
+    dp = dp * s + p;
+    p = p * s + c[static_cast<std::size_t>(k)];
+  }
+  return p;
+}
+
+// Shrinks [sa, sb], with p(sa) = pa > 0 >= p(sb) = pb, to width <= tol around a crossing of
+// the quartic: Newton steps from the false-position point, kept inside the bracket (bisection
+// where one would leave it). Once a step is below tol / 4 the iterate is far closer than tol
+// (Newton converges quadratically), so the next evaluation goes tol / 4 beyond it to close the
+// bracket from the other side. Typically 3-4 evaluations against Illinois's 6.
+inline void bracket_crossing(const std::array<double, 5>& c, double& sa, double& sb, double pa, double pb,
+                             double tol) {
+  double x = sa + (sb - sa) * pa / (pa - pb);
+  for (int it = 0; it < 100 && sb - sa > tol; ++it) {
+    if (!(x > sa && x < sb)) x = 0.5 * (sa + sb);
+    double dp = 0.0;
+    const double p = quartic(c, x, dp);
+    if (p > 0.0) sa = x;
+    else sb = x;
+    const double step = dp != 0.0 ? -p / dp : 0.0;
+    x = std::abs(step) < 0.25 * tol ? x + step + std::copysign(0.25 * tol, p > 0.0 ? 1.0 : -1.0) : x + step;
+  }
+}
+
+// x^(-1/5) for finite x > 0, to 1e-3 relative: the bits' exponent divided by -5 as the first
+// guess (within 7 %), then two Newton steps on y^-5 = x. Ample for a step-size factor, and a
+// fraction of pow's cost (which was 4 % of a rocking simulation).
+inline double inverse_fifth_root(double x) {
+  constexpr std::int64_t kOne = 0x3FF0000000000000;  // the bits of 1.0
+  double y = std::bit_cast<double>(kOne - (std::bit_cast<std::int64_t>(x) - kOne) / 5);
+  for (int k = 0; k < 2; ++k) {
+    const double y2 = y * y;
+    y *= 1.2 - 0.2 * x * y2 * y2 * y;
+  }
+  return y;
+}
 
 struct StepperStats {
   int accepted = 0, rejected = 0, rhs = 0;
@@ -103,11 +148,9 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
     if (!std::isfinite(err)) err = 1e10;
     // Elementary controller with safety 0.9 and factor limits [0.2, 5] (Hairer's defaults).
     // Below (0.9 / 5)^5 the factor is clamped at 5 anyway (steps cut at the samples are often
-    // far more accurate than asked); above, single precision is ample for a step-size factor
-    // and powf costs half of pow, which is a tenth of a rocking step.
+    // far more accurate than asked).
     constexpr double kErrAtMaxGrowth = 0.18 * 0.18 * 0.18 * 0.18 * 0.18;
-    const double factor =
-        err <= kErrAtMaxGrowth ? 5.0 : std::clamp(0.9 * std::pow(static_cast<float>(err), -0.2f), 0.2, 5.0);
+    const double factor = err <= kErrAtMaxGrowth ? 5.0 : std::clamp(0.9 * inverse_fifth_root(err), 0.2, 5.0);
     if (err <= 1.0) {
       out.t0 = t;
       out.h = h;

@@ -1006,20 +1006,14 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
   const int nc = controlled_size();
   auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
   auto rock_rhs = [&](double t, const StateVec& yy, StateVec& d) { return rock_derivatives(s, t, yy, d); };
-  // Across a sample the forcing is continuous, so the last step's derivative and guards carry
-  // over (only cos/sin are renormalised); at the record's end the forcing may jump.
+  // Across a sample the forcing is continuous, so the last step's state, derivative and
+  // guards carry over; at the record's end the forcing may jump.
   StateVec& y = carry_.y;
   StateVec& dy = carry_.dy;
   Probe& p0 = carry_.p0;
   const bool reuse = carry_.valid && t_ != t_record_end_;
   carry_.valid = false;
-  if (reuse) {
-    const int ic = mode_ == Mode::Rock ? 2 : 4;
-    if (mode_ != Mode::Flight) {
-      y[ic] = std::cos(y[0]);
-      y[ic + 1] = std::sin(y[0]);
-    }
-  } else {
+  if (!reuse) {
     pack(y);
     if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
     ++stats.rhs;
@@ -1098,11 +1092,6 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
 
     // Earliest guard crossing in (t_start, t_].
     auto guard_at = [&](int i, double t) {
-      // The angle guards of rock and slide-rock need one component, not the whole probe.
-      if (!closed_form && mode_ != Mode::Flight) {
-        if (i == static_cast<int>(Guard::Impact)) return side(pivot_) * step.eval_component(t, 0);
-        if (i == static_cast<int>(Guard::Turn)) return side(pivot_) * step.eval_component(t, 1);
-      }
       StateVec yy{};
       interpolate(t, yy);
       probe(s, t, yy, pm);
@@ -1128,43 +1117,57 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
       // Just after an impact theta = 0 with theta' into the mode: that start is not grazing.
       const bool entering = i == static_cast<int>(Guard::Impact) && side(pivot_) * p0.kin.theta_dot > 0.0;
       if (!(ga > 0.0) && !entering && g_end > -guard_floor(static_cast<Guard>(i))) continue;
-      double a = t_start, b = t_;
+      // theta and theta' of rock and slide-rock are components of the dense output: quartics
+      // in s = (t - t_start) / h, scanned and solved as such; the other guards need a probe.
+      const int component = i == static_cast<int>(Guard::Impact) ? 0 : (i == static_cast<int>(Guard::Turn) ? 1 : -1);
+      const bool polynomial = component >= 0 && !closed_form && mode_ != Mode::Flight;
+      const std::array<double, 5> poly = polynomial ? step.component_polynomial(component, side(pivot_)) : std::array<double, 5>{};
+      auto guard_on_grid = [&](int j) {
+        double dp = 0.0;
+        return polynomial ? quartic(poly, j / 16.0, dp) : guard_at(i, t_start + (t_ - t_start) * j / 16.0);
+      };
+      int j_start = 0;  // the step is bracketed from its 16th j_start on
       if (!(ga > 0.0)) {
-        // Started at (or numerically just below) zero: find an interior point where it is positive.
-        bool found = false;
-        for (int j = 1; j < 16 && !found; ++j) {
-          const double tj = t_start + (t_ - t_start) * j / 16.0;
-          const double gj = guard_at(i, tj);
+        // Started at (or numerically just below) zero: the last of the first run of positive
+        // points of 16 brackets the return.
+        j_start = -1;
+        for (int j = 1; j < 16; ++j) {
+          const double gj = guard_on_grid(j);
           if (gj > 0.0) {
-            a = tj;
+            j_start = j;
             ga = gj;
-            for (int l = j + 1; l < 16; ++l) {  // the last positive sample brackets the return
-              const double tl = t_start + (t_ - t_start) * l / 16.0;
-              const double gl = guard_at(i, tl);
-              if (gl > 0.0) { a = tl; ga = gl; } else { break; }
-            }
-            found = true;
+          } else if (j_start > 0) {
+            break;
           }
         }
-        if (!found) a = b = t_start;  // it never entered the mode: the event is immediate
       }
-      // Illinois false position on the dense output, to event_tol_s.
-      double gb = g_end;
-      int last = 0;
-      while (b - a > opt_.event_tol_s) {
-        const double tm = (a * gb - b * ga) / (gb - ga);
-        const double tc = std::clamp(tm, a + 0.1 * opt_.event_tol_s, b - 0.1 * opt_.event_tol_s);
-        const double gm = guard_at(i, tc);
-        if (gm > 0.0) {
-          a = tc;
-          ga = gm;
-          if (last == 1) gb *= 0.5;
-          last = 1;
-        } else {
-          b = tc;
-          gb = gm;
-          if (last == -1) ga *= 0.5;
-          last = -1;
+      double a = t_start + (t_ - t_start) * std::max(j_start, 0) / 16.0, b = t_;
+      if (j_start < 0) {
+        a = b = t_start;  // it never entered the mode: the event is immediate
+      } else if (polynomial) {
+        double sa = j_start / 16.0, sb = 1.0;
+        bracket_crossing(poly, sa, sb, ga, g_end, opt_.event_tol_s / step.h);
+        a = step.t0 + sa * step.h;
+        if (sb < 1.0) b = step.t0 + sb * step.h;
+      } else {
+        // Illinois false position on the dense output, to event_tol_s.
+        double gb = g_end;
+        int last = 0;
+        while (b - a > opt_.event_tol_s) {
+          const double tm = (a * gb - b * ga) / (gb - ga);
+          const double tc = std::clamp(tm, a + 0.1 * opt_.event_tol_s, b - 0.1 * opt_.event_tol_s);
+          const double gm = guard_at(i, tc);
+          if (gm > 0.0) {
+            a = tc;
+            ga = gm;
+            if (last == 1) gb *= 0.5;
+            last = 1;
+          } else {
+            b = tc;
+            gb = gm;
+            if (last == -1) ga *= 0.5;
+            last = -1;
+          }
         }
       }
       if (b < t_event) {
