@@ -90,7 +90,8 @@ struct StepperStats {
 
 // One adaptive step attempt loop from (t, y, dydt) with proposed size h (<= h_max), for a
 // state of n components of which the first `controlled` are error-controlled (compile-time
-// sizes, so that the stage loops unroll).
+// sizes, so that the stage loops unroll). The rest are quadratures: the right-hand side must
+// not read them, so the inner stages leave them out.
 // On return: `out` holds the dense step, y/dydt the new state (FSAL), h the proposed next size.
 // Returns false when the step size underflows or the RHS fails.
 template <int n, int controlled, class Rhs>
@@ -122,16 +123,16 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
   h = std::clamp(h, std::min(h_min, h_max), h_max);
   for (int attempt = 0; attempt < 80; ++attempt) {
     if (h < std::min(h_min, h_max)) return false;
-    for (int i = 0; i < n; ++i) ys[i] = y[i] + h * a21 * k1[i];
+    for (int i = 0; i < controlled; ++i) ys[i] = y[i] + h * a21 * k1[i];
     if (!rhs(t + c2 * h, ys, k2)) return false;
-    for (int i = 0; i < n; ++i) ys[i] = y[i] + h * (a31 * k1[i] + a32 * k2[i]);
+    for (int i = 0; i < controlled; ++i) ys[i] = y[i] + h * (a31 * k1[i] + a32 * k2[i]);
     if (!rhs(t + c3 * h, ys, k3)) return false;
-    for (int i = 0; i < n; ++i) ys[i] = y[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+    for (int i = 0; i < controlled; ++i) ys[i] = y[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
     if (!rhs(t + c4 * h, ys, k4)) return false;
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < controlled; ++i)
       ys[i] = y[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
     if (!rhs(t + c5 * h, ys, k5)) return false;
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < controlled; ++i)
       ys[i] = y[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
     if (!rhs(t + h, ys, k6)) return false;
     for (int i = 0; i < n; ++i)

@@ -216,7 +216,9 @@ class Simulation {
   void skip_resting_samples();
   void advance_slide(const Segment& s);
   void advance_integrated(const Segment& s);
-  void integrate(const Segment& s, StepperStats& stats);
+  // Integrates from t_ over `s` and the sample intervals after it until an event, the end of the
+  // record or done_.
+  void integrate(Segment s, StepperStats& stats);
   void rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f);
   void landing(Corner c, const Forcing& f);
   void lift_off(Corner c);
@@ -1001,7 +1003,7 @@ void Simulation::advance_integrated(const Segment& s) {
   res_.tolerances.rhs_evaluations += stats.rhs;
 }
 
-void Simulation::integrate(const Segment& s, StepperStats& stats) {
+void Simulation::integrate(Segment s, StepperStats& stats) {
   const int n = state_size();
   const int nc = controlled_size();
   auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
@@ -1057,7 +1059,13 @@ void Simulation::integrate(const Segment& s, StepperStats& stats) {
     if (!closed_form) return step.eval(t, yy);
     exact.eval(t, yy[0], yy[1]);
   };
-  while (t_ < s.t1 && !done_) {
+  while (!done_) {
+    if (!(t_ < s.t1)) {
+      // The next sample interval, with the same state, derivative and guards; at the record's
+      // end the forcing may jump, and the caller starts afresh.
+      if (s.t1 >= t_record_end_) break;
+      s = segment();
+    }
     const double t_start = t_;
     if (closed_form) {
       exact = LinearRocking(model_, pivot_, t_, s.at(t_).a_h, s.sh, y[0], y[1]);
