@@ -21,14 +21,15 @@ struct Scene {
   SimulationOptions options;
   double target_us = 0.0;     // absolute target (0 = none)
   double target_ratio = 0.0;  // target as a multiple of the floor (0 = none)
+  bool record_set = false;    // under each of the 10 records of the set, timed per simulation
 };
 
 // Kanai-Tajimi firm soil, enveloped (rise 2 s, plateau to 10 s, decay 0.3/s), 40 s at 200 Hz.
-GroundMotion record(double pga_g) {
+GroundMotion record(double pga_g, unsigned seed = 7) {
   KanaiTajimiSpec spec;
   spec.duration_s = 40.0;
   spec.dt_s = 0.005;
-  spec.seed = 7;
+  spec.seed = seed;
   spec.plateau_end_s = 20.0;
   spec.decay_per_s = 0.2;
   spec.target_pga_mps2 = pga_g * kStandardGravity;
@@ -84,11 +85,29 @@ int main(int argc, char** argv) {
       // The same record, a block whose response is the same at every rtol from 1e-7 to 1e-11
       // (max theta/alpha 0.434, 20 s of rocking, ~1660 impacts).
       {"rock_robust", make_body({0.4, 2.0, 100.0}), Surface{0.8, std::nullopt, std::nullopt}, base, 1000.0, 0.0},
+      // The rock block under 10 records (seeds 1-10, seed 7 being the one above): rocking cost
+      // depends on the record's branch, and an average over a set does not flip with it.
+      {"rock_set", slender, Surface{0.8, std::nullopt, std::nullopt}, base, 1000.0, 0.0, true},
       {"overturn", make_body({0.2, 1.6, 100.0}), Surface{0.8, std::nullopt, std::nullopt}, base, 0.0, 0.0},
   };
   std::printf("record: Kanai-Tajimi, %zu samples at %.0f Hz (%.0f s), PGA 0.3 g (0.6 g for overturn)\n",
               motion.size(), 1 / (motion.time_s[1] - motion.time_s[0]), motion.end_time());
+  std::vector<GroundMotion> set;
+  for (unsigned seed = 1; seed <= 10; ++seed) set.push_back(record(0.3, seed));
   for (const Scene& s : scenes) {
+    if (s.record_set) {
+      double rock_s = 0.0;
+      int impacts = 0, overturned = 0;
+      for (const GroundMotion& m : set) {
+        const SimulationResult r = simulate(s.body, s.surface, m, s.options);
+        rock_s += r.time_in_mode.rock + r.time_in_mode.slide_rock;
+        impacts += r.impacts;
+        overturned += r.overturned ? 1 : 0;
+      }
+      std::printf("  %-11s %zu records: mean rocking %.1f s and %d impacts a record, %d overturned\n", s.name.c_str(),
+                  set.size(), rock_s / set.size(), impacts / static_cast<int>(set.size()), overturned);
+      continue;
+    }
     const GroundMotion& m = s.name == "overturn" ? strong : motion;
     const SimulationResult r = simulate(s.body, s.surface, m, s.options);
     std::printf("  %-11s time in rest %.2f s, slide %.2f s, rock %.2f s, slide-rock %.2f s; impacts %d, "
@@ -103,8 +122,12 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("floor/" + s.name).c_str(), [m](benchmark::State& st) {
       for (auto _ : st) benchmark::DoNotOptimize(max_abs_accel(*m));
     })->Unit(benchmark::kMicrosecond)->Repetitions(3)->MinTime(0.2);
-    benchmark::RegisterBenchmark(("simulate/" + s.name).c_str(), [s, m](benchmark::State& st) {
-      for (auto _ : st) benchmark::DoNotOptimize(simulate(s.body, s.surface, *m, s.options).max_abs_theta);
+    // A record set is timed as one run over all its records; the table divides by their number.
+    const std::vector<GroundMotion> motions = s.record_set ? set : std::vector<GroundMotion>{*m};
+    benchmark::RegisterBenchmark(("simulate/" + s.name).c_str(), [s, motions](benchmark::State& st) {
+      for (auto _ : st) {
+        for (const GroundMotion& mm : motions) benchmark::DoNotOptimize(simulate(s.body, s.surface, mm, s.options).max_abs_theta);
+      }
     })->Unit(benchmark::kMicrosecond)->Repetitions(3)->MinTime(0.3);
   }
   int n = static_cast<int>(args.size());
@@ -118,7 +141,8 @@ int main(int argc, char** argv) {
   for (const Scene& s : scenes) {
     const auto sim = capture.best_us.find("simulate/" + s.name), floor = capture.best_us.find("floor/" + s.name);
     if (sim == capture.best_us.end() || floor == capture.best_us.end()) continue;  // filtered out
-    const double ratio = sim->second / floor->second;
+    const double sim_us = sim->second / (s.record_set ? static_cast<double>(set.size()) : 1.0);
+    const double ratio = sim_us / floor->second;
     std::string target = "-";
     bool met = true;
     if (s.target_ratio > 0) {
@@ -126,11 +150,11 @@ int main(int argc, char** argv) {
       met = ratio < s.target_ratio;
     } else if (s.target_us > 0) {
       target = "< " + std::to_string(static_cast<int>(s.target_us)) + " us";
-      met = sim->second < s.target_us;
+      met = sim_us < s.target_us;
     }
-    std::printf("%-11s %9.2f us %7.2f us %8.1fx %12.0f  %s%s\n", s.name.c_str(), sim->second, floor->second, ratio,
-                1e6 / sim->second, target.c_str(), target == "-" ? "" : (met ? " (met)" : " (MISSED)"));
-    csv.row(s.name, sim->second, floor->second, ratio, 1e6 / sim->second, target, target == "-" ? "" : (met ? "yes" : "no"));
+    std::printf("%-11s %9.2f us %7.2f us %8.1fx %12.0f  %s%s\n", s.name.c_str(), sim_us, floor->second, ratio,
+                1e6 / sim_us, target.c_str(), target == "-" ? "" : (met ? " (met)" : " (MISSED)"));
+    csv.row(s.name, sim_us, floor->second, ratio, 1e6 / sim_us, target, target == "-" ? "" : (met ? "yes" : "no"));
   }
   std::printf("wrote %s\n", csv.path().c_str());
 }
