@@ -25,6 +25,8 @@ if(objects_tests)
 endif()
 if(solver_tests)
   plinth_test(test_solver plinth::solver ${solver_tests})
+  # test_dopri5.cpp tests the header-only integrator internals directly.
+  target_include_directories(test_solver PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 endif()
 if(optimizer_tests)
   plinth_test(test_optimizer plinth::optimizer ${optimizer_tests})

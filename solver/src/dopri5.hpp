@@ -51,6 +51,10 @@ inline double quartic(const std::array<double, 5>& c, double s, double& dp) {
   }
   return p;
 }
+inline double quartic(const std::array<double, 5>& c, double s) {
+  double dp = 0.0;
+  return quartic(c, s, dp);
+}
 
 // Shrinks [sa, sb], with p(sa) = pa > 0 >= p(sb) = pb, to width <= tol around a crossing of
 // the quartic: Newton steps from the false-position point, kept inside the bracket (bisection

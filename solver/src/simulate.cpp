@@ -1131,8 +1131,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       const bool polynomial = component >= 0 && !closed_form && mode_ != Mode::Flight;
       const std::array<double, 5> poly = polynomial ? step.component_polynomial(component, side(pivot_)) : std::array<double, 5>{};
       auto guard_on_grid = [&](int j) {
-        double dp = 0.0;
-        return polynomial ? quartic(poly, j / 16.0, dp) : guard_at(i, t_start + (t_ - t_start) * j / 16.0);
+        return polynomial ? quartic(poly, j / 16.0) : guard_at(i, t_start + (t_ - t_start) * j / 16.0);
       };
       int j_start = 0;  // the step is bracketed from its 16th j_start on
       if (!(ga > 0.0)) {
