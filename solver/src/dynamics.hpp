@@ -29,7 +29,8 @@ inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 // every sample cost 3 % of a rocking run and changed no result beyond the tolerance).
 struct Angle {
   double theta = 0.0, c = 1.0, s = 0.0;
-  static Angle of(double theta) { return {theta, std::cos(theta), std::sin(theta)}; }
+  // theta = 0 exactly is every impact's angle: no libm call there.
+  static Angle of(double theta) { return theta == 0.0 ? Angle{} : Angle{theta, std::cos(theta), std::sin(theta)}; }
 };
 
 inline Vec2 rotate(const Angle& a, Vec2 r) {  // Rot(theta) r

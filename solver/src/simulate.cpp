@@ -319,16 +319,17 @@ Kinematics Simulation::kinematics(const Forcing& f) const {
     case Mode::SlideRock: {
       const Vec2 r = model_.corner_vector(pivot_);
       const Vec2 P{x_ + r.x, 0.0};
+      const Angle a = Angle::of(theta_);
       k.theta = theta_;
       k.theta_dot = thetad_;
-      k.G_disp = P - rotate(theta_, r) - Vec2{0.0, model_.h};
-      const Vec2 t = rotate_derivative(theta_, r);
+      k.G_disp = P - rotate(a, r) - Vec2{0.0, model_.h};
+      const Vec2 t = rotate_derivative(a, r);
       PivotDynamics d;
       if (mode_ == Mode::Rock) {
-        d = rock_dynamics(model_, pivot_, theta_, thetad_, f);
+        d = rock_dynamics(model_, pivot_, a, thetad_, f);
         k.G_vel = -thetad_ * t;
       } else {
-        slide_rock_dynamics(model_, pivot_, sigma_, theta_, thetad_, f, d);
+        slide_rock_dynamics(model_, pivot_, sigma_, a, thetad_, f, d);
         k.G_vel = Vec2{xd_, 0.0} - thetad_ * t;
         k.slip_velocity = xd_;
       }
@@ -884,7 +885,8 @@ int Simulation::controlled_size() const { return mode_ == Mode::Rock ? kRockCont
 
 void Simulation::pack(StateVec& y) const {
   y.fill(0.0);
-  const double c = std::cos(theta_), sn = std::sin(theta_);
+  const Angle a = Angle::of(theta_);
+  const double c = a.c, sn = a.s;
   switch (mode_) {
     case Mode::Rock: y[0] = theta_; y[1] = thetad_; y[2] = c; y[3] = sn; break;
     case Mode::SlideRock: y[0] = theta_; y[1] = thetad_; y[2] = x_; y[3] = xd_; y[4] = c; y[5] = sn; break;
