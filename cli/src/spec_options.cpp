@@ -74,7 +74,7 @@ std::vector<BodyPoint> parse_points(const json& j, const std::string& path) {
   return points;
 }
 
-// Checks that no single section can make.
+// The checks that no single section can make.
 void check_across_sections(const SimulateSpec& spec) {
   // A start tilt beyond the point of no return is a spec mistake, not a result.
   if (std::abs(spec.options.initial.theta) >= spec.options.overturn_angle_rad) {

@@ -60,7 +60,8 @@ inline double quartic(const std::array<double, 5>& c, double s) {
 // the quartic: Newton steps from the false-position point, kept inside the bracket (bisection
 // where one would leave it). Once a step is below tol / 4 the iterate is far closer than tol
 // (Newton converges quadratically), so the next evaluation goes tol / 4 beyond it to close the
-// bracket from the other side. Typically 3-4 evaluations against Illinois's 6.
+// bracket from the other side. About 4 evaluations a root (4.3 on the throughput scenes)
+// against 6 Illinois steps.
 inline void bracket_crossing(const std::array<double, 5>& c, double& sa, double& sb, double pa, double pb,
                              double tol) {
   double x = sa + (sb - sa) * pa / (pa - pb);
