@@ -59,7 +59,11 @@ t2=$(date +%s.%N)
 run 2 "$plinth" sweep "$big" --threads 1 --resume --out-csv "$out/big.csv"
 t3=$(date +%s.%N)
 cmp "$out/big_serial.csv" "$out/big.csv"
-echo "test-mpi.sh: interrupted 2-rank sweep kept $kept of $rows rows ($odd from rank 1); resumed under 2 ranks it equals the serial one"
+if [ "$kept" -lt "$rows" ]; then
+  echo "test-mpi.sh: interrupted 2-rank sweep kept $kept of $rows rows ($odd from rank 1); resumed under 2 ranks it equals the serial one"
+else
+  echo "test-mpi.sh: the uninterrupted 2-rank sweep, resumed, equals the serial one (no interruption tested this run)"
+fi
 
 # Throughput of the bench_sweep spec (10^4 simulations) at 1 and 2 ranks, 1 thread each. MPI
 # start-up (~0.4 s here) is timed apart, on a one-point shard of the same spec, and taken off.

@@ -100,7 +100,7 @@ std::string history_plots(const RecommendSpec& spec, const Recommendation& r, st
   };
   const std::vector<double> t = column("t");
   std::vector<double> theta = column("theta");
-  const double alpha = std::atan(std::min(body.half_width_left_m, body.half_width_right_m) / body.cg_height_m);
+  const double alpha = std::min(corner_alpha(body, Corner::Left), corner_alpha(body, Corner::Right));
   for (double& x : theta) x /= alpha;
   std::vector<double> ag = column("ground_acceleration");
   for (double& x : ag) x /= kStandardGravity;

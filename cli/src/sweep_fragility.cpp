@@ -312,7 +312,6 @@ RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& recor
   job.header = "point,level,motion_index,motion,scale,max_theta_over_alpha,max_abs_slide,max_slide_right,max_slide_left,"
                "uplift,overturned";
   job.parameter_columns = 1;
-  job.columns = 11;
   job.split_by_motion = true;  // records are the many: shards and ranks split them
   job.row = [&spec, &record_intensity](std::size_t l, std::size_t r, std::string& out) {
     const double scale = spec.options.levels[l] / record_intensity[r];

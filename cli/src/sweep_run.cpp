@@ -29,12 +29,14 @@ using nlohmann::ordered_json;
 
 namespace {
 
-// Shortest text that reads back to the same double (std::to_chars): exact round trip, and
-// several times faster than printf("%.17g"), which matters for microsecond simulations.
-std::string format_double(double x) {
+// Appends the shortest text that reads back to the same double (std::to_chars): exact round
+// trip, and several times faster than printf("%.17g"), which matters for microsecond
+// simulations. NaN and infinities append nothing (an empty cell).
+void append_number(std::string& out, double x) {
+  if (!std::isfinite(x)) return;
   char buf[32];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  return ec == std::errc() ? std::string(buf, end) : std::string();
+  if (ec == std::errc()) out.append(buf, end);
 }
 
 
@@ -42,10 +44,7 @@ template <class J>
 std::string cell(const J& v) {
   if (v.is_null()) return "";
   if (v.is_boolean()) return v.template get<bool>() ? "true" : "false";
-  if (v.is_number_float()) {
-    const double x = v.template get<double>();
-    return std::isfinite(x) ? format_double(x) : "";
-  }
+  if (v.is_number_float()) return number_cell(v.template get<double>());
   if (v.is_number()) return v.dump();
   if (v.is_string()) return csv_field(v.template get<std::string>());
   return csv_field(v.dump());
@@ -139,14 +138,6 @@ std::size_t axis_columns(const std::vector<std::string>& header, const std::stri
   return static_cast<std::size_t>(it - header.begin()) - 1;
 }
 
-std::string num_cell(double x) { return std::isfinite(x) ? format_double(x) : std::string(); }
-
-void append_number(std::string& out, double x) {
-  if (!std::isfinite(x)) return;
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  if (ec == std::errc()) out.append(buf, end);
-}
 
 // The summary keys written straight from the result (a sweep of microsecond simulations
 // would otherwise spend its time building summaries); the others go through summary_json.
@@ -180,20 +171,14 @@ CellWriter fast_writer(const std::string& key) {
   return it == writers.end() ? nullptr : it->second;
 }
 
-// The motion.* cells of one motion.
-std::string motion_cells(const GroundMotion& motion, const std::vector<std::string>& outputs) {
-  std::string cells;
-  std::optional<IntensityMeasures> im;
-  for (const std::string& key : outputs) {
-    if (!key.starts_with("motion.")) continue;
-    if (!im) im = intensity_measures(motion);
-    cells += ',';
-    if (key == "motion.pga") append_number(cells, im->pga_mps2);
-    else if (key == "motion.pga_g") append_number(cells, im->pga_mps2 / kStandardGravity);
-    else if (key == "motion.pgv") append_number(cells, im->pgv_mps);
-    else if (key == "motion.duration") append_number(cells, im->duration_s);
-  }
-  return cells;
+// ",<value>" of one motion.* output of a motion with measures `im`.
+std::string motion_cell(const IntensityMeasures& im, const std::string& key) {
+  std::string cell = ",";
+  if (key == "motion.pga") append_number(cell, im.pga_mps2);
+  else if (key == "motion.pga_g") append_number(cell, im.pga_mps2 / kStandardGravity);
+  else if (key == "motion.pgv") append_number(cell, im.pgv_mps);
+  else if (key == "motion.duration") append_number(cell, im.duration_s);
+  return cell;
 }
 
 // The row builder of a sweep: output keys resolved once, the shared motions' names and
@@ -265,8 +250,11 @@ class SweepRows {
   Prepared prepare(const GroundMotion& m) const {
     Prepared p;
     p.name = csv_field(m.name);
+    std::optional<IntensityMeasures> im;  // once per motion, and only when a column needs it
     for (const Column& c : columns_) {
-      if (c.motion) p.cells.push_back(motion_cells(m, {c.key}));
+      if (!c.motion) continue;
+      if (!im) im = intensity_measures(m);
+      p.cells.push_back(motion_cell(*im, c.key));
     }
     return p;
   }
@@ -278,7 +266,11 @@ class SweepRows {
 
 }  // namespace
 
-std::string number_cell(double x) { return num_cell(x); }
+std::string number_cell(double x) {
+  std::string s;
+  append_number(s, x);
+  return s;
+}
 
 std::string value_cell(const json& value) { return cell(value); }
 
@@ -329,10 +321,6 @@ std::string table_meta(const std::string& kind, std::size_t points, std::size_t 
   return m;
 }
 
-std::string sweep_meta(const SweepSpec& sweep, const Shard& shard) {
-  return table_meta("sweep", sweep.points, sweep.rows, sweep.hash, shard);
-}
-
 std::string sweep_header(const SweepSpec& sweep) {
   std::string h = "point";
   for (const auto& a : sweep.axes) {
@@ -347,13 +335,6 @@ std::string sweep_header(const SweepSpec& sweep) {
   return h;
 }
 
-std::string sweep_row(const SweepSpec& sweep, std::size_t point, std::size_t motion_index) {
-  std::string row;
-  const SweepRows rows{sweep};
-  rows(point, motion_index, row);
-  return row;
-}
-
 RowJob sweep_job(const SweepSpec& sweep) {
   RowJob job;
   job.kind = "sweep";
@@ -362,7 +343,6 @@ RowJob sweep_job(const SweepSpec& sweep) {
   job.row_offset = sweep.row_offset;
   job.header = sweep_header(sweep);
   job.parameter_columns = sweep.axes.size();
-  job.columns = 3 + sweep.axes.size() + sweep.outputs.size();
   job.row = [rows = std::make_shared<SweepRows>(sweep)](std::size_t p, std::size_t k, std::string& out) { (*rows)(p, k, out); };
   return job;
 }
@@ -386,6 +366,7 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
   const int rank = options.mpi ? options.mpi->rank() : 0;
   const int ranks = options.mpi ? options.mpi->size() : 1;
   const std::size_t total_rows = job.row_offset.at(job.points);
+  const std::size_t columns = split_csv_line(job.header).size();  // fields of a row
 
   SweepTable table;
   table.meta = table_meta(job.kind, job.points, total_rows, job.hash, options.shard);
@@ -418,7 +399,7 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
         // An interrupted write leaves at most the last line cut short: drop it.
         if (i + 1 == lines.size() && !complete) break;
         const auto fields = split_csv_line(lines[i]);
-        bool ok = fields.size() == job.columns;
+        bool ok = fields.size() == columns;
         std::size_t p = 0, k = 0;
         if (ok) {
           try {

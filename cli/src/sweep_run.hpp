@@ -54,7 +54,6 @@ struct RowJob {
   std::vector<std::size_t> row_offset;  // first row of each point; row_offset[points] = rows
   std::string header;
   std::size_t parameter_columns = 0;
-  std::size_t columns = 0;  // fields of a row
   // The unit that shards and ranks split: the point (a sweep), or the motion (fragility: one
   // point per level, and the records are the many).
   bool split_by_motion = false;
@@ -69,9 +68,6 @@ std::string table_meta(const std::string& kind, std::size_t points, std::size_t 
 // belongs to another spec or shard or is damaged.
 SweepTable run_rows(const RowJob& job, const SweepRunOptions& options);
 
-// One row (no newline): point index, axis values, motion index, motion name, outputs.
-std::string sweep_row(const SweepSpec& sweep, std::size_t point, std::size_t motion_index);
-std::string sweep_meta(const SweepSpec& sweep, const Shard& shard);
 std::string sweep_header(const SweepSpec& sweep);
 RowJob sweep_job(const SweepSpec& sweep);
 
@@ -94,7 +90,6 @@ std::string value_cell(const nlohmann::json& value);
 std::string output_cell(const std::string& key, const SimulationResult& result, const std::vector<BodyPoint>& points);
 // The shortest text that reads back to the same double ("" for NaN and infinities).
 std::string number_cell(double x);
-// Appends a CSV field (quoted when it holds a comma, quote or newline).
 
 // RFC 4180 fields of one line (quotes, doubled quotes).
 std::vector<std::string> split_csv_line(const std::string& line);

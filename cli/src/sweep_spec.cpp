@@ -147,22 +147,40 @@ std::vector<std::string> string_list(const json& j, const std::string& path) {
   return out;
 }
 
-// Sets every axis of `point` in `j`: the whole spec, or (without motion axes) the sections
-// the axes touch.
-void set_point_values(json& j, const SweepSpec& sweep, std::size_t point) {
-  const auto values = point_values(sweep, point);
+// Sets the plain (non-ratio) axes at the grid indices `index` in `j`, the spec or one of its
+// sections: a field under `section` only when one is named, its path then taken below it.
+void set_plain_axes(json& j, const SweepSpec& sweep, const std::vector<std::size_t>& index,
+                    const std::string& section = "") {
   for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
     if (sweep.axes[k].ratio != SweepAxis::Ratio::None) continue;
-    for (const auto& tokens : sweep.axes[k].field_tokens) set_path(j, tokens, values[k]);
+    for (const auto& tokens : sweep.axes[k].field_tokens) {
+      if (section.empty()) set_path(j, tokens, sweep.axes[k].values[index[k]]);
+      else if (tokens.front() == section) set_path(j, {tokens.begin() + 1, tokens.end()}, sweep.axes[k].values[index[k]]);
+    }
   }
+}
+
+// Sets every axis of `point` in the whole spec `j`.
+void set_point_values(json& j, const SweepSpec& sweep, std::size_t point) {
+  std::vector<std::size_t> sizes;
+  for (const auto& a : sweep.axes) sizes.push_back(a.values.size());
+  const std::vector<std::size_t> index = grid_point(point, sizes);
+  set_plain_axes(j, sweep, index);
   // Ratios last: they depend on the body, which other axes may set.
+  bool ratios = false;
   for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
     const SweepAxis& a = sweep.axes[k];
     if (a.ratio == SweepAxis::Ratio::None) continue;
-    if (!values[k].is_number()) throw SpecError("sweep.grid." + a.path, "must be a number");
-    const double ratio = values[k].get<double>();
-    const RigidBody body = parse_body(j.contains("object") ? j.at("object") : json::object());
-    const Corner c = corner_alpha(body, Corner::Right) <= corner_alpha(body, Corner::Left) ? Corner::Right : Corner::Left;
+    if (!a.values[index[k]].is_number()) throw SpecError("sweep.grid." + a.path, "must be a number");
+    ratios = true;
+  }
+  if (!ratios) return;
+  const RigidBody body = parse_body(j.contains("object") ? j.at("object") : json::object());
+  const Corner c = corner_alpha(body, Corner::Right) <= corner_alpha(body, Corner::Left) ? Corner::Right : Corner::Left;
+  for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+    const SweepAxis& a = sweep.axes[k];
+    if (a.ratio == SweepAxis::Ratio::None) continue;
+    const double ratio = a.values[index[k]].get<double>();
     json& m = j.at(to_pointer(a.motion_tokens));
     const bool harmonic = m.contains("type") && m.at("type") == "harmonic";
     if (a.ratio == SweepAxis::Ratio::Frequency) {
@@ -455,12 +473,7 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
         json changed = json::object();
         for (const auto& [section, axes] : section_axes) {
           if (p > 0 && std::all_of(axes.begin(), axes.end(), [&](std::size_t k) { return index[k] == previous[k]; })) continue;
-          json& j = changed[section] = sections.at(section);
-          for (std::size_t k = 0; k < out.axes.size(); ++k) {
-            for (const auto& tokens : out.axes[k].field_tokens) {
-              if (tokens.front() == section) set_path(j, {tokens.begin() + 1, tokens.end()}, out.axes[k].values[index[k]]);
-            }
-          }
+          set_plain_axes(changed[section] = sections.at(section), out, index, section);
         }
         reparse_sections(current, changed);
         ps = current;

@@ -19,6 +19,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // changes at one instant"); 1e-4 below it changes no result at the tolerances used.
 constexpr double kMaxKineticRatio = 0.9999;
 
+// Bisection for the narrowest base-plate half-width that opens the window, from `closed`
+// (does not open) to `open` (opens), to within tol.
+template <class Opens>
+double narrowest_opening(double closed, double open, double tol, Opens&& opens) {
+  while (open - closed > tol) {
+    const double mid = 0.5 * (closed + open);
+    (opens(mid) ? open : closed) = mid;
+  }
+  return open;
+}
+
 std::string fmt(double x, int digits = 3) {
   std::ostringstream os;
   os.precision(digits);
@@ -483,12 +494,7 @@ class Recommender {
     };
     if (!opens(hi)) return std::nullopt;
     if (opens(lo)) return lo;
-    double a = lo, b = hi;  // a closed, b open
-    while (b - a > o_.base_plate_tol_m) {
-      const double mid = 0.5 * (a + b);
-      (opens(mid) ? b : a) = mid;
-    }
-    return b;
+    return narrowest_opening(lo, hi, o_.base_plate_tol_m, opens);
   }
 
   // One plate half-width evaluated: its bounds, window and objective (-inf when infeasible).
@@ -544,7 +550,7 @@ class Recommender {
       return a.objective > c.objective;
     };
 
-    const int k_n = span > 0 ? std::max(2, o_.base_plate_points) : 1;
+    const int k_n = span > 0 ? o_.base_plate_points : 1;  // validate(): >= 2
     std::vector<double> grid_b;
     for (int k = 0; k < k_n; ++k) grid_b.push_back(k_n == 1 ? lower : lower + span * double(k) / (k_n - 1));
     int first_ok = -1;
@@ -555,12 +561,8 @@ class Recommender {
     // The narrowest plate that opens the window (a closed, c open).
     double edge = grid_b[static_cast<std::size_t>(first_ok)];
     if (first_ok > 0) {
-      double a = grid_b[static_cast<std::size_t>(first_ok - 1)], c = edge;
-      while (c - a > o_.base_plate_tol_m) {
-        const double mid = 0.5 * (a + c);
-        (eval(mid).w.feasible ? c : a) = mid;
-      }
-      edge = c;
+      edge = narrowest_opening(grid_b[static_cast<std::size_t>(first_ok - 1)], edge, o_.base_plate_tol_m,
+                               [&](double b) { return eval(b).w.feasible; });
     }
     // Branch and bound on the cells between evaluated plates. A wider plate lifts later, so the
     // margin does not decrease with b_p and on a cell [a, c] J <= margin(c) - w u(a). A cell is

@@ -275,8 +275,6 @@ FragilityRun run_of(const SimulationResult& res, double scale) {
 
 }  // namespace
 
-bool exceeds(const SimulationResult& r, const LimitState& limit) { return exceeds(run_of(r, 1.0), limit); }
-
 std::vector<double> record_intensities(const std::vector<GroundMotion>& records, const IntensityMeasureSpec& measure) {
   std::vector<double> out;
   for (const GroundMotion& m : records) {

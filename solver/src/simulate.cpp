@@ -1150,17 +1150,16 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
           }
         }
       }
-      double a = t_start + (t_ - t_start) * std::max(j_start, 0) / 16.0, b = t_;
+      double b = t_;  // where the guard is first <= 0
       if (j_start < 0) {
-        a = b = t_start;  // it never entered the mode: the event is immediate
+        b = t_start;  // it never entered the mode: the event is immediate
       } else if (polynomial) {
         double sa = j_start / 16.0, sb = 1.0;
         bracket_crossing(poly, sa, sb, ga, g_end, opt_.event_tol_s / step.h);
-        a = step.t0 + sa * step.h;
         if (sb < 1.0) b = step.t0 + sb * step.h;
       } else {
         // Illinois false position on the dense output, to event_tol_s.
-        double gb = g_end;
+        double a = t_start + (t_ - t_start) * j_start / 16.0, gb = g_end;
         int last = 0;
         while (b - a > opt_.event_tol_s) {
           const double tm = (a * gb - b * ga) / (gb - ga);

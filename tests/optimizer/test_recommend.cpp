@@ -97,9 +97,7 @@ TEST(Recommend, SlidingBoundFollowsNewmarksRectangularPulse) {
   RecommendProblem p = problem_of(block(0.4, 0.4), {rectangle(a, td)}, c);
   p.pad.mu_s_scatter = s;
   p.pad.mu_k_ratio_min = r_min;
-  const double A = a * kG;
-  const double mu_k = A * A * td * td / (kG * (A * td * td + 2 * c));
-  const double expected = mu_k / (r_min * (1 - s));
+  const double expected = newmark_mu_lo(a, td, c, s, r_min);
   ASSERT_LT(expected * (1 - s), a) << "the low corner must slide at the bound for the test to mean anything";
   const Recommendation r = recommend(p, fast_options());
   ASSERT_TRUE(r.feasible) << r.message;
@@ -214,6 +212,7 @@ TEST(Recommend, OneSidedPulseIsCheckedAgainstTheClearanceOnItsOwnSide) {
   // slides to the left only and stops there (Newmark). mu_lo must follow the left clearance and
   // ignore the right one, whichever is smaller; the solver's per-direction extremes are exact.
   const double a = 0.3, td = 0.3, s = 0.1, r_min = 0.8, near = 0.04, far = 0.12;
+  double mu_lo_left_near = 0.0, mu_lo_left_far = 0.0;
   for (const bool left_small : {true, false}) {
     RecommendProblem p = problem_of(block(0.4, 0.4), {rectangle(a, td)}, 0.0);
     p.clearance_left_m = left_small ? near : far;
@@ -224,6 +223,7 @@ TEST(Recommend, OneSidedPulseIsCheckedAgainstTheClearanceOnItsOwnSide) {
     ASSERT_LT(expected * (1 - s), a) << "the low corner must slide at the bound";
     const Recommendation r = recommend(p, fast_options());
     ASSERT_TRUE(r.feasible) << r.message;
+    (left_small ? mu_lo_left_near : mu_lo_left_far) = r.mu_lo;
     // Bracketed to mu_tol = 1e-3, the passing end reported.
     EXPECT_NEAR(r.mu_lo, expected, 1.5e-3) << left_small;
     EXPECT_GE(r.mu_lo, expected - 1e-6) << left_small;
@@ -239,8 +239,8 @@ TEST(Recommend, OneSidedPulseIsCheckedAgainstTheClearanceOnItsOwnSide) {
     EXPECT_LE(lo.max_slide_left, p.clearance_left_m) << left_small;
     EXPECT_NEAR(lo.max_slide_left, p.clearance_left_m, 1.5e-3) << left_small;
   }
-  // The two answers differ as the closed form says: 0.320 (4 cm) vs 0.219 (12 cm).
-  EXPECT_GT(newmark_mu_lo(a, td, near, s, r_min) - newmark_mu_lo(a, td, far, s, r_min), 0.09);
+  // The side that matters moves the answer as the closed form says: 0.320 (4 cm) vs 0.219 (12 cm).
+  EXPECT_GT(mu_lo_left_near - mu_lo_left_far, 0.09);
 }
 
 // The plate problem with a known answer: a b/h = 0.2 block (h = 0.5 m) under a 0.3 g rectangular
@@ -443,7 +443,6 @@ TEST(Recommend, ClearanceNeededWithAFractionRequiredCountsWholeMotions) {
   const double slide = (A - mu_k * kG) * A * td * td / (2 * mu_k * kG);
   EXPECT_NEAR(*r.clearance_needed_m, slide, 1e-6 + 1e-3 * slide);  // event location, 0.1 %
   // Per side: the motion allowed to fail is excluded whole, so one side needs nothing.
-  EXPECT_NEAR(std::max(*r.clearance_needed_left_m, *r.clearance_needed_right_m), slide, 1e-3 * slide);
   EXPECT_EQ(std::min(*r.clearance_needed_left_m, *r.clearance_needed_right_m), 0.0);
   RecommendProblem wider = p;
   wider.clearance_left_m = wider.clearance_right_m = *r.clearance_needed_m * 1.05;

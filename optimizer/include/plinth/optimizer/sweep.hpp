@@ -142,7 +142,6 @@ struct FragilityRun {  // one record scaled to one level
   std::vector<char> exceeded;  // per limit state
 };
 bool exceeds(const FragilityRun& run, const LimitState& limit);
-bool exceeds(const SimulationResult& result, const LimitState& limit);
 
 struct FragilityOptions {
   IntensityMeasureSpec measure;
