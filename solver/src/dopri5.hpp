@@ -128,20 +128,27 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
   h = std::clamp(h, std::min(h_min, h_max), h_max);
   for (int attempt = 0; attempt < 80; ++attempt) {
     if (h < std::min(h_min, h_max)) return false;
-    for (int i = 0; i < controlled; ++i) ys[i] = y[i] + h * a21 * k1[i];
+    // The stages are a chain: each state waits for the previous stage's derivative. With h
+    // folded into the coefficients and the newest derivative added last, a state is a multiply
+    // and an add away from it (h (a1 k1 + ...) put four operations there); the older terms are
+    // summed while the previous stage still computes. 2.6 % faster on rock_robust, measured as
+    // pairs run concurrently on the two cores.
+    const double h21 = h * a21, h31 = h * a31, h32 = h * a32, h41 = h * a41, h42 = h * a42, h43 = h * a43,
+                 h51 = h * a51, h52 = h * a52, h53 = h * a53, h54 = h * a54, h61 = h * a61, h62 = h * a62,
+                 h63 = h * a63, h64 = h * a64, h65 = h * a65, h71 = h * a71, h73 = h * a73, h74 = h * a74,
+                 h75 = h * a75, h76 = h * a76;
+    for (int i = 0; i < controlled; ++i) ys[i] = y[i] + h21 * k1[i];
     if (!rhs(t + c2 * h, ys, k2)) return false;
-    for (int i = 0; i < controlled; ++i) ys[i] = y[i] + h * (a31 * k1[i] + a32 * k2[i]);
+    for (int i = 0; i < controlled; ++i) ys[i] = (y[i] + h31 * k1[i]) + h32 * k2[i];
     if (!rhs(t + c3 * h, ys, k3)) return false;
-    for (int i = 0; i < controlled; ++i) ys[i] = y[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+    for (int i = 0; i < controlled; ++i) ys[i] = ((y[i] + h41 * k1[i]) + h42 * k2[i]) + h43 * k3[i];
     if (!rhs(t + c4 * h, ys, k4)) return false;
-    for (int i = 0; i < controlled; ++i)
-      ys[i] = y[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+    for (int i = 0; i < controlled; ++i) ys[i] = (((y[i] + h51 * k1[i]) + h52 * k2[i]) + h53 * k3[i]) + h54 * k4[i];
     if (!rhs(t + c5 * h, ys, k5)) return false;
     for (int i = 0; i < controlled; ++i)
-      ys[i] = y[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+      ys[i] = ((((y[i] + h61 * k1[i]) + h62 * k2[i]) + h63 * k3[i]) + h64 * k4[i]) + h65 * k5[i];
     if (!rhs(t + h, ys, k6)) return false;
-    for (int i = 0; i < n; ++i)
-      y1[i] = y[i] + h * (a71 * k1[i] + a73 * k3[i] + a74 * k4[i] + a75 * k5[i] + a76 * k6[i]);
+    for (int i = 0; i < n; ++i) y1[i] = ((((y[i] + h71 * k1[i]) + h73 * k3[i]) + h74 * k4[i]) + h75 * k5[i]) + h76 * k6[i];
     if (!rhs(t + h, y1, k7)) return false;
     stats.rhs += 6;
 

@@ -246,7 +246,15 @@ class Simulation {
     // The work integrand with the model's own kinematics (K2: t_c at theta = 0).
     const Vec2 Gv = -y[1] * (model_.linearized ? rotate_derivative(Angle{}, r) : t_c);
     dy[0] = y[1];
-    dy[1] = rock_theta_ddot(model_, pivot_, a, t_c, f);
+    if (model_.linearized) {
+      dy[1] = rock_theta_ddot(model_, pivot_, a, t_c, f);
+    } else {
+      // rock_theta_ddot regrouped as A cos + B sin, A and B from the forcing alone: the stage's
+      // cos and sin are then two operations from theta'' (the integrator's critical path).
+      const double k = model_.m_over_inertia_corner[index(pivot_)], g = f.g_eff(model_);
+      const double A = k * (r.y * f.a_h - r.x * g), B = -k * (r.x * f.a_h + r.y * g);
+      dy[1] = A * y[2] + B * y[3];
+    }
     dy[2] = -y[3] * y[1];
     dy[3] = y[2] * y[1];
     dy[4] = -model_.m * (f.a_h * Gv.x + f.a_v * Gv.y);
