@@ -89,6 +89,39 @@ inline double inverse_fifth_root(double x) {
   return y;
 }
 
+// The Dormand-Prince 5(4) tableau: nodes c, stages a, error weights e (5th minus 4th order)
+// and the dense output's r5 weights d (Hairer's DOPRI5).
+struct Dopri5 {
+  static constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+  static constexpr double a21 = 1.0 / 5;
+  static constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+  static constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+  static constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+  static constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                          a65 = -5103.0 / 18656;
+  static constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                          a76 = 11.0 / 84;
+  static constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                          e6 = 22.0 / 525, e7 = -1.0 / 40;
+  static constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                          d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                          d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+};
+
+// Elementary controller with safety 0.9 and factor limits [0.2, 5] (Hairer's defaults). Below
+// (0.9 / 5)^5 the factor is clamped at 5 anyway (steps cut at the samples are often far more
+// accurate than asked).
+inline double step_factor(double err) {
+  constexpr double kErrAtMaxGrowth = 0.18 * 0.18 * 0.18 * 0.18 * 0.18;
+  return err <= kErrAtMaxGrowth ? 5.0 : std::clamp(0.9 * inverse_fifth_root(err), 0.2, 5.0);
+}
+
+// Below h_min a step no longer advances t reliably; only the last bit of an interval may be
+// shorter (h_max itself).
+inline double min_step(double t, double h_max) {
+  return std::min(64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t)), h_max);
+}
+
 struct StepperStats {
   int accepted = 0, rejected = 0, rhs = 0;
 };
@@ -103,48 +136,31 @@ template <int n, int controlled, class Rhs>
 bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, StateVec& dydt, double& h,
                  double h_max, DenseStep& out, StepperStats& stats) {
   static_assert(0 < controlled && controlled <= n && n <= kMaxState);
-  constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
-  constexpr double a21 = 1.0 / 5;
-  constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
-  constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-  constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
-                   a54 = -212.0 / 729;
-  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
-                   a65 = -5103.0 / 18656;
-  constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
-                   a76 = 11.0 / 84;
-  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
-                   e6 = 22.0 / 525, e7 = -1.0 / 40;
-  constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
-                   d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
-                   d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
-
+  using T = Dopri5;
   StateVec k2{}, k3{}, k4{}, k5{}, k6{}, k7{}, ys{}, y1{};
   const StateVec& k1 = dydt;
-  // Below h_min a step no longer advances t reliably; only the last bit of an interval may be
-  // shorter (h_max itself).
-  const double h_min = 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t));
   if (!(h_max > 0.0)) return false;
-  h = std::clamp(h, std::min(h_min, h_max), h_max);
+  const double h_min = min_step(t, h_max);
+  h = std::clamp(h, h_min, h_max);
   for (int attempt = 0; attempt < 80; ++attempt) {
-    if (h < std::min(h_min, h_max)) return false;
+    if (h < h_min) return false;
     // The stages are a chain: each state waits for the previous stage's derivative. With h
     // folded into the coefficients and the newest derivative added last, a state is a multiply
     // and an add away from it (h (a1 k1 + ...) put four operations there); the older terms are
     // summed while the previous stage still computes. 2.6 % faster on rock_robust, measured as
     // pairs run concurrently on the two cores.
-    const double h21 = h * a21, h31 = h * a31, h32 = h * a32, h41 = h * a41, h42 = h * a42, h43 = h * a43,
-                 h51 = h * a51, h52 = h * a52, h53 = h * a53, h54 = h * a54, h61 = h * a61, h62 = h * a62,
-                 h63 = h * a63, h64 = h * a64, h65 = h * a65, h71 = h * a71, h73 = h * a73, h74 = h * a74,
-                 h75 = h * a75, h76 = h * a76;
+    const double h21 = h * T::a21, h31 = h * T::a31, h32 = h * T::a32, h41 = h * T::a41, h42 = h * T::a42,
+                 h43 = h * T::a43, h51 = h * T::a51, h52 = h * T::a52, h53 = h * T::a53, h54 = h * T::a54,
+                 h61 = h * T::a61, h62 = h * T::a62, h63 = h * T::a63, h64 = h * T::a64, h65 = h * T::a65,
+                 h71 = h * T::a71, h73 = h * T::a73, h74 = h * T::a74, h75 = h * T::a75, h76 = h * T::a76;
     for (int i = 0; i < controlled; ++i) ys[i] = y[i] + h21 * k1[i];
-    if (!rhs(t + c2 * h, ys, k2)) return false;
+    if (!rhs(t + T::c2 * h, ys, k2)) return false;
     for (int i = 0; i < controlled; ++i) ys[i] = (y[i] + h31 * k1[i]) + h32 * k2[i];
-    if (!rhs(t + c3 * h, ys, k3)) return false;
+    if (!rhs(t + T::c3 * h, ys, k3)) return false;
     for (int i = 0; i < controlled; ++i) ys[i] = ((y[i] + h41 * k1[i]) + h42 * k2[i]) + h43 * k3[i];
-    if (!rhs(t + c4 * h, ys, k4)) return false;
+    if (!rhs(t + T::c4 * h, ys, k4)) return false;
     for (int i = 0; i < controlled; ++i) ys[i] = (((y[i] + h51 * k1[i]) + h52 * k2[i]) + h53 * k3[i]) + h54 * k4[i];
-    if (!rhs(t + c5 * h, ys, k5)) return false;
+    if (!rhs(t + T::c5 * h, ys, k5)) return false;
     for (int i = 0; i < controlled; ++i)
       ys[i] = ((((y[i] + h61 * k1[i]) + h62 * k2[i]) + h63 * k3[i]) + h64 * k4[i]) + h65 * k5[i];
     if (!rhs(t + h, ys, k6)) return false;
@@ -154,16 +170,13 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
 
     double err = 0.0;
     for (int i = 0; i < controlled; ++i) {
-      const double e = h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+      const double e =
+          h * (T::e1 * k1[i] + T::e3 * k3[i] + T::e4 * k4[i] + T::e5 * k5[i] + T::e6 * k6[i] + T::e7 * k7[i]);
       const double scale = atol + rtol * std::max(std::abs(y[i]), std::abs(y1[i]));
       err = std::max(err, std::abs(e) / scale);
     }
     if (!std::isfinite(err)) err = 1e10;
-    // Elementary controller with safety 0.9 and factor limits [0.2, 5] (Hairer's defaults).
-    // Below (0.9 / 5)^5 the factor is clamped at 5 anyway (steps cut at the samples are often
-    // far more accurate than asked).
-    constexpr double kErrAtMaxGrowth = 0.18 * 0.18 * 0.18 * 0.18 * 0.18;
-    const double factor = err <= kErrAtMaxGrowth ? 5.0 : std::clamp(0.9 * inverse_fifth_root(err), 0.2, 5.0);
+    const double factor = step_factor(err);
     if (err <= 1.0) {
       out.t0 = t;
       out.h = h;
@@ -173,7 +186,8 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
         out.r2[i] = y1[i] - y[i];
         out.r3[i] = h * k1[i] - out.r2[i];
         out.r4[i] = out.r2[i] - h * k7[i] - out.r3[i];
-        out.r5[i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * k7[i]);
+        out.r5[i] =
+            h * (T::d1 * k1[i] + T::d3 * k3[i] + T::d4 * k4[i] + T::d5 * k5[i] + T::d6 * k6[i] + T::d7 * k7[i]);
       }
       t += h;
       y = y1;
