@@ -106,6 +106,37 @@ struct Segment {
   Forcing at(double t) const { return {ah0 + sh * (t - t0), av0 + sv * (t - t0)}; }
 };
 
+// Rock's right-hand side on one sample interval, nonlinear model. With t_c = dRot(theta) r_c,
+// theta'' = (m / I_O) t_c . (a_h, g_eff) and the work rate m theta' t_c . (a_h, a_v) are
+//   theta'' = A c + B s,   W' = theta' (C c + D s),   c, s = cos, sin theta,
+// where A ... D are linear in t because the forcing is: set once per interval, they leave a
+// stage two products and a sum for theta'' (the integrator's inner loop).
+struct RockRhs {
+  double t0 = 0.0, A0 = 0.0, A1 = 0.0, B0 = 0.0, B1 = 0.0, C0 = 0.0, C1 = 0.0, D0 = 0.0, D1 = 0.0;
+  RockRhs(const Model& model, Corner pivot, const Segment& s) : t0(s.t0) {
+    const Vec2 r = model.corner_vector(pivot);
+    const double k = model.m_over_inertia_corner[index(pivot)], g0 = model.g + s.av0;
+    A0 = k * (r.y * s.ah0 - r.x * g0);
+    A1 = k * (r.y * s.sh - r.x * s.sv);
+    B0 = -k * (r.x * s.ah0 + r.y * g0);
+    B1 = -k * (r.x * s.sh + r.y * s.sv);
+    C0 = model.m * (r.y * s.ah0 - r.x * s.av0);
+    C1 = model.m * (r.y * s.sh - r.x * s.sv);
+    D0 = -model.m * (r.x * s.ah0 + r.y * s.av0);
+    D1 = -model.m * (r.x * s.sh + r.y * s.sv);
+  }
+  // y = [theta, theta', c, s | W].
+  bool operator()(double t, const StateVec& y, StateVec& dy) const {
+    const double tau = t - t0;
+    dy[0] = y[1];
+    dy[1] = (A0 + A1 * tau) * y[2] + (B0 + B1 * tau) * y[3];
+    dy[2] = -y[3] * y[1];
+    dy[3] = y[2] * y[1];
+    dy[4] = y[1] * ((C0 + C1 * tau) * y[2] + (D0 + D1 * tau) * y[3]);
+    return std::isfinite(dy[1]);
+  }
+};
+
 // Quadrature components appended to every integrated state.
 struct Quadrature {
   double work_in = 0.0, friction = 0.0, path = 0.0;
@@ -237,24 +268,14 @@ class Simulation {
   void pack(StateVec& y) const;
   void unpack(const StateVec& y);
   bool derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const;
-  // The rock case of derivatives(), inline: the integrator's hot loop.
-  bool rock_derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const {
+  // The rock case of derivatives() for the linearised model (the nonlinear one is RockRhs).
+  bool linear_rock_derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const {
     const Forcing f = s.at(t);
-    const Angle a{y[0], y[2], y[3]};
     const Vec2 r = model_.corner_vector(pivot_);
-    const Vec2 t_c = rotate_derivative(a, r);
     // The work integrand with the model's own kinematics (K2: t_c at theta = 0).
-    const Vec2 Gv = -y[1] * (model_.linearized ? rotate_derivative(Angle{}, r) : t_c);
+    const Vec2 Gv = -y[1] * rotate_derivative(Angle{}, r);
     dy[0] = y[1];
-    if (model_.linearized) {
-      dy[1] = rock_theta_ddot(model_, pivot_, a, t_c, f);
-    } else {
-      // rock_theta_ddot regrouped as A cos + B sin, A and B from the forcing alone: the stage's
-      // cos and sin are then two operations from theta'' (the integrator's critical path).
-      const double k = model_.m_over_inertia_corner[index(pivot_)], g = f.g_eff(model_);
-      const double A = k * (r.y * f.a_h - r.x * g), B = -k * (r.x * f.a_h + r.y * g);
-      dy[1] = A * y[2] + B * y[3];
-    }
+    dy[1] = rock_theta_ddot(model_, pivot_, Angle{y[0], y[2], y[3]}, Vec2{}, f);
     dy[2] = -y[3] * y[1];
     dy[3] = y[2] * y[1];
     dy[4] = -model_.m * (f.a_h * Gv.x + f.a_v * Gv.y);
@@ -916,7 +937,8 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
   const Forcing f = s.at(t);
   const double m = model_.m;
   switch (mode_) {
-    case Mode::Rock: return rock_derivatives(s, t, y, dy);
+    case Mode::Rock:
+      return model_.linearized ? linear_rock_derivatives(s, t, y, dy) : RockRhs(model_, pivot_, s)(t, y, dy);
     case Mode::SlideRock: {
       const Angle a{y[0], y[4], y[5]};
       PivotDynamics d;
@@ -1017,7 +1039,10 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   const int n = state_size();
   const int nc = controlled_size();
   auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
-  auto rock_rhs = [&](double t, const StateVec& yy, StateVec& d) { return rock_derivatives(s, t, yy, d); };
+  RockRhs rock(model_, pivot_, s);  // reset with s
+  auto rock_rhs = [&](double t, const StateVec& yy, StateVec& d) {
+    return model_.linearized ? linear_rock_derivatives(s, t, yy, d) : rock(t, yy, d);
+  };
   // Across a sample the forcing is continuous, so the last step's state, derivative and
   // guards carry over; at the record's end the forcing may jump.
   StateVec& y = carry_.y;
@@ -1061,7 +1086,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   // sample interval, at most 0.2 / p long so that no guard can cross and recross inside it.
   const bool closed_form = mode_ == Mode::Rock && model_.linearized && !motion_.has_vertical();
   LinearRocking exact;
-  // K2's kinematics are those at theta = 0, and so is its work input (also in rock_derivatives).
+  // K2's kinematics are those at theta = 0, and so is its work input (also in linear_rock_derivatives).
   const double t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
   // cos, sin and the work (y[2..4]) are not needed by K2's event functions: they are set at
   // step ends and stops only.
@@ -1075,6 +1100,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       // end the forcing may jump, and the caller starts afresh.
       if (s.t1 >= t_record_end_) break;
       s = segment();
+      if (mode_ == Mode::Rock) rock = RockRhs(model_, pivot_, s);
     }
     const double t_start = t_;
     if (closed_form) {
