@@ -18,13 +18,20 @@ namespace plinth::detail {
 inline constexpr int kMaxState = 9;
 using StateVec = std::array<double, kMaxState>;
 
+// The dense output of one step: y(t0 + s h) = r1 + s (r2 + (1 - s) (r3 + s (r4 + (1 - s) r5))).
+// dopri5_step leaves the step's ends and stages (`pending`); the coefficients are formed from them
+// on first use, since most steps have no event or output inside them.
 struct DenseStep {
   double t0 = 0.0, h = 0.0;
-  StateVec r1{}, r2{}, r3{}, r4{}, r5{};
   int n = 0;
+  StateVec y0{}, y1{}, k1{}, k3{}, k4{}, k5{}, k6{}, k7{};
+  mutable bool pending = false;
+  mutable StateVec r1{}, r2{}, r3{}, r4{}, r5{};
 
+  void settle() const;
   double t1() const { return t0 + h; }
   void eval(double t, StateVec& y) const {
+    settle();
     const double s = h > 0.0 ? (t - t0) / h : 0.0;
     const double s1 = 1.0 - s;
     for (int i = 0; i < n; ++i)
@@ -32,10 +39,12 @@ struct DenseStep {
   }
   // An upper bound of |y_i| on the whole step: with s, 1 - s in [0, 1] and s (1 - s) <= 1/4.
   double bound(int i) const {
+    settle();
     return std::abs(r1[i]) + std::abs(r2[i]) + 0.25 * (std::abs(r3[i]) + std::abs(r4[i]) + std::abs(r5[i]));
   }
   // sign * y_i as a polynomial in s = (t - t0) / h: coefficients of s^0 ... s^4.
   std::array<double, 5> component_polynomial(int i, double sign) const {
+    settle();
     return {sign * r1[i], sign * (r2[i] + r3[i]), sign * (r4[i] + r5[i] - r3[i]), sign * (-r4[i] - 2.0 * r5[i]),
             sign * r5[i]};
   }
@@ -122,6 +131,19 @@ inline double min_step(double t, double h_max) {
   return std::min(64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t)), h_max);
 }
 
+inline void DenseStep::settle() const {
+  if (!pending) return;
+  pending = false;
+  using T = Dopri5;
+  for (int i = 0; i < n; ++i) {
+    r1[i] = y0[i];
+    r2[i] = y1[i] - y0[i];
+    r3[i] = h * k1[i] - r2[i];
+    r4[i] = r2[i] - h * k7[i] - r3[i];
+    r5[i] = h * (T::d1 * k1[i] + T::d3 * k3[i] + T::d4 * k4[i] + T::d5 * k5[i] + T::d6 * k6[i] + T::d7 * k7[i]);
+  }
+}
+
 struct StepperStats {
   int accepted = 0, rejected = 0, rhs = 0;
 };
@@ -137,7 +159,9 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
                  double h_max, DenseStep& out, StepperStats& stats) {
   static_assert(0 < controlled && controlled <= n && n <= kMaxState);
   using T = Dopri5;
-  StateVec k2{}, k3{}, k4{}, k5{}, k6{}, k7{}, ys{}, y1{};
+  // The stages the dense output needs are kept in it.
+  StateVec k2, ys;
+  StateVec &k3 = out.k3, &k4 = out.k4, &k5 = out.k5, &k6 = out.k6, &k7 = out.k7, &y1 = out.y1;
   const StateVec& k1 = dydt;
   if (!(h_max > 0.0)) return false;
   const double h_min = min_step(t, h_max);
@@ -182,13 +206,10 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
       out.h = h;
       out.n = n;
       for (int i = 0; i < n; ++i) {
-        out.r1[i] = y[i];
-        out.r2[i] = y1[i] - y[i];
-        out.r3[i] = h * k1[i] - out.r2[i];
-        out.r4[i] = out.r2[i] - h * k7[i] - out.r3[i];
-        out.r5[i] =
-            h * (T::d1 * k1[i] + T::d3 * k3[i] + T::d4 * k4[i] + T::d5 * k5[i] + T::d6 * k6[i] + T::d7 * k7[i]);
+        out.y0[i] = y[i];
+        out.k1[i] = k1[i];
       }
+      out.pending = true;
       t += h;
       y = y1;
       dydt = k7;
