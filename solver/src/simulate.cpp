@@ -384,7 +384,7 @@ void Simulation::observe(const Kinematics& k, const Forcing& f) {
   res_.max_abs_theta = std::max(res_.max_abs_theta, abs_theta);
   const Corner c = k.theta >= 0 ? Corner::Right : Corner::Left;
   res_.max_theta_over_alpha = std::max(res_.max_theta_over_alpha, abs_theta / model_.alpha[index(c)]);
-  observe_slide(slide_x());
+  if (mode_ != Mode::Rock) observe_slide(slide_x());  // a sticking pivot does not slide
   res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, std::abs(k.G_acc.x + f.a_h));
   for (std::size_t i = 0; i < opt_.points.size(); ++i) {
     // Body point relative to the CG; absolute acceleration = G'' + theta'' dRot r - theta'^2 Rot r + a_base
@@ -980,7 +980,7 @@ void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) 
   g.fill(kInf);
   const Forcing f = s.at(t);
   const double limit = opt_.overturn_angle_rad;
-  p.kin = Kinematics{};
+  // p.kin's other fields are never written (a probe is all observe() needs) and stay zero.
   switch (mode_) {
     case Mode::Rock:
     case Mode::SlideRock: {
@@ -1008,10 +1008,14 @@ void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) 
       g[static_cast<int>(Guard::LandLeft)] = (G + rotate(a, model_.corner_vector(Corner::Left))).y;
       g[static_cast<int>(Guard::LandRight)] = (G + rotate(a, model_.corner_vector(Corner::Right))).y;
       g[static_cast<int>(Guard::Overturn)] = limit - std::abs(y[2]);
+      p.kin.theta_ddot = 0.0;
       p.kin.G_acc = -1.0 * Vec2{f.a_h, f.g_eff(model_)};
       break;
     }
-    default: break;
+    default:
+      p.kin.theta_ddot = 0.0;
+      p.kin.G_acc = {};
+      break;
   }
   const bool flight = mode_ == Mode::Flight;
   p.kin.theta = flight ? y[2] : y[0];
