@@ -386,11 +386,13 @@ void Simulation::observe(const Kinematics& k, const Forcing& f) {
   res_.max_theta_over_alpha = std::max(res_.max_theta_over_alpha, abs_theta / model_.alpha[index(c)]);
   if (mode_ != Mode::Rock) observe_slide(slide_x());  // a sticking pivot does not slide
   res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, std::abs(k.G_acc.x + f.a_h));
+  if (opt_.points.empty()) return;
+  const Angle a = Angle::of(k.theta);
   for (std::size_t i = 0; i < opt_.points.size(); ++i) {
     // Body point relative to the CG; absolute acceleration = G'' + theta'' dRot r - theta'^2 Rot r + a_base
     const Vec2 r{opt_.points[i].x_m, opt_.points[i].y_m - model_.h};
-    const double ax = k.G_acc.x + k.theta_ddot * rotate_derivative(k.theta, r).x -
-                      k.theta_dot * k.theta_dot * rotate(k.theta, r).x + f.a_h;
+    const double ax = k.G_acc.x + k.theta_ddot * rotate_derivative(a, r).x -
+                      k.theta_dot * k.theta_dot * rotate(a, r).x + f.a_h;
     res_.peak_point_acceleration_mps2[i] = std::max(res_.peak_point_acceleration_mps2[i], std::abs(ax));
   }
 }
@@ -1147,7 +1149,10 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     };
     double t_event = kInf;
     int which = -1;
-    for (int i = 0; i < kGuards; ++i) {
+    // Most steps end with every guard positive: one test of all of them first.
+    bool any_crossed = false;
+    for (const double g_end : p1.guard) any_crossed |= g_end <= 0.0;
+    for (int i = 0; any_crossed && i < kGuards; ++i) {
       const double g_end = p1.guard[static_cast<std::size_t>(i)];
       if (!(g_end <= 0.0)) continue;
       double ga = p0.guard[static_cast<std::size_t>(i)];
