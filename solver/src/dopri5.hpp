@@ -197,9 +197,10 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
       const double e =
           h * (T::e1 * k1[i] + T::e3 * k3[i] + T::e4 * k4[i] + T::e5 * k5[i] + T::e6 * k6[i] + T::e7 * k7[i]);
       const double scale = atol + rtol * std::max(std::abs(y[i]), std::abs(y1[i]));
-      err = std::max(err, std::abs(e) / scale);
+      const double x = std::abs(e) / scale;
+      err = err > x ? err : x;  // not std::max, which would drop a NaN x
     }
-    if (!std::isfinite(err)) err = 1e10;
+    if (!std::isfinite(err)) err = 1e10;  // a non-finite stage (a right-hand side may leave it to this)
     const double factor = step_factor(err);
     if (err <= 1.0) {
       out.t0 = t;

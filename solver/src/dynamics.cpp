@@ -22,6 +22,7 @@ Model make_model(const RigidBody& body, const Surface& surface, const Simulation
     model.inertia_corner[i] = inertia_about_corner(body, c);
     model.m_over_inertia_corner[i] = model.m / model.inertia_corner[i];
   }
+  model.corner = {Vec2{-model.b[0], -model.h}, Vec2{model.b[1], -model.h}};
   // A given e is an angular-velocity ratio; from the corner with the smaller I_O to the larger it
   // would multiply the kinetic energy by e^2 I_O,new / I_O,old, so it is capped at
   // sqrt(I_O,old / I_O,new), the energy-conserving value (Housner's e never exceeds it).

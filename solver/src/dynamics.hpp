@@ -56,11 +56,10 @@ struct Model {
   std::array<double, 2> inertia_corner{};  // I_O,c = I_G + m R_c^2
   std::array<double, 2> m_over_inertia_corner{};  // m / I_O,c
   std::array<double, 2> e_from{};       // restitution of an impact ending rotation about c
+  std::array<Vec2, 2> corner{};         // r_c in body coordinates, from the CG: (-b_L, -h), (b_R, -h)
   bool linearized = false;
 
-  Vec2 corner_vector(Corner c) const {  // r_c in body coordinates, from the CG
-    return c == Corner::Right ? Vec2{b[1], -h} : Vec2{-b[0], -h};
-  }
+  Vec2 corner_vector(Corner c) const { return corner[static_cast<std::size_t>(index(c))]; }
 };
 
 Model make_model(const RigidBody& body, const Surface& surface, const SimulationOptions& options);

@@ -125,7 +125,8 @@ struct RockRhs {
     D0 = -model.m * (r.x * s.ah0 + r.y * s.av0);
     D1 = -model.m * (r.x * s.sh + r.y * s.sv);
   }
-  // y = [theta, theta', c, s | W].
+  // y = [theta, theta', c, s | W]. Always true: a non-finite theta'' (an overflow) reaches
+  // dopri5_step's error norm, which rejects the step.
   bool operator()(double t, const StateVec& y, StateVec& dy) const {
     const double tau = t - t0;
     dy[0] = y[1];
@@ -133,7 +134,7 @@ struct RockRhs {
     dy[2] = -y[3] * y[1];
     dy[3] = y[2] * y[1];
     dy[4] = y[1] * ((C0 + C1 * tau) * y[2] + (D0 + D1 * tau) * y[3]);
-    return std::isfinite(dy[1]);
+    return true;
   }
 };
 
