@@ -135,5 +135,26 @@ TEST(Dopri5Step, LocalErrorIsFifthOrder) {
   }
 }
 
+
+TEST(Dopri5Step, NeverAcceptsANonFiniteStage) {
+  // A right-hand side may leave finiteness to the error norm (rock's does): a stage that turns
+  // NaN must make the step fail, not be accepted with a NaN state. std::max in the norm used to
+  // drop the NaN and accept it.
+  auto rhs = [](double, const StateVec&, StateVec& d) {
+    d[0] = std::nan("");
+    return true;
+  };
+  StateVec y{}, dy{};
+  y[0] = 1.0;
+  dy[0] = 1.0;
+  double t = 0.0, h = 0.1;
+  DenseStep out;
+  StepperStats stats;
+  EXPECT_FALSE((dopri5_step<1, 1>(rhs, 1e-8, 1e-10, t, y, dy, h, 0.1, out, stats)));
+  EXPECT_EQ(t, 0.0);
+  EXPECT_EQ(stats.accepted, 0);
+  EXPECT_EQ(y[0], 1.0);
+}
+
 }  // namespace
 }  // namespace plinth::detail
