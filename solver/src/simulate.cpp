@@ -1151,9 +1151,9 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     double t_event = kInf;
     int which = -1;
     // Most steps end with every guard positive: one test of all of them first.
-    bool any_crossed = false;
-    for (const double g_end : p1.guard) any_crossed |= g_end <= 0.0;
-    for (int i = 0; any_crossed && i < kGuards; ++i) {
+    double lowest = kInf;
+    for (const double g_end : p1.guard) lowest = std::min(lowest, g_end);
+    for (int i = 0; lowest <= 0.0 && i < kGuards; ++i) {
       const double g_end = p1.guard[static_cast<std::size_t>(i)];
       if (!(g_end <= 0.0)) continue;
       double ga = p0.guard[static_cast<std::size_t>(i)];
@@ -1229,7 +1229,8 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     }
 
     const double t_stop = std::min(t_event, t_);
-    StateVec y_stop = y;
+    // y becomes the state at the stop (the dense output still holds the whole step).
+    StateVec& y_stop = y;
     if (t_stop < t_) {
       interpolate(t_stop, y_stop);
       if (closed_form) y_stop[4] = exact.work_input(model_.m, t_x, t_stop);
@@ -1260,14 +1261,12 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
 
     if (which == static_cast<int>(Guard::Turn)) {
       // A turning point of theta (max |theta|), not a mode change: resume from there.
-      y = y_stop;
       rhs(t_, y, dy);
       p0 = p1;
       p0.guard[static_cast<int>(Guard::Turn)] = 0.0;
       continue;
     }
     if (which < 0) {
-      y = y_stop;
       p0 = p1;
       continue;
     }
