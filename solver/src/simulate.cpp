@@ -283,6 +283,29 @@ class Simulation {
     return std::isfinite(dy[1]);
   }
   void probe(const Segment& s, double t, const StateVec& y, Probe& p) const;
+  // Impact, Overturn and Turn of rock and slide-rock; Impact and Turn are also evaluated alone in
+  // integrate()'s root finder.
+  void set_angle_guards(const StateVec& y, std::array<double, kGuards>& g) const {
+    const int sd = side(pivot_);
+    g[static_cast<int>(Guard::Impact)] = sd * y[0];
+    g[static_cast<int>(Guard::Overturn)] = opt_.overturn_angle_rad - sd * y[0];
+    g[static_cast<int>(Guard::Turn)] = sd * y[1];  // moving away from theta = 0
+  }
+  // The rock case of probe(), inline: it runs at every step end of the rocking integration.
+  void rock_probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
+    auto& g = p.guard;
+    const Forcing f = s.at(t);
+    set_angle_guards(y, g);
+    const PivotDynamics d = rock_dynamics(model_, pivot_, Angle{y[0], y[2], y[3]}, y[1], f);
+    g[static_cast<int>(Guard::PivotSlip)] = model_.mu_s * d.contact_force.y - std::abs(d.contact_force.x);
+    g[static_cast<int>(Guard::Lift)] = d.contact_force.y;
+    for (Guard other : {Guard::PivotStick, Guard::LandLeft, Guard::LandRight}) g[static_cast<int>(other)] = kInf;
+    // p.kin's other fields are never written (a probe is all observe() needs) and stay zero.
+    p.kin.theta = y[0];
+    p.kin.theta_dot = y[1];
+    p.kin.theta_ddot = d.theta_ddot;
+    p.kin.G_acc = (1.0 / model_.m) * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
+  }
   double guard_floor(Guard g) const;
   // Integrator state carried from one sample interval to the next within a mode.
   struct Carry {
@@ -979,27 +1002,18 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
 // Guard values, positive while the mode holds (docs/physics.md "Event functions"), and what
 // observe() needs at the same instant; a guard that does not apply to the mode is +inf.
 void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
+  if (mode_ == Mode::Rock) return rock_probe(s, t, y, p);
   auto& g = p.guard;
   g.fill(kInf);
   const Forcing f = s.at(t);
   const double limit = opt_.overturn_angle_rad;
   // p.kin's other fields are never written (a probe is all observe() needs) and stay zero.
   switch (mode_) {
-    case Mode::Rock:
     case Mode::SlideRock: {
-      const int sd = side(pivot_);
-      // Impact and Turn are also evaluated alone in integrate()'s root finder.
-      g[static_cast<int>(Guard::Impact)] = sd * y[0];
-      g[static_cast<int>(Guard::Overturn)] = limit - sd * y[0];
-      g[static_cast<int>(Guard::Turn)] = sd * y[1];  // moving away from theta = 0
+      set_angle_guards(y, g);
       PivotDynamics d;
-      if (mode_ == Mode::Rock) {
-        d = rock_dynamics(model_, pivot_, Angle{y[0], y[2], y[3]}, y[1], f);
-        g[static_cast<int>(Guard::PivotSlip)] = model_.mu_s * d.contact_force.y - std::abs(d.contact_force.x);
-      } else {
-        slide_rock_dynamics(model_, pivot_, sigma_, Angle{y[0], y[4], y[5]}, y[1], f, d);
-        g[static_cast<int>(Guard::PivotStick)] = sigma_ * y[3];
-      }
+      slide_rock_dynamics(model_, pivot_, sigma_, Angle{y[0], y[4], y[5]}, y[1], f, d);
+      g[static_cast<int>(Guard::PivotStick)] = sigma_ * y[3];
       g[static_cast<int>(Guard::Lift)] = d.contact_force.y;
       p.kin.theta_ddot = d.theta_ddot;
       p.kin.G_acc = (1.0 / model_.m) * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
@@ -1138,7 +1152,11 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       if (s.t1 - t_ < 1e-14 * std::max(1.0, std::abs(t_))) t_ = s.t1;
       h_next_ = h;
     }
-    probe(s, t_, y, p1);
+    if (mode_ == Mode::Rock) {
+      rock_probe(s, t_, y, p1);
+    } else {
+      probe(s, t_, y, p1);
+    }
     if (pivot_held_ && p1.guard[static_cast<int>(Guard::PivotSlip)] > 0.0) pivot_held_ = false;
 
     // Earliest guard crossing in (t_start, t_].
