@@ -232,7 +232,9 @@ class Simulation {
     done_ = true;
   }
   State current_state() const;
-  Kinematics kinematics(const Forcing& f) const;  // of the current mode and state
+  // Of the current mode and state; without forces, a pivot mode's theta'', accelerations and
+  // contact forces are left zero (an impact needs only positions and velocities).
+  Kinematics kinematics(const Forcing& f, bool forces = true) const;
   void observe(const Kinematics& k, const Forcing& f);
   void setup_history();
   void emit_outputs_until(double t_end, bool inclusive, const auto& state_at);
@@ -347,7 +349,7 @@ void Simulation::observe_slide(double x) {
   res_.max_abs_slide = std::max(res_.max_slide_right, res_.max_slide_left);
 }
 
-Kinematics Simulation::kinematics(const Forcing& f) const {
+Kinematics Simulation::kinematics(const Forcing& f, bool forces) const {
   Kinematics k;
   const Vec2 load{f.a_h, f.g_eff(model_)};
   switch (mode_) {
@@ -377,14 +379,18 @@ Kinematics Simulation::kinematics(const Forcing& f) const {
       k.theta_dot = thetad_;
       k.G_disp = P - rotate(a, r) - Vec2{0.0, model_.h};
       const Vec2 t = rotate_derivative(a, r);
+      if (mode_ == Mode::Rock) {
+        k.G_vel = -thetad_ * t;
+      } else {
+        k.G_vel = Vec2{xd_, 0.0} - thetad_ * t;
+        k.slip_velocity = xd_;
+      }
+      if (!forces) break;
       PivotDynamics d;
       if (mode_ == Mode::Rock) {
         d = rock_dynamics(model_, pivot_, a, thetad_, f);
-        k.G_vel = -thetad_ * t;
       } else {
         slide_rock_dynamics(model_, pivot_, sigma_, a, thetad_, f, d);
-        k.G_vel = Vec2{xd_, 0.0} - thetad_ * t;
-        k.slip_velocity = xd_;
       }
       k.theta_ddot = d.theta_ddot;
       k.G_acc = (1.0 / model_.m) * d.contact_force - load;
@@ -1342,7 +1348,7 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   const Corner old_pivot = pivot_;
   const Corner c = other(old_pivot);
   const double e = model_.e_from[index(old_pivot)];
-  const Kinematics before = kinematics(f);
+  const Kinematics before = kinematics(f, false);
   const double E_before = mechanical_energy(model_, before.G_disp, before.G_vel, before.theta_dot);
   ++res_.impacts;
   double omega = e * theta_dot_before;
@@ -1372,7 +1378,7 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   // of what the impact removes ((1 - e) omega), so the tail is summed analytically from there.
   // Impacts alternate between the corners, so the lobes shrink by the geometric mean of the two
   // ratios per impact (they differ on an off-centre body, where a given e is capped).
-  const double e_mean = std::sqrt(model_.e_from[0] * model_.e_from[1]);
+  const double e_mean = model_.e_mean;
   const double restoring = -side(c) * rock_dynamics(model_, c, 0.0, omega, f).theta_ddot;
   if (omega != 0.0 && restoring > 0.0 && e_mean < 1.0) {
     const double tail = 2.0 * std::abs(omega) / restoring / (1.0 - e_mean);
