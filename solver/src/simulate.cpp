@@ -1074,14 +1074,15 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   // guards carry over; at the record's end the forcing may jump.
   StateVec& y = carry_.y;
   StateVec& dy = carry_.dy;
-  Probe& p0 = carry_.p0;
+  // The guards at the step start and end; swapped, not copied, when a step is taken.
+  Probe* p0 = &carry_.p0;
   const bool reuse = carry_.valid && t_ != t_record_end_;
   carry_.valid = false;
   if (!reuse) {
     pack(y);
     if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
     ++stats.rhs;
-    probe(s, t_, y, p0);
+    probe(s, t_, y, *p0);
   }
 
   // Initial step (Hairer's estimate) when entering a mode; otherwise the controller's proposal.
@@ -1107,7 +1108,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
   // the body is moving into the mode, and a return is found by scanning inside the step.
   DenseStep& step = carry_.step;
-  Probe& p1 = carry_.p1;
+  Probe* p1 = &carry_.p1;
   Probe& pm = carry_.pm;
   // Linearised rocking without vertical motion is advanced in closed form: one exact step per
   // sample interval, at most 0.2 / p long so that no guard can cross and recross inside it.
@@ -1135,7 +1136,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       double h = std::min(s.t1 - t_, 0.2 / exact.p);
       // Just after an impact (theta = 0) the first step is at most 1.25 of the coming lobes,
       // as for Dormand-Prince below, so that the return is bracketed by the event scan.
-      if (!(p0.guard[static_cast<int>(Guard::Impact)] > 0.0) && dy[1] * y[1] < 0.0)
+      if (!(p0->guard[static_cast<int>(Guard::Impact)] > 0.0) && dy[1] * y[1] < 0.0)
         h = std::min(h, kFirstLobeSteps * std::abs(y[1] / dy[1]));
       t_ = h == s.t1 - t_ ? s.t1 : t_ + h;
       interpolate(t_, y);
@@ -1159,11 +1160,11 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       h_next_ = h;
     }
     if (mode_ == Mode::Rock) {
-      rock_probe(s, t_, y, p1);
+      rock_probe(s, t_, y, *p1);
     } else {
-      probe(s, t_, y, p1);
+      probe(s, t_, y, *p1);
     }
-    if (pivot_held_ && p1.guard[static_cast<int>(Guard::PivotSlip)] > 0.0) pivot_held_ = false;
+    if (pivot_held_ && p1->guard[static_cast<int>(Guard::PivotSlip)] > 0.0) pivot_held_ = false;
 
     // Earliest guard crossing in (t_start, t_].
     auto guard_at = [&](int i, double t) {
@@ -1176,11 +1177,11 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     int which = -1;
     // Most steps end with every guard positive: one test of all of them first.
     double lowest = kInf;
-    for (const double g_end : p1.guard) lowest = std::min(lowest, g_end);
+    for (const double g_end : p1->guard) lowest = std::min(lowest, g_end);
     for (int i = 0; lowest <= 0.0 && i < kGuards; ++i) {
-      const double g_end = p1.guard[static_cast<std::size_t>(i)];
+      const double g_end = p1->guard[static_cast<std::size_t>(i)];
       if (!(g_end <= 0.0)) continue;
-      double ga = p0.guard[static_cast<std::size_t>(i)];
+      double ga = p0->guard[static_cast<std::size_t>(i)];
       if (i == static_cast<int>(Guard::Turn)) {
         if (!(ga > 0.0)) continue;  // only away -> back
         // A turning point is located only for the largest |theta|: most lobes (a Zeno
@@ -1193,7 +1194,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       // corner that has just lifted off with zero normal velocity and acceleration) is not an
       // event: only a clear move out of the mode is.
       // Just after an impact theta = 0 with theta' into the mode: that start is not grazing.
-      const bool entering = i == static_cast<int>(Guard::Impact) && side(pivot_) * p0.kin.theta_dot > 0.0;
+      const bool entering = i == static_cast<int>(Guard::Impact) && side(pivot_) * p0->kin.theta_dot > 0.0;
       if (!(ga > 0.0) && !entering && g_end > -guard_floor(static_cast<Guard>(i))) continue;
       // theta and theta' of rock and slide-rock are components of the dense output: quartics
       // in s = (t - t_start) / h, scanned and solved as such; the other guards need a probe.
@@ -1263,7 +1264,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     if (t_stop < t_) {
       interpolate(t_stop, y_stop);
       if (closed_form) y_stop[4] = exact.work_input(model_.m, t_x, t_stop);
-      probe(s, t_stop, y_stop, p1);
+      probe(s, t_stop, y_stop, *p1);
     }
 
     // Outputs and observation up to the stop.
@@ -1286,17 +1287,17 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     t_ = t_stop;
     unpack(y_stop);
     const Forcing f = s.at(t_);
-    observe(p1.kin, f);
+    observe(p1->kin, f);
 
     if (which == static_cast<int>(Guard::Turn)) {
       // A turning point of theta (max |theta|), not a mode change: resume from there.
       rhs(t_, y, dy);
-      p0 = p1;
-      p0.guard[static_cast<int>(Guard::Turn)] = 0.0;
+      std::swap(p0, p1);
+      p0->guard[static_cast<int>(Guard::Turn)] = 0.0;
       continue;
     }
     if (which < 0) {
-      p0 = p1;
+      std::swap(p0, p1);
       continue;
     }
 
@@ -1343,6 +1344,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       default: return;
     }
   }
+  if (p0 != &carry_.p0) carry_.p0 = *p0;
   carry_.valid = !done_;
 }
 
