@@ -65,20 +65,6 @@ inline double quartic(const std::array<double, 5>& c, double s) {
   return quartic(c, s, dp);
 }
 
-// Whether p(s) / s = c[1] + c[2] s + c[3] s^2 + c[4] s^3, for a quartic with c[0] = 0, is
-// non-increasing on [0, 1]: the maximum there of its derivative c[2] + 2 c[3] s + 3 c[4] s^2
-// (at an end, or at the vertex when the parabola opens downwards) is <= 0. Such a quotient
-// crosses zero at most once in (0, 1].
-inline bool quotient_falls(const std::array<double, 5>& c) {
-  auto slope = [&](double s) { return c[2] + s * (2.0 * c[3] + s * (3.0 * c[4])); };
-  double peak = std::max(slope(0.0), slope(1.0));
-  if (c[4] < 0.0) {
-    const double vertex = -c[3] / (3.0 * c[4]);
-    if (vertex > 0.0 && vertex < 1.0) peak = std::max(peak, slope(vertex));
-  }
-  return peak <= 0.0;
-}
-
 // Shrinks [sa, sb], with p(sa) = pa > 0 >= p(sb) = pb, to width <= tol around a crossing of
 // the quartic: Newton steps from the false-position point, kept inside the bracket (bisection
 // where one would leave it). Once a step is below tol / 4 the iterate is far closer than tol

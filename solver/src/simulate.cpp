@@ -1200,17 +1200,12 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       // in s = (t - t_start) / h, scanned and solved as such; the other guards need a probe.
       const int component = i == static_cast<int>(Guard::Impact) ? 0 : (i == static_cast<int>(Guard::Turn) ? 1 : -1);
       const bool polynomial = component >= 0 && !closed_form && mode_ != Mode::Flight;
-      std::array<double, 5> poly = polynomial ? step.component_polynomial(component, side(pivot_)) : std::array<double, 5>{};
+      const std::array<double, 5> poly = polynomial ? step.component_polynomial(component, side(pivot_)) : std::array<double, 5>{};
       auto guard_on_grid = [&](int j) {
         return polynomial ? quartic(poly, j / 16.0) : guard_at(i, t_start + (t_ - t_start) * j / 16.0);
       };
       int j_start = 0;  // the step is bracketed from its 16th j_start on
-      if (!(ga > 0.0) && polynomial && poly[0] == 0.0 && poly[1] > 0.0 && quotient_falls(poly)) {
-        // Leaving exactly zero (an impact's start) into the mode, with p(s) / s falling over the
-        // whole step: that quotient holds the only return, bracketed from s = 0 with no scan.
-        poly = {poly[1], poly[2], poly[3], poly[4], 0.0};
-        ga = poly[0];
-      } else if (!(ga > 0.0)) {
+      if (!(ga > 0.0)) {
         // Started at (or numerically just below) zero: the last of the first run of positive
         // points of 16 brackets the return.
         j_start = -1;

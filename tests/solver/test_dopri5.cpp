@@ -1,7 +1,6 @@
 // The integrator's internals that event location and step control rest on (solver/src/dopri5.hpp,
 // header-only): the dense output as a quartic, the Newton crossing of an angle guard, the
-// monotone-quotient test that spares a scan for it, the controller's x^(-1/5), and a step's
-// order on an ODE with a known solution.
+// controller's x^(-1/5), and a step's order on an ODE with a known solution.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -155,34 +154,6 @@ TEST(Dopri5Step, NeverAcceptsANonFiniteStage) {
   EXPECT_EQ(t, 0.0);
   EXPECT_EQ(stats.accepted, 0);
   EXPECT_EQ(y[0], 1.0);
-}
-
-
-TEST(QuotientFalls, AgreesWithTheSampledDerivative) {
-  // p(s) / s = c1 + c2 s + c3 s^2 + c4 s^3: quotient_falls says whether that cubic is
-  // non-increasing on [0, 1]. Against its derivative sampled at 2001 points: a "falls" must have
-  // no sample above round-off (1e-12), and a derivative below -1e-9 at every sample must be
-  // called falling (the margins leave out cubics that touch zero slope, where either is right).
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> coef(-1.0, 1.0);
-  int falls = 0, rises = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    const std::array<double, 5> c{0.0, coef(rng), coef(rng), coef(rng), coef(rng)};
-    double peak = -1e300;
-    for (int k = 0; k <= 2000; ++k) {
-      const double s = k / 2000.0;
-      peak = std::max(peak, c[2] + 2 * c[3] * s + 3 * c[4] * s * s);
-    }
-    if (quotient_falls(c)) {
-      ++falls;
-      EXPECT_LE(peak, 1e-12) << "trial " << trial;
-    } else {
-      ++rises;
-      EXPECT_GT(peak, -1e-9) << "trial " << trial;
-    }
-  }
-  EXPECT_GT(falls, 100);  // both answers are exercised
-  EXPECT_GT(rises, 100);
 }
 
 }  // namespace
