@@ -8,6 +8,7 @@ namespace plinth::detail {
 Model make_model(const RigidBody& body, const Surface& surface, const SimulationOptions& options) {
   Model model;
   model.m = body.mass_kg;
+  model.inverse_mass = 1.0 / model.m;
   model.inertia_cg = body.inertia_cg_kgm2;
   model.h = body.cg_height_m;
   model.g = options.gravity_mps2;

@@ -49,6 +49,7 @@ inline int index(Corner c) { return c == Corner::Right ? 1 : 0; }
 // Everything constant during a run, computed once from the validated inputs.
 struct Model {
   double m = 0.0, inertia_cg = 0.0, h = 0.0, g = kStandardGravity;
+  double inverse_mass = 0.0;  // 1 / m, for the accelerations of every step end
   double mu_s = 0.0, mu_k = 0.0;
   std::array<double, 2> b{};            // [L, R] half widths
   std::array<double, 2> radius{};       // R_c

@@ -306,7 +306,7 @@ class Simulation {
     p.kin.theta = y[0];
     p.kin.theta_dot = y[1];
     p.kin.theta_ddot = d.theta_ddot;
-    p.kin.G_acc = (1.0 / model_.m) * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
+    p.kin.G_acc = model_.inverse_mass * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
   }
   double guard_floor(Guard g) const;
   // Integrator state carried from one sample interval to the next within a mode.
@@ -393,7 +393,7 @@ Kinematics Simulation::kinematics(const Forcing& f, bool forces) const {
         slide_rock_dynamics(model_, pivot_, sigma_, a, thetad_, f, d);
       }
       k.theta_ddot = d.theta_ddot;
-      k.G_acc = (1.0 / model_.m) * d.contact_force - load;
+      k.G_acc = model_.inverse_mass * d.contact_force - load;
       k.normal_force = d.contact_force.y;
       k.friction_force = d.contact_force.x;
       break;
@@ -1022,7 +1022,7 @@ void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) 
       g[static_cast<int>(Guard::PivotStick)] = sigma_ * y[3];
       g[static_cast<int>(Guard::Lift)] = d.contact_force.y;
       p.kin.theta_ddot = d.theta_ddot;
-      p.kin.G_acc = (1.0 / model_.m) * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
+      p.kin.G_acc = model_.inverse_mass * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
       break;
     }
     case Mode::Flight: {
