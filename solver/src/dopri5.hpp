@@ -171,8 +171,8 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
     // The stages are a chain: each state waits for the previous stage's derivative. With h
     // folded into the coefficients and the newest derivative added last, a state is a multiply
     // and an add away from it (h (a1 k1 + ...) put four operations there); the older terms are
-    // summed while the previous stage still computes. 2.6 % faster on rock_robust, measured as
-    // pairs run concurrently on the two cores.
+    // summed while the previous stage still computes (with rock's regrouped right-hand side,
+    // 2.6 % faster on rock_robust in pairs run concurrently on the two cores).
     const double h21 = h * T::a21, h31 = h * T::a31, h32 = h * T::a32, h41 = h * T::a41, h42 = h * T::a42,
                  h43 = h * T::a43, h51 = h * T::a51, h52 = h * T::a52, h53 = h * T::a53, h54 = h * T::a54,
                  h61 = h * T::a61, h62 = h * T::a62, h63 = h * T::a63, h64 = h * T::a64, h65 = h * T::a65,

@@ -278,7 +278,7 @@ class Simulation {
     // The work integrand with the model's own kinematics (K2: t_c at theta = 0).
     const Vec2 Gv = -y[1] * rotate_derivative(Angle{}, r);
     dy[0] = y[1];
-    dy[1] = rock_theta_ddot(model_, pivot_, Angle{y[0], y[2], y[3]}, Vec2{}, f);
+    dy[1] = rock_theta_ddot(model_, pivot_, Angle{y[0], y[2], y[3]}, Vec2{}, f);  // K2 reads no t_c
     dy[2] = -y[3] * y[1];
     dy[3] = y[2] * y[1];
     dy[4] = -model_.m * (f.a_h * Gv.x + f.a_v * Gv.y);
