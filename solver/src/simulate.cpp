@@ -235,7 +235,17 @@ class Simulation {
   // Of the current mode and state; without forces, a pivot mode's theta'', accelerations and
   // contact forces are left zero (an impact needs only positions and velocities).
   Kinematics kinematics(const Forcing& f, bool forces = true) const;
-  void observe(const Kinematics& k, const Forcing& f);
+  // The summary's maxima at one instant (inline: it runs at every step end).
+  void observe(const Kinematics& k, const Forcing& f) {
+    const double abs_theta = std::abs(k.theta);
+    res_.max_abs_theta = std::max(res_.max_abs_theta, abs_theta);
+    const Corner c = k.theta >= 0 ? Corner::Right : Corner::Left;
+    res_.max_theta_over_alpha = std::max(res_.max_theta_over_alpha, abs_theta / model_.alpha[index(c)]);
+    if (mode_ != Mode::Rock) observe_slide(slide_x());  // a sticking pivot does not slide
+    res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, std::abs(k.G_acc.x + f.a_h));
+    if (!opt_.points.empty()) observe_points(k, f);
+  }
+  void observe_points(const Kinematics& k, const Forcing& f);  // peak accelerations of options.points
   void setup_history();
   void emit_outputs_until(double t_end, bool inclusive, const auto& state_at);
   void write_row(double t, const Kinematics& k, const Forcing& f);
@@ -245,7 +255,9 @@ class Simulation {
   // --- modes ---------------------------------------------------------------------------
   void start();
   void choose_flat(const Forcing& f, double slip_velocity, Flags flags);
-  void choose_pivot(Corner c, double theta, double theta_dot, double slip_velocity, const Forcing& f);
+  // `sticking`, when given, is rock_dynamics(c, theta, theta_dot, f), already computed.
+  void choose_pivot(Corner c, double theta, double theta_dot, double slip_velocity, const Forcing& f,
+                    const PivotDynamics* sticking = nullptr);
   void advance_rest(const Segment& s);
   void skip_resting_samples();
   void advance_slide(const Segment& s);
@@ -409,14 +421,7 @@ Kinematics Simulation::kinematics(const Forcing& f, bool forces) const {
   return k;
 }
 
-void Simulation::observe(const Kinematics& k, const Forcing& f) {
-  const double abs_theta = std::abs(k.theta);
-  res_.max_abs_theta = std::max(res_.max_abs_theta, abs_theta);
-  const Corner c = k.theta >= 0 ? Corner::Right : Corner::Left;
-  res_.max_theta_over_alpha = std::max(res_.max_theta_over_alpha, abs_theta / model_.alpha[index(c)]);
-  if (mode_ != Mode::Rock) observe_slide(slide_x());  // a sticking pivot does not slide
-  res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, std::abs(k.G_acc.x + f.a_h));
-  if (opt_.points.empty()) return;
+void Simulation::observe_points(const Kinematics& k, const Forcing& f) {
   const Angle a = Angle::of(k.theta);
   for (std::size_t i = 0; i < opt_.points.size(); ++i) {
     // Body point relative to the CG; absolute acceleration = G'' + theta'' dRot r - theta'^2 Rot r + a_base
@@ -608,7 +613,7 @@ void Simulation::choose_flat(const Forcing& f, double slip_velocity, Flags flags
 
 // Contact at corner c only, with theta on c's side (or zero and turning towards it).
 void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double slip_velocity,
-                              const Forcing& f) {
+                              const Forcing& f, const PivotDynamics* sticking) {
   theta_ = theta;
   thetad_ = theta_dot;
   xd_ = slip_velocity;
@@ -640,7 +645,7 @@ void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double s
                                                                                        : EventKind::PivotSlip);
     return;
   }
-  const PivotDynamics d = rock_dynamics(model_, c, theta, theta_dot, f);
+  const PivotDynamics d = sticking ? *sticking : rock_dynamics(model_, c, theta, theta_dot, f);
   if (d.contact_force.y < 0.0) return to_flight();
   const EventKind kind = before == Mode::Rest || before == Mode::Slide ? EventKind::Uplift : EventKind::PivotStick;
   if (std::abs(d.contact_force.x) <= model_.mu_s * d.contact_force.y) {
@@ -1381,7 +1386,8 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   // Impacts alternate between the corners, so the lobes shrink by the geometric mean of the two
   // ratios per impact (they differ on an off-centre body, where a given e is capped).
   const double e_mean = model_.e_mean;
-  const double restoring = -side(c) * rock_dynamics(model_, c, 0.0, omega, f).theta_ddot;
+  const PivotDynamics about_c = rock_dynamics(model_, c, 0.0, omega, f);
+  const double restoring = -side(c) * about_c.theta_ddot;
   if (omega != 0.0 && restoring > 0.0 && e_mean < 1.0) {
     const double tail = 2.0 * std::abs(omega) / restoring / (1.0 - e_mean);
     const double resolvable = 20.0 * opt_.event_tol_s / ((1.0 - e_mean) * (1.0 - e_mean));
@@ -1406,7 +1412,7 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   if (omega == 0.0) {
     choose_flat(f, slip_velocity, {});
   } else {
-    choose_pivot(c, 0.0, omega, slip_velocity, f);
+    choose_pivot(c, 0.0, omega, slip_velocity, f, &about_c);
   }
   quiet_ = false;
   record_event(EventKind::Impact, before_mode, old_pivot);
