@@ -1072,8 +1072,8 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   const int nc = controlled_size();
   auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
   RockRhs rock(model_, pivot_, s);  // reset with s
-  auto rock_rhs = [&](double t, const StateVec& yy, StateVec& d) {
-    return model_.linearized ? linear_rock_derivatives(s, t, yy, d) : rock(t, yy, d);
+  auto linear_rock_rhs = [&](double t, const StateVec& yy, StateVec& d) {
+    return linear_rock_derivatives(s, t, yy, d);
   };
   // Across a sample the forcing is continuous, so the last step's state, derivative and
   // guards carry over; at the record's end the forcing may jump.
@@ -1153,10 +1153,13 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
     } else {
       double h = h_next_;
+      // One instantiation per right-hand side: no model test inside the stages.
+      const double h_max = s.t1 - t_;
       const bool ok =
-          mode_ == Mode::Rock
-              ? dopri5_step<kRockStates, kRockControlled>(rock_rhs, opt_.rtol, opt_.atol, t_, y, dy, h, s.t1 - t_, step, stats)
-              : dopri5_step<kStates, kControlled>(rhs, opt_.rtol, opt_.atol, t_, y, dy, h, s.t1 - t_, step, stats);
+          mode_ != Mode::Rock ? dopri5_step<kStates, kControlled>(rhs, opt_.rtol, opt_.atol, t_, y, dy, h, h_max, step, stats)
+          : model_.linearized
+              ? dopri5_step<kRockStates, kRockControlled>(linear_rock_rhs, opt_.rtol, opt_.atol, t_, y, dy, h, h_max, step, stats)
+              : dopri5_step<kRockStates, kRockControlled>(rock, opt_.rtol, opt_.atol, t_, y, dy, h, h_max, step, stats);
       if (!ok) {
         unpack(y);  // a failed step leaves t_ and y unchanged
         return fail("step size underflow in mode " + std::string(to_string(mode_)));
