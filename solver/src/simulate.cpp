@@ -321,9 +321,10 @@ class Simulation {
     p.kin.G_acc = model_.inverse_mass * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
   }
   double guard_floor(Guard g) const;
-  // Integrator state carried from one sample interval to the next within a mode.
+  // The integrator's working storage: integrate() runs a mode from its start to an event or the
+  // record's end (across samples the state, derivative and guards carry over in it), and kept
+  // here it is not re-initialised at every call.
   struct Carry {
-    bool valid = false;
     StateVec y{}, dy{};
     Probe p0;
     DenseStep step;  // scratch, kept here to avoid re-initialising it every sample
@@ -548,7 +549,6 @@ void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
       done_ = true;
     }
   }
-  carry_.valid = false;
   pivot_held_ = false;
   if (!quiet_) record_event(kind, before, pivot_before);
 }
@@ -1075,20 +1075,14 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   auto linear_rock_rhs = [&](double t, const StateVec& yy, StateVec& d) {
     return linear_rock_derivatives(s, t, yy, d);
   };
-  // Across a sample the forcing is continuous, so the last step's state, derivative and
-  // guards carry over; at the record's end the forcing may jump.
   StateVec& y = carry_.y;
   StateVec& dy = carry_.dy;
   // The guards at the step start and end; swapped, not copied, when a step is taken.
   Probe* p0 = &carry_.p0;
-  const bool reuse = carry_.valid && t_ != t_record_end_;
-  carry_.valid = false;
-  if (!reuse) {
-    pack(y);
-    if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
-    ++stats.rhs;
-    probe(s, t_, y, *p0);
-  }
+  pack(y);
+  if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
+  ++stats.rhs;
+  probe(s, t_, y, *p0);
 
   // Initial step (Hairer's estimate) when entering a mode; otherwise the controller's proposal.
   if (!(h_next_ > 0.0)) {
@@ -1347,8 +1341,6 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       default: return;
     }
   }
-  if (p0 != &carry_.p0) carry_.p0 = *p0;
-  carry_.valid = !done_;
 }
 
 // Impact of the rotating body on its other corner at theta = 0 (seed eq. 2.1-2.3): the angular
