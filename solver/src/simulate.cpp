@@ -1079,13 +1079,19 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   StateVec& dy = carry_.dy;
   // The guards at the step start and end; swapped, not copied, when a step is taken.
   Probe* p0 = &carry_.p0;
-  pack(y);
-  if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
-  ++stats.rhs;
-  probe(s, t_, y, *p0);
-
-  // Initial step (Hairer's estimate) when entering a mode; otherwise the controller's proposal.
-  if (!(h_next_ > 0.0)) {
+  // The mode's start at t_: state, derivative, guards and (Hairer's estimate) the first step.
+  // Also run in place after an impact that keeps the body rocking, the common event.
+  auto enter_mode = [&] {
+    pack(y);
+    const bool rock_rhs = mode_ == Mode::Rock && !model_.linearized;
+    if (!(rock_rhs ? rock(t_, y, dy) : rhs(t_, y, dy))) return fail("the equations of motion have no finite solution");
+    ++stats.rhs;
+    if (mode_ == Mode::Rock) {
+      rock_probe(s, t_, y, *p0);
+    } else {
+      probe(s, t_, y, *p0);
+    }
+    if (h_next_ > 0.0) return;  // the controller's proposal
     // Over the motion variables only (cos and sin are O(1) and would hide a small theta').
     const int n_motion = mode_ == Mode::Rock ? 2 : (mode_ == Mode::SlideRock ? 4 : 6);
     double d0 = 0.0, d1 = 0.0;
@@ -1102,7 +1108,9 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     // the lobe spans most of its 16 points); error control shortens it where needed.
     if (mode_ != Mode::Flight && y[0] == 0.0 && dy[1] * y[1] < 0.0)
       h_next_ = std::max(h_next_, kFirstLobeSteps * std::abs(y[1] / dy[1]));
-  }
+  };
+  enter_mode();
+  if (done_) return;
 
   // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
   // the body is moving into the mode, and a return is found by scanning inside the step.
@@ -1114,7 +1122,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   const bool closed_form = mode_ == Mode::Rock && model_.linearized && !motion_.has_vertical();
   LinearRocking exact;
   // K2's kinematics are those at theta = 0, and so is its work input (also in linear_rock_derivatives).
-  const double t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
+  double t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
   // cos, sin and the work (y[2..4]) are not needed by K2's event functions: they are set at
   // step ends and stops only.
   auto interpolate = [&](double t, StateVec& yy) {
@@ -1303,8 +1311,19 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     switch (ev) {
       case Guard::Impact: {
         theta_ = 0.0;
+        const Mode before = mode_;
         rocking_impact(thetad_, mode_ == Mode::SlideRock ? xd_ : 0.0, f);
-        return;
+        // Rock to rock at the same instant (not a Zeno end): the same state layout, so the
+        // loop goes on with the new pivot rather than returning to run() and back.
+        if (done_ || before != Mode::Rock || mode_ != Mode::Rock || t_ != t_stop) return;
+        if (!(t_ < s.t1)) {
+          if (s.t1 >= t_record_end_) return;
+          s = segment();
+        }
+        rock = RockRhs(model_, pivot_, s);
+        t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
+        enter_mode();
+        continue;
       }
       case Guard::Overturn: {
         res_.overturned = true;
