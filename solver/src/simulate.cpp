@@ -1185,9 +1185,12 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     };
     double t_event = kInf;
     int which = -1;
-    // Most steps end with every guard positive: one test of all of them first.
-    double lowest = kInf;
-    for (const double g_end : p1->guard) lowest = std::min(lowest, g_end);
+    // Most steps end with every guard positive, or theta' still turned back (a turn counts only
+    // away -> back, below): one test of all of them first.
+    constexpr int kTurn = static_cast<int>(Guard::Turn);
+    static_assert(kTurn == kGuards - 1);
+    double lowest = p0->guard[kTurn] > 0.0 ? p1->guard[kTurn] : kInf;
+    for (int i = 0; i < kTurn; ++i) lowest = std::min(lowest, p1->guard[static_cast<std::size_t>(i)]);
     for (int i = 0; lowest <= 0.0 && i < kGuards; ++i) {
       const double g_end = p1->guard[static_cast<std::size_t>(i)];
       if (!(g_end <= 0.0)) continue;
@@ -1369,14 +1372,16 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   const Corner old_pivot = pivot_;
   const Corner c = other(old_pivot);
   const double e = model_.e_from[index(old_pivot)];
-  const Kinematics before = kinematics(f, false);
-  const double E_before = mechanical_energy(model_, before.G_disp, before.G_vel, before.theta_dot);
+  // theta = 0 before and after: the CG is at the same height, so the impact takes kinetic energy
+  // only; about a sticking pivot that is I_O theta'^2 / 2.
+  double E_before = 0.5 * model_.inertia_corner[index(old_pivot)] * theta_dot_before * theta_dot_before;
   ++res_.impacts;
   double omega = e * theta_dot_before;
   if (slip_velocity != 0.0) {
     // The pivot was slipping: the impact at the new corner is the plastic, friction-limited
     // one of a landing (the e rule, derived for a sticking pivot, could add energy here).
-    Vec2 Gv = before.G_vel;
+    Vec2 Gv = kinematics(f, false).G_vel;
+    E_before = mechanical_energy(model_, {}, Gv, theta_dot_before);
     double w = theta_dot_before;
     corner_impact(c, 0.0, Gv, w);
     omega = w;
@@ -1389,8 +1394,9 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   pivot_ = c;
   // CG velocity after the impact about the new pivot.
   auto energy_after = [&](double w) {
+    if (slip_velocity == 0.0) return 0.5 * model_.inertia_corner[index(c)] * w * w;
     const Vec2 Gv = Vec2{slip_velocity, 0.0} - w * rotate_derivative(0.0, model_.corner_vector(c));
-    return mechanical_energy(model_, before.G_disp, Gv, w);
+    return mechanical_energy(model_, {}, Gv, w);
   };
   // Zeno: the half-cycle of the next rocking lobe is T0 = 2 |omega / theta''(0)| while gravity
   // pulls back; the lobes shrink by e each impact, so the rest of the sequence lasts T0 / (1 - e).
