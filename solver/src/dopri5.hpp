@@ -4,7 +4,7 @@
 // Boost.Odeint because every step must end exactly on the next ground-motion sample (the
 // forcing has a kink there) and the events are located on the same interpolant; with a
 // fixed-size state it allocates nothing. Error control: the scaled max norm of the 5(4)
-// difference over the first `controlled` components (the rest are quadratures).
+// difference over the first `checked` components (see dopri5_step).
 
 #include <algorithm>
 #include <array>
@@ -149,15 +149,17 @@ struct StepperStats {
 };
 
 // One adaptive step attempt loop from (t, y, dydt) with proposed size h (<= h_max), for a
-// state of n components of which the first `controlled` are error-controlled (compile-time
-// sizes, so that the stage loops unroll). The rest are quadratures: the right-hand side must
-// not read them, so the inner stages leave them out.
+// state of n components of which the first `controlled` are the motion's (compile-time sizes,
+// so that the stage loops unroll). The rest are quadratures: the right-hand side must not read
+// them, so the inner stages leave them out. The error norm is over the first `checked` of the
+// motion's components: those after them must be functions of these that the ODE carries (rock's
+// cos and sin theta, whose local error is theta's).
 // On return: `out` holds the dense step, y/dydt the new state (FSAL), h the proposed next size.
 // Returns false when the step size underflows or the RHS fails.
-template <int n, int controlled, class Rhs>
+template <int n, int controlled, int checked = controlled, class Rhs>
 bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, StateVec& dydt, double& h,
                  double h_max, DenseStep& out, StepperStats& stats) {
-  static_assert(0 < controlled && controlled <= n && n <= kMaxState);
+  static_assert(0 < checked && checked <= controlled && controlled <= n && n <= kMaxState);
   using T = Dopri5;
   // The stages the dense output needs are kept in it.
   StateVec k2, ys;
@@ -193,7 +195,7 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
     stats.rhs += 6;
 
     double err = 0.0;
-    for (int i = 0; i < controlled; ++i) {
+    for (int i = 0; i < checked; ++i) {
       const double e =
           h * (T::e1 * k1[i] + T::e3 * k3[i] + T::e4 * k4[i] + T::e5 * k5[i] + T::e6 * k6[i] + T::e7 * k7[i]);
       const double scale = atol + rtol * std::max(std::abs(y[i]), std::abs(y1[i]));
