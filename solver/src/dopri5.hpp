@@ -211,11 +211,11 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
       for (int i = 0; i < n; ++i) {
         out.y0[i] = y[i];
         out.k1[i] = k1[i];
+        y[i] = y1[i];  // the n components only
+        dydt[i] = k7[i];
       }
       out.pending = true;
       t += h;
-      y = y1;
-      dydt = k7;
       ++stats.accepted;
       h *= factor;
       return true;
