@@ -265,8 +265,8 @@ class Simulation {
   void skip_resting_samples();
   void advance_slide(const Segment& s);
   void advance_integrated(const Segment& s);
-  // Integrates from t_ over `s` and the sample intervals after it until an event, the end of the
-  // record or done_.
+  // Integrates from t_ over `s` and the sample intervals after it until an event that changes the
+  // mode (a rocking impact that keeps it rocking is handled inside), the end of the record or done_.
   void integrate(Segment s, StepperStats& stats);
   void rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f);
   void landing(Corner c, const Forcing& f);
@@ -324,8 +324,8 @@ class Simulation {
     p.kin.G_acc = model_.inverse_mass * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
   }
   double guard_floor(Guard g) const;
-  // The integrator's working storage: integrate() runs a mode from its start to an event or the
-  // record's end (across samples the state, derivative and guards carry over in it), and kept
+  // The integrator's working storage: integrate() runs a mode from its start to a mode change or
+  // the record's end (across samples the state, derivative and guards carry over in it), and kept
   // here it is not re-initialised at every call.
   struct Carry {
     StateVec y{}, dy{};
