@@ -1,10 +1,12 @@
 // The integrator's internals that event location and step control rest on (solver/src/dopri5.hpp,
 // header-only): the dense output as a quartic, the Newton crossing of an angle guard, the
-// controller's x^(-1/5), and a step's order on an ODE with a known solution.
+// controller's x^(-1/5), a step's order on an ODE with a known solution, and which components its
+// error norm covers.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 #include "dopri5.hpp"
 
@@ -154,6 +156,27 @@ TEST(Dopri5Step, NeverAcceptsANonFiniteStage) {
   EXPECT_EQ(t, 0.0);
   EXPECT_EQ(stats.accepted, 0);
   EXPECT_EQ(y[0], 1.0);
+}
+
+TEST(Dopri5Step, ErrorNormCoversTheCheckedComponentsOnly) {
+  // y0' = 1 is integrated exactly; y1' = 7 t^6 is not (DP5's quadrature is exact to degree 4 in
+  // its error estimate), so with rtol 1e-10 a step of 1 is far too long for y1. Left out of the
+  // norm (checked = 1, as rock leaves out cos and sin), y1 cannot shorten the step; in it, it must.
+  auto rhs = [](double t, const StateVec&, StateVec& d) {
+    d[0] = 1.0;
+    d[1] = 7.0 * std::pow(t, 6);
+    return true;
+  };
+  auto rejections = [&](auto checked) {
+    StateVec y{}, dy{1.0, 0.0};
+    double t = 0.0, h = 1.0;
+    DenseStep out;
+    StepperStats stats;
+    EXPECT_TRUE((dopri5_step<2, 2, decltype(checked)::value>(rhs, 1e-10, 1e-12, t, y, dy, h, 1.0, out, stats)));
+    return stats.rejected;
+  };
+  EXPECT_EQ(rejections(std::integral_constant<int, 1>{}), 0);
+  EXPECT_GT(rejections(std::integral_constant<int, 2>{}), 0);
 }
 
 }  // namespace
