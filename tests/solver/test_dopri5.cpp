@@ -159,9 +159,10 @@ TEST(Dopri5Step, NeverAcceptsANonFiniteStage) {
 }
 
 TEST(Dopri5Step, ErrorNormCoversTheCheckedComponentsOnly) {
-  // y0' = 1 is integrated exactly; y1' = 7 t^6 is not (DP5's quadrature is exact to degree 4 in
-  // its error estimate), so with rtol 1e-10 a step of 1 is far too long for y1. Left out of the
-  // norm (checked = 1, as rock leaves out cos and sin), y1 cannot shorten the step; in it, it must.
+  // y0' = 1 is integrated exactly; y1' = 7 t^6 is not (the 5(4) error estimate vanishes only
+  // for a polynomial y' of degree <= 3), so with rtol 1e-10 a step of 1 is far too long for y1.
+  // Left out of the norm (checked = 1, as rock leaves out cos and sin), y1 cannot shorten the
+  // step; in it, it must.
   auto rhs = [](double t, const StateVec&, StateVec& d) {
     d[0] = 1.0;
     d[1] = 7.0 * std::pow(t, 6);
