@@ -308,7 +308,8 @@ class Simulation {
     g[static_cast<int>(Guard::Overturn)] = opt_.overturn_angle_rad - sd * y[0];
     g[static_cast<int>(Guard::Turn)] = sd * y[1];  // moving away from theta = 0
   }
-  // The rock case of probe(), inline: it runs at every step end of the rocking integration.
+  // The rock case of probe(), inline where it runs at every step end or mode start. (probe()
+  // itself inline for rock cost 3.6 % more instructions: it inlines at every probe site.)
   void rock_probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
     auto& g = p.guard;
     const Forcing f = s.at(t);
@@ -1074,7 +1075,9 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   const int n = state_size();
   const int nc = controlled_size();
   auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
-  RockRhs rock(model_, pivot_, s);  // reset with s
+  RockRhs rock(model_, pivot_, s);  // reset with s and the pivot
+  // K2's kinematics are those at theta = 0, and so is its work input (also in linear_rock_derivatives).
+  double t_x = 0.0;  // set with the pivot
   auto linear_rock_rhs = [&](double t, const StateVec& yy, StateVec& d) {
     return linear_rock_derivatives(s, t, yy, d);
   };
@@ -1082,9 +1085,12 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   StateVec& dy = carry_.dy;
   // The guards at the step start and end; swapped, not copied, when a step is taken.
   Probe* p0 = &carry_.p0;
-  // The mode's start at t_: state, derivative, guards and (Hairer's estimate) the first step.
-  // Also run in place after an impact that keeps the body rocking, the common event.
+  // The mode's start at t_: the pivot's RHS, state, derivative, guards and (Hairer's estimate)
+  // the first step. Also run in place after an impact that keeps the body rocking, the common
+  // event.
   auto enter_mode = [&] {
+    rock = RockRhs(model_, pivot_, s);
+    t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
     pack(y);
     const bool rock_rhs = mode_ == Mode::Rock && !model_.linearized;
     if (!(rock_rhs ? rock(t_, y, dy) : rhs(t_, y, dy))) return fail("the equations of motion have no finite solution");
@@ -1124,8 +1130,6 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   // sample interval, at most 0.2 / p long so that no guard can cross and recross inside it.
   const bool closed_form = mode_ == Mode::Rock && model_.linearized && !motion_.has_vertical();
   LinearRocking exact;
-  // K2's kinematics are those at theta = 0, and so is its work input (also in linear_rock_derivatives).
-  double t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
   // cos, sin and the work (y[2..4]) are not needed by K2's event functions: they are set at
   // step ends and stops only.
   auto interpolate = [&](double t, StateVec& yy) {
@@ -1326,8 +1330,6 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
           if (s.t1 >= t_record_end_) return;
           s = segment();
         }
-        rock = RockRhs(model_, pivot_, s);
-        t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
         enter_mode();
         continue;
       }
