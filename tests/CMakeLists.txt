@@ -27,6 +27,8 @@ if(solver_tests)
   plinth_test(test_solver plinth::solver ${solver_tests})
   # test_dopri5.cpp tests the header-only integrator internals directly.
   target_include_directories(test_solver PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
+  # The golden-trajectory data (tests/solver/golden/) is JSON.
+  target_link_libraries(test_solver PRIVATE nlohmann_json::nlohmann_json)
 endif()
 if(optimizer_tests)
   plinth_test(test_optimizer plinth::optimizer ${optimizer_tests})
