@@ -1,6 +1,7 @@
 add_library(plinth_solver
   src/simulate.cpp
   src/dynamics.cpp
+  src/impact_maps.cpp
 )
 add_library(plinth::solver ALIAS plinth_solver)
 target_include_directories(plinth_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -27,4 +27,24 @@ inline double one_sine_no_impact_threshold(double alpha, double p, double w, dou
   return hi;
 }
 
+// Time for theta to go from 0 to theta_max (or back) in nonlinear free rocking of a block,
+// theta'' = -p^2 sin(alpha - theta): the integral of dtheta / sqrt(2 p^2 (cos(alpha - theta) -
+// cos(alpha - theta_max))), with theta = theta_max (1 - u^2) to remove the end singularity.
+// The integrand is then smooth in u, so the midpoint rule's error is a series in 1/n^2 and one
+// Richardson step (n = 4000, 8000) leaves ~1e-14 relative.
+inline double quarter_time(double alpha, double p, double theta_max) {
+  auto midpoint = [&](int n) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double u = (i + 0.5) / n;
+      const double th = theta_max * (1 - u * u);
+      // cos(alpha - theta_max) - cos(alpha - th) as a product, free of cancellation near u = 0.
+      const double gap = 2 * std::sin(alpha - 0.5 * (theta_max + th)) * std::sin(0.5 * theta_max * u * u);
+      sum += 2 * theta_max * u / std::sqrt(2 * p * p * gap);
+    }
+    return sum / n;
+  };
+  return (4.0 * midpoint(8000) - midpoint(4000)) / 3.0;
+}
+
 }  // namespace plinth::testing

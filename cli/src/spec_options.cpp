@@ -98,8 +98,8 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
                        "histories", "history_dt"});
   SimulationOptions o;
   o.rtol = positive_or(j, "rtol", path, o.rtol);
-  o.atol = positive_or(j, "atol", path, o.atol);
-  o.event_tol_s = positive_or(j, "event_tol", path, o.event_tol_s);
+  if (j.contains("atol")) o.atol = positive_or(j, "atol", path, 0.0);
+  if (j.contains("event_tol")) o.event_tol_s = positive_or(j, "event_tol", path, 0.0);
   o.max_events = positive_int_or(j, "max_events", path, o.max_events);
   if (j.contains("rocking")) {
     const std::string r = get_string(j, "rocking", path);

@@ -987,8 +987,8 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
                    " simulations ended in a numerical failure and were counted as breaking the limit.";
   }
   out.tolerances.rtol = options.simulation.rtol;
-  out.tolerances.atol = options.simulation.atol;
-  out.tolerances.event_tol_s = options.simulation.event_tol_s;
+  out.tolerances.atol = effective_atol(options.simulation);
+  out.tolerances.event_tol_s = effective_event_tol(options.simulation);
   out.tolerances.zeno_tail_s = options.simulation.zeno_tail_s;
   out.tolerances.rocking = options.simulation.rocking;
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -31,6 +31,7 @@ Model make_model(const RigidBody& body, const Surface& surface, const Simulation
     const int i = index(c), j = index(other(c));
     model.e_from[i] = std::min(restitution(surface, body, c),
                                std::sqrt(model.inertia_corner[i] / model.inertia_corner[j]));
+    model.e_housner[i] = housner_restitution(body, c);
   }
   model.e_mean = std::sqrt(model.e_from[0] * model.e_from[1]);
   return model;

@@ -58,6 +58,7 @@ struct Model {
   std::array<double, 2> m_over_inertia_corner{};  // m / I_O,c
   std::array<double, 2> e_from{};       // restitution of an impact ending rotation about c
   double e_mean = 0.0;                  // sqrt(e_from[0] e_from[1]): a rocking cycle's mean ratio
+  std::array<double, 2> e_housner{};    // Housner's ratio from c (unclamped): the corner impulse's
   std::array<Vec2, 2> corner{};         // r_c in body coordinates, from the CG: (-b_L, -h), (b_R, -h)
   bool linearized = false;
 

@@ -4,6 +4,7 @@
 // docs/physics.md holds the equations, the transition table and the event functions.
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 
 #include "dopri5.hpp"
 #include "dynamics.hpp"
+#include "impact_maps.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -68,8 +70,9 @@ void validate(const SimulationOptions& o) {
   };
   require(std::isfinite(o.rtol) && o.rtol > 0 && o.rtol < 1,
           [&] { return "rtol must be in (0, 1), got " + std::to_string(o.rtol); });
-  require(std::isfinite(o.atol) && o.atol > 0, [&] { return "atol must be positive, got " + std::to_string(o.atol); });
-  require(std::isfinite(o.event_tol_s) && o.event_tol_s > 0, "event_tol must be positive");
+  require(!o.atol || (std::isfinite(*o.atol) && *o.atol > 0),
+          [&] { return "atol must be positive, got " + std::to_string(*o.atol); });
+  require(!o.event_tol_s || (std::isfinite(*o.event_tol_s) && *o.event_tol_s > 0), "event_tol must be positive");
   require(o.max_events > 0, "max_events must be positive");
   require(std::isfinite(o.gravity_mps2) && o.gravity_mps2 > 0, "gravity must be positive");
   require(std::isfinite(o.overturn_angle_rad) && o.overturn_angle_rad > 0 &&
@@ -90,6 +93,9 @@ void validate(const SimulationOptions& o) {
   for (const BodyPoint& p : o.points)
     require(std::isfinite(p.x_m) && std::isfinite(p.y_m), [&] { return "point '" + p.name + "' must be finite"; });
 }
+
+double effective_atol(const SimulationOptions& o) { return o.atol.value_or(1e-2 * o.rtol); }
+double effective_event_tol(const SimulationOptions& o) { return o.event_tol_s.value_or(1e-2 * o.rtol); }
 
 namespace {
 
@@ -152,6 +158,9 @@ struct Quadrature {
 constexpr int kRockStates = 5, kRockControlled = 4, kRockChecked = 2;
 constexpr int kStates = 9, kControlled = 6;
 static_assert(kStates <= kMaxState);
+// Illinois iterations of one event location: it converges superlinearly, so this is a hang
+// guard (a bracket of a whole step shrinks to 1e-300 of it in far fewer).
+constexpr int kMaxLocatorIterations = 200;
 // The first step after an impact, in units of |theta' / theta''|: 1.25 lobes of 2 |theta'/theta''|.
 constexpr double kFirstLobeSteps = 2.5;
 
@@ -175,7 +184,7 @@ class Simulation {
     t_final_ = t_record_end_ + options.after_motion_s;
     history_dt_ = options.history_dt_s > 0 ? options.history_dt_s : motion.time_s[1] - motion.time_s[0];
     next_output_ = t_;
-    res_.tolerances = {options.rtol, options.atol, options.event_tol_s, options.zeno_tail_s,
+    res_.tolerances = {options.rtol, atol_, event_tol_, options.zeno_tail_s,
                        options.rocking, 0, 0, 0};
     res_.peak_point_acceleration_mps2.assign(options.points.size(), 0.0);
     if (!options.histories.empty()) setup_history();
@@ -188,6 +197,7 @@ class Simulation {
   Model model_;
   const GroundMotion& motion_;
   const SimulationOptions& opt_;
+  const double atol_ = effective_atol(opt_), event_tol_ = effective_event_tol(opt_);
   SimulationResult res_;
 
   double t_ = 0.0, t_record_end_ = 0.0, t_final_ = 0.0;
@@ -206,6 +216,8 @@ class Simulation {
   bool left_rest_ = false;
   bool quiet_ = false;  // set_mode records no event (the caller records one)
   bool pivot_held_ = false;  // Painleve: the pivot-slip guard is suspended while negative
+  // The overturn guard's angle: +inf once it has overturned and the run goes on (reported once).
+  double overturn_guard_angle_ = opt_.overturn_angle_rad;
 
   double history_dt_ = 0.0, next_output_ = 0.0;
   std::size_t output_index_ = 0;
@@ -229,6 +241,12 @@ class Simulation {
   // --- bookkeeping ---------------------------------------------------------------------
   void set_mode(Mode m, Corner pivot, int sigma, EventKind kind);
   void record_event(EventKind kind, Mode before, Corner pivot_before);
+  // An impact's energy loss; no impact law adds energy (impact_maps.hpp), so a gain is round-off.
+  void book_impact(double energy_before, double energy_after) {
+    res_.energy.impact_j += energy_before - energy_after;
+    res_.energy.max_impact_gain_j = std::max(res_.energy.max_impact_gain_j, energy_after - energy_before);
+    assert(energy_after <= energy_before + 1e-9 * std::abs(energy_before) + 1e-300);
+  }
   void fail(const std::string& why) {
     res_.termination = Termination::NumericalFailure;
     res_.message = why + " at t = " + std::to_string(t_) + " s";
@@ -273,6 +291,7 @@ class Simulation {
   void lift_off(Corner c);
   void fly_from_flat(double slip_velocity);
   void hold_pivot(Corner c, EventKind kind);
+  void tangential_impact(Corner c, const Forcing& f);
   void corner_impact(Corner c, double theta, Vec2& G_vel, double& theta_dot) const;
   int consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const;
 
@@ -305,7 +324,7 @@ class Simulation {
   void set_angle_guards(const StateVec& y, std::array<double, kGuards>& g) const {
     const int sd = side(pivot_);
     g[static_cast<int>(Guard::Impact)] = sd * y[0];
-    g[static_cast<int>(Guard::Overturn)] = opt_.overturn_angle_rad - sd * y[0];
+    g[static_cast<int>(Guard::Overturn)] = overturn_guard_angle_ - sd * y[0];
     g[static_cast<int>(Guard::Turn)] = sd * y[1];  // moving away from theta = 0
   }
   // The rock case of probe(), inline where it runs at every step end or mode start. (probe()
@@ -516,7 +535,7 @@ void Simulation::emit_outputs_until(double t_end, bool inclusive, const auto& st
 
 void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) {
   ++events_;
-  if (t_ - last_event_time_ <= opt_.event_tol_s) {
+  if (t_ - last_event_time_ <= event_tol_) {
     ++stalled_events_;
   } else {
     stalled_events_ = 0;
@@ -572,7 +591,19 @@ void Simulation::choose_flat(const Forcing& f, double slip_velocity, Flags flags
       if (mode_ != Mode::Slide || sigma != sigma_) set_mode(Mode::Slide, pivot_, sigma, EventKind::Slip);
       return;
     }
-    choose_pivot(ff.normal_left < 0.0 ? Corner::Right : Corner::Left, 0.0, 0.0, slip_velocity, f);
+    // Kinetic friction tips it (mu_k > b/h). Unless the tilt it would reach before the slip
+    // stops is below atol, which no step can resolve: then it slides flat (the end of the
+    // slide / slide-rock / rock / impact cascades that follow a flat landing at speed).
+    const Corner c = ff.normal_left < 0.0 ? Corner::Right : Corner::Left;
+    PivotDynamics d;
+    if (slide_rock_dynamics(model_, c, sigma, 0.0, 0.0, f, d) && sigma * d.pivot_acc_x < 0.0) {
+      const double t_stop = slip_velocity / d.pivot_acc_x;
+      if (0.5 * std::abs(d.theta_ddot) * t_stop * t_stop < atol_) {
+        if (mode_ != Mode::Slide || sigma != sigma_) set_mode(Mode::Slide, pivot_, sigma, EventKind::Slip);
+        return;
+      }
+    }
+    choose_pivot(c, 0.0, 0.0, slip_velocity, f);
     return;
   }
   const FlatForces ff = rest_forces(model_, f);
@@ -585,8 +616,12 @@ void Simulation::choose_flat(const Forcing& f, double slip_velocity, Flags flags
     // slipping, provided the slipping solution still turns the body that way; otherwise the
     // friction cannot hold the moment and the body slides flat (Shenton's slide region).
     const Corner c = flags.uplift_right ? Corner::Right : Corner::Left;
+    // At the double threshold (mu_s = b/h: slip due at the same instant, flags.slip) the pivot
+    // would stick only at equality, and just after it could not: the sticking start is taken
+    // only with the friction strictly inside the cone there.
     const PivotDynamics d = rock_dynamics(model_, c, 0.0, 0.0, f);
-    if (d.contact_force.y >= 0.0 && std::abs(d.contact_force.x) <= model_.mu_s * d.contact_force.y) {
+    const double cone = model_.mu_s * d.contact_force.y * (flags.slip != 0 ? 1.0 - 1e-12 : 1.0);
+    if (d.contact_force.y >= 0.0 && std::abs(d.contact_force.x) <= cone) {
       set_mode(Mode::Rock, c, 0, EventKind::Uplift);
       return;
     }
@@ -642,8 +677,9 @@ void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double s
   if (slip_velocity != 0.0) {
     const int sigma = sign_of(slip_velocity);
     PivotDynamics d;
-    if (!slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, d))
-      return fail("slide-rock contact problem has no solution (Painleve paradox: mu_k too large)");
+    // No slipping solution (Painleve: mu_k too large for this posture): the slip is stopped
+    // impulsively, the limit of a tangential impact, and the pivot starts from rest.
+    if (!slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, d)) return tangential_impact(c, f);
     if (d.contact_force.y < 0.0) return to_flight();
     set_mode(Mode::SlideRock, c, sigma, before == Mode::Rest || before == Mode::Slide ? EventKind::Uplift
                                                                                        : EventKind::PivotSlip);
@@ -663,6 +699,29 @@ void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double s
   slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, ds);
   if (ds.contact_force.y < 0.0) return to_flight();
   set_mode(Mode::SlideRock, c, sigma, before == Mode::Rock ? EventKind::PivotSlip : kind);
+}
+
+// The pivot corner c slips (xd_) where no slipping solution exists: an impulse at c stops it
+// (P = -K^-1 v, v = (x', 0)), dissipating -v.K^-1 v / 2; lift-off if that impulse would pull.
+void Simulation::tangential_impact(Corner c, const Forcing& f) {
+  const Angle a = Angle::of(theta_);
+  const Vec2 t = rotate_derivative(a, model_.corner_vector(c));
+  const Vec2 G_vel = Vec2{xd_, 0.0} - thetad_ * t;
+  const double E_before = mechanical_energy(model_, {}, G_vel, thetad_);
+  const ImpactMatrix K = impact_matrix(model_, t, t);
+  const double det = K.xx * K.yy - K.xy * K.yx;
+  const Vec2 P{-K.yy * xd_ / det, K.yx * xd_ / det};
+  if (!(P.y >= 0.0)) return lift_off(c);
+  const Vec2 G_after = G_vel + model_.inverse_mass * P;
+  const double w = thetad_ + dot(t, P) / model_.inertia_cg;
+  // Flat, with a lobe below atol to come (as at an impact, rocking_impact): it rests.
+  const double restoring = -side(c) * rock_dynamics(model_, c, a, w, f).theta_ddot;
+  if (theta_ == 0.0 && restoring > 0.0 && w * w < 2.0 * restoring * atol_) {
+    book_impact(E_before, 0.0);
+    return choose_flat(f, 0.0, {});
+  }
+  book_impact(E_before, mechanical_energy(model_, {}, G_after, w));
+  choose_pivot(c, theta_, w, 0.0, f);
 }
 
 // Painleve's case: the pivot can neither stick (friction limit exceeded) nor slip consistently
@@ -1021,7 +1080,7 @@ void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) 
   auto& g = p.guard;
   g.fill(kInf);
   const Forcing f = s.at(t);
-  const double limit = opt_.overturn_angle_rad;
+  const double limit = overturn_guard_angle_;
   // p.kin's other fields are never written (a probe is all observe() needs) and stay zero.
   switch (mode_) {
     case Mode::SlideRock: {
@@ -1059,7 +1118,7 @@ double Simulation::guard_floor(Guard g) const {
   switch (g) {
     case Guard::Lift:
     case Guard::PivotSlip: return 1e-9 * model_.m * model_.g;
-    default: return opt_.atol;
+    default: return atol_;
   }
 }
 
@@ -1105,7 +1164,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
     const int n_motion = mode_ == Mode::Rock ? 2 : (mode_ == Mode::SlideRock ? 4 : 6);
     double d0 = 0.0, d1 = 0.0;
     for (int i = 0; i < n_motion; ++i) {
-      const double sc = opt_.atol + opt_.rtol * std::abs(y[i]);
+      const double sc = atol_ + opt_.rtol * std::abs(y[i]);
       d0 = std::max(d0, std::abs(y[i]) / sc);
       d1 = std::max(d1, std::abs(dy[i]) / sc);
     }
@@ -1165,10 +1224,10 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
       // One instantiation per right-hand side: no model test inside the stages.
       const double h_max = s.t1 - t_;
       const bool ok =
-          mode_ != Mode::Rock ? dopri5_step<kStates, kControlled>(rhs, opt_.rtol, opt_.atol, t_, y, dy, h, h_max, step, stats)
+          mode_ != Mode::Rock ? dopri5_step<kStates, kControlled>(rhs, opt_.rtol, atol_, t_, y, dy, h, h_max, step, stats)
           : model_.linearized
-              ? dopri5_step<kRockStates, kRockControlled, kRockChecked>(linear_rock_rhs, opt_.rtol, opt_.atol, t_, y, dy, h, h_max, step, stats)
-              : dopri5_step<kRockStates, kRockControlled, kRockChecked>(rock, opt_.rtol, opt_.atol, t_, y, dy, h, h_max, step, stats);
+              ? dopri5_step<kRockStates, kRockControlled, kRockChecked>(linear_rock_rhs, opt_.rtol, atol_, t_, y, dy, h, h_max, step, stats)
+              : dopri5_step<kRockStates, kRockControlled, kRockChecked>(rock, opt_.rtol, atol_, t_, y, dy, h, h_max, step, stats);
       if (!ok) {
         unpack(y);  // a failed step leaves t_ and y unchanged
         return fail("step size underflow in mode " + std::string(to_string(mode_)));
@@ -1244,15 +1303,17 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
         b = t_start;  // it never entered the mode: the event is immediate
       } else if (polynomial) {
         double sa = j_start / 16.0, sb = 1.0;
-        bracket_crossing(poly, sa, sb, ga, g_end, opt_.event_tol_s / step.h);
+        bracket_crossing(poly, sa, sb, ga, g_end, event_tol_ / step.h);
         if (sb < 1.0) b = step.t0 + sb * step.h;
       } else {
-        // Illinois false position on the dense output, to event_tol_s.
+        // Illinois false position on the dense output, to event_tol_s, and to no less than 8 ulp
+        // of t (an event_tol below the spacing of doubles at t could not shrink the bracket).
         double a = t_start + (t_ - t_start) * j_start / 16.0, gb = g_end;
+        const double tol = std::max(event_tol_, 8.0 * (std::nextafter(b, kInf) - b));
         int last = 0;
-        while (b - a > opt_.event_tol_s) {
+        for (int iteration = 0; b - a > tol && iteration < kMaxLocatorIterations; ++iteration) {
           const double tm = (a * gb - b * ga) / (gb - ga);
-          const double tc = std::clamp(tm, a + 0.1 * opt_.event_tol_s, b - 0.1 * opt_.event_tol_s);
+          const double tc = std::clamp(tm, a + 0.1 * tol, b - 0.1 * tol);
           const double gm = guard_at(i, tc);
           if (gm > 0.0) {
             a = tc;
@@ -1337,6 +1398,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
         res_.overturned = true;
         if (std::isnan(res_.overturn_time_s)) res_.overturn_time_s = t_;
         record_event(EventKind::Overturn, mode_, pivot_);
+        overturn_guard_angle_ = kInf;
         if (opt_.stop_on_overturn || opt_.overturn_angle_rad >= std::numbers::pi / 2 - 1e-12) {
           res_.termination = Termination::Overturned;
           res_.message = "overturned: |theta| reached " + std::to_string(opt_.overturn_angle_rad) + " rad";
@@ -1353,6 +1415,12 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
         xd_ = 0.0;
         const int sigma = consistent_slip_direction(pivot_, d.contact_force.x, f);
         if (sigma == 0) return hold_pivot(pivot_, EventKind::PivotStick);
+        // Still flat (the slip is due at the instant of uplift): if slipping would turn the body
+        // back into the base rather than lift it, it slides flat.
+        PivotDynamics ds;
+        if (theta_ == 0.0 && thetad_ == 0.0 && slide_rock_dynamics(model_, pivot_, sigma, 0.0, 0.0, f, ds) &&
+            !(side(pivot_) * ds.theta_ddot > 0.0))
+          return choose_flat(f, 0.0, {false, false, sigma});
         set_mode(Mode::SlideRock, pivot_, sigma, EventKind::PivotSlip);
         return;
       }
@@ -1370,19 +1438,24 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   }
 }
 
-// Impact of the rotating body on its other corner at theta = 0 (seed eq. 2.1-2.3): the angular
-// velocity scales by e, the new pivot takes over the slip velocity. A sequence that would end
-// within zeno_tail_s is summed analytically and ends at its accumulation point.
+// Impact of the rotating body on its other corner at theta = 0 (seed eq. 2.1-2.3): from a
+// sticking pivot the angular velocity scales by e while the impulse stays in the friction cone,
+// else the new pivot slips (impact_maps.hpp); from a slipping one the new corner's impact is
+// plastic with friction. A sequence that would end within zeno_tail_s is summed analytically and
+// ends at its accumulation point.
 void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f) {
   const Corner old_pivot = pivot_;
   const Corner c = other(old_pivot);
-  const double e = model_.e_from[index(old_pivot)];
   // theta = 0 before and after: the CG is at the same height, so the impact takes kinetic energy
   // only; about a sticking pivot that is I_O theta'^2 / 2.
   double E_before = 0.5 * model_.inertia_corner[index(old_pivot)] * theta_dot_before * theta_dot_before;
   ++res_.impacts;
-  double omega = e * theta_dot_before;
-  if (slip_velocity != 0.0) {
+  double omega = 0.0;
+  if (slip_velocity == 0.0) {
+    const RockingImpact jump = detail::rocking_impact(model_, old_pivot, theta_dot_before);
+    omega = jump.theta_dot;
+    slip_velocity = std::abs(jump.slip_velocity) < 1e-12 ? 0.0 : jump.slip_velocity;
+  } else {
     // The pivot was slipping: the impact at the new corner is the plastic, friction-limited
     // one of a landing (the e rule, derived for a sticking pivot, could add energy here).
     Vec2 Gv = kinematics(f, false).G_vel;
@@ -1391,10 +1464,13 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
     corner_impact(c, 0.0, Gv, w);
     omega = w;
     slip_velocity = (Gv + w * rotate_derivative(0.0, model_.corner_vector(c))).x;
-    if (std::abs(slip_velocity) < 1e-12) slip_velocity = 0.0;
     // Turning back towards the old corner would drive that corner into the base: it is stopped
-    // as well, and the body lands flat.
-    if (side(c) * omega < 0.0) omega = 0.0;
+    // as well, and the body lands flat, moving with its CG.
+    if (side(c) * omega < 0.0) {
+      omega = 0.0;
+      slip_velocity = Gv.x;
+    }
+    if (std::abs(slip_velocity) < 1e-12) slip_velocity = 0.0;
   }
   pivot_ = c;
   // CG velocity after the impact about the new pivot.
@@ -1411,26 +1487,48 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   // Impacts alternate between the corners, so the lobes shrink by the geometric mean of the two
   // ratios per impact (they differ on an off-centre body, where a given e is capped).
   const double e_mean = model_.e_mean;
+  // theta'' of the coming lobe, about a slipping new pivot that of slide-rock.
   const PivotDynamics about_c = rock_dynamics(model_, c, 0.0, omega, f);
-  const double restoring = -side(c) * about_c.theta_ddot;
-  if (omega != 0.0 && restoring > 0.0 && e_mean < 1.0) {
-    const double tail = 2.0 * std::abs(omega) / restoring / (1.0 - e_mean);
-    const double resolvable = 20.0 * opt_.event_tol_s / ((1.0 - e_mean) * (1.0 - e_mean));
-    if (tail < std::max(opt_.zeno_tail_s, resolvable)) {
-      res_.energy.impact_j += E_before - energy_after(0.0);
-      const double t_end = std::min(t_ + tail, t_final_);
-      res_.time_in_mode.rock += t_end - t_;
-      t_ = t_end;
-      thetad_ = 0.0;
-      xd_ = slip_velocity;
-      mode_ = Mode::Rock;
-      record_event(EventKind::ZenoRest, Mode::Rock, old_pivot);
-      const Segment s = segment();
-      choose_flat(s.at(t_), slip_velocity, {});
-      return;
+  const double restoring_sticking = -side(c) * about_c.theta_ddot;
+  double restoring = restoring_sticking, peak_rate = std::abs(omega);
+  if (slip_velocity != 0.0) {
+    PivotDynamics slipping;
+    restoring = 0.0;
+    if (slide_rock_dynamics(model_, c, sign_of(slip_velocity), 0.0, omega, f, slipping)) {
+      restoring = -side(c) * slipping.theta_ddot;
+      // While the pivot slips theta' may grow (friction tipping it), until the slip stops.
+      const double slip_time = slip_velocity * slipping.pivot_acc_x < 0.0 ? -slip_velocity / slipping.pivot_acc_x : kInf;
+      peak_rate += std::abs(slipping.theta_ddot) * slip_time;
     }
   }
-  res_.energy.impact_j += E_before - energy_after(omega);
+  // A coming lobe whose amplitude theta'^2 / (2 theta''), with the pivot sticking, is below atol
+  // cannot be resolved by any step: the sequence ends there (Zeno on alternating pivots, where a
+  // slipping phase can feed the rotation what the impact takes, would otherwise go on forever).
+  const bool lobe_unresolvable = omega != 0.0 && restoring_sticking > 0.0 &&
+                                 peak_rate * peak_rate < 2.0 * restoring_sticking * atol_;
+  const bool geometric_tail = omega != 0.0 && restoring > 0.0 && e_mean < 1.0;
+  const double tail = geometric_tail ? 2.0 * std::abs(omega) / restoring / (1.0 - e_mean) : 0.0;
+  const double resolvable = geometric_tail ? 20.0 * event_tol_ / ((1.0 - e_mean) * (1.0 - e_mean)) : 0.0;
+  if ((geometric_tail && tail < std::max(opt_.zeno_tail_s, resolvable)) || lobe_unresolvable) {
+    // About a slipping pivot it ends flat moving with the CG: the corner's slip velocity less
+    // the rotation's part (keeping the corner's would add energy).
+    if (slip_velocity != 0.0) {
+      slip_velocity -= omega * rotate_derivative(0.0, model_.corner_vector(c)).x;
+      if (std::abs(slip_velocity) < 1e-12) slip_velocity = 0.0;
+    }
+    book_impact(E_before, energy_after(0.0));
+    const double t_end = std::min(t_ + tail, t_final_);
+    res_.time_in_mode.rock += t_end - t_;
+    t_ = t_end;
+    thetad_ = 0.0;
+    xd_ = slip_velocity;
+    mode_ = Mode::Rock;
+    record_event(EventKind::ZenoRest, Mode::Rock, old_pivot);
+    const Segment s = segment();
+    choose_flat(s.at(t_), slip_velocity, {});
+    return;
+  }
+  book_impact(E_before, energy_after(omega));
   thetad_ = omega;
   const Mode before_mode = mode_;
   quiet_ = true;  // one event for the impact, with the mode it leads to
@@ -1443,27 +1541,14 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
   record_event(EventKind::Impact, before_mode, old_pivot);
 }
 
-// Plastic impact at corner c (its normal velocity vanishes, no rebound) with Coulomb friction
-// on the impulse: the corner sticks if the tangential impulse that stops it is within mu_s
-// times the normal one, else it slips with a tangential impulse mu_k P_n. Updates the CG
-// velocity and theta'; no impulse when the corner does not approach the base.
+// Plastic impact at corner c (its normal velocity vanishes, no rebound) with Coulomb friction on
+// the impulse (plastic_impulse: Routh's two phases). Updates the CG velocity and theta'; no
+// impulse when the corner does not approach the base.
 void Simulation::corner_impact(Corner c, double theta, Vec2& G_vel, double& theta_dot) const {
   const Vec2 t = rotate_derivative(theta, model_.corner_vector(c));
-  const Vec2 v = G_vel + theta_dot * t;  // corner velocity before
-  if (!(v.y < 0.0)) return;
-  // Corner velocity change per impulse P: dv = K P, K = I / m + t t^T / I_G.
-  const double kxx = 1.0 / model_.m + t.x * t.x / model_.inertia_cg;
-  const double kxy = t.x * t.y / model_.inertia_cg;
-  const double kyy = 1.0 / model_.m + t.y * t.y / model_.inertia_cg;
-  const double det = kxx * kyy - kxy * kxy;
-  Vec2 P{(-kyy * v.x + kxy * v.y) / det, (kxy * v.x - kxx * v.y) / det};  // stops the corner
-  if (!(std::abs(P.x) <= model_.mu_s * P.y)) {
-    const double sigma = v.x > 0.0 ? 1.0 : -1.0;
-    const double Pn = -v.y / (kyy - sigma * model_.mu_k * kxy);
-    P = {-sigma * model_.mu_k * Pn, Pn};
-  }
-  G_vel = G_vel + (1.0 / model_.m) * P;
-  theta_dot += (t.x * P.x + t.y * P.y) / model_.inertia_cg;
+  const Vec2 P = plastic_impulse(impact_matrix(model_, t, t), G_vel + theta_dot * t, model_.mu_s, model_.mu_k);
+  G_vel = G_vel + model_.inverse_mass * P;
+  theta_dot += dot(t, P) / model_.inertia_cg;
 }
 
 // Landing from flight on corner c: a plastic impact there (the corner's normal velocity
@@ -1478,7 +1563,7 @@ void Simulation::landing(Corner c, const Forcing& f) {
   // Landing flat (both corners at once): the vertical velocity is lost, the horizontal kept.
   const bool flat = std::abs(theta_) < 1e-12 || side(c) * theta_ < 0.0;
   if (flat) {
-    res_.energy.impact_j += E_before - mechanical_energy(model_, before.G_disp, {Xd_, 0.0}, 0.0);
+    book_impact(E_before, mechanical_energy(model_, before.G_disp, {Xd_, 0.0}, 0.0));
     x_ = X_;
     pivot_ = c;
     mode_ = Mode::Rock;
@@ -1493,7 +1578,7 @@ void Simulation::landing(Corner c, const Forcing& f) {
   Xd_ = Gv.x;
   Yd_ = Gv.y;
   const Vec2 v_after = Gv + thetad_ * rotate_derivative(theta_, r);
-  res_.energy.impact_j += E_before - mechanical_energy(model_, before.G_disp, Gv, thetad_);
+  book_impact(E_before, mechanical_energy(model_, before.G_disp, Gv, thetad_));
   const Vec2 corner = Vec2{X_, model_.h + Y_} + d;
   x_ = corner.x - r.x;
   pivot_ = c;

@@ -105,7 +105,9 @@ TEST(LinearisedRocking, ClosedFormMatchesDormandPrinceOnTheSameEquation) {
     SimulationOptions o;
     o.rocking = RockingModel::Linearized;
     o.rtol = rtol;
-    o.atol = 1e-2 * rtol;
+    // One atol for all runs: a Zeno sequence ends where its next lobe falls below atol, so the
+    // impact counts compare only at the same atol.
+    o.atol = 1e-14;
     o.event_tol_s = 1e-12;
     o.record_events = true;
     return simulate(body, testing::surface(0.8, 0.7, 0.9), motion, o);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "closed_forms.hpp"
 #include "scenes.hpp"
 
 namespace plinth {
@@ -12,20 +13,7 @@ namespace {
 using testing::block;
 using testing::still;
 
-// Time for theta to go from 0 to theta_max (or back) in nonlinear free rocking,
-// theta'' = -p^2 sin(alpha - theta): integral of dtheta / sqrt(2 p^2 (cos(alpha - theta) -
-// cos(alpha - theta_max))), with theta = theta_max (1 - u^2) to remove the end singularity.
-double quarter_time(double alpha, double p, double theta_max) {
-  const int n = 20000;  // midpoint rule on a smooth integrand: error ~1e-10 relative
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double u = (i + 0.5) / n;
-    const double th = theta_max * (1 - u * u);
-    const double denom = std::sqrt(2 * p * p * (std::cos(alpha - theta_max) - std::cos(alpha - th)));
-    sum += 2 * theta_max * u / denom;
-  }
-  return sum / n;
-}
+using testing::quarter_time;
 
 struct Impact {
   double t, omega_after;
@@ -164,7 +152,9 @@ TEST_P(ZenoTest, RestsAtTheAccumulationTimeWithBoundedEvents) {
   o.rtol = 1e-10;
   o.atol = 1e-14;
   o.record_events = true;
-  const SimulationResult r = simulate(body, {0.8, 0.8, e}, still(t_inf + 5.0), o);
+  // mu_s 3: the sticking rule's impulse needs (1 - e) / ((1 + e) b/h) = 2.7 at e = 0.5; with less
+  // friction the new pivot slips at each impact and the ratio of the lobes is no longer e.
+  const SimulationResult r = simulate(body, {3.0, 3.0, e}, still(t_inf + 5.0), o);
   ASSERT_EQ(r.termination, Termination::EndOfMotion) << r.message;
   double t_rest = NAN;
   for (const Event& ev : r.events)
@@ -177,7 +167,7 @@ TEST_P(ZenoTest, RestsAtTheAccumulationTimeWithBoundedEvents) {
   // Impacts until the tail is shorter than the Zeno threshold (zeno_tail_s, or the resolvable
   // limit 20 event_tol / (1 - e)^2): e^n w1 = threshold p^2 alpha (1 - e) / 2.
   const double w1 = p * std::sqrt(alpha * alpha - (alpha - theta0) * (alpha - theta0));
-  const double threshold = std::max(o.zeno_tail_s, 20 * o.event_tol_s / ((1 - e) * (1 - e)));
+  const double threshold = std::max(o.zeno_tail_s, 20 * effective_event_tol(o) / ((1 - e) * (1 - e)));
   const double n_bound = std::log(threshold * p * p * alpha * (1 - e) / (2 * w1)) / std::log(e) + 3;
   EXPECT_LE(r.impacts, 1.01 * n_bound);  // 1 %: the same perturbations shift the count slightly
   EXPECT_EQ(r.final_mode, Mode::Rest);

@@ -141,6 +141,8 @@ Problems check_run(const Scene& s, const SimulationResult& r, double rtol) {
     p.require(m.slide == 0.0 && m.slide_rock == 0.0, "slip without first slip", "it never slipped but spent time slipping");
   p.require(e.friction_j >= 0.0 && e.impact_j >= -1e-12 * energy_scale(s, r), "negative dissipation",
             "friction " + num(e.friction_j) + " J, impacts " + num(e.impact_j) + " J");
+  p.require(e.max_impact_gain_j <= 1e-12 * energy_scale(s, r), "impact added energy",
+            "an impact added " + num(e.max_impact_gain_j) + " J");
   // Every instant of the run is spent in exactly one mode.
   const double total = m.rest + m.slide + m.rock + m.slide_rock + m.flight;
   const double span = r.end_time_s - s.motion.start_time();

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "random_scenes.hpp"
+#include "closed_forms.hpp"
 #include "scenes.hpp"
 
 namespace plinth {
@@ -38,30 +39,21 @@ bool finite_summary(const SimulationResult& r) {
   return true;
 }
 
-// Nonlinear free rocking, theta'' = -p^2 sin(alpha - theta): time from theta_max to 0 (exact
-// quadrature, as in test_free_rocking.cpp; midpoint rule on a smooth integrand, ~1e-10 relative).
-double quarter_time(double alpha, double p, double theta_max) {
-  const int n = 20000;
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double u = (i + 0.5) / n;
-    const double th = theta_max * (1 - u * u);
-    sum += 2 * theta_max * u / std::sqrt(2 * p * p * (std::cos(alpha - theta_max) - std::cos(alpha - th)));
-  }
-  return sum / n;
-}
+using testing::quarter_time;
 
 // --- restitution 0 and 1 -------------------------------------------------------------------
 
 TEST(StressRestitution, ZeroStopsTheBodyAtItsFirstImpact) {
-  // e = 0: the impact takes all the rotation, the block lands flat and stays at rest.
+  // e = 0: the impact takes all the rotation, the block lands flat and stays at rest. That
+  // stops the CG's horizontal velocity too, an impulse of |P_x| / P_y = h / b = 3: it needs
+  // mu_s >= 3 (3.5 here; with less the block slides on: RockingImpact.* in test_impacts.cpp).
   const RigidBody body = block(0.1, 0.3, 7.0);
   const double alpha = corner_alpha(body, Corner::Right), p = frequency_parameter(body, Corner::Right);
   SimulationOptions o;
   o.initial.theta = 0.6 * alpha;
   o.rtol = 1e-10;
   o.atol = 1e-12;
-  const SimulationResult r = simulate(body, {0.8, 0.8, 0.0}, still(2.0), o);
+  const SimulationResult r = simulate(body, {3.5, 3.5, 0.0}, still(2.0), o);
   ASSERT_EQ(r.termination, Termination::EndOfMotion) << r.message;
   EXPECT_EQ(r.impacts, 1);
   EXPECT_EQ(r.final_mode, Mode::Rest);

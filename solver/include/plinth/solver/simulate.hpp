@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,11 +64,14 @@ struct HistoryRequest {
 
 struct SimulationOptions {
   // Error control of the adaptive integrator (Dormand-Prince 5(4)): a step is accepted when
-  // the scaled error max_i |err_i| / (atol + rtol |y_i|) <= 1. atol in rad, m and their rates.
+  // the scaled error max_i |err_i| / (atol + rtol |y_i|) <= 1. atol in rad, m and their rates;
+  // unset: 1e-2 rtol, so that tightening rtol tightens every
+  // part of the answer (effective_atol).
   double rtol = 1e-8;
-  double atol = 1e-10;
-  // Event times are located on the dense output to within this many seconds.
-  double event_tol_s = 1e-10;
+  std::optional<double> atol;
+  // Event times are located on the dense output to within this many seconds (and never below
+  // 8 ulp of t); unset: 1e-2 rtol s (effective_event_tol).
+  std::optional<double> event_tol_s;
   // A run stops with Termination::EventCapReached after this many events (hang guard).
   int max_events = 200000;
   RockingModel rocking = RockingModel::Nonlinear;
@@ -124,6 +128,9 @@ struct EnergyReport {
   double initial_j = 0.0;
   // initial + input - friction - impact - final: zero up to the integration tolerance.
   double balance_error_j = 0.0;
+  // The largest kinetic energy any one impact added (0 if none did): the impact laws never add
+  // energy, so anything above round-off is a defect.
+  double max_impact_gain_j = 0.0;
 };
 
 struct ToleranceReport {
@@ -171,6 +178,10 @@ SimulationResult simulate(const RigidBody& body, const Surface& surface, const G
 
 // Throws std::invalid_argument naming the option when options are out of range.
 void validate(const SimulationOptions& options);
+
+// The tolerances in effect: the given atol and event_tol_s, else 1e-2 rtol each.
+double effective_atol(const SimulationOptions& options);
+double effective_event_tol(const SimulationOptions& options);
 
 }  // namespace plinth
 
