@@ -205,11 +205,9 @@ struct Row {
 
 SimulationOptions solver_options(const Scene& s, double rtol, RockingModel model) {
   SimulationOptions o;
+  // Only rtol: the defaults of atol and event_tol follow it (1e-2 rtol each), so the curve is
+  // what a user gets who sets rtol alone.
   o.rtol = rtol;
-  // atol and the event tolerance follow rtol, so that rtol is the one knob of the sweep (the
-  // states are O(0.01 ... 1) rad and m); the defaults would cap the accuracy at 1e-10.
-  o.atol = 1e-2 * rtol;
-  o.event_tol_s = std::max(1e-14, 1e-2 * rtol);
   o.rocking = model;
   o.initial.theta = s.initial_theta;
   o.after_motion_s = s.after_motion_s;
