@@ -216,6 +216,7 @@ class Simulation {
   bool left_rest_ = false;
   bool quiet_ = false;  // set_mode records no event (the caller records one)
   bool pivot_held_ = false;  // Painleve: the pivot-slip guard is suspended while negative
+  bool potential_is_linear_ = false;  // the energy report's potential is K2's (set_mode)
   // The overturn guard's angle: +inf once it has overturned and the run goes on (reported once).
   double overturn_guard_angle_ = opt_.overturn_angle_rad;
 
@@ -253,6 +254,12 @@ class Simulation {
     done_ = true;
   }
   State current_state() const;
+  // K2's potential energy about corner c, m g R_c (s_c alpha_c theta - theta^2 / 2): the one its
+  // equation of motion conserves (the true one is m g (R_c cos(alpha_c - s_c theta) - h)).
+  double linear_potential(Corner c, double theta) const {
+    const int i = index(c);
+    return model_.m * model_.g * model_.radius[i] * (side(c) * model_.alpha[i] * theta - 0.5 * theta * theta);
+  }
   // Of the current mode and state; without forces, a pivot mode's theta'', accelerations and
   // contact forces are left zero (an impact needs only positions and velocities).
   Kinematics kinematics(const Forcing& f, bool forces = true) const;
@@ -308,14 +315,14 @@ class Simulation {
   // The rock case of derivatives() for the linearised model (the nonlinear one is RockRhs).
   bool linear_rock_derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const {
     const Forcing f = s.at(t);
-    const Vec2 r = model_.corner_vector(pivot_);
-    // The work integrand with the model's own kinematics (K2: t_c at theta = 0).
-    const Vec2 Gv = -y[1] * rotate_derivative(Angle{}, r);
     dy[0] = y[1];
     dy[1] = rock_theta_ddot(model_, pivot_, Angle{y[0], y[2], y[3]}, Vec2{}, f);  // K2 reads no t_c
     dy[2] = -y[3] * y[1];
     dy[3] = y[2] * y[1];
-    dy[4] = -model_.m * (f.a_h * Gv.x + f.a_v * Gv.y);
+    // The work rate of K2's own forcing, theta' Q with Q = -m R_c (a_h + s_c a_v (alpha_c - s_c
+    // theta)): with K2's potential (linear_potential) the energy then balances exactly.
+    const int i = index(pivot_), sd = side(pivot_);
+    dy[4] = -y[1] * model_.m * model_.radius[i] * (f.a_h + sd * f.a_v * (model_.alpha[i] - sd * y[0]));
     return std::isfinite(dy[1]);
   }
   void probe(const Segment& s, double t, const StateVec& y, Probe& p) const;
@@ -414,6 +421,8 @@ Kinematics Simulation::kinematics(const Forcing& f, bool forces) const {
       k.theta = theta_;
       k.theta_dot = thetad_;
       k.G_disp = P - rotate(a, r) - Vec2{0.0, model_.h};
+      // The linearised model's energy uses its own potential while rocking.
+      if (model_.linearized && mode_ == Mode::Rock) k.G_disp.y = linear_potential(pivot_, theta_) / (model_.m * model_.g);
       const Vec2 t = rotate_derivative(a, r);
       if (mode_ == Mode::Rock) {
         k.G_vel = -thetad_ * t;
@@ -554,6 +563,7 @@ void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) 
 void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
   const Mode before = mode_;
   const Corner pivot_before = pivot_;
+
   mode_ = m;
   pivot_ = pivot;
   sigma_ = sigma;
@@ -573,6 +583,14 @@ void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
     }
   }
   pivot_held_ = false;
+  // Linearised rocking's potential is K2's, the other modes' the true one: where the body
+  // switches between them tilted, the difference is booked as work so that the report closes.
+  if (const bool linear = model_.linearized && m == Mode::Rock; linear != potential_is_linear_) {
+    const double gap = model_.m * model_.g * (-rotate(theta_, model_.corner_vector(pivot_)).y - model_.h) -
+                       linear_potential(pivot_, theta_);
+    res_.energy.input_j += linear ? -gap : gap;
+    potential_is_linear_ = linear;
+  }
   if (!quiet_) record_event(kind, before, pivot_before);
 }
 
@@ -786,6 +804,10 @@ void Simulation::start() {
     choose_flat(f, in.x_dot, {});
     if (mode_ != Mode::Rest) left_rest_ = true;
   }
+  // The initial energy is of the mode chosen (K2's potential if it rocks linearised): nothing
+  // to book for the switch into it.
+  potential_is_linear_ = model_.linearized && mode_ == Mode::Rock;
+  res_.energy.input_j = 0.0;
   const Kinematics k = kinematics(f);
   res_.energy.initial_j = mechanical_energy(model_, k.G_disp, k.G_vel, k.theta_dot);
   observe(k, f);
@@ -1149,7 +1171,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
   // event.
   auto enter_mode = [&] {
     rock = RockRhs(model_, pivot_, s);
-    t_x = rotate_derivative(Angle{}, model_.corner_vector(pivot_)).x;
+    t_x = -model_.radius[index(pivot_)];  // K2's lever of a_h (its work rate: linear_rock_derivatives)
     pack(y);
     const bool rock_rhs = mode_ == Mode::Rock && !model_.linearized;
     if (!(rock_rhs ? rock(t_, y, dy) : rhs(t_, y, dy))) return fail("the equations of motion have no finite solution");

@@ -185,6 +185,39 @@ TEST(RandomScenes, FiniteCleanlyTerminatedAndEnergyBalanced) {
   EXPECT_GT(slid, scenes / 4);
 }
 
+// The linearised model (K2) books its energy with its own potential and work rate while it
+// rocks, so its report closes as the nonlinear one does (it used to miss by up to 187 % of the
+// energy scale, from the true potential and the true lever of a_h).
+TEST(RandomScenes, LinearisedModelBalancesItsEnergy) {
+  testing::Dice dice(kSeed + 1);
+  SimulationOptions options;
+  options.rocking = RockingModel::Linearized;
+  Failures failures;
+  int hangs = 0, rocked = 0, scenes = 0, failed_runs = 0;
+  for (int i = 0; i < kMassScenes && hangs < kMaxHangs; ++i, ++scenes) {
+    const Scene s = testing::random_scene(dice);
+    const auto r = testing::simulate_within(s, options, kHangLimit);
+    if (!r) {
+      ++hangs;
+      failures.add(i, s, "hang", "still running after " + std::to_string(kHangLimit.count()) + " ms (a hang)");
+      continue;
+    }
+    // Known and left open: on squat bodies tilted far beyond the small-angle range K2's contact
+    // force and flight's geometry disagree, and lift-off and landing alternate at one instant
+    // (13 of 1000 scenes end in "no progress"; the same before the energy was fixed).
+    if (r->termination == Termination::NumericalFailure) {
+      ++failed_runs;
+      continue;
+    }
+    const Problems p = check_run(s, *r, options.rtol);
+    if (!p.empty()) failures.add(i, s, p.kinds, p.details);
+    rocked += r->impacts > 0;
+  }
+  EXPECT_EQ(failures.count(), 0) << failures.report(scenes, kMassScenes);
+  EXPECT_GT(rocked, scenes / 10);
+  EXPECT_LE(failed_runs, scenes / 50);
+}
+
 // Relative difference with an absolute floor (for quantities that are zero up to rounding).
 bool close(double a, double b, double rel, double abs_floor) {
   return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)) + abs_floor;
