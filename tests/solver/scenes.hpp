@@ -14,6 +14,12 @@ inline constexpr double kG = kStandardGravity;
 // Uniform block of full width 2b and height 2h (1 kg unless given).
 inline RigidBody block(double b, double h, double mass = 1.0) { return make_body({2 * b, 2 * h, mass}); }
 
+// The off-centre body of the peer-engine comparison (impacts with friction): b_l 0.1 m,
+// b_r 0.2 m, h 0.5 m, 1 kg, I_G of a uniform 0.3 x 1 m slab.
+inline RigidBody off_centre_body() {
+  return RigidBody{0.10, 0.20, 0.5, 1.0, 0.0908333333333333, 1.0};
+}
+
 inline Surface surface(double mu_s, double mu_k, double e) { return Surface{mu_s, mu_k, e}; }
 inline Surface surface(double mu_s, double mu_k) { return Surface{mu_s, mu_k, std::nullopt}; }
 

@@ -53,16 +53,6 @@ struct GoldenScene {
   SimulationOptions options;
 };
 
-RigidBody off_centre() {  // the statue-like body of the impacts issue: b_l 0.1, b_r 0.2, h 0.5
-  RigidBody b;
-  b.half_width_left_m = 0.10;
-  b.half_width_right_m = 0.20;
-  b.cg_height_m = 0.5;
-  b.mass_kg = 1.0;
-  b.inertia_cg_kgm2 = 0.0908333333333333;
-  b.top_height_m = 1.0;
-  return b;
-}
 
 GroundMotion with_vertical_harmonic(GroundMotion m, double f_hz, double a_mps2) {
   const GroundMotion vertical = harmonic_motion(f_hz, a_mps2, m.end_time() + 1.0, 0.3, 0.0);
@@ -128,15 +118,15 @@ std::vector<GoldenScene> scenes() {
   add("flight_slender", slender, surface(0.6, 0.5),
       with_vertical_harmonic(harmonic_motion(2.0, 0.5 * kG, 1.5, 0.0, 0.0), 5.0, 1.2 * kG));
   // Off-centre bodies (the impacts issue's repros) and the double threshold mu_s = b/h.
-  add("off_centre_harmonic_mu030", off_centre(), surface(0.30, 0.30), harmonic_motion(2.0, 0.5 * kG, 3.0, 0.0, 0.5));
-  add("off_centre_harmonic_mu028", off_centre(), surface(0.28, 0.28), harmonic_motion(2.0, 0.5 * kG, 3.0, 0.0, 0.5));
-  add("off_centre_free_mu028", off_centre(), surface(0.28, 0.28), testing::still(1.0),
+  add("off_centre_harmonic_mu030", testing::off_centre_body(), surface(0.30, 0.30), harmonic_motion(2.0, 0.5 * kG, 3.0, 0.0, 0.5));
+  add("off_centre_harmonic_mu028", testing::off_centre_body(), surface(0.28, 0.28), harmonic_motion(2.0, 0.5 * kG, 3.0, 0.0, 0.5));
+  add("off_centre_free_mu028", testing::off_centre_body(), surface(0.28, 0.28), testing::still(1.0),
       [](SimulationOptions& o) {
         o.initial.theta = 0.01;
         o.rtol = 1e-6;
         o.max_events = 2000;
       });
-  add("off_centre_free_mu050", off_centre(), surface(0.5, 0.45), testing::still(1.0),
+  add("off_centre_free_mu050", testing::off_centre_body(), surface(0.5, 0.45), testing::still(1.0),
       [](SimulationOptions& o) { o.initial.theta = -0.02; });
   add("double_threshold_mu_b_over_h", block(0.2, 0.5), surface(0.4, 0.352),
       harmonic_motion(2.0, 0.6 * kG, 1.0, 0.0, 0.0), [](SimulationOptions& o) { o.max_events = 3000; });

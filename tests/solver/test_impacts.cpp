@@ -22,19 +22,8 @@ using detail::Model;
 using detail::Vec2;
 using testing::block;
 using testing::kG;
+using testing::off_centre_body;
 using testing::still;
-
-// The off-centre body of the peer comparison: b_l 0.10, b_r 0.20, h 0.5, 1 kg.
-RigidBody off_centre() {
-  RigidBody b;
-  b.half_width_left_m = 0.10;
-  b.half_width_right_m = 0.20;
-  b.cg_height_m = 0.5;
-  b.mass_kg = 1.0;
-  b.inertia_cg_kgm2 = 0.0908333333333333;
-  b.top_height_m = 1.0;
-  return b;
-}
 
 Vec2 lever(const Model& m, Corner c) { return detail::rotate_derivative(detail::Angle{}, m.corner_vector(c)); }
 
@@ -56,7 +45,7 @@ TEST(RockingImpact, OffCentreOntoTheWideCornerSlipsAsThePeerEngineShows) {
   // Narrow (left) pivot onto the wide (right) corner, Housner's e = 0.8425: sticking would take
   // |P_x| / P_y = (1 - e) h / (e b_r + b_l) = 0.293 > mu = 0.28, so the new corner slips.
   SimulationOptions o;
-  const Model m = detail::make_model(off_centre(), {0.28, 0.28, std::nullopt}, o);
+  const Model m = detail::make_model(off_centre_body(), {0.28, 0.28, std::nullopt}, o);
   const double e = m.e_from[detail::index(Corner::Left)];
   EXPECT_NEAR((1 - e) * m.h / (e * m.b[1] + m.b[0]), 0.2934, 1e-4);
   const double w0 = 1.05;  // theta' > 0 returning from theta < 0 about the left corner
@@ -80,7 +69,7 @@ TEST(RockingImpact, OffCentreOntoTheWideCornerSlipsAsThePeerEngineShows) {
 
 TEST(RockingImpact, AtMuThreeTenthsTheSameImpactSticksWithHousnersRatio) {
   SimulationOptions o;
-  const Model m = detail::make_model(off_centre(), {0.30, 0.30, std::nullopt}, o);
+  const Model m = detail::make_model(off_centre_body(), {0.30, 0.30, std::nullopt}, o);
   const detail::RockingImpact r = detail::rocking_impact(m, Corner::Left, 1.0);
   EXPECT_EQ(r.slip_velocity, 0.0);
   EXPECT_EQ(r.theta_dot, m.e_from[detail::index(Corner::Left)]);  // bit for bit the sticking rule
@@ -186,7 +175,7 @@ TEST(ZenoOnAlternatingPivots, EndsAtRestAtEveryRtol) {
     o.rtol = rtol;
     o.initial.theta = 0.01;
     o.after_motion_s = 10.0;
-    const SimulationResult r = simulate(off_centre(), {0.28, 0.28, std::nullopt}, still(1.0), o);
+    const SimulationResult r = simulate(off_centre_body(), {0.28, 0.28, std::nullopt}, still(1.0), o);
     EXPECT_EQ(r.termination, Termination::EndOfMotion) << "rtol " << rtol << ": " << r.message;
     EXPECT_LT(r.impacts, 300) << "rtol " << rtol;
     // The energy scale is 0.02 J; 1e-8 J is the bar (the peer engine's is coarser).
@@ -201,7 +190,7 @@ TEST(ZenoOnAlternatingPivots, NoTiltOrFrictionHitsTheEventCap) {
       SimulationOptions o;
       o.initial.theta = theta0;
       o.max_events = 20000;
-      const SimulationResult r = simulate(off_centre(), {mu, mu, std::nullopt}, still(1.0), o);
+      const SimulationResult r = simulate(off_centre_body(), {mu, mu, std::nullopt}, still(1.0), o);
       EXPECT_EQ(r.termination, Termination::EndOfMotion) << theta0 << " " << mu << ": " << r.message;
       EXPECT_LT(r.impacts, 1000) << theta0 << " " << mu;
     }
