@@ -26,6 +26,9 @@ find_package(Threads REQUIRED)
 # Warnings and sanitizers apply to plinth's own targets only (fmt's CMake style).
 add_library(plinth_warnings INTERFACE)
 target_compile_options(plinth_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# No fused multiply-adds unless written: results are then the same whatever the compiler inlines
+# or contracts, so "bit-identical" (tests/solver/test_golden.cpp) is a property of the build.
+target_compile_options(plinth_warnings INTERFACE -ffp-contract=off)
 # Clang 14 (the fuzz build) does not vectorise floating-point min/max reductions even under
 # `#pragma omp simd` and says so; those loops are correct as scalar loops there.
 target_compile_options(plinth_warnings INTERFACE $<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>)

@@ -241,6 +241,7 @@ class Simulation {
 
   // --- bookkeeping ---------------------------------------------------------------------
   void set_mode(Mode m, Corner pivot, int sigma, EventKind kind);
+  void switch_potential();
   void record_event(EventKind kind, Mode before, Corner pivot_before);
   // An impact's energy loss; no impact law adds energy (impact_maps.hpp), so a gain is round-off.
   void book_impact(double energy_before, double energy_after) {
@@ -254,6 +255,11 @@ class Simulation {
     done_ = true;
   }
   State current_state() const;
+  // The mechanical energy of the report: while rocking linearised, with K2's potential.
+  double reported_energy(const Kinematics& k) const {
+    if (!potential_is_linear_) return mechanical_energy(model_, k.G_disp, k.G_vel, k.theta_dot);
+    return mechanical_energy(model_, {}, k.G_vel, k.theta_dot) + linear_potential(pivot_, theta_);
+  }
   // K2's potential energy about corner c, m g R_c (s_c alpha_c theta - theta^2 / 2): the one its
   // equation of motion conserves (the true one is m g (R_c cos(alpha_c - s_c theta) - h)).
   double linear_potential(Corner c, double theta) const {
@@ -421,8 +427,6 @@ Kinematics Simulation::kinematics(const Forcing& f, bool forces) const {
       k.theta = theta_;
       k.theta_dot = thetad_;
       k.G_disp = P - rotate(a, r) - Vec2{0.0, model_.h};
-      // The linearised model's energy uses its own potential while rocking.
-      if (model_.linearized && mode_ == Mode::Rock) k.G_disp.y = linear_potential(pivot_, theta_) / (model_.m * model_.g);
       const Vec2 t = rotate_derivative(a, r);
       if (mode_ == Mode::Rock) {
         k.G_vel = -thetad_ * t;
@@ -560,10 +564,18 @@ void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) 
   if (stalled_events_ > 1000 && !done_) fail("no progress: more than 1000 mode changes at one instant");
 }
 
+// Linearised rocking's potential is K2's, the other modes' the true one: where the body switches
+// between them tilted, the difference is booked as work so that the report closes.
+void Simulation::switch_potential() {
+  const double gap = model_.m * model_.g * (-rotate(theta_, model_.corner_vector(pivot_)).y - model_.h) -
+                     linear_potential(pivot_, theta_);
+  potential_is_linear_ = !potential_is_linear_;
+  res_.energy.input_j += potential_is_linear_ ? -gap : gap;
+}
+
 void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
   const Mode before = mode_;
   const Corner pivot_before = pivot_;
-
   mode_ = m;
   pivot_ = pivot;
   sigma_ = sigma;
@@ -583,14 +595,7 @@ void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
     }
   }
   pivot_held_ = false;
-  // Linearised rocking's potential is K2's, the other modes' the true one: where the body
-  // switches between them tilted, the difference is booked as work so that the report closes.
-  if (const bool linear = model_.linearized && m == Mode::Rock; linear != potential_is_linear_) {
-    const double gap = model_.m * model_.g * (-rotate(theta_, model_.corner_vector(pivot_)).y - model_.h) -
-                       linear_potential(pivot_, theta_);
-    res_.energy.input_j += linear ? -gap : gap;
-    potential_is_linear_ = linear;
-  }
+  if (potential_is_linear_ != (model_.linearized && m == Mode::Rock)) switch_potential();
   if (!quiet_) record_event(kind, before, pivot_before);
 }
 
@@ -809,7 +814,7 @@ void Simulation::start() {
   potential_is_linear_ = model_.linearized && mode_ == Mode::Rock;
   res_.energy.input_j = 0.0;
   const Kinematics k = kinematics(f);
-  res_.energy.initial_j = mechanical_energy(model_, k.G_disp, k.G_vel, k.theta_dot);
+  res_.energy.initial_j = reported_energy(k);
   observe(k, f);
 }
 
@@ -1629,7 +1634,7 @@ SimulationResult Simulation::run() {
   res_.final_state = current_state();
   res_.final_mode = mode_;
   res_.residual_slide = res_.final_state.x;
-  res_.energy.final_j = mechanical_energy(model_, k.G_disp, k.G_vel, k.theta_dot);
+  res_.energy.final_j = reported_energy(k);
   const EnergyReport& e = res_.energy;
   res_.energy.balance_error_j = e.initial_j + e.input_j - e.friction_j - e.impact_j - e.final_j;
   if (!done_ && res_.message.empty()) res_.message = "reached the end of the motion";
