@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "output.hpp"
+#include "run_files.hpp"
 #include "svg_plot.hpp"
 
 namespace plinth::cli {
@@ -173,6 +174,10 @@ std::string calibration_report_html(const CalibrateSpec& spec, const Calibration
 }
 
 int run_calibrate(const CalibrateCommand& cmd) {
+  std::vector<OutputFile> outputs;
+  if (cmd.out) outputs.push_back({"--out", *cmd.out});
+  if (cmd.report) outputs.push_back({"--report", *cmd.report});
+  check_outputs(outputs, {cmd.spec});
   const CalibrateSpec spec = load_calibrate_spec(cmd.spec);
   const CalibrationResult r = calibrate(spec.problem, spec.options);
   const std::string text = calibration_json(spec, r).dump(2) + "\n";

@@ -9,6 +9,7 @@
 
 #include "output.hpp"
 #include "report_recommend.hpp"
+#include "run_files.hpp"
 
 namespace plinth::cli {
 
@@ -183,6 +184,10 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
 }
 
 int run_recommend(const RecommendCommand& cmd) {
+  std::vector<OutputFile> outputs;  // checked before the search (run_files.hpp)
+  if (cmd.out) outputs.push_back({"--out", *cmd.out});
+  if (cmd.report) outputs.push_back({"--report", *cmd.report});
+  check_outputs(outputs, {cmd.spec});
   RecommendSpec spec = load_recommend_spec(cmd.spec);
   spec.options.threads = cmd.threads;
   // The report's friction plots need the curves; a spec may ask for its own number of points.

@@ -4,11 +4,16 @@
 
 #include "output.hpp"
 #include "plinth/optimizer/batch.hpp"
+#include "run_files.hpp"
 #include "spec_options.hpp"
 
 namespace plinth::cli {
 
 int run_simulate(const SimulateCommand& cmd) {
+  std::vector<OutputFile> outputs;
+  if (cmd.out) outputs.push_back({"--out", *cmd.out});
+  if (cmd.histories) outputs.push_back({"--histories", *cmd.histories});
+  check_outputs(outputs, {cmd.spec});
   const SimulateSpec spec = load_simulate_spec(cmd.spec);
   BatchOptions batch;
   batch.threads = cmd.threads;

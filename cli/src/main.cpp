@@ -3,18 +3,43 @@
 // 0 success, 2 bad spec or input (SpecError, MotionReadError, usage), 1 any other failure.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <new>
 #include <stdexcept>
+#include <thread>
 
 #include "cmd_motion.hpp"
 #include "cmd_calibrate.hpp"
 #include "cmd_recommend.hpp"
 #include "cmd_simulate.hpp"
+#include "run_files.hpp"
 #include "sweep_commands.hpp"
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/objects/spec.hpp"
 
 namespace {
+
+// --threads: a whole number >= 0 (CLI11's NonNegativeNumber prints DBL_MAX in full).
+const CLI::Validator kThreads(
+    [](std::string& text) {
+      std::size_t used = 0;
+      long long n = -1;
+      try {
+        n = std::stoll(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || n < 0) return "must be a whole number >= 0 (0 = all cores), got " + text;
+      return std::string();
+    },
+    "INT>=0");
+
+// More threads than cores only add switching (and --threads 100000 would start a thread per row).
+void cap_threads(int& threads) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads > cores) threads = cores;
+}
 
 int fail(int code, const std::string& message) {
   std::cerr << "plinth: error: " << message << std::endl;
@@ -33,7 +58,7 @@ int main(int argc, char** argv) {
   sim->add_option("spec", simulate.spec, "JSON spec (docs/spec.md)")->required();
   sim->add_option("--out", simulate.out, "Write the JSON summary here instead of stdout");
   sim->add_option("--histories", simulate.histories, "Write the requested time histories as CSV here");
-  sim->add_option("--threads", simulate.threads, "Threads over motions (0 = all cores)")->check(CLI::NonNegativeNumber);
+  sim->add_option("--threads", simulate.threads, "Threads over motions (0 = all cores; at most the core count)")->check(kThreads);
 
   plinth::cli::CalibrateCommand calibrate;
   CLI::App* cal = app.add_subcommand("calibrate", "Fit mu_k, e, mu_s and a time shift to SPEC's measured test (Ipopt)");
@@ -46,7 +71,7 @@ int main(int argc, char** argv) {
   rec->add_option("spec", recommend.spec, "JSON spec (docs/spec.md, \"plinth recommend\")")->required();
   rec->add_option("--out", recommend.out, "Write the JSON result here instead of stdout");
   rec->add_option("--report", recommend.report, "Write a self-contained HTML report here");
-  rec->add_option("--threads", recommend.threads, "Threads over motions (0 = all cores)")->check(CLI::NonNegativeNumber);
+  rec->add_option("--threads", recommend.threads, "Threads over motions (0 = all cores; at most the core count)")->check(kThreads);
   rec->add_flag("--progress", recommend.progress, "Progress on stderr even when it is not a terminal");
 
   plinth::cli::SweepCommand sweep;
@@ -56,7 +81,7 @@ int main(int argc, char** argv) {
   swp->add_option("--out-json", sweep.out_json, "JSON of the rows (stdout when neither output is given)");
   swp->add_option("--plots", sweep.plots, "Folder for the spec's SVG maps and plots");
   swp->add_flag("--resume", sweep.resume, "Keep the rows already in --out-csv and run only the missing ones");
-  swp->add_option("--threads", sweep.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  swp->add_option("--threads", sweep.threads, "Threads (0 = all cores; at most the core count)")->check(kThreads);
   swp->add_option("--shard", sweep.shard, "Run shard i of N (points with index % N == i), e.g. 0/4");
 
   plinth::cli::MergeCommand merge;
@@ -71,7 +96,7 @@ int main(int argc, char** argv) {
   frg->add_option("--out-csv", fragility.out_csv, "CSV: exceedance count and fraction per level and limit state");
   frg->add_option("--out-json", fragility.out_json, "JSON result (stdout when absent)");
   frg->add_option("--plots", fragility.plots, "Folder for fragility.svg");
-  frg->add_option("--threads", fragility.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  frg->add_option("--threads", fragility.threads, "Threads (0 = all cores; at most the core count)")->check(kThreads);
   frg->add_option("--runs-csv", fragility.runs_csv, "CSV of every record x level run, flushed as they finish (resumable)");
   frg->add_flag("--resume", fragility.resume, "Keep the runs already in --runs-csv and simulate only the missing ones");
   frg->add_option("--shard", fragility.shard, "Run shard i of N (records with index % N == i), e.g. 0/4; needs --runs-csv");
@@ -87,6 +112,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "at2", "two_column"}));
   motion_info->add_option("--scale", info.scale, "Scale factor applied to the record");
 
+  plinth::cli::remove_temporaries_on_signal();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -99,6 +125,7 @@ int main(int argc, char** argv) {
     return fail(2, std::string(e.what()) + " (see plinth --help)");
   }
 
+  for (int* threads : {&simulate.threads, &recommend.threads, &sweep.threads, &fragility.threads}) cap_threads(*threads);
   try {
     if (sim->parsed()) return plinth::cli::run_simulate(simulate);
     if (motion_info->parsed()) return plinth::cli::run_motion_info(info);
@@ -115,7 +142,13 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     // Validation below the spec layer (a body or motion the spec checks let through).
     return fail(2, e.what());
+  } catch (const std::bad_alloc&) {
+    // The size guards (samples, grid points, history rows) should refuse such runs up front.
+    return fail(1, "out of memory: this run needs more memory than the process may use; use fewer or shorter "
+                   "motions, a coarser grid or history_dt, or fewer threads");
   } catch (const std::exception& e) {
     return fail(1, e.what());
+  } catch (...) {
+    return fail(1, "unexpected internal error (not a std::exception)");
   }
 }

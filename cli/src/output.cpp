@@ -1,10 +1,15 @@
 #include "output.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <system_error>
+
+#include "run_files.hpp"
 
 namespace plinth::cli {
 
@@ -165,31 +170,50 @@ ordered_json intensity_json(const GroundMotion& m, const IntensityMeasures& im) 
 }
 
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
-  std::vector<std::filesystem::path> temps;
-  auto discard = [&] {
-    std::error_code ec;
-    for (const auto& t : temps) std::filesystem::remove(t, ec);
+  namespace fs = std::filesystem;
+  // Regular files go to "<file>.tmp" and are renamed once every one is written; an existing
+  // device or FIFO is written in place (renaming over /dev/null would replace the system's
+  // /dev/null with a regular file) before the renames, so that its failure leaves none.
+  std::vector<std::unique_ptr<TemporaryFile>> temps(files.size());
+  std::vector<std::size_t> in_place;
+  auto write_to = [](const fs::path& target, const std::string& text) {
+    errno = 0;
+    std::FILE* f = std::fopen(target.c_str(), "wb");
+    bool ok = f != nullptr;
+    if (ok) ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    if (f != nullptr && std::fclose(f) != 0) ok = false;
+    return ok ? std::string() : std::string(errno != 0 ? std::strerror(errno) : "write error");
   };
-  for (const auto& [path, text] : files) {
-    std::filesystem::path tmp = path;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto& [path, text] = files[i];
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (fs::is_directory(st)) throw std::runtime_error(path.string() + ": is a folder; give a file name");
+    if (fs::exists(st) && !fs::is_regular_file(st)) {
+      in_place.push_back(i);
+      continue;
+    }
+    fs::path tmp = path;
     tmp += ".tmp";
-    temps.push_back(tmp);
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (out) out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      discard();
-      throw std::runtime_error(path.string() + ": cannot write (" + tmp.string() + ")");
+    temps[i] = std::make_unique<TemporaryFile>(tmp);
+    if (const std::string why = write_to(tmp, text); !why.empty()) {
+      throw std::runtime_error(path.string() + ": cannot write " + tmp.string() + ": " + why);
+    }
+  }
+  for (std::size_t i : in_place) {
+    if (const std::string why = write_to(files[i].first, files[i].second); !why.empty()) {
+      throw std::runtime_error(files[i].first.string() + ": cannot write: " + why);
     }
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
+    if (!temps[i]) continue;
     std::error_code ec;
-    std::filesystem::rename(temps[i], files[i].first, ec);
+    fs::rename(temps[i]->path(), files[i].first, ec);
     if (ec) {
-      discard();
-      throw std::runtime_error(files[i].first.string() + ": cannot rename from " + temps[i].string() + ": " +
+      throw std::runtime_error(files[i].first.string() + ": cannot rename from " + temps[i]->path().string() + ": " +
                                ec.message());
     }
+    temps[i]->release();
   }
 }
 

@@ -36,7 +36,10 @@ std::string histories_csv(const std::vector<std::string>& motion_names, const st
 nlohmann::ordered_json intensity_json(const GroundMotion& motion, const IntensityMeasures& im);
 
 // Writes all files or none: each goes to "<file>.tmp" first and is renamed only when every
-// one was written. Throws std::runtime_error naming the file on failure.
+// one was written (check_outputs, before the run, rules out the failures of a later rename).
+// An existing device or FIFO is written in place, before the renames. The temporaries are removed on
+// failure and on SIGINT/SIGTERM (run_files.hpp). Throws std::runtime_error naming the file
+// and the reason on failure.
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 }  // namespace plinth::cli

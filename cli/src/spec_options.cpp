@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -74,8 +76,32 @@ std::vector<BodyPoint> parse_points(const json& j, const std::string& path) {
   return points;
 }
 
+// At most this many history values (rows x columns, over all motions): 160 MB of doubles
+// and about 0.5 GB of CSV text. A mistyped history_dt (1e-9) would otherwise grow gigabytes.
+constexpr double kMaxHistoryValues = 2e7;
+
+void check_history_size(const SimulateSpec& spec) {
+  const SimulationOptions& o = spec.options;
+  if (o.histories.empty()) return;
+  double values = 0;
+  for (const GroundMotion& m : spec.motions) {
+    if (m.size() < 2) continue;
+    const double dt = o.history_dt_s > 0 ? o.history_dt_s : m.time_s[1] - m.time_s[0];
+    const double span = m.time_s.back() - m.time_s.front() + o.after_motion_s;
+    values += (span / dt + 1) * static_cast<double>(o.histories.size() + 1);
+  }
+  if (values > kMaxHistoryValues) {
+    throw SpecError(o.history_dt_s > 0 ? "options.history_dt" : "options.histories",
+                    "the histories would hold about " + num(std::round(values)) + " values (rows x columns" +
+                        (spec.motions.size() > 1 ? ", over " + std::to_string(spec.motions.size()) + " motions" : "") +
+                        "); at most " + num(kMaxHistoryValues) + " are written: increase history_dt, request fewer "
+                        "channels or shorten after_motion");
+  }
+}
+
 // The checks that no single section can make.
 void check_across_sections(const SimulateSpec& spec) {
+  check_history_size(spec);
   // A start tilt beyond the point of no return is a spec mistake, not a result.
   if (std::abs(spec.options.initial.theta) >= spec.options.overturn_angle_rad) {
     throw SpecError("initial.theta", num(spec.options.initial.theta) + " rad is at or beyond overturn_angle " +
@@ -84,7 +110,15 @@ void check_across_sections(const SimulateSpec& spec) {
   try {
     validate(spec.options);
   } catch (const std::invalid_argument& e) {
-    throw SpecError("options", e.what());
+    // The solver says "<key> must ...": put the spec's JSON path in front instead.
+    const std::string what = e.what();
+    const auto space = what.find(' ');
+    const std::string key = what.substr(0, space);
+    if (key.starts_with("initial.")) throw SpecError(key, what.substr(space + 1));
+    if (space != std::string::npos && std::all_of(key.begin(), key.end(), [](char c) { return std::islower(c) || c == '_'; })) {
+      throw SpecError("options." + key, what.substr(space + 1));
+    }
+    throw SpecError("options", what);
   }
 }
 
@@ -98,6 +132,8 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
                        "histories", "history_dt"});
   SimulationOptions o;
   o.rtol = positive_or(j, "rtol", path, o.rtol);
+  // The ranges of docs/spec.md, checked here so that the message names the key.
+  if (!(o.rtol < 1)) throw SpecError(join(path, "rtol"), "must be in (0, 1), got " + num(o.rtol));
   if (j.contains("atol")) o.atol = positive_or(j, "atol", path, 0.0);
   if (j.contains("event_tol")) o.event_tol_s = positive_or(j, "event_tol", path, 0.0);
   o.max_events = positive_int_or(j, "max_events", path, o.max_events);
@@ -109,6 +145,9 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
   }
   o.gravity_mps2 = positive_or(j, "gravity", path, o.gravity_mps2);
   o.overturn_angle_rad = positive_or(j, "overturn_angle", path, o.overturn_angle_rad);
+  if (!(o.overturn_angle_rad <= std::numbers::pi / 2)) {
+    throw SpecError(join(path, "overturn_angle"), "must be in (0, pi/2] rad, got " + num(o.overturn_angle_rad));
+  }
   o.stop_on_overturn = get_bool_or(j, "stop_on_overturn", path, o.stop_on_overturn);
   o.stop_at_first_uplift = get_bool_or(j, "stop_at_first_uplift", path, o.stop_at_first_uplift);
   o.after_motion_s = non_negative_or(j, "after_motion", path, o.after_motion_s);

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "output.hpp"
+#include "plinth/objects/spec.hpp"
+#include "run_files.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_plots.hpp"
 #include "sweep_run.hpp"
@@ -60,6 +62,11 @@ SweepTable run_table_on_ranks(const RowJob& job, const SweepRunOptions& options)
 int run_sweep_command(const SweepCommand& cmd) {
   MpiContext mpi;
   // Everything is validated before any simulation: spec, grid points, outputs, shard.
+  std::vector<OutputFile> outputs;
+  if (cmd.out_csv) outputs.push_back({"--out-csv", *cmd.out_csv});
+  if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
+  check_outputs(outputs, {cmd.spec});
+  if (cmd.plots) check_output_folder("--plots", *cmd.plots);
   const SweepSpec sweep = load_sweep_spec(cmd.spec);
   const SweepRunOptions options = table_run_options(cmd.threads, cmd.shard, cmd.out_csv, cmd.resume, mpi);
   const SweepTable table = run_table_on_ranks(sweep_job(sweep), options);
@@ -81,14 +88,11 @@ int run_sweep_command(const SweepCommand& cmd) {
 }
 
 int run_merge_command(const MergeCommand& cmd) {
+  std::vector<OutputFile> outputs{{"--out", cmd.out}};
+  if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
+  check_outputs(outputs, cmd.inputs);
   std::vector<std::pair<std::string, std::string>> files;
-  for (const auto& p : cmd.inputs) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw std::runtime_error(p.string() + ": cannot read");
-    std::ostringstream s;
-    s << in.rdbuf();
-    files.emplace_back(p.string(), s.str());
-  }
+  for (const auto& p : cmd.inputs) files.emplace_back(p.string(), read_input_file(p));
   const std::string merged = merge_sweep_csv(files);
   std::vector<std::pair<std::filesystem::path, std::string>> out{{cmd.out, merged}};
   if (cmd.out_json) out.emplace_back(*cmd.out_json, sweep_json(merged).dump(2) + "\n");

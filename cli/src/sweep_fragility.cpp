@@ -8,6 +8,7 @@
 #include <set>
 
 #include "output.hpp"
+#include "run_files.hpp"
 #include "plinth/objects/spec.hpp"
 #include "svg_plot.hpp"
 #include "sweep_commands.hpp"
@@ -361,6 +362,12 @@ FragilityResult fragility_from_table(const FragilitySpec& spec, const std::vecto
 
 int run_fragility_command(const FragilityCommand& cmd) {
   MpiContext mpi;
+  std::vector<OutputFile> outputs;
+  if (cmd.runs_csv) outputs.push_back({"--runs-csv", *cmd.runs_csv});
+  if (cmd.out_csv) outputs.push_back({"--out-csv", *cmd.out_csv});
+  if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
+  check_outputs(outputs, {cmd.spec});
+  if (cmd.plots) check_output_folder("--plots", *cmd.plots);
   const FragilitySpec spec =
       parse_fragility_spec(read_json_file(cmd.spec), cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path());
   const SweepRunOptions run = table_run_options(cmd.threads, cmd.shard, cmd.runs_csv, cmd.resume, mpi);

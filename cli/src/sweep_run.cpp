@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -18,6 +19,7 @@
 #include <stdexcept>
 
 #include "output.hpp"
+#include "plinth/objects/spec.hpp"
 #include "plinth/objects/intensity.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
@@ -80,7 +82,7 @@ struct Meta {
 Meta parse_meta(const std::string& line, const std::string& origin) {
   const std::string prefix = "# plinth ";
   const auto bad = [&] {
-    return std::runtime_error(origin + ": not a plinth sweep or fragility CSV (first line must start with \"# plinth sweep \" or \"# plinth fragility \")");
+    return SpecError("", origin + ": not a plinth sweep or fragility CSV (first line must start with \"# plinth sweep \" or \"# plinth fragility \")");
   };
   if (!line.starts_with(prefix)) throw bad();
   Meta m;
@@ -89,16 +91,26 @@ Meta parse_meta(const std::string& line, const std::string& origin) {
   std::string item;
   while (in >> item) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos) throw std::runtime_error(origin + ": malformed metadata \"" + item + "\"");
+    if (eq == std::string::npos) throw SpecError("", origin + ": malformed metadata \"" + item + "\"");
     const std::string k = item.substr(0, eq), v = item.substr(eq + 1);
-    if (k == "points") m.points = std::stoull(v);
-    else if (k == "rows") m.rows = std::stoull(v);
+    const auto count = [&] {
+      std::size_t n = 0;
+      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+      if (ec != std::errc() || end != v.data() + v.size()) {
+        throw SpecError("", origin + ": malformed metadata \"" + item + "\" (expected a whole number)");
+      }
+      return n;
+    };
+    if (k == "points") m.points = count();
+    else if (k == "rows") m.rows = count();
     else if (k == "spec") m.spec = v;
     else if (k == "shard") m.shard = v;
   }
   return m;
 }
 
+// The lines of a CSV text, without their line endings (LF or CRLF: a file that passed through
+// a Windows editor is still the same table).
 std::vector<std::string> lines_of(const std::string& text, bool* last_complete = nullptr) {
   std::vector<std::string> out;
   std::size_t i = 0;
@@ -110,30 +122,56 @@ std::vector<std::string> lines_of(const std::string& text, bool* last_complete =
       return out;
     }
     out.push_back(text.substr(i, nl - i));
+    if (!out.back().empty() && out.back().back() == '\r') out.back().pop_back();
     i = nl + 1;
   }
   if (last_complete) *last_complete = true;
   return out;
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::string slurp(const std::filesystem::path& p) { return read_input_file(p); }
+
+std::size_t index_cell(const std::string& s) {
+  std::size_t n = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), n);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) {
+    throw std::invalid_argument("\"" + s + "\" is not a row index");
+  }
+  return n;
 }
 
 // The (point, motion_index) key of a data line, for a header with `axes` parameter columns.
 std::pair<std::size_t, std::size_t> row_key(const std::vector<std::string>& fields, std::size_t axes) {
   if (fields.size() < axes + 3) throw std::invalid_argument("too few columns");
-  return {std::stoull(fields[0]), std::stoull(fields[axes + 1])};
+  return {index_cell(fields[0]), index_cell(fields[axes + 1])};
+}
+
+// Why an output cell of a resumed row cannot have been written by plinth ("" when it can):
+// cells are empty (null), true/false, finite numbers in full, or the names of modes,
+// terminations, corners and rocking models; "message" is free text.
+std::string bad_output_cell(const std::string& column, const std::string& cell) {
+  if (cell.empty() || cell == "true" || cell == "false" || column == "message") return "";
+  double x = 0;
+  const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
+  if (ec == std::errc() && end == cell.data() + cell.size()) {
+    return std::isfinite(x) ? "" : "\"" + cell + "\" is not finite (plinth writes an empty cell)";
+  }
+  static const std::set<std::string> words = [] {
+    std::set<std::string> w{"left", "right", "nonlinear", "linearized"};
+    for (Mode m : {Mode::Rest, Mode::Slide, Mode::Rock, Mode::SlideRock, Mode::Flight}) w.insert(mode_name(m));
+    for (Termination t : {Termination::EndOfMotion, Termination::Overturned, Termination::FirstUplift,
+                          Termination::EventCapReached, Termination::NumericalFailure}) {
+      w.insert(termination_name(t));
+    }
+    return w;
+  }();
+  return words.count(cell) ? "" : "\"" + cell + "\" is not a number or a value plinth writes";
 }
 
 std::size_t axis_columns(const std::vector<std::string>& header, const std::string& origin) {
   const auto it = std::find(header.begin(), header.end(), "motion_index");
   if (header.empty() || header[0] != "point" || it == header.end()) {
-    throw std::runtime_error(origin + ": the header must start with \"point\" and contain \"motion_index\"");
+    throw SpecError("", origin + ": the header must start with \"point\" and contain \"motion_index\"");
   }
   return static_cast<std::size_t>(it - header.begin()) - 1;
 }
@@ -385,33 +423,66 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
     if (options.resume && std::filesystem::exists(*options.csv)) {
       const std::string origin = options.csv->string();
       bool complete = true;
-      const auto lines = lines_of(slurp(*options.csv), &complete);
+      std::vector<std::string> lines = lines_of(slurp(*options.csv), &complete);
+      // Blank lines (an editor's trailing newline) carry nothing: drop them, keeping the line
+      // numbers of the others for the messages.
+      std::vector<std::size_t> line_no;
+      {
+        std::vector<std::string> kept_lines;
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+          if (lines[i].empty()) {
+            if (i + 1 == lines.size()) complete = true;  // a cut-short empty line is no line
+            continue;
+          }
+          kept_lines.push_back(std::move(lines[i]));
+          line_no.push_back(i + 1);
+        }
+        lines.swap(kept_lines);
+      }
       if (lines.size() >= 1 && (lines.size() > 1 || complete)) {
         if (lines[0] != table.meta) {
-          throw std::runtime_error(origin + ": cannot resume: it was written for another spec or shard (\"" + lines[0] +
-                                   "\", this run is \"" + table.meta + "\")");
+          throw SpecError("", origin + ": cannot resume: it was written for another spec or shard (\"" + lines[0] +
+                                  "\", this run is \"" + table.meta + "\")");
         }
         if (lines.size() >= 2 && (lines.size() > 2 || complete) && lines[1] != table.header) {
-          throw std::runtime_error(origin + ": cannot resume: its header differs from this spec's");
+          throw SpecError("", origin + ": cannot resume: its header differs from this spec's");
         }
       }
+      const std::vector<std::string> header_fields = split_csv_line(table.header);
+      std::vector<std::size_t> row_line(total_rows, 0);  // the line each kept row came from
       for (std::size_t i = 2; i < lines.size(); ++i) {
         // An interrupted write leaves at most the last line cut short: drop it.
         if (i + 1 == lines.size() && !complete) break;
+        const std::string where = origin + ": line " + std::to_string(line_no[i]) + ": ";
         const auto fields = split_csv_line(lines[i]);
-        bool ok = fields.size() == columns;
+        if (fields.size() != columns) {
+          throw SpecError("", where + "has " + std::to_string(fields.size()) + " fields, the header " +
+                                  std::to_string(columns) + "; it is not a row of this " + job.kind);
+        }
         std::size_t p = 0, k = 0;
-        if (ok) {
-          try {
-            std::tie(p, k) = row_key(fields, job.parameter_columns);
-            ok = p < job.points && k < rows_of(p) && in_this_shard(p, k);
-          } catch (const std::exception&) {
-            ok = false;
+        try {
+          std::tie(p, k) = row_key(fields, job.parameter_columns);
+        } catch (const std::exception& e) {
+          throw SpecError("", where + e.what() + "; it is not a row of this " + job.kind);
+        }
+        if (!(p < job.points && k < rows_of(p) && in_this_shard(p, k))) {
+          throw SpecError("", where + "point " + std::to_string(p) + " motion " + std::to_string(k) +
+                                  " is not a row of this " + job.kind + (options.shard.count > 1 ? " shard" : ""));
+        }
+        for (std::size_t c = job.parameter_columns + 3; c < columns; ++c) {
+          if (const std::string why = bad_output_cell(header_fields[c], fields[c]); !why.empty()) {
+            throw SpecError("", where + header_fields[c] + ": " + why + "; remove the line to recompute the row");
           }
         }
-        if (!ok) throw std::runtime_error(origin + ": line " + std::to_string(i + 1) + " is not a row of this " + job.kind);
-        table.rows[row_id(p, k)] = lines[i];
-        done_text += std::to_string(row_id(p, k)) + "\n";
+        std::string& slot = table.rows[row_id(p, k)];
+        if (!slot.empty() && slot != lines[i]) {
+          throw SpecError("", where + "point " + std::to_string(p) + " motion " + std::to_string(k) +
+                                  " differs from line " + std::to_string(row_line[row_id(p, k)]) +
+                                  "; remove the wrong one (or both, to recompute it)");
+        }
+        if (slot.empty()) done_text += std::to_string(row_id(p, k)) + "\n";
+        slot = lines[i];
+        row_line[row_id(p, k)] = line_no[i];
       }
     }
     std::string kept = table.meta + "\n" + table.header + "\n";
@@ -631,7 +702,7 @@ ordered_json sweep_json(const std::string& csv_text) {
 }
 
 std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files) {
-  if (files.empty()) throw std::runtime_error("merge: no input files");
+  if (files.empty()) throw SpecError("", "merge: no input files");
   Meta first;
   std::string header, meta_line;
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::string, std::string>> rows;  // key -> (line, file)
@@ -639,8 +710,8 @@ std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string
     const auto& [name, text] = files[f];
     bool complete = true;
     const auto lines = lines_of(text, &complete);
-    if (lines.size() < 2) throw std::runtime_error(name + ": missing metadata or header line");
-    if (!complete) throw std::runtime_error(name + ": the last line is cut short (an interrupted shard? rerun it with --resume)");
+    if (lines.size() < 2) throw SpecError("", name + ": missing metadata or header line");
+    if (!complete) throw SpecError("", name + ": the last line is cut short (an interrupted shard? rerun it with --resume)");
     const Meta m = parse_meta(lines[0], name);
     if (f == 0) {
       first = m;
@@ -648,22 +719,31 @@ std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string
       meta_line = table_meta(m.kind, m.points, m.rows, m.spec, Shard{});
     } else {
       if (m.kind != first.kind || m.spec != first.spec || m.points != first.points || m.rows != first.rows) {
-        throw std::runtime_error(name + ": comes from another " + first.kind + " spec than " + files[0].first + " (\"" + lines[0] + "\")");
+        throw SpecError("", name + ": comes from another " + first.kind + " spec than " + files[0].first + " (\"" + lines[0] + "\")");
       }
-      if (lines[1] != header) throw std::runtime_error(name + ": its header differs from " + files[0].first + "'s");
+      if (lines[1] != header) throw SpecError("", name + ": its header differs from " + files[0].first + "'s");
     }
     const std::size_t axes = axis_columns(split_csv_line(header), name);
+    const auto header_fields = split_csv_line(header);
     for (std::size_t i = 2; i < lines.size(); ++i) {
+      if (lines[i].empty()) continue;  // a blank line carries no row
       std::pair<std::size_t, std::size_t> key;
+      const auto fields = split_csv_line(lines[i]);
       try {
-        key = row_key(split_csv_line(lines[i]), axes);
+        if (fields.size() != header_fields.size()) throw std::invalid_argument("");
+        key = row_key(fields, axes);
       } catch (const std::exception&) {
-        throw std::runtime_error(name + ": line " + std::to_string(i + 1) + " is not a " + first.kind + " row");
+        throw SpecError("", name + ": line " + std::to_string(i + 1) + " is not a " + first.kind + " row");
       }
-      if (key.first >= first.points) throw std::runtime_error(name + ": line " + std::to_string(i + 1) + ": point " + std::to_string(key.first) + " is outside the table");
+      for (std::size_t c = axes + 3; c < fields.size(); ++c) {
+        if (const std::string why = bad_output_cell(header_fields[c], fields[c]); !why.empty()) {
+          throw SpecError("", name + ": line " + std::to_string(i + 1) + ": " + header_fields[c] + ": " + why);
+        }
+      }
+      if (key.first >= first.points) throw SpecError("", name + ": line " + std::to_string(i + 1) + ": point " + std::to_string(key.first) + " is outside the table");
       const auto [it, inserted] = rows.emplace(key, std::make_pair(lines[i], name));
       if (!inserted) {
-        throw std::runtime_error(name + ": point " + std::to_string(key.first) + " motion " + std::to_string(key.second) +
+        throw SpecError("", name + ": point " + std::to_string(key.first) + " motion " + std::to_string(key.second) +
                                  " is also in " + it->second.second + " (a shard given twice?)");
       }
     }
@@ -676,7 +756,7 @@ std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string
     if (!seen[p] && n_missing++ < 10) missing += (missing.empty() ? "" : ", ") + std::to_string(p);
   }
   if (n_missing > 0 || rows.size() != first.rows) {
-    throw std::runtime_error("merge: " + std::to_string(first.rows - std::min(first.rows, rows.size())) + " of " +
+    throw SpecError("", "merge: " + std::to_string(first.rows - std::min(first.rows, rows.size())) + " of " +
                              std::to_string(first.rows) + " rows are missing" +
                              (n_missing ? " (points " + missing + (n_missing > 10 ? ", ..." : "") + ")" : std::string()) +
                              "; is a shard missing or unfinished?");

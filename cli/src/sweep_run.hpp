@@ -80,7 +80,7 @@ std::string sweep_csv(const SweepTable& table);
 // that a merged CSV gives the same JSON as a serial run.
 nlohmann::ordered_json sweep_json(const std::string& csv_text);
 // Merges shard CSVs (name, text) of a sweep or a fragility run into the serial CSV. Throws std::runtime_error naming the file
-// when metadata or headers differ, a row is duplicated, or rows are missing.
+// when metadata or headers differ, a row is duplicated, or rows are missing (SpecError: exit 2).
 std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files);
 
 // The CSV text of a grid value (numbers as the shortest text that reads back exactly).

@@ -1,6 +1,7 @@
 #include "sweep_spec.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 
 #include "output.hpp"
+#include "run_files.hpp"
 #include "plinth/objects/body.hpp"
 #include "plinth/objects/spec.hpp"
 #include "plinth/optimizer/sweep.hpp"
@@ -77,6 +79,13 @@ bool is_index(const std::string& t) {
   return !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
+// The list index of an is_index token; one too large for size_t is past every list's end.
+std::size_t index_of(const std::string& t) {
+  std::size_t k = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), k);
+  return ec == std::errc() && end == t.data() + t.size() ? k : std::numeric_limits<std::size_t>::max();
+}
+
 // Checks that `tokens` can be set in `spec`: lists must have the entry, scalars have no fields;
 // missing object keys are fine (the field takes its default in the base and is set here).
 void check_settable(const json& spec, const std::vector<std::string>& tokens, const std::string& path,
@@ -88,7 +97,7 @@ void check_settable(const json& spec, const std::vector<std::string>& tokens, co
     const bool last = i + 1 == tokens.size();
     if (cur->is_array()) {
       if (!is_index(t)) throw SpecError(where, "\"" + path + "\": " + walked + " is a list; index it as [i]");
-      const std::size_t k = std::stoul(t);
+      const std::size_t k = index_of(t);
       if (k >= cur->size()) {
         throw SpecError(where, "\"" + path + "\": " + walked + "[" + t + "] does not exist (the list has " +
                                    std::to_string(cur->size()) + " entries)");
@@ -119,7 +128,7 @@ void check_settable(const json& spec, const std::vector<std::string>& tokens, co
 void set_path(json& spec, const std::vector<std::string>& tokens, const json& value) {
   json* cur = &spec;
   for (const auto& t : tokens) {
-    if (cur->is_array()) cur = &(*cur)[std::stoul(t)];
+    if (cur->is_array()) cur = &(*cur)[index_of(t)];
     else cur = &(*cur)[t];  // objects: creates a missing key (check_settable allowed it)
   }
   *cur = value;
@@ -455,6 +464,20 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
     if (sections.contains("object") && out.base.contains("options")) {
       sections["options"] = out.base.at("options");
       for (std::size_t k : section_axes["object"]) section_axes["options"].push_back(k);
+    }
+  }
+  // The table lives in memory (a spec per point, a CSV line per row): refuse a grid that
+  // cannot fit before building it. Bytes per point and row measured on the examples: 1e6
+  // points of a 1-motion sweep took 2.3 GB.
+  {
+    const double rows = static_cast<double>(out.points) * static_cast<double>(out.motions_vary ? 1 : std::max<std::size_t>(1, out.motions.size()));
+    const double need = static_cast<double>(out.points) * (static_cast<double>(sizeof(SimulateSpec)) + 1800.0) + rows * 300.0;
+    const double budget = static_cast<double>(memory_budget_bytes());
+    if (need > budget) {
+      throw SpecError("sweep.grid", "has " + std::to_string(out.points) + " points (" + num(rows) + " rows), which need about " +
+                                        bytes_text(need) + " of memory, more than the " + bytes_text(budget) +
+                                        " this process may use; use fewer steps or values, or sweep parts of the range in "
+                                        "separate specs");
     }
   }
   SimulateSpec current = std::move(base);

@@ -25,12 +25,14 @@ constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
   throw MotionReadError(line == 0 ? origin + ": " + what : origin + ":" + std::to_string(line) + ": " + what);
 }
 
+// Shortest round-trip text, as everywhere in plinth's messages.
 std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
 }
+
 
 // Shown in messages: bounded, and with control bytes replaced, whatever the input holds.
 std::string quoted(std::string_view s) {
@@ -55,6 +57,19 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
   while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
   return s;
+}
+
+// A hint when a line looks written with decimal commas ("0,0123" with no space after the
+// comma), which plinth reads as two fields: the count errors that follow would mislead.
+std::string decimal_comma_hint(std::string_view line) {
+  for (std::size_t i = 1; i + 1 < line.size(); ++i) {
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    if (line[i] == ',' && digit(line[i - 1]) && digit(line[i + 1]) && line.find('.') == std::string_view::npos) {
+      return " (the line " + quoted(trim(line)) + " looks written with decimal commas; plinth reads ',' as a "
+             "separator and '.' as the decimal point: convert the file)";
+    }
+  }
+  return "";
 }
 
 // Splits text into lines for "\n", "\r\n" and lone "\r" endings (several AT2 files are CRLF).
@@ -250,7 +265,8 @@ GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, 
         fail(origin, lines.number(), "value " + quoted(f) + " is not finite; NaN or infinite samples are not accepted");
       if (r != NumberParse::Ok) fail(origin, lines.number(), quoted(f) + " is not a number");
       if (m.accel_h_mps2.size() == npts)
-        fail(origin, lines.number(), "more values than NPTS = " + std::to_string(npts) + " stated on line 4");
+        fail(origin, lines.number(), "more values than NPTS = " + std::to_string(npts) + " stated on line 4" +
+                                         decimal_comma_hint(line));
       const double a = v * factor;
       if (!std::isfinite(a)) fail(origin, lines.number(), "value " + quoted(f) + " overflows after unit conversion");
       m.accel_h_mps2.push_back(a);
@@ -304,11 +320,15 @@ GroundMotion parse_two_column(const std::string& text, const std::string& origin
     if (ncols == 0) {
       ncols = fields.size();
       first_data_line = lines.number();
-      if (!options.column && ncols != 2)
+      if (!options.column && ncols != 2) {
+        const std::string comma = decimal_comma_hint(line);
         fail(origin, lines.number(),
-             "row has " + std::to_string(ncols) + " columns; a two-column record is 'time acceleration'. For a file "
-             "with several acceleration columns (e.g. 't a1 a2 a3'), choose one with the column option (1 = first "
-             "column after time)");
+             "row has " + std::to_string(ncols) + " columns" +
+                 (comma.empty() ? "; a two-column record is 'time acceleration'. For a file with several "
+                                  "acceleration columns (e.g. 't a1 a2 a3'), choose one with the column option (1 = "
+                                  "first column after time)"
+                                : comma));
+      }
       if (ncols < value_index + 1)
         fail(origin, lines.number(), "row has " + std::to_string(ncols) + " columns, so value column " +
                                          std::to_string(value_index) + " does not exist");

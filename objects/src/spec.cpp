@@ -1,6 +1,10 @@
 #include "plinth/objects/spec.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cerrno>
+#include <cstring>
+#include <string_view>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -21,9 +25,12 @@ namespace json_fields {
 std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
+  // The shortest text that reads back to the same double: "0.30000000000000004" rather than
+  // a misleading "0.3", and "1e+300" rather than 301 digits.
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
 }
 
 std::string join(const std::string& path, const std::string& key) {
@@ -143,14 +150,27 @@ struct Frame {
 std::string frames_path(const std::vector<Frame>& frames) {
   std::string out;
   for (const auto& f : frames) {
-    if (f.is_array) out += "[" + std::to_string(f.index) + "]";
+    if (f.is_array) {  // appended piecewise: gcc 12 warns (-Wrestrict, falsely) on "[" + string
+      out += '[';
+      out += std::to_string(f.index);
+      out += ']';
+    }
     else if (!f.key.empty()) out = join(out, f.key);
   }
   return out;
 }
 
+// No list in a spec may hold more than 1e7 entries (docs/spec.md): checked while parsing,
+// because a JSON tree costs about 35 bytes per number (5e7 inline samples took 1.7 GB and 32 s
+// before the motion's own sample cap could refuse them). Longer records belong in a file.
+constexpr std::size_t kMaxListEntries = 10'000'000;
+
 void element_done(std::vector<Frame>& frames) {
-  if (!frames.empty() && frames.back().is_array) ++frames.back().index;
+  if (!frames.empty() && frames.back().is_array && ++frames.back().index > kMaxListEntries) {
+    std::vector<Frame> outer(frames.begin(), frames.end() - 1);
+    throw SpecError(frames_path(outer), "has more than " + std::to_string(kMaxListEntries) +
+                                            " entries; no list in a spec may be longer (put a longer record in a file)");
+  }
 }
 
 }  // namespace
@@ -199,21 +219,53 @@ json parse_json_text(const std::string& text, const std::string& origin) {
     // e.g. a number too large for a double ("1e400"): nlohmann reports it without a position.
     std::string what = e.what();
     if (const auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
-    throw SpecError("", origin + ": invalid JSON: " + what);
+    // The key being read is the last one the callback saw.
+    throw SpecError(frames_path(frames), "invalid JSON in " + origin + ": " + what);
   }
 }
 
-json read_json_file(const std::filesystem::path& path) {
+std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes) {
   namespace fs = std::filesystem;
+  const std::string origin = path.string();
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw SpecError("", path.string() + ": no such file");
-  if (fs::is_directory(path, ec)) throw SpecError("", path.string() + ": is a directory, expected a JSON file");
+  const fs::file_status st = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) throw SpecError("", origin + ": " + ec.message());
+  if (!fs::exists(st)) {
+    const bool dangling = fs::is_symlink(fs::symlink_status(path, ec));
+    throw SpecError("", origin + (dangling ? ": is a symbolic link to a missing file" : ": no such file"));
+  }
+  if (fs::is_directory(st)) throw SpecError("", origin + ": is a directory, expected a file");
+  if (!fs::is_regular_file(st)) {
+    throw SpecError("", origin + ": is not a regular file (a device, FIFO or socket); give a file");
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw SpecError("", origin + ": cannot read its size: " + ec.message());
+  if (size > max_bytes) {
+    throw SpecError("", origin + ": is " + std::to_string(size) + " bytes; input files larger than " +
+                            std::to_string(max_bytes) + " bytes are refused");
+  }
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError("", path.string() + ": cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SpecError("", path.string() + ": read error");
-  return parse_json_text(text.str(), path.string());
+  if (!in) throw SpecError("", origin + ": cannot be opened for reading: " + std::strerror(errno));
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.bad()) throw SpecError("", origin + ": read error");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+
+json read_json_file(const std::filesystem::path& path) {
+  const std::string text = read_input_file(path);
+  // Say what the file is rather than where the JSON parser gave up on it.
+  const auto starts = [&](std::string_view p) { return std::string_view(text).starts_with(p); };
+  if (starts("\xFF\xFE") || starts("\xFE\xFF") || (text.size() >= 2 && (text[0] == '\0' || text[1] == '\0'))) {
+    throw SpecError("", path.string() + ": is UTF-16 (or UTF-32) text; save it as UTF-8");
+  }
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    throw SpecError("", path.string() + ": has a NUL byte at offset " + std::to_string(nul) +
+                            ": a binary file, not a JSON text");
+  }
+  return parse_json_text(text, path.string());  // nlohmann skips a UTF-8 byte-order mark
 }
 
 // --- object ---------------------------------------------------------------------------

@@ -208,15 +208,31 @@ TEST(CliBinary, InputErrorsExitTwoWithOneLine) {
   check("motion info " + quote(nan_rec.string()), "record.path: ");  // two-column files need units
 }
 
-TEST(CliBinary, FailedWriteExitsOneAndLeavesNoFile) {
+TEST(CliBinary, AMissingOutputFolderExitsTwoBeforeTheRunAndLeavesNoFile) {
   TempDir dir;
   const fs::path csv = dir.path / "h.csv";
   const RunResult r = run_plinth("simulate " + quote((kSource / "examples/free_rocking.json").string()) + " --histories " +
                        quote(csv.string()) + " --out " + quote((dir.path / "no/such/dir/out.json").string()));
-  EXPECT_EQ(r.code, 1);
-  EXPECT_THAT(r.err, StartsWith("plinth: error: "));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, StartsWith("plinth: error: --out "));
+  EXPECT_THAT(r.err, HasSubstr("does not exist"));
   EXPECT_FALSE(fs::exists(csv));
   EXPECT_FALSE(fs::exists(csv.string() + ".tmp"));
+}
+
+TEST(CliBinary, AFailedWriteExitsOneWithTheReasonAndLeavesNoFile) {
+  // /dev/full accepts the open and fails the write (ENOSPC), as a full disk does.
+  if (!fs::is_character_file("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  TempDir dir;
+  const fs::path csv = dir.path / "h.csv";
+  const RunResult r = run_plinth("simulate " + quote((kSource / "examples/free_rocking.json").string()) + " --histories " +
+                       quote(csv.string()) + " --out /dev/full");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, StartsWith("plinth: error: /dev/full: cannot write: "));
+  EXPECT_THAT(r.err, HasSubstr("No space left"));
+  EXPECT_FALSE(fs::exists(csv));
+  EXPECT_FALSE(fs::exists(csv.string() + ".tmp"));
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
 }
 
 TEST(CliBinary, MotionInfoOnARealAt2Record) {

@@ -389,7 +389,7 @@ TEST(SweepBinary, SweepShardMergeResumeAndJson) {
   EXPECT_EQ(read_file(d / "m.csv"), read_file(d / "s.csv"));
   EXPECT_EQ(read_file(d / "m.json"), read_file(d / "s.json"));
   r = run_plinth("merge " + (d / "p1.csv").string() + " --out " + (d / "x.csv").string(), d);
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.code, 2);  // an input error (a shard missing)
   EXPECT_THAT(r.err, HasSubstr("missing"));
   // Resume: cut the finished CSV in the middle of a line and continue.
   const std::string full = read_file(d / "s.csv");

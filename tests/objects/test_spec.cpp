@@ -189,7 +189,11 @@ TEST(SpecSurface, Errors) {
   expect_spec_error([] { parse_surface(json{{"mu_s", 0.3}, {"mus", 0.3}}); }, "surface.mus: unknown key",
                     "\"mu_s\", \"mu_k\", \"restitution\"");
   expect_spec_error([] { parse_surface(json(0.3)); }, "surface: must be an object {...}, got a number");
-  expect_spec_error([] { parse_json_text(R"({"mu_s": 1e400})", "s.json"); }, "s.json: invalid JSON", "1e400");
+  // A number too large for a double names the key it was read for (nlohmann gives no position).
+  expect_spec_error([] { parse_json_text(R"({"mu_s": 1e400})", "s.json"); }, "mu_s: invalid JSON in s.json", "1e400");
+  expect_spec_error([] { parse_json_text(R"({"object": {"width": 1, "mass": -1e400}})", "s.json"); },
+                    "object.mass: ", "1e400");
+  expect_spec_error([] { parse_json_text(R"({"accel": [0, 1, 1e999]})", "s.json"); }, "accel[2]: ", "1e999");
 }
 
 // --- motion / motions ------------------------------------------------------------------

@@ -3,6 +3,7 @@
 // whose message starts with the JSON path of the culprit and says what is accepted, e.g.
 // "surface.mu_k: 0.5 is larger than mu_s 0.35". Unknown keys are errors.
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,12 @@ class SpecError : public std::runtime_error {
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
 // Reads and parses a file (missing file, directory, unreadable: SpecError).
 nlohmann::json read_json_file(const std::filesystem::path& path);
+
+// The whole text of an input file (a spec, a shard CSV). SpecError naming the file and the
+// reason when it is missing, a symlink loop, a folder, not a regular file (a FIFO or device:
+// /dev/zero would never end), larger than max_bytes, or unreadable.
+inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{1} << 30;
+std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes = kMaxInputFileBytes);
 
 // "object": {"shape": "block", "width", "height", "mass"} or
 //           {"shape": "body", "half_width_left", "half_width_right", "cg_height", "mass",
@@ -59,7 +66,7 @@ bool get_bool_or(const nlohmann::json& j, const std::string& key, const std::str
 std::string get_string(const nlohmann::json& j, const std::string& key, const std::string& path);
 std::string join(const std::string& path, const std::string& key);  // "a" + "b" -> "a.b"
 std::string index_path(const std::string& path, std::size_t i);      // "a", 2 -> "a[2]"
-std::string num(double x);  // a number as error messages print it (ostream default format)
+std::string num(double x);  // a number as error messages print it: shortest round-trip text
 }  // namespace json_fields
 
 }  // namespace plinth

@@ -1,0 +1,54 @@
+#pragma once
+// The files a command reads and writes, checked before any run starts (an hour-long sweep must
+// not end in "cannot write"), and temporaries that do not outlive a SIGINT or SIGTERM.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace plinth::cli {
+
+// An output of a command, named by the option that gave it ("--out", "--histories").
+struct OutputFile {
+  std::string option;
+  std::filesystem::path path;
+};
+
+// Refuses (SpecError, exit 2, message starting with the option): an output that is one of
+// `inputs` (the same file, however named), an output given twice, an output that is a
+// directory, and an output whose folder is missing or not writable. An existing device or
+// FIFO is accepted: write_files_atomically writes it directly instead of replacing it.
+void check_outputs(const std::vector<OutputFile>& outputs, const std::vector<std::filesystem::path>& inputs);
+
+// A folder the command will create if needed (--plots): it must be a directory if it exists,
+// and its nearest existing ancestor must be a writable directory.
+void check_output_folder(const std::string& option, const std::filesystem::path& dir);
+
+// The memory a run may plan to use: the smaller of the physical memory and the address-space
+// limit (ulimit -v), less a quarter for everything not estimated.
+std::uintmax_t memory_budget_bytes();
+// "1.2 GB" for messages.
+std::string bytes_text(double bytes);
+
+// Installs the SIGINT/SIGTERM handler that removes the temporaries of write_files_atomically
+// and then ends the process with the signal's default action. Once, from main.
+void remove_temporaries_on_signal();
+
+// The registry the handler reads (one per process, since a signal handler can see nothing
+// else); write_files_atomically registers each "<file>.tmp" while it exists.
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(std::filesystem::path path);
+  ~TemporaryFile();  // removes the file unless released
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  void release();  // renamed into place: nothing left to remove
+
+ private:
+  std::filesystem::path path_;
+  int slot_ = -1;
+};
+
+}  // namespace plinth::cli

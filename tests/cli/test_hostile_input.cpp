@@ -1,0 +1,328 @@
+// Hostile and careless input (issue 20), through the binary: outputs that are inputs, devices,
+// FIFOs, missing or unwritable folders, signals during a write, inputs that never end or are
+// huge, and the messages and exit codes of each. Every run has a time limit and (except under
+// AddressSanitizer, which reserves terabytes of address space) an address-space limit, so that
+// a hang or an unbounded allocation fails the test instead of the CI job.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+#include "run_files.hpp"
+
+namespace plinth::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressLimit = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressLimit = false;
+#else
+constexpr bool kAddressLimit = true;
+#endif
+#else
+constexpr bool kAddressLimit = true;
+#endif
+
+// The binary with `args` under a wall-clock limit (SIGKILL after `seconds`: code -1) and a
+// 2 GiB address-space limit (the runs here need well under 200 MB; an unguarded allocation of
+// gigabytes becomes bad_alloc, which must not reach main unexplained).
+RunResult run_limited(const std::string& args, int seconds = 30) {
+  const std::string limit = kAddressLimit ? "ulimit -v 2097152; " : "";
+  return run_shell("timeout -s KILL " + std::to_string(seconds) + " sh -c " +
+                   quote(limit + "exec " + quote(PLINTH_BINARY) + " " + args));
+}
+
+const char* kSmallSpec = R"({
+  "object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 12},
+  "surface": {"mu_s": 0.3},
+  "motion": {"type": "harmonic", "frequency": 2, "acceleration_amplitude": 0.1, "units": "g", "duration": 0.5},
+  "options": {"histories": ["theta", "x"], "after_motion": 0}})";
+
+// ---- files destroyed or half-written -----------------------------------------------------------
+
+TEST(HostileFiles, AnOutputThatIsTheSpecIsRefusedAndTheSpecKept) {
+  TempDir dir;
+  const fs::path spec = dir.write("s.json", kSmallSpec);
+  for (const std::string& via : {spec.string(), (dir.path / "." / "s.json").string()}) {
+    const RunResult r = run_limited("simulate " + quote(spec.string()) + " --out " + quote(via));
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("--out"));
+    EXPECT_THAT(r.err, HasSubstr("is also an input"));
+    EXPECT_EQ(read_file(spec), kSmallSpec);
+  }
+  const fs::path link = dir.path / "link.json";
+  fs::create_symlink(spec, link);
+  const RunResult r = run_limited("simulate " + quote(spec.string()) + " --histories " + quote(link.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(read_file(spec), kSmallSpec);
+}
+
+TEST(HostileFiles, SweepAndMergeRefuseToOverwriteTheirInputs) {
+  TempDir dir;
+  const fs::path spec = kSource / "examples" / "sweep_mu_gamma.json";
+  const fs::path copy = dir.path / "sweep.json";
+  fs::copy_file(spec, copy);
+  const std::string before = read_file(copy);
+  RunResult r = run_limited("sweep " + quote(copy.string()) + " --out-csv " + quote(copy.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--out-csv"));
+  EXPECT_EQ(read_file(copy), before);
+
+  const fs::path shard = dir.write("shard.csv", "# plinth sweep points=1 rows=1 spec=x\npoint,motion_index\n");
+  r = run_limited("merge " + quote(shard.string()) + " --out " + quote(shard.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: --out"));
+}
+
+TEST(HostileFiles, AFailingOutputLeavesNoneOfTheOthers) {
+  // Every output is checked before the run: a folder given as --out must not leave h.csv.
+  TempDir dir;
+  const fs::path spec = dir.write("s.json", kSmallSpec);
+  const fs::path h = dir.path / "h.csv";
+  fs::create_directory(dir.path / "folder");
+  RunResult r = run_limited("simulate " + quote(spec.string()) + " --histories " + quote(h.string()) + " --out " +
+                            quote((dir.path / "folder").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--out"));
+  EXPECT_FALSE(fs::exists(h));
+  EXPECT_FALSE(fs::exists(h.string() + ".tmp"));
+
+  // The same file twice: one would silently replace the other.
+  r = run_limited("simulate " + quote(spec.string()) + " --histories " + quote(h.string()) + " --out " +
+                  quote(h.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("also given as"));
+  EXPECT_FALSE(fs::exists(h));
+
+  // merge: --out-json a folder, --out must not appear.
+  const fs::path m = dir.path / "m.csv";
+  const fs::path shard = dir.write("shard.csv", "# plinth sweep points=1 rows=1 spec=x\npoint,motion_index\n");
+  r = run_limited("merge " + quote(shard.string()) + " --out " + quote(m.string()) + " --out-json " +
+                  quote((dir.path / "folder").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(m));
+}
+
+TEST(HostileFiles, AMissingOrUnwritableFolderIsRefusedBeforeTheRunWithTheReason) {
+  TempDir dir;
+  const fs::path spec = dir.write("s.json", kSmallSpec);
+  RunResult r = run_limited("simulate " + quote(spec.string()) + " --out " + quote((dir.path / "no" / "x.json").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("does not exist"));
+  r = run_limited("sweep " + quote((kSource / "examples" / "sweep_mu_gamma.json").string()) + " --out-json " +
+                  quote((dir.path / "no" / "x.json").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: --out-json"));
+  if (::geteuid() == 0) GTEST_SKIP() << "root may write into a read-only folder";
+  const fs::path locked = dir.path / "locked";
+  fs::create_directory(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  r = run_limited("simulate " + quote(spec.string()) + " --out " + quote((locked / "x.json").string()));
+  fs::permissions(locked, fs::perms::owner_all);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("not writable"));
+}
+
+TEST(HostileFiles, AFifoOutputIsWrittenThroughNotReplaced) {
+  TempDir dir;
+  const fs::path spec = dir.write("s.json", kSmallSpec);
+  const fs::path fifo = dir.path / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path got = dir.path / "got.json";
+  // The reader in the background; the write blocks until it opens the FIFO.
+  const RunResult r = run_shell("(timeout -s KILL 30 cat " + quote(fifo.string()) + " > " + quote(got.string()) +
+                                " &); timeout -s KILL 30 " + quote(PLINTH_BINARY) + " simulate " +
+                                quote(spec.string()) + " --out " + quote(fifo.string()) + "; rc=$?; wait; exit $rc");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  for (int i = 0; i < 100 && read_file(got).empty(); ++i) ::usleep(50000);  // cat may still be finishing
+  const std::string text = read_file(got);
+  ASSERT_FALSE(text.empty());
+  EXPECT_TRUE(json::parse(text).contains("max_theta_over_alpha"));
+  // /dev/null as an output: written to, and still a character device afterwards.
+  const RunResult n = run_limited("simulate " + quote(spec.string()) + " --out /dev/null");
+  EXPECT_EQ(n.code, 0) << n.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+}
+
+TEST(HostileFiles, TemporariesAreRemovedOnSigtermAndTheSignalStillEndsTheProcess) {
+  // In a child: register a temporary as write_files_atomically does, then receive SIGTERM.
+  TempDir dir;
+  const fs::path tmp = dir.path / "out.json.tmp";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    cli::remove_temporaries_on_signal();
+    cli::TemporaryFile t(tmp);
+    write_file(tmp, "half");
+    ::raise(SIGTERM);
+    ::_exit(0);  // not reached: the handler re-raises with the default action
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status));
+  if (WIFSIGNALED(status)) {
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  }
+  EXPECT_FALSE(fs::exists(tmp));
+}
+
+// ---- crashes and unbounded memory -------------------------------------------------------------
+
+// The spec with `options` merged into its options section.
+std::string small_spec_with(const std::string& options) {
+  json j = json::parse(kSmallSpec);
+  j["options"].update(json::parse(options));
+  return j.dump();
+}
+
+TEST(HostileMemory, InputsThatNeverEndOrAreHugeAreRefusedBeforeReading) {
+  TempDir dir;
+  const fs::path fifo = dir.path / "pipe.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // A FIFO without a writer would block the open forever; /dev/zero would never end.
+  for (const std::string& input : {std::string("/dev/zero"), fifo.string()}) {
+    RunResult r = run_limited("simulate " + quote(input));
+    EXPECT_EQ(r.code, 2) << input << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("is not a regular file"));
+    r = run_limited("merge " + quote(input) + " --out " + quote((dir.path / "m.csv").string()));
+    EXPECT_EQ(r.code, 2) << input << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("is not a regular file"));
+  }
+  // A sparse 2 GiB file: refused by its size, without reading it.
+  const fs::path huge = dir.path / "huge.json";
+  write_file(huge, "{");
+  fs::resize_file(huge, std::uintmax_t{2} << 30);
+  const RunResult r = run_limited("simulate " + quote(huge.string()), 10);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("bytes; input files larger than"));
+}
+
+TEST(HostileMemory, AnInlineListAboveTheCapIsRefusedWhileParsing) {
+  // 1e7 + 1 samples (20 MB of text): refused at the list's path within the time and 2 GiB
+  // limits; without the cap the JSON tree alone grows to ~35 bytes per sample.
+  TempDir dir;
+  std::string text = R"({"object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 12}, "surface": {"mu_s": 0.3},
+    "motion": {"type": "inline", "dt": 0.01, "units": "g", "accel": [)";
+  text.reserve(text.size() + 20'000'010);
+  for (int i = 0; i < 10'000'000; ++i) text += "0,";
+  text += "0]}}";
+  const fs::path spec = dir.write("inline.json", text);
+  const RunResult r = run_limited("simulate " + quote(spec.string()), 60);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: motion.accel: has more than 10000000 entries"));
+}
+
+TEST(HostileMemory, HistoriesTooLargeForMemoryAreRefusedNamingHistoryDt) {
+  TempDir dir;
+  const fs::path spec = dir.write("s.json", small_spec_with(R"({"history_dt": 1e-9})"));
+  const RunResult r = run_limited("simulate " + quote(spec.string()) + " --histories " + quote((dir.path / "h.csv").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: options.history_dt: "));
+  EXPECT_FALSE(fs::exists(dir.path / "h.csv"));
+}
+
+TEST(HostileMemory, AGridTooLargeForMemoryIsRefusedBeforeItIsBuilt) {
+  TempDir dir;
+  const fs::path spec = dir.write("g.json", R"({
+    "object": {"shape": "block", "width": 0.1, "height": 0.2, "mass": 5.0},
+    "surface": {"mu_s": 0.3},
+    "motion": {"type": "harmonic", "displacement_amplitude": 0.0015, "frequency": 9.2, "duration": 0.1},
+    "sweep": {"grid": {"surface.mu_s": {"from": 0.1, "to": 0.8, "steps": 1000000},
+                       "object.width": {"from": 0.05, "to": 0.2, "steps": 1000}},
+              "outputs": ["max_theta_over_alpha"]}})");
+  RunResult r = run_limited("sweep " + quote(spec.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: sweep.grid: has 1000000000 points"));
+  // A list index beyond size_t in a sweep path: the list has no such entry (not "stoul").
+  const fs::path index = dir.write("i.json", R"({
+    "object": {"shape": "block", "width": 0.1, "height": 0.2, "mass": 5.0}, "surface": {"mu_s": 0.3},
+    "motions": [{"type": "harmonic", "displacement_amplitude": 0.0015, "frequency": 9.2, "duration": 0.1}],
+    "sweep": {"grid": {"motions[99999999999999999999999].scale": {"values": [1, 2]}}, "outputs": ["max_theta_over_alpha"]}})");
+  r = run_limited("sweep " + quote(index.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("does not exist"));
+}
+
+TEST(HostileMemory, ThreadCountsAreWholeNumbersAndCappedAtTheCores) {
+  TempDir dir;
+  const fs::path spec = dir.write("s.json", kSmallSpec);
+  RunResult r = run_limited("simulate " + quote(spec.string()) + " --threads -1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("must be a whole number >= 0"));
+  EXPECT_LT(r.err.size(), 200u) << r.err;  // not DBL_MAX in 309 digits
+  // 100000 threads over a 24-row sweep: runs (capped), same rows as one thread.
+  const std::string sweep = quote((kSource / "examples" / "sweep_mu_gamma.json").string());
+  r = run_limited("sweep " + sweep + " --threads 100000");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const RunResult one = run_limited("sweep " + sweep + " --threads 1");
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_EQ(r.out, one.out);
+}
+
+// ---- messages that say what is wrong -----------------------------------------------------------
+
+TEST(HostileMessages, UnreadableSpecsSayWhatTheFileIs) {
+  TempDir dir;
+  const fs::path loop = dir.path / "loop.json";
+  fs::create_symlink(loop, loop);
+  const fs::path utf16 = dir.write("u16.json", std::string("\xFF\xFE{\0}\0", 6));
+  const fs::path binary = dir.write("bin.json", std::string("\x7F" "ELF\x02\x01\x01\0\0\0", 10));
+  const std::vector<std::pair<fs::path, std::string>> cases{
+      {loop, "symbolic links"}, {utf16, "UTF-16"}, {binary, "NUL byte at offset 7"}};
+  for (const auto& [file, says] : cases) {
+    const RunResult r = run_limited("simulate " + quote(file.string()));
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(says)) << file;
+  }
+}
+
+TEST(HostileMessages, OptionRangesNameTheKeyAndPrintShortNumbers) {
+  TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {R"({"rtol": 1e300})", "options.rtol: must be in (0, 1), got 1e+300"},
+      {R"({"rtol": 1})", "options.rtol: must be in (0, 1), got 1"},
+      {R"({"overturn_angle": 2})", "options.overturn_angle: must be in (0, pi/2] rad, got 2"},
+      {R"({"event_tol": 0.30000000000000004, "max_events": 0.5})", "options.max_events: "},
+  };
+  for (const auto& [options, says] : cases) {
+    const fs::path spec = dir.write("s.json", small_spec_with(options));
+    const RunResult r = run_limited("simulate " + quote(spec.string()));
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_THAT(r.err, StartsWith("plinth: error: " + says)) << options;
+  }
+  const fs::path spec = dir.write("m.json", std::string(kSmallSpec).replace(std::string(kSmallSpec).find("12"), 2, "1e400"));
+  const RunResult r = run_limited("simulate " + quote(spec.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: object.mass: "));
+}
+
+TEST(HostileMessages, ADecimalCommaRecordIsNamedAsSuch) {
+  TempDir dir;
+  const fs::path at2 = dir.write("comma.AT2",
+                                 "PEER STRONG MOTION DATABASE RECORD\nX\nACCELERATION TIME SERIES IN UNITS OF G\n"
+                                 "NPTS=    4, DT=   .0100 SEC\n 0,001 0,002 0,003 0,004\n");
+  RunResult r = run_limited("motion info " + quote(at2.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("decimal commas"));
+  const fs::path txt = dir.write("comma.txt", "0,00 0,001\n0,01 0,002\n0,02 0,003\n");
+  r = run_limited("motion info " + quote(txt.string()) + " --units g");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("decimal commas"));
+}
+
+}  // namespace
+}  // namespace plinth::testing
