@@ -324,5 +324,90 @@ TEST(HostileMessages, ADecimalCommaRecordIsNamedAsSuch) {
   EXPECT_THAT(r.err, HasSubstr("decimal commas"));
 }
 
+// ---- --resume: damaged rows refused, harmless formatting accepted ----------------------------
+
+struct ResumeCase {
+  TempDir dir;
+  std::string sweep = quote((kSource / "examples" / "sweep_mu_gamma.json").string());
+  fs::path csv = dir.path / "s.csv";
+  std::string full;  // the serial run's CSV
+  std::vector<std::string> lines;
+  ResumeCase() {
+    const RunResult r = run_limited("sweep " + sweep + " --threads 1 --out-csv " + quote(csv.string()));
+    EXPECT_EQ(r.code, 0) << r.err;
+    full = read_file(csv);
+    std::istringstream in(full);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  std::string joined(const std::vector<std::string>& ls, const std::string& eol = "\n") const {
+    std::string out;
+    for (const auto& l : ls) out += l + eol;
+    return out;
+  }
+  RunResult resume(const std::string& text) {
+    write_file(csv, text);
+    return run_limited("sweep " + sweep + " --resume --out-csv " + quote(csv.string()));
+  }
+};
+
+TEST(HostileResume, BlankLinesAndCrlfAreAcceptedAndGiveTheSerialResult) {
+  ResumeCase c;
+  ASSERT_GT(c.lines.size(), 12u);
+  std::vector<std::string> half(c.lines.begin(), c.lines.begin() + 12);
+  RunResult r = c.resume(c.joined(half, "\r\n") + "\r\n\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_file(c.csv), c.full);
+  r = c.resume(c.joined(half) + "\n\n\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_file(c.csv), c.full);
+}
+
+TEST(HostileResume, ConflictingRowsAreRefusedWithBothLineNumbers) {
+  ResumeCase c;
+  std::vector<std::string> ls(c.lines.begin(), c.lines.begin() + 6);
+  // Line 7 repeats point 0 (line 3) with another max_abs_slide.
+  std::string other = c.lines[2];
+  other.replace(other.find(",0.00"), 5, ",0.01");
+  ls.push_back(other);
+  RunResult r = c.resume(c.joined(ls));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("line 7: point 0 motion 0 differs from line 3"));
+  // The same row twice is harmless.
+  ls.back() = c.lines[2];
+  r = c.resume(c.joined(ls));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_file(c.csv), c.full);
+}
+
+TEST(HostileResume, CellsPlinthCannotHaveWrittenAreRefusedWithTheColumn) {
+  ResumeCase c;
+  const std::vector<std::pair<std::string, std::string>> damage{
+      {"0.0019088655747202185", "NOTANUMBER"}, {"0.0019088655747202185", "nan"}, {"0.0019088655747202185", "1e999"},
+      {"slide", "sliding"}};
+  for (const auto& [from, to] : damage) {
+    std::vector<std::string> ls(c.lines.begin(), c.lines.begin() + 6);
+    const auto at = ls[2].find(from);
+    ASSERT_NE(at, std::string::npos) << ls[2];
+    ls[2].replace(at, from.size(), to);
+    const RunResult r = c.resume(c.joined(ls));
+    EXPECT_EQ(r.code, 2) << to << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("line 3: ")) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(to)) << r.err;
+  }
+  // A point index out of range, a negative or huge one, a missing column.
+  for (const std::string& bad : {std::string("99"), std::string("-1"), std::string("99999999999999999999999")}) {
+    std::vector<std::string> ls(c.lines.begin(), c.lines.begin() + 4);
+    ls[3] = bad + ls[3].substr(ls[3].find(','));
+    const RunResult r = c.resume(c.joined(ls));
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("line 4: "));
+  }
+  std::vector<std::string> ls(c.lines.begin(), c.lines.begin() + 4);
+  ls[3] = ls[3].substr(0, ls[3].rfind(','));
+  const RunResult r = c.resume(c.joined(ls));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("line 4: has 11 fields, the header 12"));
+}
+
 }  // namespace
 }  // namespace plinth::testing
