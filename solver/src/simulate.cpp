@@ -513,7 +513,12 @@ void Simulation::write_row(double t, const Kinematics& k, const Forcing& f) {
       case Channel::NormalForce: v = k.normal_force; break;
       case Channel::FrictionForce: v = k.friction_force; break;
       case Channel::CgAcceleration: v = k.G_acc.x + f.a_h; break;
-      case Channel::GroundAcceleration: v = f.a_h; break;
+      case Channel::GroundAcceleration:
+        // At the record's last sample the forcing already belongs to the zero motion after
+        // it; the row shows the sample itself, so that integrating the history gives the
+        // record's final velocity.
+        v = t == t_record_end_ ? motion_.accel_h_mps2.back() : f.a_h;
+        break;
       case Channel::PointAcceleration: {
         const BodyPoint& p = opt_.points[static_cast<std::size_t>(r.point)];
         const Vec2 rp{p.x_m, p.y_m - model_.h};

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
+#include "test_support.hpp"
 #include "run_files.hpp"
 
 namespace plinth::testing {
@@ -407,6 +408,48 @@ TEST(HostileResume, CellsPlinthCannotHaveWrittenAreRefusedWithTheColumn) {
   const RunResult r = c.resume(c.joined(ls));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("line 4: has 11 fields, the header 12"));
+}
+
+// ---- a history row that lied --------------------------------------------------------------------
+
+TEST(HostileHistory, GroundAccelerationAtTheRecordsLastSampleIsThatSample) {
+  // RSN1633 L ends on -0.2599064E-03 g; before the fix its row read 0 (the zero motion after
+  // the record), so integrating the history gave the wrong final ground velocity.
+  const auto records = records_dir();
+  if (!records) GTEST_SKIP() << "shared records folder not found";
+  TempDir dir;
+  const fs::path at2 = *records / "at2/RSN1633_MANJIL_ABBAR--L.AT2";
+  json spec = json::parse(kSmallSpec);
+  spec["motion"] = {{"type", "record"}, {"path", at2.string()}};
+  spec["options"] = {{"histories", {"ground_acceleration"}}, {"after_motion", 0}};
+  const fs::path file = dir.write("s.json", spec.dump());
+  const fs::path csv = dir.path / "h.csv";
+  const RunResult r = run_limited("simulate " + quote(file.string()) + " --histories " + quote(csv.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(read_file(csv));
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line, "t,ground_acceleration");
+  std::vector<double> t, a;
+  while (std::getline(in, line)) {
+    t.push_back(std::stod(line.substr(0, line.find(','))));
+    a.push_back(std::stod(line.substr(line.find(',') + 1)));
+  }
+  ASSERT_EQ(t.size(), 2676u);  // NPTS: one row per sample (history_dt 0 = the record's step)
+  EXPECT_DOUBLE_EQ(t.back(), 2675 * 0.02);
+  // The file's value in g times standard gravity, to the 17 digits the CSV carries.
+  EXPECT_NEAR(a.back(), -0.2599064e-3 * 9.80665, 1e-17);
+  // Trapezoidal final velocity from the rows equals the record's, to rounding (the last
+  // interval alone would be off by half of a.back() * dt = 2.5e-5 m/s).
+  double v_rows = 0, v_record = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) v_rows += 0.5 * (a[i] + a[i - 1]) * (t[i] - t[i - 1]);
+  const std::string text = read_file(at2);
+  std::istringstream rec(text.substr(text.find("SEC") + 3));
+  std::vector<double> g;
+  for (std::string w; rec >> w;) g.push_back(std::stod(w) * 9.80665);
+  ASSERT_EQ(g.size(), t.size());
+  for (std::size_t i = 1; i < g.size(); ++i) v_record += 0.5 * (g[i] + g[i - 1]) * 0.02;
+  EXPECT_NEAR(v_rows, v_record, 1e-12);
 }
 
 }  // namespace
