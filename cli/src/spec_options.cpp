@@ -203,11 +203,20 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
 InitialState parse_initial_state(const json& j, const std::string& path) {
   require_object(j, path);
   reject_unknown_keys(j, path, {"theta", "theta_dot", "x", "x_dot"});
+  // Physical ranges (docs/spec.md, Ranges): theta_dot 1e300 reported theta/alpha = 4e286.
+  const auto bounded = [&](const std::string& key, double limit, const std::string& unit) {
+    const double x = get_number_or(j, key, path, 0.0);
+    if (!(std::abs(x) <= limit)) {
+      throw SpecError(join(path, key), num(x) + " " + unit + " is outside the accepted range [-" + num(limit) + ", " +
+                                           num(limit) + "] " + unit + " (docs/spec.md, Ranges)");
+    }
+    return x;
+  };
   InitialState s;
-  s.theta = get_number_or(j, "theta", path, 0.0);
-  s.theta_dot = get_number_or(j, "theta_dot", path, 0.0);
-  s.x = get_number_or(j, "x", path, 0.0);
-  s.x_dot = get_number_or(j, "x_dot", path, 0.0);
+  s.theta = get_number_or(j, "theta", path, 0.0);  // bounded by overturn_angle (check_across_sections)
+  s.theta_dot = bounded("theta_dot", 1e3, "rad/s");
+  s.x = bounded("x", 1e3, "m");
+  s.x_dot = bounded("x_dot", 1e2, "m/s");
   return s;
 }
 

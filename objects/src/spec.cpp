@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <string_view>
@@ -138,6 +139,30 @@ double get_non_negative_or(const json& j, const std::string& key, const std::str
   return x;
 }
 
+// A message from the objects' own validation, in the spec's words: the library names its
+// fields with units (inertia_cg_kgm2), the spec does not (inertia).
+std::string in_spec_words(std::string what) {
+  static const std::vector<std::pair<std::string, std::string>> names{
+      {"half_width_left_m", "half_width_left"}, {"half_width_right_m", "half_width_right"},
+      {"cg_height_m", "cg_height"}, {"top_height_m", "top_height"}, {"inertia_cg_kgm2", "inertia"},
+      {"mass_kg", "mass"}, {"width_m", "width"}, {"height_m", "height"},
+      {"accel_h_mps2", "accel (after units and scale)"}, {"accel_v_mps2", "accel_v (after units and scale)"},
+      {"time_s", "time"}, {"dt_s", "dt"}, {"t0_s", "start"}, {"start_s", "start"}, {"target_pga_mps2", "pga"},
+      {"s0_m2_s3", "s0"}, {"omega_g_rad_s", "omega_g"}, {"duration_s", "duration"}, {"ramp_s", "ramp"},
+      {"rise_s", "rise"}, {"decay_per_s", "decay"}, {"total_s", "duration"}, {"frequency_hz", "frequency"},
+      {"displacement_amplitude_m", "displacement_amplitude"},
+      {"acceleration_amplitude_mps2", "acceleration_amplitude"}};
+  for (const auto& [internal, key] : names) {
+    for (std::size_t at = what.find(internal); at != std::string::npos; at = what.find(internal, at + key.size())) {
+      const bool word_start = at == 0 || !(std::isalnum(static_cast<unsigned char>(what[at - 1])) || what[at - 1] == '_');
+      const std::size_t end = at + internal.size();
+      const bool word_end = end == what.size() || !(std::isalnum(static_cast<unsigned char>(what[end])) || what[end] == '_');
+      if (word_start && word_end) what.replace(at, internal.size(), key);
+    }
+  }
+  return what;
+}
+
 // --- JSON text ------------------------------------------------------------------------
 
 struct Frame {
@@ -270,6 +295,31 @@ json read_json_file(const std::filesystem::path& path) {
 
 // --- object ---------------------------------------------------------------------------
 
+namespace {
+
+// Physical ranges of the object (docs/spec.md "Ranges"): a statue's pedestal to a building, a
+// figurine to a machine. Outside them the products the solver forms (m g h, I theta_dot^2)
+// stop meaning anything long before they overflow: at mass 1e200 the energies were null
+// and the impact count fell from 407 to 2, with exit code 0.
+constexpr double kMinLength = 1e-3, kMaxLength = 1e3;  // m
+constexpr double kMinMass = 1e-6, kMaxMass = 1e9;       // kg
+
+double get_in_range(const json& j, const std::string& key, const std::string& path, double lo, double hi,
+                    const std::string& unit) {
+  const double x = get_positive(j, key, path);
+  if (!(x >= lo && x <= hi)) {
+    throw SpecError(join(path, key), num(x) + " " + unit + " is outside the accepted range [" + num(lo) + ", " +
+                                         num(hi) + "] " + unit + " (docs/spec.md, Ranges); check the units");
+  }
+  return x;
+}
+
+double get_length(const json& j, const std::string& key, const std::string& path) {
+  return get_in_range(j, key, path, kMinLength, kMaxLength, "m");
+}
+
+}  // namespace
+
 RigidBody parse_body(const json& j, const std::string& path) {
   require_object(j, path);
   const std::string shape = get_string(j, "shape", path);
@@ -277,19 +327,19 @@ RigidBody parse_body(const json& j, const std::string& path) {
     if (shape == "block") {
       reject_unknown_keys(j, path, {"shape", "width", "height", "mass"});
       BlockGeometry block;
-      block.width_m = get_positive(j, "width", path);
-      block.height_m = get_positive(j, "height", path);
-      block.mass_kg = get_positive(j, "mass", path);
+      block.width_m = get_length(j, "width", path);
+      block.height_m = get_length(j, "height", path);
+      block.mass_kg = get_in_range(j, "mass", path, kMinMass, kMaxMass, "kg");
       return make_body(block);
     }
     if (shape == "body") {
       reject_unknown_keys(j, path, {"shape", "half_width_left", "half_width_right", "cg_height", "mass",
                                     "inertia", "radius_of_gyration", "top_height"});
       RigidBody body;
-      body.half_width_left_m = get_positive(j, "half_width_left", path);
-      body.half_width_right_m = get_positive(j, "half_width_right", path);
-      body.cg_height_m = get_positive(j, "cg_height", path);
-      body.mass_kg = get_positive(j, "mass", path);
+      body.half_width_left_m = get_length(j, "half_width_left", path);
+      body.half_width_right_m = get_length(j, "half_width_right", path);
+      body.cg_height_m = get_length(j, "cg_height", path);
+      body.mass_kg = get_in_range(j, "mass", path, kMinMass, kMaxMass, "kg");
       const bool has_i = j.contains("inertia"), has_r = j.contains("radius_of_gyration");
       if (has_i == has_r) {
         throw SpecError(path, std::string(has_i ? "both" : "neither") +
@@ -298,11 +348,19 @@ RigidBody parse_body(const json& j, const std::string& path) {
       }
       if (has_i) {
         body.inertia_cg_kgm2 = get_positive(j, "inertia", path);
+        // The same range as radius_of_gyration, as sqrt(I / m).
+        const double r = std::sqrt(body.inertia_cg_kgm2 / body.mass_kg);
+        if (!(r >= kMinLength && r <= kMaxLength)) {
+          throw SpecError(join(path, "inertia"), num(body.inertia_cg_kgm2) + " kg m^2 gives a radius of gyration " +
+                                                     "sqrt(inertia / mass) of " + num(r) + " m, outside [" +
+                                                     num(kMinLength) + ", " + num(kMaxLength) + "] m (docs/spec.md, Ranges)");
+        }
       } else {
-        const double r = get_positive(j, "radius_of_gyration", path);
+        const double r = get_length(j, "radius_of_gyration", path);
         body.inertia_cg_kgm2 = body.mass_kg * r * r;
       }
-      body.top_height_m = j.contains("top_height") ? get_positive(j, "top_height", path) : 2.0 * body.cg_height_m;
+      body.top_height_m = j.contains("top_height") ? get_in_range(j, "top_height", path, kMinLength, 2 * kMaxLength, "m")
+                                                   : 2.0 * body.cg_height_m;
       if (body.top_height_m < body.cg_height_m) {
         throw SpecError(join(path, "top_height"), num(body.top_height_m) + " is below cg_height " +
                                                       num(body.cg_height_m) + "; the top must be above the CG");
@@ -311,7 +369,7 @@ RigidBody parse_body(const json& j, const std::string& path) {
       return body;
     }
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
   }
   throw SpecError(join(path, "shape"), "unknown shape \"" + shape + "\"; accepted: \"block\", \"body\"");
 }
@@ -351,7 +409,7 @@ Surface parse_surface(const json& j, const std::string& path) {
   try {
     validate(s);
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
   }
   return s;
 }
@@ -495,7 +553,7 @@ GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, 
   } catch (const MotionReadError& e) {
     throw SpecError(pp, e.what());
   } catch (const std::invalid_argument& e) {
-    throw SpecError(pp, e.what());
+    throw SpecError(pp, in_spec_words(e.what()));
   }
   if (m.name.empty()) m.name = resolved.stem().string();
   return m;
@@ -702,7 +760,7 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
       throw SpecError(join(path, "type"),
                       "unknown motion type \"" + type + "\"; accepted: " + motion_types_text(allow_vertical));
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
   } catch (const MotionReadError& e) {
     throw SpecError(path, e.what());
   }
@@ -726,7 +784,20 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
   try {
     validate(m);
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
+  }
+  // Physical range (docs/spec.md, Ranges): 1000 g is beyond any earthquake or shaking table;
+  // a larger value is a units or scale mistake.
+  constexpr double kMaxAcceleration = 1e4;  // m/s^2
+  for (const auto* channel : {&m.accel_h_mps2, &m.accel_v_mps2}) {
+    for (std::size_t i = 0; i < channel->size(); ++i) {
+      if (!(std::abs((*channel)[i]) <= kMaxAcceleration)) {
+        throw SpecError(path, std::string(channel == &m.accel_h_mps2 ? "horizontal" : "vertical") +
+                                  " acceleration sample " + std::to_string(i) + " is " + num((*channel)[i]) +
+                                  " m/s^2 after units and scale, beyond the accepted " + num(kMaxAcceleration) +
+                                  " m/s^2 (about 1000 g; docs/spec.md, Ranges); check units and scale");
+      }
+    }
   }
   return m;
 }
@@ -735,7 +806,7 @@ std::vector<GroundMotion> default_set_or_error(double pga_g, const std::string& 
   try {
     return default_seismic_set(pga_g);
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
   }
 }
 

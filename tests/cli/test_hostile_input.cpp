@@ -11,6 +11,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <random>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
@@ -450,6 +453,93 @@ TEST(HostileHistory, GroundAccelerationAtTheRecordsLastSampleIsThatSample) {
   ASSERT_EQ(g.size(), t.size());
   for (std::size_t i = 1; i < g.size(); ++i) v_record += 0.5 * (g[i] + g[i - 1]) * 0.02;
   EXPECT_NEAR(v_rows, v_record, 1e-12);
+}
+
+// ---- extreme magnitudes: invariant under the physics' scaling, or refused ------------------------
+
+// One run of a block (width, height, mass) under a harmonic base motion whose times are all
+// multiplied by `time_scale` (frequency, duration, sampling, settling time, event tolerance).
+json scaled_run(double width, double height, double mass, double mu_s, double time_scale, int* code, std::string* err) {
+  TempDir dir;
+  const json spec = {
+      {"object", {{"shape", "block"}, {"width", width}, {"height", height}, {"mass", mass}}},
+      {"surface", {{"mu_s", mu_s}}},
+      {"motion", {{"type", "harmonic"}, {"frequency", 2 / time_scale}, {"acceleration_amplitude", 0.4}, {"units", "g"},
+                  {"duration", 2 * time_scale}, {"dt", 0.005 * time_scale}}},
+      {"options", {{"after_motion", 2 * time_scale}, {"event_tol", 1e-10 * time_scale}}}};
+  const fs::path file = dir.write("s.json", spec.dump());
+  const RunResult r = run_limited("simulate " + quote(file.string()));
+  *code = r.code;
+  *err = r.err;
+  return r.code == 0 ? json::parse(r.out) : json();
+}
+
+TEST(HostileMagnitudes, ResultsAreInvariantUnderMassAndFroudeScalingOrTheInputIsRefused) {
+  // Mass cancels from the equations of motion; scaling every length by L and every time by
+  // sqrt(L) at the same accelerations (Froude similarity) leaves theta, the impacts and the
+  // modes unchanged and scales the slide by L. Measured differences are below 1e-13 relative;
+  // 1e-9 leaves room for other rounding paths and still catches an unscaled tolerance (which
+  // showed as 1e-3) or the mass-1e200 collapse. Draws span 24 decades of mass and 8 of size,
+  // well past the accepted ranges on both sides, so both branches are exercised.
+  std::mt19937 rng(20);
+  std::uniform_real_distribution<double> decades(-1, 1);
+  int refused = 0, compared = 0;
+  for (double mu_s : {0.8, 0.25}) {  // rocking only; sliding only
+    int code = 0;
+    std::string err;
+    const json ref = scaled_run(0.2, 0.6, 12, mu_s, 1, &code, &err);
+    ASSERT_EQ(code, 0) << err;
+    // Each case must exercise its mode: impacts when rocking, a slide when sliding.
+    if (mu_s > 0.5) {
+      ASSERT_GT(ref["impacts"].get<int>(), 0);
+    } else {
+      ASSERT_GT(ref["max_abs_slide"].get<double>(), 0);
+    }
+    for (int draw = 0; draw < 6; ++draw) {
+      const double mass = 12 * std::pow(10.0, 12 * decades(rng));
+      const json m = scaled_run(0.2, 0.6, mass, mu_s, 1, &code, &err);
+      if (mass < 1e-6 || mass > 1e9) {
+        EXPECT_EQ(code, 2) << "mass " << mass;
+        EXPECT_THAT(err, HasSubstr("object.mass: ")) << err;
+        ++refused;
+        continue;
+      }
+      ++compared;
+      ASSERT_EQ(code, 0) << "mass " << mass << ": " << err;
+      EXPECT_NEAR(m["max_theta_over_alpha"].get<double>(), ref["max_theta_over_alpha"].get<double>(),
+                  1e-9 * ref["max_theta_over_alpha"].get<double>()) << "mass " << mass;
+      EXPECT_EQ(m["impacts"], ref["impacts"]) << "mass " << mass;
+      EXPECT_NEAR(m["max_abs_slide"].get<double>(), ref["max_abs_slide"].get<double>(),
+                  1e-9 * ref["max_abs_slide"].get<double>() + 1e-300) << "mass " << mass;
+      EXPECT_EQ(m["first_mode"], ref["first_mode"]);
+    }
+    for (int draw = 0; draw < 6; ++draw) {
+      const double L = std::pow(10.0, 4 * decades(rng));
+      const json s = scaled_run(0.2 * L, 0.6 * L, 12, mu_s, std::sqrt(L), &code, &err);
+      if (0.2 * L < 1e-3 || 0.6 * L > 1e3) {
+        EXPECT_EQ(code, 2) << "L " << L;
+        EXPECT_THAT(err, HasSubstr("object.")) << err;
+        ++refused;
+        continue;
+      }
+      ++compared;
+      ASSERT_EQ(code, 0) << "L " << L << ": " << err;
+      EXPECT_NEAR(s["max_theta_over_alpha"].get<double>(), ref["max_theta_over_alpha"].get<double>(),
+                  1e-9 * ref["max_theta_over_alpha"].get<double>()) << "L " << L;
+      EXPECT_EQ(s["impacts"], ref["impacts"]) << "L " << L;
+      EXPECT_NEAR(s["max_abs_slide"].get<double>() / L, ref["max_abs_slide"].get<double>(),
+                  1e-9 * ref["max_abs_slide"].get<double>() + 1e-300) << "L " << L;
+    }
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(compared, 0);
+  // Initial rates beyond the physical range are refused, not integrated into 1e286.
+  TempDir dir;
+  json spec = json::parse(kSmallSpec);
+  spec["initial"] = {{"theta_dot", 1e300}};
+  const RunResult r = run_limited("simulate " + quote(dir.write("t.json", spec.dump()).string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: initial.theta_dot: "));
 }
 
 }  // namespace
