@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz: the AT2 / two-column readers and the JSON spec
-# loader) with clang, ASan and UBSan in build-fuzz/, then runs each for $PLINTH_FUZZ_SECONDS
-# (default 30) over a temporary copy of its seed corpus (tests/fuzz/corpus/<target>/, plus
+# Builds the libFuzzer targets (tests/fuzz: the AT2 / two-column readers, the JSON spec
+# loader, the resume/merge CSV readers) with clang, ASan and UBSan in build-fuzz/, then runs
+# each for $PLINTH_FUZZ_SECONDS (default 30) over a temporary copy of its seed corpus (tests/fuzz/corpus/<target>/, plus
 # examples/*.json for the spec loader). New corpus entries stay in the temporary copy, never in
 # the repository. Fails on any crash, sanitizer report, leak or timeout; the reproducing input
 # is kept in build-fuzz/fuzz-artifacts/ (rerun: build-fuzz/tests/fuzz/<target> <file>).
@@ -16,7 +16,7 @@ build_dir=${PLINTH_FUZZ_BUILD_DIR:-build-fuzz}
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$flags" -DPLINTH_FUZZ=ON -DPLINTH_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build_dir" --target fuzz_records fuzz_spec -j "$(nproc)"
+cmake --build "$build_dir" --target fuzz_records fuzz_spec fuzz_resume -j "$(nproc)"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -24,7 +24,7 @@ artifacts="$root/$build_dir/fuzz-artifacts"
 mkdir -p "$artifacts"
 export ASAN_OPTIONS=abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-for target in fuzz_records fuzz_spec; do
+for target in fuzz_records fuzz_spec fuzz_resume; do
   corpus="$work/$target"
   cp -r "tests/fuzz/corpus/$target" "$corpus"
   [ "$target" = fuzz_spec ] && cp examples/*.json "$corpus/"

@@ -398,13 +398,87 @@ constexpr auto kFlushInterval = std::chrono::milliseconds(100);
 
 }  // namespace
 
+std::vector<std::string> resumed_rows(const std::string& text, const std::string& origin, const RowJob& job,
+                                      const Shard& shard) {
+  const std::size_t total_rows = job.row_offset.at(job.points);
+  const std::size_t columns = split_csv_line(job.header).size();
+  const std::string meta = table_meta(job.kind, job.points, total_rows, job.hash, shard);
+  auto row_id = [&](std::size_t p, std::size_t k) { return job.row_offset[p] + k; };
+  auto rows_of = [&](std::size_t p) { return job.row_offset[p + 1] - job.row_offset[p]; };
+  auto in_this_shard = [&](std::size_t p, std::size_t k) {
+    return p < job.points && in_shard(job.split_by_motion ? k : p, shard);
+  };
+  std::vector<std::string> rows(total_rows);
+  bool complete = true;
+  std::vector<std::string> lines = lines_of(text, &complete);
+  // Blank lines (an editor's trailing newline) carry nothing: drop them, keeping the line
+  // numbers of the others for the messages.
+  std::vector<std::size_t> line_no;
+  {
+    std::vector<std::string> kept_lines;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (lines[i].empty()) {
+        if (i + 1 == lines.size()) complete = true;  // a cut-short empty line is no line
+        continue;
+      }
+      kept_lines.push_back(std::move(lines[i]));
+      line_no.push_back(i + 1);
+    }
+    lines.swap(kept_lines);
+  }
+  if (lines.size() >= 1 && (lines.size() > 1 || complete)) {
+    if (lines[0] != meta) {
+      throw SpecError("", origin + ": cannot resume: it was written for another spec or shard (\"" + lines[0] +
+                              "\", this run is \"" + meta + "\")");
+    }
+    if (lines.size() >= 2 && (lines.size() > 2 || complete) && lines[1] != job.header) {
+      throw SpecError("", origin + ": cannot resume: its header differs from this spec's");
+    }
+  }
+  const std::vector<std::string> header_fields = split_csv_line(job.header);
+  std::vector<std::size_t> row_line(total_rows, 0);  // the line each kept row came from
+  for (std::size_t i = 2; i < lines.size(); ++i) {
+    // An interrupted write leaves at most the last line cut short: drop it.
+    if (i + 1 == lines.size() && !complete) break;
+    const std::string where = origin + ": line " + std::to_string(line_no[i]) + ": ";
+    const auto fields = split_csv_line(lines[i]);
+    if (fields.size() != columns) {
+      throw SpecError("", where + "has " + std::to_string(fields.size()) + " fields, the header " +
+                              std::to_string(columns) + "; it is not a row of this " + job.kind);
+    }
+    std::size_t p = 0, k = 0;
+    try {
+      std::tie(p, k) = row_key(fields, job.parameter_columns);
+    } catch (const std::exception& e) {
+      throw SpecError("", where + e.what() + "; it is not a row of this " + job.kind);
+    }
+    if (!(p < job.points && k < rows_of(p) && in_this_shard(p, k))) {
+      throw SpecError("", where + "point " + std::to_string(p) + " motion " + std::to_string(k) +
+                              " is not a row of this " + job.kind + (shard.count > 1 ? " shard" : ""));
+    }
+    for (std::size_t c = job.parameter_columns + 3; c < columns; ++c) {
+      if (const std::string why = bad_output_cell(header_fields[c], fields[c]); !why.empty()) {
+        throw SpecError("", where + header_fields[c] + ": " + why + "; remove the line to recompute the row");
+      }
+    }
+    std::string& slot = rows[row_id(p, k)];
+    if (!slot.empty() && slot != lines[i]) {
+      throw SpecError("", where + "point " + std::to_string(p) + " motion " + std::to_string(k) +
+                              " differs from line " + std::to_string(row_line[row_id(p, k)]) +
+                              "; remove the wrong one (or both, to recompute it)");
+    }
+    slot = lines[i];
+    row_line[row_id(p, k)] = line_no[i];
+  }
+  return rows;
+}
+
 SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
   validate(options.shard);
   if (options.resume && !options.csv) throw std::invalid_argument(std::string("--resume needs the CSV to resume: ") + (job.kind == "sweep" ? "--out-csv" : "--runs-csv") + " FILE");
   const int rank = options.mpi ? options.mpi->rank() : 0;
   const int ranks = options.mpi ? options.mpi->size() : 1;
   const std::size_t total_rows = job.row_offset.at(job.points);
-  const std::size_t columns = split_csv_line(job.header).size();  // fields of a row
 
   SweepTable table;
   table.meta = table_meta(job.kind, job.points, total_rows, job.hash, options.shard);
@@ -421,68 +495,9 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
   std::string done_text;
   if (rank == 0 && options.csv) {
     if (options.resume && std::filesystem::exists(*options.csv)) {
-      const std::string origin = options.csv->string();
-      bool complete = true;
-      std::vector<std::string> lines = lines_of(slurp(*options.csv), &complete);
-      // Blank lines (an editor's trailing newline) carry nothing: drop them, keeping the line
-      // numbers of the others for the messages.
-      std::vector<std::size_t> line_no;
-      {
-        std::vector<std::string> kept_lines;
-        for (std::size_t i = 0; i < lines.size(); ++i) {
-          if (lines[i].empty()) {
-            if (i + 1 == lines.size()) complete = true;  // a cut-short empty line is no line
-            continue;
-          }
-          kept_lines.push_back(std::move(lines[i]));
-          line_no.push_back(i + 1);
-        }
-        lines.swap(kept_lines);
-      }
-      if (lines.size() >= 1 && (lines.size() > 1 || complete)) {
-        if (lines[0] != table.meta) {
-          throw SpecError("", origin + ": cannot resume: it was written for another spec or shard (\"" + lines[0] +
-                                  "\", this run is \"" + table.meta + "\")");
-        }
-        if (lines.size() >= 2 && (lines.size() > 2 || complete) && lines[1] != table.header) {
-          throw SpecError("", origin + ": cannot resume: its header differs from this spec's");
-        }
-      }
-      const std::vector<std::string> header_fields = split_csv_line(table.header);
-      std::vector<std::size_t> row_line(total_rows, 0);  // the line each kept row came from
-      for (std::size_t i = 2; i < lines.size(); ++i) {
-        // An interrupted write leaves at most the last line cut short: drop it.
-        if (i + 1 == lines.size() && !complete) break;
-        const std::string where = origin + ": line " + std::to_string(line_no[i]) + ": ";
-        const auto fields = split_csv_line(lines[i]);
-        if (fields.size() != columns) {
-          throw SpecError("", where + "has " + std::to_string(fields.size()) + " fields, the header " +
-                                  std::to_string(columns) + "; it is not a row of this " + job.kind);
-        }
-        std::size_t p = 0, k = 0;
-        try {
-          std::tie(p, k) = row_key(fields, job.parameter_columns);
-        } catch (const std::exception& e) {
-          throw SpecError("", where + e.what() + "; it is not a row of this " + job.kind);
-        }
-        if (!(p < job.points && k < rows_of(p) && in_this_shard(p, k))) {
-          throw SpecError("", where + "point " + std::to_string(p) + " motion " + std::to_string(k) +
-                                  " is not a row of this " + job.kind + (options.shard.count > 1 ? " shard" : ""));
-        }
-        for (std::size_t c = job.parameter_columns + 3; c < columns; ++c) {
-          if (const std::string why = bad_output_cell(header_fields[c], fields[c]); !why.empty()) {
-            throw SpecError("", where + header_fields[c] + ": " + why + "; remove the line to recompute the row");
-          }
-        }
-        std::string& slot = table.rows[row_id(p, k)];
-        if (!slot.empty() && slot != lines[i]) {
-          throw SpecError("", where + "point " + std::to_string(p) + " motion " + std::to_string(k) +
-                                  " differs from line " + std::to_string(row_line[row_id(p, k)]) +
-                                  "; remove the wrong one (or both, to recompute it)");
-        }
-        if (slot.empty()) done_text += std::to_string(row_id(p, k)) + "\n";
-        slot = lines[i];
-        row_line[row_id(p, k)] = line_no[i];
+      table.rows = resumed_rows(slurp(*options.csv), options.csv->string(), job, options.shard);
+      for (std::size_t id = 0; id < total_rows; ++id) {
+        if (!table.rows[id].empty()) done_text += std::to_string(id) + "\n";
       }
     }
     std::string kept = table.meta + "\n" + table.header + "\n";
@@ -748,13 +763,21 @@ std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string
       }
     }
   }
-  std::vector<bool> seen(first.points, false);
-  for (const auto& [key, v] : rows) seen[key.first] = true;
+  // The first missing points, found by walking the sorted keys: the metadata's point count is
+  // input too, so nothing is allocated by it (points=1e18 must not become bad_alloc).
   std::string missing;
-  std::size_t n_missing = 0;
-  for (std::size_t p = 0; p < first.points; ++p) {
-    if (!seen[p] && n_missing++ < 10) missing += (missing.empty() ? "" : ", ") + std::to_string(p);
+  std::size_t n_missing = 0, next_point = 0;
+  auto note_missing_up_to = [&](std::size_t end) {
+    for (; next_point < end && n_missing < 11; ++next_point) {
+      if (n_missing++ < 10) missing += (missing.empty() ? "" : ", ") + std::to_string(next_point);
+    }
+    next_point = std::max(next_point, end);
+  };
+  for (const auto& [key, v] : rows) {
+    note_missing_up_to(key.first);
+    next_point = key.first + 1;
   }
+  note_missing_up_to(first.points);
   if (n_missing > 0 || rows.size() != first.rows) {
     throw SpecError("", "merge: " + std::to_string(first.rows - std::min(first.rows, rows.size())) + " of " +
                              std::to_string(first.rows) + " rows are missing" +

@@ -67,6 +67,12 @@ std::string table_meta(const std::string& kind, std::size_t points, std::size_t 
 // receives the other ranks' rows as they finish). Throws std::runtime_error when a resumed CSV
 // belongs to another spec or shard or is damaged.
 SweepTable run_rows(const RowJob& job, const SweepRunOptions& options);
+// The rows --resume keeps from the text of an existing CSV of `job` (by global row number, ""
+// = absent): blank lines and CRLF accepted, a last line cut short dropped; SpecError naming the
+// line for another spec or shard, a row of the wrong width, index or shard, a cell plinth
+// cannot have written, or two different rows for one (point, motion).
+std::vector<std::string> resumed_rows(const std::string& text, const std::string& origin, const RowJob& job,
+                                      const Shard& shard);
 
 std::string sweep_header(const SweepSpec& sweep);
 RowJob sweep_job(const SweepSpec& sweep);

@@ -413,6 +413,29 @@ TEST(HostileResume, CellsPlinthCannotHaveWrittenAreRefusedWithTheColumn) {
   EXPECT_THAT(r.err, HasSubstr("line 4: has 11 fields, the header 12"));
 }
 
+TEST(HostileResume, MergeInputErrorsExitTwoAndHostileMetadataAllocatesNothing) {
+  TempDir dir;
+  const std::string out = " --out " + quote((dir.path / "m.csv").string());
+  fs::create_directory(dir.path / "folder");
+  for (const fs::path& input : {dir.path / "missing.csv", dir.path / "folder"}) {
+    const RunResult r = run_limited("merge " + quote(input.string()) + out);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_THAT(r.err, StartsWith("plinth: error: " + input.string() + ": "));
+  }
+  const fs::path a = dir.write("a.csv", "# plinth sweep points=2 rows=2 spec=aaaa shard=0/2\npoint,x,motion_index,motion,impacts\n0,1,0,m,3\n");
+  const fs::path b = dir.write("b.csv", "# plinth sweep points=2 rows=2 spec=bbbb shard=1/2\npoint,x,motion_index,motion,impacts\n1,2,0,m,3\n");
+  RunResult r = run_limited("merge " + quote(a.string()) + " " + quote(b.string()) + out);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("comes from another sweep spec"));
+  // 1e18 points claimed by the metadata: "rows are missing", not bad_alloc.
+  const fs::path huge = dir.write("h.csv", "# plinth sweep points=1000000000000000000 rows=1000000000000000000 spec=aaaa\n"
+                                           "point,x,motion_index,motion,impacts\n0,1,0,m,3\n");
+  r = run_limited("merge " + quote(huge.string()) + out);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("rows are missing (points 1, 2, 3"));
+  EXPECT_FALSE(fs::exists(dir.path / "m.csv"));
+}
+
 // ---- a history row that lied --------------------------------------------------------------------
 
 TEST(HostileHistory, GroundAccelerationAtTheRecordsLastSampleIsThatSample) {
