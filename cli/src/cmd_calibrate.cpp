@@ -177,7 +177,7 @@ int run_calibrate(const CalibrateCommand& cmd) {
   std::vector<OutputFile> outputs;
   if (cmd.out) outputs.push_back({"--out", *cmd.out});
   if (cmd.report) outputs.push_back({"--report", *cmd.report});
-  check_outputs(outputs, {cmd.spec});
+  check_outputs(outputs, spec_inputs(cmd.spec));
   const CalibrateSpec spec = load_calibrate_spec(cmd.spec);
   const CalibrationResult r = calibrate(spec.problem, spec.options);
   const std::string text = calibration_json(spec, r).dump(2) + "\n";

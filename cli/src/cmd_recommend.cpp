@@ -187,7 +187,7 @@ int run_recommend(const RecommendCommand& cmd) {
   std::vector<OutputFile> outputs;  // checked before the search (run_files.hpp)
   if (cmd.out) outputs.push_back({"--out", *cmd.out});
   if (cmd.report) outputs.push_back({"--report", *cmd.report});
-  check_outputs(outputs, {cmd.spec});
+  check_outputs(outputs, spec_inputs(cmd.spec));
   RecommendSpec spec = load_recommend_spec(cmd.spec);
   spec.options.threads = cmd.threads;
   // The report's friction plots need the curves; a spec may ask for its own number of points.

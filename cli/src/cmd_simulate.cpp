@@ -13,7 +13,7 @@ int run_simulate(const SimulateCommand& cmd) {
   std::vector<OutputFile> outputs;
   if (cmd.out) outputs.push_back({"--out", *cmd.out});
   if (cmd.histories) outputs.push_back({"--histories", *cmd.histories});
-  check_outputs(outputs, {cmd.spec});
+  check_outputs(outputs, spec_inputs(cmd.spec));
   const SimulateSpec spec = load_simulate_spec(cmd.spec);
   BatchOptions batch;
   batch.threads = cmd.threads;

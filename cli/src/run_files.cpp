@@ -14,6 +14,8 @@
 #include <cstring>
 #include <system_error>
 
+#include <nlohmann/json.hpp>
+
 #include "plinth/objects/spec.hpp"
 
 namespace plinth::cli {
@@ -109,6 +111,36 @@ void check_outputs(const std::vector<OutputFile>& outputs, const std::vector<fs:
     // A new file (or one renamed over) needs a writable folder, not a writable file.
     check_writable_folder(option, path, path.parent_path());
   }
+}
+
+std::vector<fs::path> spec_inputs(const fs::path& spec) {
+  std::vector<fs::path> out{spec};
+  nlohmann::json j;
+  try {
+    j = read_json_file(spec);
+  } catch (const std::exception&) {
+    return out;
+  }
+  const fs::path base = spec.parent_path().empty() ? fs::path(".") : spec.parent_path();
+  // Depth-first over everything but the sweep and fragility sections, whose "path" keys are
+  // field paths, not files.
+  std::vector<const nlohmann::json*> todo;
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      if (key != "sweep" && key != "fragility") todo.push_back(&value);
+    }
+  }
+  while (!todo.empty()) {
+    const nlohmann::json* v = todo.back();
+    todo.pop_back();
+    if (v->is_object()) {
+      if (v->contains("path") && v->at("path").is_string()) out.push_back(base / v->at("path").get<std::string>());
+      for (const auto& [key, value] : v->items()) todo.push_back(&value);
+    } else if (v->is_array()) {
+      for (const auto& value : *v) todo.push_back(&value);
+    }
+  }
+  return out;
 }
 
 void check_output_folder(const std::string& option, const fs::path& dir) {

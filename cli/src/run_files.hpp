@@ -21,6 +21,11 @@ struct OutputFile {
 // FIFO is accepted: write_files_atomically writes it directly instead of replacing it.
 void check_outputs(const std::vector<OutputFile>& outputs, const std::vector<std::filesystem::path>& inputs);
 
+// The spec and the files it reads (every "path" of its motions and measurements, resolved
+// against the spec's folder), for check_outputs: --out naming the record is refused too. A
+// spec that cannot be read gives just itself (loading it reports the error).
+std::vector<std::filesystem::path> spec_inputs(const std::filesystem::path& spec);
+
 // A folder the command will create if needed (--plots): it must be a directory if it exists,
 // and its nearest existing ancestor must be a writable directory.
 void check_output_folder(const std::string& option, const std::filesystem::path& dir);

@@ -65,7 +65,7 @@ int run_sweep_command(const SweepCommand& cmd) {
   std::vector<OutputFile> outputs;
   if (cmd.out_csv) outputs.push_back({"--out-csv", *cmd.out_csv});
   if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
-  check_outputs(outputs, {cmd.spec});
+  check_outputs(outputs, spec_inputs(cmd.spec));
   if (cmd.plots) check_output_folder("--plots", *cmd.plots);
   const SweepSpec sweep = load_sweep_spec(cmd.spec);
   const SweepRunOptions options = table_run_options(cmd.threads, cmd.shard, cmd.out_csv, cmd.resume, mpi);

@@ -366,7 +366,7 @@ int run_fragility_command(const FragilityCommand& cmd) {
   if (cmd.runs_csv) outputs.push_back({"--runs-csv", *cmd.runs_csv});
   if (cmd.out_csv) outputs.push_back({"--out-csv", *cmd.out_csv});
   if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
-  check_outputs(outputs, {cmd.spec});
+  check_outputs(outputs, spec_inputs(cmd.spec));
   if (cmd.plots) check_output_folder("--plots", *cmd.plots);
   const FragilitySpec spec =
       parse_fragility_spec(read_json_file(cmd.spec), cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path());

@@ -74,6 +74,19 @@ TEST(HostileFiles, AnOutputThatIsTheSpecIsRefusedAndTheSpecKept) {
   EXPECT_EQ(read_file(spec), kSmallSpec);
 }
 
+TEST(HostileFiles, AnOutputThatIsARecordTheSpecReadsIsRefused) {
+  TempDir dir;
+  const std::string record = "0 0\n0.01 0.1\n0.02 0\n";
+  dir.write("rec.txt", record);
+  json spec = json::parse(kSmallSpec);
+  spec["motion"] = {{"type", "record"}, {"path", "rec.txt"}, {"units", "g"}};
+  const fs::path file = dir.write("s.json", spec.dump());
+  const RunResult r = run_limited("simulate " + quote(file.string()) + " --histories " + quote((dir.path / "rec.txt").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("is also an input"));
+  EXPECT_EQ(read_file(dir.path / "rec.txt"), record);
+}
+
 TEST(HostileFiles, SweepAndMergeRefuseToOverwriteTheirInputs) {
   TempDir dir;
   const fs::path spec = kSource / "examples" / "sweep_mu_gamma.json";
