@@ -40,11 +40,12 @@ constexpr bool kAddressLimit = true;
 constexpr bool kAddressLimit = true;
 #endif
 
-// The binary with `args` under a wall-clock limit (SIGKILL after `seconds`: code -1) and a
-// 2 GiB address-space limit (the runs here need well under 200 MB; an unguarded allocation of
+// The binary with `args` under a wall-clock limit (SIGKILL after `seconds`, 4x under ASan:
+// code -1) and a 2 GiB address-space limit (the runs here need well under 200 MB; an unguarded allocation of
 // gigabytes becomes bad_alloc, which must not reach main unexplained).
 RunResult run_limited(const std::string& args, int seconds = 30) {
   const std::string limit = kAddressLimit ? "ulimit -v 2097152; " : "";
+  if (!kAddressLimit) seconds *= 4;  // sanitizer builds run several times slower
   return run_shell("timeout -s KILL " + std::to_string(seconds) + " sh -c " +
                    quote(limit + "exec " + quote(PLINTH_BINARY) + " " + args));
 }
@@ -531,6 +532,15 @@ TEST(HostileMagnitudes, ResultsAreInvariantUnderMassAndFroudeScalingOrTheInputIs
     } else {
       ASSERT_GT(ref["max_abs_slide"].get<double>(), 0);
     }
+    // The scaled run against the reference: rotations and counts equal, the slide / L equal.
+    const auto expect_same = [&](const json& run, double L, const std::string& what) {
+      EXPECT_NEAR(run["max_theta_over_alpha"].get<double>(), ref["max_theta_over_alpha"].get<double>(),
+                  1e-9 * ref["max_theta_over_alpha"].get<double>()) << what;
+      EXPECT_EQ(run["impacts"], ref["impacts"]) << what;
+      EXPECT_EQ(run["first_mode"], ref["first_mode"]) << what;
+      EXPECT_NEAR(run["max_abs_slide"].get<double>() / L, ref["max_abs_slide"].get<double>(),
+                  1e-9 * ref["max_abs_slide"].get<double>()) << what;
+    };
     for (int draw = 0; draw < 6; ++draw) {
       const double mass = 12 * std::pow(10.0, 12 * decades(rng));
       const json m = scaled_run(0.2, 0.6, mass, mu_s, 1, &code, &err);
@@ -542,12 +552,7 @@ TEST(HostileMagnitudes, ResultsAreInvariantUnderMassAndFroudeScalingOrTheInputIs
       }
       ++compared;
       ASSERT_EQ(code, 0) << "mass " << mass << ": " << err;
-      EXPECT_NEAR(m["max_theta_over_alpha"].get<double>(), ref["max_theta_over_alpha"].get<double>(),
-                  1e-9 * ref["max_theta_over_alpha"].get<double>()) << "mass " << mass;
-      EXPECT_EQ(m["impacts"], ref["impacts"]) << "mass " << mass;
-      EXPECT_NEAR(m["max_abs_slide"].get<double>(), ref["max_abs_slide"].get<double>(),
-                  1e-9 * ref["max_abs_slide"].get<double>() + 1e-300) << "mass " << mass;
-      EXPECT_EQ(m["first_mode"], ref["first_mode"]);
+      expect_same(m, 1, "mass " + std::to_string(mass));
     }
     for (int draw = 0; draw < 6; ++draw) {
       const double L = std::pow(10.0, 4 * decades(rng));
@@ -560,11 +565,7 @@ TEST(HostileMagnitudes, ResultsAreInvariantUnderMassAndFroudeScalingOrTheInputIs
       }
       ++compared;
       ASSERT_EQ(code, 0) << "L " << L << ": " << err;
-      EXPECT_NEAR(s["max_theta_over_alpha"].get<double>(), ref["max_theta_over_alpha"].get<double>(),
-                  1e-9 * ref["max_theta_over_alpha"].get<double>()) << "L " << L;
-      EXPECT_EQ(s["impacts"], ref["impacts"]) << "L " << L;
-      EXPECT_NEAR(s["max_abs_slide"].get<double>() / L, ref["max_abs_slide"].get<double>(),
-                  1e-9 * ref["max_abs_slide"].get<double>() + 1e-300) << "L " << L;
+      expect_same(s, L, "L " + std::to_string(L));
     }
   }
   EXPECT_GT(refused, 0);
