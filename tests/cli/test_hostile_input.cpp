@@ -231,7 +231,10 @@ TEST(HostileMemory, InputsThatNeverEndOrAreHugeAreRefusedBeforeReading) {
 
 TEST(HostileMemory, AnInlineListAboveTheCapIsRefusedWhileParsing) {
   // 1e7 + 1 samples (20 MB of text): refused at the list's path within the time and 2 GiB
-  // limits; without the cap the JSON tree alone grows to ~35 bytes per sample.
+  // limits; without the cap the JSON tree alone grows to ~35 bytes per sample. 7 s alone in
+  // Release (24 s under ctest -j2); the sanitizer build, which cannot have the address limit
+  // anyway, would take minutes, so it leaves this one to the Release run.
+  if (!kAddressLimit) GTEST_SKIP() << "too slow under AddressSanitizer; covered by the Release run";
   TempDir dir;
   std::string text = R"({"object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 12}, "surface": {"mu_s": 0.3},
     "motion": {"type": "inline", "dt": 0.01, "units": "g", "accel": [)";
