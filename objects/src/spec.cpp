@@ -1,6 +1,11 @@
 #include "plinth/objects/spec.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <string_view>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -21,9 +26,12 @@ namespace json_fields {
 std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
+  // The shortest text that reads back to the same double: "0.30000000000000004" rather than
+  // a misleading "0.3", and "1e+300" rather than 301 digits.
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
 }
 
 std::string join(const std::string& path, const std::string& key) {
@@ -131,6 +139,30 @@ double get_non_negative_or(const json& j, const std::string& key, const std::str
   return x;
 }
 
+// A message from the objects' own validation, in the spec's words: the library names its
+// fields with units (inertia_cg_kgm2), the spec does not (inertia).
+std::string in_spec_words(std::string what) {
+  static const std::vector<std::pair<std::string, std::string>> names{
+      {"half_width_left_m", "half_width_left"}, {"half_width_right_m", "half_width_right"},
+      {"cg_height_m", "cg_height"}, {"top_height_m", "top_height"}, {"inertia_cg_kgm2", "inertia"},
+      {"mass_kg", "mass"}, {"width_m", "width"}, {"height_m", "height"},
+      {"accel_h_mps2", "accel (after units and scale)"}, {"accel_v_mps2", "accel_v (after units and scale)"},
+      {"time_s", "time"}, {"dt_s", "dt"}, {"t0_s", "start"}, {"start_s", "start"}, {"target_pga_mps2", "pga"},
+      {"s0_m2_s3", "s0"}, {"omega_g_rad_s", "omega_g"}, {"duration_s", "duration"}, {"ramp_s", "ramp"},
+      {"rise_s", "rise"}, {"decay_per_s", "decay"}, {"total_s", "duration"}, {"frequency_hz", "frequency"},
+      {"displacement_amplitude_m", "displacement_amplitude"},
+      {"acceleration_amplitude_mps2", "acceleration_amplitude"}};
+  for (const auto& [internal, key] : names) {
+    for (std::size_t at = what.find(internal); at != std::string::npos; at = what.find(internal, at + key.size())) {
+      const bool word_start = at == 0 || !(std::isalnum(static_cast<unsigned char>(what[at - 1])) || what[at - 1] == '_');
+      const std::size_t end = at + internal.size();
+      const bool word_end = end == what.size() || !(std::isalnum(static_cast<unsigned char>(what[end])) || what[end] == '_');
+      if (word_start && word_end) what.replace(at, internal.size(), key);
+    }
+  }
+  return what;
+}
+
 // --- JSON text ------------------------------------------------------------------------
 
 struct Frame {
@@ -143,14 +175,27 @@ struct Frame {
 std::string frames_path(const std::vector<Frame>& frames) {
   std::string out;
   for (const auto& f : frames) {
-    if (f.is_array) out += "[" + std::to_string(f.index) + "]";
+    if (f.is_array) {  // appended piecewise: gcc 12 warns (-Wrestrict, falsely) on "[" + string
+      out += '[';
+      out += std::to_string(f.index);
+      out += ']';
+    }
     else if (!f.key.empty()) out = join(out, f.key);
   }
   return out;
 }
 
+// No list in a spec may hold more than 1e7 entries (docs/spec.md): checked while parsing,
+// because a JSON tree costs about 35 bytes per number (5e7 inline samples took 1.7 GB and 32 s
+// before the motion's own sample cap could refuse them). Longer records belong in a file.
+constexpr std::size_t kMaxListEntries = 10'000'000;
+
 void element_done(std::vector<Frame>& frames) {
-  if (!frames.empty() && frames.back().is_array) ++frames.back().index;
+  if (!frames.empty() && frames.back().is_array && ++frames.back().index > kMaxListEntries) {
+    std::vector<Frame> outer(frames.begin(), frames.end() - 1);
+    throw SpecError(frames_path(outer), "has more than " + std::to_string(kMaxListEntries) +
+                                            " entries; no list in a spec may be longer (put a longer record in a file)");
+  }
 }
 
 }  // namespace
@@ -199,24 +244,81 @@ json parse_json_text(const std::string& text, const std::string& origin) {
     // e.g. a number too large for a double ("1e400"): nlohmann reports it without a position.
     std::string what = e.what();
     if (const auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
-    throw SpecError("", origin + ": invalid JSON: " + what);
+    // The key being read is the last one the callback saw.
+    throw SpecError(frames_path(frames), "invalid JSON in " + origin + ": " + what);
   }
 }
 
-json read_json_file(const std::filesystem::path& path) {
+std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes) {
   namespace fs = std::filesystem;
+  const std::string origin = path.string();
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw SpecError("", path.string() + ": no such file");
-  if (fs::is_directory(path, ec)) throw SpecError("", path.string() + ": is a directory, expected a JSON file");
+  const fs::file_status st = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) throw SpecError("", origin + ": " + ec.message());
+  if (!fs::exists(st)) {
+    const bool dangling = fs::is_symlink(fs::symlink_status(path, ec));
+    throw SpecError("", origin + (dangling ? ": is a symbolic link to a missing file" : ": no such file"));
+  }
+  if (fs::is_directory(st)) throw SpecError("", origin + ": is a directory, expected a file");
+  if (!fs::is_regular_file(st)) {
+    throw SpecError("", origin + ": is not a regular file (a device, FIFO or socket); give a file");
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw SpecError("", origin + ": cannot read its size: " + ec.message());
+  if (size > max_bytes) {
+    throw SpecError("", origin + ": is " + std::to_string(size) + " bytes; input files larger than " +
+                            std::to_string(max_bytes) + " bytes are refused");
+  }
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError("", path.string() + ": cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SpecError("", path.string() + ": read error");
-  return parse_json_text(text.str(), path.string());
+  if (!in) throw SpecError("", origin + ": cannot be opened for reading: " + std::strerror(errno));
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.bad()) throw SpecError("", origin + ": read error");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+
+json read_json_file(const std::filesystem::path& path) {
+  const std::string text = read_input_file(path);
+  // Say what the file is rather than where the JSON parser gave up on it.
+  const auto starts = [&](std::string_view p) { return std::string_view(text).starts_with(p); };
+  if (starts("\xFF\xFE") || starts("\xFE\xFF") || (text.size() >= 2 && (text[0] == '\0' || text[1] == '\0'))) {
+    throw SpecError("", path.string() + ": is UTF-16 (or UTF-32) text; save it as UTF-8");
+  }
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    throw SpecError("", path.string() + ": has a NUL byte at offset " + std::to_string(nul) +
+                            ": a binary file, not a JSON text");
+  }
+  return parse_json_text(text, path.string());  // nlohmann skips a UTF-8 byte-order mark
 }
 
 // --- object ---------------------------------------------------------------------------
+
+namespace {
+
+// Physical ranges of the object (docs/spec.md "Ranges"): a statue's pedestal to a building, a
+// figurine to a machine. Outside them the products the solver forms (m g h, I theta_dot^2)
+// stop meaning anything long before they overflow: at mass 1e200 the energies were null
+// and the impact count fell from 407 to 2, with exit code 0.
+constexpr double kMinLength = 1e-3, kMaxLength = 1e3;  // m
+constexpr double kMinMass = 1e-6, kMaxMass = 1e9;       // kg
+
+double get_in_range(const json& j, const std::string& key, const std::string& path, double lo, double hi,
+                    const std::string& unit) {
+  const double x = get_positive(j, key, path);
+  if (!(x >= lo && x <= hi)) {
+    throw SpecError(join(path, key), num(x) + " " + unit + " is outside the accepted range [" + num(lo) + ", " +
+                                         num(hi) + "] " + unit + " (docs/spec.md, Ranges); check the units");
+  }
+  return x;
+}
+
+double get_length(const json& j, const std::string& key, const std::string& path) {
+  return get_in_range(j, key, path, kMinLength, kMaxLength, "m");
+}
+
+}  // namespace
 
 RigidBody parse_body(const json& j, const std::string& path) {
   require_object(j, path);
@@ -225,19 +327,19 @@ RigidBody parse_body(const json& j, const std::string& path) {
     if (shape == "block") {
       reject_unknown_keys(j, path, {"shape", "width", "height", "mass"});
       BlockGeometry block;
-      block.width_m = get_positive(j, "width", path);
-      block.height_m = get_positive(j, "height", path);
-      block.mass_kg = get_positive(j, "mass", path);
+      block.width_m = get_length(j, "width", path);
+      block.height_m = get_length(j, "height", path);
+      block.mass_kg = get_in_range(j, "mass", path, kMinMass, kMaxMass, "kg");
       return make_body(block);
     }
     if (shape == "body") {
       reject_unknown_keys(j, path, {"shape", "half_width_left", "half_width_right", "cg_height", "mass",
                                     "inertia", "radius_of_gyration", "top_height"});
       RigidBody body;
-      body.half_width_left_m = get_positive(j, "half_width_left", path);
-      body.half_width_right_m = get_positive(j, "half_width_right", path);
-      body.cg_height_m = get_positive(j, "cg_height", path);
-      body.mass_kg = get_positive(j, "mass", path);
+      body.half_width_left_m = get_length(j, "half_width_left", path);
+      body.half_width_right_m = get_length(j, "half_width_right", path);
+      body.cg_height_m = get_length(j, "cg_height", path);
+      body.mass_kg = get_in_range(j, "mass", path, kMinMass, kMaxMass, "kg");
       const bool has_i = j.contains("inertia"), has_r = j.contains("radius_of_gyration");
       if (has_i == has_r) {
         throw SpecError(path, std::string(has_i ? "both" : "neither") +
@@ -246,11 +348,19 @@ RigidBody parse_body(const json& j, const std::string& path) {
       }
       if (has_i) {
         body.inertia_cg_kgm2 = get_positive(j, "inertia", path);
+        // The same range as radius_of_gyration, as sqrt(I / m).
+        const double r = std::sqrt(body.inertia_cg_kgm2 / body.mass_kg);
+        if (!(r >= kMinLength && r <= kMaxLength)) {
+          throw SpecError(join(path, "inertia"), num(body.inertia_cg_kgm2) + " kg m^2 gives a radius of gyration " +
+                                                     "sqrt(inertia / mass) of " + num(r) + " m, outside [" +
+                                                     num(kMinLength) + ", " + num(kMaxLength) + "] m (docs/spec.md, Ranges)");
+        }
       } else {
-        const double r = get_positive(j, "radius_of_gyration", path);
+        const double r = get_length(j, "radius_of_gyration", path);
         body.inertia_cg_kgm2 = body.mass_kg * r * r;
       }
-      body.top_height_m = j.contains("top_height") ? get_positive(j, "top_height", path) : 2.0 * body.cg_height_m;
+      body.top_height_m = j.contains("top_height") ? get_in_range(j, "top_height", path, kMinLength, 2 * kMaxLength, "m")
+                                                   : 2.0 * body.cg_height_m;
       if (body.top_height_m < body.cg_height_m) {
         throw SpecError(join(path, "top_height"), num(body.top_height_m) + " is below cg_height " +
                                                       num(body.cg_height_m) + "; the top must be above the CG");
@@ -259,7 +369,7 @@ RigidBody parse_body(const json& j, const std::string& path) {
       return body;
     }
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
   }
   throw SpecError(join(path, "shape"), "unknown shape \"" + shape + "\"; accepted: \"block\", \"body\"");
 }
@@ -299,7 +409,7 @@ Surface parse_surface(const json& j, const std::string& path) {
   try {
     validate(s);
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
   }
   return s;
 }
@@ -443,7 +553,7 @@ GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, 
   } catch (const MotionReadError& e) {
     throw SpecError(pp, e.what());
   } catch (const std::invalid_argument& e) {
-    throw SpecError(pp, e.what());
+    throw SpecError(pp, in_spec_words(e.what()));
   }
   if (m.name.empty()) m.name = resolved.stem().string();
   return m;
@@ -650,7 +760,7 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
       throw SpecError(join(path, "type"),
                       "unknown motion type \"" + type + "\"; accepted: " + motion_types_text(allow_vertical));
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
   } catch (const MotionReadError& e) {
     throw SpecError(path, e.what());
   }
@@ -674,7 +784,20 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
   try {
     validate(m);
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
+  }
+  // Physical range (docs/spec.md, Ranges): 1000 g is beyond any earthquake or shaking table;
+  // a larger value is a units or scale mistake.
+  constexpr double kMaxAcceleration = 1e4;  // m/s^2
+  for (const auto* channel : {&m.accel_h_mps2, &m.accel_v_mps2}) {
+    for (std::size_t i = 0; i < channel->size(); ++i) {
+      if (!(std::abs((*channel)[i]) <= kMaxAcceleration)) {
+        throw SpecError(path, std::string(channel == &m.accel_h_mps2 ? "horizontal" : "vertical") +
+                                  " acceleration sample " + std::to_string(i) + " is " + num((*channel)[i]) +
+                                  " m/s^2 after units and scale, beyond the accepted " + num(kMaxAcceleration) +
+                                  " m/s^2 (about 1000 g; docs/spec.md, Ranges); check units and scale");
+      }
+    }
   }
   return m;
 }
@@ -683,7 +806,7 @@ std::vector<GroundMotion> default_set_or_error(double pga_g, const std::string& 
   try {
     return default_seismic_set(pga_g);
   } catch (const std::invalid_argument& e) {
-    throw SpecError(path, e.what());
+    throw SpecError(path, in_spec_words(e.what()));
   }
 }
 
