@@ -7,6 +7,9 @@ add_library(plinth_objects
   src/default_set.cpp
   src/spec.cpp
   src/spectra.cpp
+  src/design_spectrum.cpp
+  src/floor.cpp
+  src/site.cpp
 )
 add_library(plinth::objects ALIAS plinth_objects)
 target_include_directories(plinth_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,133 @@
+// Site-hazard motion sets (objects/site.hpp): spectrum-compatible synthetic records against the
+// EN 1998-1 §3.2.3.1.2 rules, their baseline correction and reproducibility, and amplitude
+// scaling of records to a target.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "plinth/objects/body.hpp"
+#include "plinth/objects/site.hpp"
+#include "plinth/objects/spectra.hpp"
+
+namespace plinth {
+namespace {
+
+TargetSpectrum ec8_c() {
+  TargetSpectrum s;
+  s.code = DesignCode::EC8;
+  s.ec8 = {0.25 * kStandardGravity, 'C', 1, 1.0, 0.05};
+  return s;
+}
+
+// The hazard default: 7 records for EN 1998-1 type 1, a_g 0.25 g, ground C. The set's mean
+// spectrum is checked on a grid of 97 log-spaced periods over the band that shares only its
+// ends with the 60 control periods of the matching: within +-10 % of the target everywhere and
+// never below 90 % (the code's rule).
+TEST(Site, SevenCompatibleRecordsMatchTheEc8SpectrumInTheBand) {
+  CompatibleRecordsOptions o;
+  o.target = ec8_c();
+  const auto set = compatible_records(o);
+  ASSERT_EQ(set.size(), 7u);
+  PeriodBand check = o.band;
+  check.points = 97;
+  const SpectrumCompliance c = spectrum_compliance(set, o.target, check);
+  EXPECT_GE(c.min_ratio, 0.9) << "at T = " << c.min_ratio_period_s;
+  EXPECT_LE(c.max_ratio, 1.1) << "at T = " << c.max_ratio_period_s;
+  EXPECT_TRUE(c.passes_90);
+  for (std::size_t j = 0; j < c.periods_s.size(); ++j) {
+    EXPECT_NEAR(c.mean_sa_mps2[j] / c.target_sa_mps2[j], 1.0, 0.10) << c.periods_s[j];
+  }
+  for (const auto& m : set) {
+    // 20 s (2 s rise, 10 s strong, 8 s decay) at 10 ms, starting and ending at rest.
+    EXPECT_NEAR(m.end_time(), 20.0, 1e-9);
+    EXPECT_EQ(m.accel_h_mps2.front(), 0.0);
+    EXPECT_EQ(m.accel_h_mps2.back(), 0.0);
+    // Final velocity and displacement: zero up to the rounding of 2000-term sums of values of
+    // ~1 m/s^2 x 10 ms (1e-12), so 1e-9 m/s and 1e-9 m.
+    const EndState e = end_state(m);
+    EXPECT_LT(std::abs(e.velocity_mps), 1e-9) << m.name;
+    EXPECT_LT(std::abs(e.displacement_m), 1e-9) << m.name;
+  }
+  std::cout << "EC8 C 0.25 g, 7 records: mean/target in [" << c.min_ratio << " at " << c.min_ratio_period_s << " s, "
+            << c.max_ratio << " at " << c.max_ratio_period_s << " s]; mean PGA " << c.mean_pga_mps2 / kStandardGravity
+            << " g (design " << c.design_pga_mps2 / kStandardGravity << " g)\n";
+}
+
+TEST(Site, SameSeedSameRecordsOtherSeedOtherRecords) {
+  CompatibleRecordsOptions o;
+  o.target = ec8_c();
+  o.count = 2;
+  o.iterations = 3;  // reproducibility does not need convergence
+  const auto a = compatible_records(o), b = compatible_records(o);
+  EXPECT_EQ(a, b);
+  o.seed = 2;
+  const auto c = compatible_records(o);
+  EXPECT_EQ(c[0].accel_h_mps2, a[1].accel_h_mps2);  // record i uses seed + i
+  EXPECT_NE(c[1].accel_h_mps2, a[1].accel_h_mps2);
+  EXPECT_EQ(c[0].name, "site_1");
+}
+
+TEST(Site, SaragoniHartEnvelopeAndAsce7Target) {
+  Envelope e;
+  e.shape = EnvelopeShape::SaragoniHart;
+  e.duration_s = 15.0;
+  // Boore (2003): peak 1 at eps t_eta, eta at t_eta.
+  EXPECT_NEAR(envelope_value(e, 0.2 * 15.0), 1.0, 1e-12);
+  EXPECT_NEAR(envelope_value(e, 15.0), 0.05, 1e-12);
+  EXPECT_NEAR(envelope_length(e), 22.5, 1e-12);
+  CompatibleRecordsOptions o;
+  o.target.code = DesignCode::ASCE7;
+  o.target.asce7 = {1.0, 0.6, 8.0};
+  o.envelope = e;
+  o.count = 3;
+  o.band = {0.1, 3.0, 40};
+  const auto set = compatible_records(o);
+  const auto c = spectrum_compliance(set, o.target, o.band);
+  EXPECT_GE(c.min_ratio, 0.9);
+  EXPECT_LE(c.max_ratio, 1.1);
+  for (const auto& m : set) EXPECT_LT(std::abs(end_state(m).velocity_mps), 1e-9);
+}
+
+TEST(Site, ScaleFactorsMinimiseTheLogMisfit) {
+  CompatibleRecordsOptions o;
+  o.target = ec8_c();
+  o.count = 2;
+  o.iterations = 2;
+  const auto records = compatible_records(o);
+  // A table made of 3x the first record's own spectrum at the band periods: its factor is 3 to
+  // rounding; the second record's factor is exp(mean log ratio), checked from its spectrum.
+  const auto periods = log_spaced_periods(o.band.min_s, o.band.max_s, o.band.points);
+  const auto sa0 = response_spectrum(records[0], periods), sa1 = response_spectrum(records[1], periods);
+  TargetSpectrum table;
+  table.code = DesignCode::Table;
+  for (std::size_t j = 0; j < periods.size(); ++j) table.table.points.push_back({periods[j], 3.0 * sa0[j]});
+  const auto f = scale_factors_to_target(records, table, o.band);
+  EXPECT_NEAR(f[0], 3.0, 1e-12);
+  double sum = 0;
+  for (std::size_t j = 0; j < periods.size(); ++j) sum += std::log(3.0 * sa0[j] / sa1[j]);
+  EXPECT_NEAR(f[1], std::exp(sum / periods.size()), 1e-12);
+  // The log misfit is smallest at f: 1 % either way is worse.
+  auto misfit = [&](double k) {
+    double s = 0;
+    for (std::size_t j = 0; j < periods.size(); ++j) s += std::pow(std::log(k * sa1[j] / (3.0 * sa0[j])), 2);
+    return s;
+  };
+  EXPECT_LT(misfit(f[1]), misfit(f[1] * 1.01));
+  EXPECT_LT(misfit(f[1]), misfit(f[1] / 1.01));
+}
+
+TEST(Site, RejectsBadOptions) {
+  CompatibleRecordsOptions o;
+  o.target = ec8_c();
+  o.count = 0;
+  EXPECT_THROW(compatible_records(o), std::invalid_argument);
+  o.count = 1;
+  o.band.min_s = 0.02;  // < 4 dt
+  EXPECT_THROW(compatible_records(o), std::invalid_argument);
+  o.band = {};
+  o.envelope.strong_s = 0.0;
+  EXPECT_THROW(compatible_records(o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace plinth
