@@ -10,6 +10,7 @@ add_library(plinth_objects
   src/design_spectrum.cpp
   src/floor.cpp
   src/site.cpp
+  src/spec_site.cpp
 )
 add_library(plinth::objects ALIAS plinth_objects)
 target_include_directories(plinth_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,38 +1,192 @@
 #include "cmd_motion.hpp"
 
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "output.hpp"
 #include "plinth/objects/intensity.hpp"
 #include "plinth/objects/spec.hpp"
-#include "spec_options.hpp"
+#include "plinth/objects/spectra.hpp"
+#include "svg_plot.hpp"
 
 namespace plinth::cli {
 
-int run_motion_info(const MotionInfoCommand& cmd) {
-  nlohmann::ordered_json out;
+namespace {
+
+// The motions of a spec (with its site and floor parts) or of one record file.
+MotionSet read_motions(const MotionInfoCommand& cmd, bool& from_spec_list) {
+  from_spec_list = false;
   if (cmd.input.extension() == ".json") {
     const nlohmann::json spec = read_json_file(cmd.input);
     json_fields::require_object(spec, "spec");
-    // The same top-level keys as simulate, so that a typo is caught here too; only the
-    // motion part is needed.
-    json_fields::reject_unknown_keys(spec, "", simulate_spec_keys());
+    // Any plinth spec (simulate, recommend, sweep, ...): only its motion part is read, and
+    // checked key by key; a misspelt "motions" is still caught as missing.
     const auto base = cmd.input.parent_path().empty() ? std::filesystem::path(".") : cmd.input.parent_path();
-    const auto motions = parse_motions(spec, base);
-    if (spec.contains("motions")) {
-      out["motions"] = nlohmann::ordered_json::array();
-      for (const auto& m : motions) out["motions"].push_back(intensity_json(m, intensity_measures(m)));
-    } else {
-      out = intensity_json(motions.front(), intensity_measures(motions.front()));
-    }
-  } else {
-    // A record file: reuse the spec layer so that errors read the same way.
-    nlohmann::json record = {{"type", "record"}, {"path", std::filesystem::absolute(cmd.input).string()},
-                             {"format", cmd.format}, {"scale", cmd.scale}};
-    if (cmd.units) record["units"] = *cmd.units;
-    const auto motions = parse_motion(record, ".", "record");
-    out = intensity_json(motions.front(), intensity_measures(motions.front()));
+    from_spec_list = spec.contains("motions");
+    return parse_motion_set(spec, base);
   }
+  // A record file: reuse the spec layer so that errors read the same way.
+  nlohmann::json record = {{"type", "record"}, {"path", std::filesystem::absolute(cmd.input).string()},
+                           {"format", cmd.format}, {"scale", cmd.scale}};
+  if (cmd.units) record["units"] = *cmd.units;
+  MotionSet set;
+  set.motions = parse_motion(record, ".", "record");
+  return set;
+}
+
+nlohmann::ordered_json site_json(const SiteSummary& s) {
+  const auto& c = s.compliance;
+  nlohmann::ordered_json out{{"method", s.method},
+                             {"target", s.target.label()},
+                             {"damping", target_damping(s.target)},
+                             {"band", {{"min", s.band.min_s}, {"max", s.band.max_s}, {"points", s.band.points}}},
+                             {"mean_over_target_min", c.min_ratio},
+                             {"mean_over_target_min_period", c.min_ratio_period_s},
+                             {"mean_over_target_max", c.max_ratio},
+                             {"mean_over_target_max_period", c.max_ratio_period_s},
+                             {"passes_90_percent_rule", c.passes_90},
+                             {"mean_pga_g", c.mean_pga_mps2 / kStandardGravity},
+                             {"design_pga_g", c.design_pga_mps2 / kStandardGravity}};
+  if (!s.scale_factors.empty()) out["scale_factors"] = s.scale_factors;
+  return out;
+}
+
+nlohmann::ordered_json floor_json(const FloorCheck& c) {
+  return {{"motion", c.motion},
+          {"z_over_h", c.z_over_h},
+          {"building_period", c.building_period_s},
+          {"support_period", c.component_period_s},
+          {"ground_pga_g", c.ground_pga_mps2 / kStandardGravity},
+          {"floor_pfa_g", c.floor_pfa_mps2 / kStandardGravity},
+          {"amplification", c.amplification},
+          {"demand_ratio", c.demand_ratio},
+          {"code",
+           {{"asce7_16", {{"factor", c.asce7_16_factor}, {"demand_ratio", c.asce7_16_demand_ratio}}},
+            {"asce7_22", {{"factor", c.asce7_22_factor}, {"demand_ratio", c.asce7_22_demand_ratio}}},
+            {"ec8", {{"factor", c.ec8_factor}, {"demand_ratio", c.ec8_demand_ratio}}}}}};
+}
+
+void add_set_reports(const MotionSet& set, nlohmann::ordered_json& out) {
+  if (set.site) out["site"] = site_json(*set.site);
+  if (!set.floors.empty()) {
+    out["floors"] = nlohmann::ordered_json::array();
+    for (const auto& f : set.floors) out["floors"].push_back(floor_json(f));
+  }
+}
+
+std::string number(double x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+}
+
+}  // namespace
+
+int run_motion_info(const MotionInfoCommand& cmd) {
+  bool listed = false;
+  const MotionSet set = read_motions(cmd, listed);
+  nlohmann::ordered_json out;
+  if (listed) {
+    out["motions"] = nlohmann::ordered_json::array();
+    for (const auto& m : set.motions) out["motions"].push_back(intensity_json(m, intensity_measures(m)));
+    add_set_reports(set, out);
+  } else {
+    out = intensity_json(set.motions.front(), intensity_measures(set.motions.front()));
+    if (!set.floors.empty()) out["floor"] = floor_json(set.floors.front());
+  }
+  std::cout << out.dump(2) << "\n" << std::flush;
+  return 0;
+}
+
+int run_motion_spectrum(const MotionSpectrumCommand& cmd) {
+  bool listed = false;
+  const MotionSet set = read_motions(cmd.source, listed);
+  const double damping = cmd.damping.value_or(set.site ? target_damping(set.site->target) : 0.05);
+  if (!(damping >= 0.0 && damping < 1.0)) throw SpecError("--damping", "must be a damping ratio in [0, 1)");
+  const double t_min = cmd.t_min_s.value_or(set.site ? set.site->band.min_s : 0.02);
+  const double t_max = cmd.t_max_s.value_or(set.site ? set.site->band.max_s : 4.0);
+  if (!(t_min > 0.0 && t_max > t_min)) {
+    throw SpecError("--t-min", "the periods need 0 < t-min < t-max, got " + number(t_min) + " and " + number(t_max));
+  }
+  if (cmd.points < 2 || cmd.points > 2000) throw SpecError("--points", "must be in [2, 2000]");
+  const auto periods = log_spaced_periods(t_min, t_max, cmd.points);
+  const double g = kStandardGravity;
+
+  std::vector<std::vector<double>> sa;
+  std::vector<double> mean(periods.size(), 0.0);
+  for (const auto& m : set.motions) {
+    sa.push_back(response_spectrum(m, periods, damping));
+    for (std::size_t j = 0; j < periods.size(); ++j) mean[j] += sa.back()[j] / static_cast<double>(set.motions.size());
+  }
+  // The target is the site's, at the ground: beside floor spectra it is a reference, not a check.
+  std::vector<double> target;
+  if (set.site) {
+    for (double T : periods) {
+      const bool inside = set.site->target.code != DesignCode::Table ||
+                          (T >= set.site->target.table.points.front().first && T <= set.site->target.table.points.back().first);
+      target.push_back(inside ? target_sa(set.site->target, T) : std::nan(""));
+    }
+  }
+
+  std::ostringstream csv;
+  csv << "period_s";
+  for (const auto& m : set.motions) csv << "," << csv_field(m.name + "_g");
+  csv << ",mean_g";
+  if (set.site) csv << ",target_g,target_90_g";
+  csv << "\n";
+  for (std::size_t j = 0; j < periods.size(); ++j) {
+    csv << number(periods[j]);
+    for (const auto& s : sa) csv << "," << number(s[j] / g);
+    csv << "," << number(mean[j] / g);
+    if (set.site) csv << "," << number(target[j] / g) << "," << number(0.9 * target[j] / g);
+    csv << "\n";
+  }
+  if (!cmd.csv && !cmd.svg) {
+    std::cout << csv.str() << std::flush;
+    return 0;
+  }
+  if (cmd.csv) write_text(*cmd.csv, csv.str());
+  if (cmd.svg) {
+    plot::Figure fig;
+    fig.axes.title = "Pseudo-acceleration spectra, " + number(100 * damping) + " % damping" +
+                     (set.floors.empty() ? "" : " (at the floor)");
+    fig.axes.x_label = "period T (s)";
+    fig.axes.y_label = "Sa (g)";
+    fig.axes.log_x = true;
+    fig.axes.log_y = true;
+    auto in_g = [&](const std::vector<double>& v) {
+      std::vector<double> out;
+      for (double x : v) out.push_back(x / g);
+      return out;
+    };
+    // Individual motions in light grey so that the mean, target and band stand out.
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      fig.series.push_back({i == 0 ? "each motion" : "", periods, in_g(sa[i]), "#bbbbbb", true, false, {}, false});
+    }
+    fig.series.push_back({"mean of " + std::to_string(sa.size()), periods, in_g(mean), "#1f77b4", true, false, {}, false});
+    if (set.site) {
+      fig.series.push_back({"target: " + set.site->target.label(), periods, in_g(target), "#d62728", true, false, {}, false});
+      std::vector<double> t90 = in_g(target);
+      for (double& x : t90) x *= 0.9;
+      fig.series.push_back({"90 % of the target", periods, t90, "#d62728", true, false, {}, true});
+      fig.bands.push_back({set.site->band.min_s, set.site->band.max_s, "#2ca02c", "matching band", 0.08});
+    }
+    fig.legend = plot::LegendPosition::BottomLeft;
+    plot::write_svg(*cmd.svg, fig);
+  }
+  nlohmann::ordered_json out{{"motions", set.motions.size()}, {"damping", damping}, {"periods", periods.size()},
+                             {"t_min", t_min}, {"t_max", t_max}};
+  if (cmd.csv) out["csv"] = cmd.csv->string();
+  if (cmd.svg) out["svg"] = cmd.svg->string();
+  add_set_reports(set, out);
   std::cout << out.dump(2) << "\n" << std::flush;
   return 0;
 }

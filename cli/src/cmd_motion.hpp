@@ -1,5 +1,6 @@
 #pragma once
 // `plinth motion info FILE|SPEC [--units g|m/s2|cm/s2] [--format auto|at2|two_column] [--scale S]`
+// `plinth motion spectrum FILE|SPEC [--csv F] [--svg F] [--damping z] [--t-min s] [--t-max s] [--points n] ...`
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -13,8 +14,23 @@ struct MotionInfoCommand {
   double scale = 1.0;                // record file scale factor
 };
 
-// Prints the intensity measures as JSON to stdout; returns the exit code. Bad input throws
+// Prints the intensity measures as JSON to stdout (with the site compliance and the floor code
+// checks when the spec's motions have them); returns the exit code. Bad input throws
 // SpecError (main maps it to exit code 2).
 int run_motion_info(const MotionInfoCommand& cmd);
+
+struct MotionSpectrumCommand {
+  MotionInfoCommand source;          // what to read, as for `motion info`
+  std::optional<std::filesystem::path> csv;  // the table; stdout when neither csv nor svg is given
+  std::optional<std::filesystem::path> svg;  // the plot (log-log)
+  std::optional<double> damping;     // default: the site target's damping, else 0.05
+  std::optional<double> t_min_s, t_max_s;  // default: the site's band, else 0.02 and 4 s
+  int points = 100;                  // log-spaced periods, ends included
+};
+
+// Pseudo-acceleration spectra (exact piecewise-linear oscillator, objects/spectra.hpp) of every
+// motion, their mean, and, for a site-defined set, the target and 90 % of it. CSV in g: a row per
+// period. Prints a JSON summary on stdout when a file is written.
+int run_motion_spectrum(const MotionSpectrumCommand& cmd);
 
 }  // namespace plinth::cli

@@ -87,6 +87,22 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "at2", "two_column"}));
   motion_info->add_option("--scale", info.scale, "Scale factor applied to the record");
 
+  plinth::cli::MotionSpectrumCommand spectrum;
+  CLI::App* motion_spectrum = motion->add_subcommand(
+      "spectrum", "Pseudo-acceleration spectra (CSV, SVG) of a record or a spec's motions, with the site's target");
+  motion_spectrum->add_option("input", spectrum.source.input, "Record file (.AT2, two-column text) or spec (.json)")->required();
+  motion_spectrum->add_option("--units", spectrum.source.units, "Units of the record's values")
+      ->check(CLI::IsMember({"g", "m/s2", "cm/s2"}));
+  motion_spectrum->add_option("--format", spectrum.source.format, "Record format")
+      ->check(CLI::IsMember({"auto", "at2", "two_column"}));
+  motion_spectrum->add_option("--scale", spectrum.source.scale, "Scale factor applied to the record");
+  motion_spectrum->add_option("--csv", spectrum.csv, "Write the table (period_s, Sa in g per motion, mean, target) here");
+  motion_spectrum->add_option("--svg", spectrum.svg, "Write the log-log plot here");
+  motion_spectrum->add_option("--damping", spectrum.damping, "Damping ratio (default: the site target's, else 0.05)");
+  motion_spectrum->add_option("--t-min", spectrum.t_min_s, "Shortest period, s (default: the site band's, else 0.02)");
+  motion_spectrum->add_option("--t-max", spectrum.t_max_s, "Longest period, s (default: the site band's, else 4)");
+  motion_spectrum->add_option("--points", spectrum.points, "Log-spaced periods, ends included (default 100)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -102,6 +118,7 @@ int main(int argc, char** argv) {
   try {
     if (sim->parsed()) return plinth::cli::run_simulate(simulate);
     if (motion_info->parsed()) return plinth::cli::run_motion_info(info);
+    if (motion_spectrum->parsed()) return plinth::cli::run_motion_spectrum(spectrum);
     if (rec->parsed()) return plinth::cli::run_recommend(recommend);
     if (cal->parsed()) return plinth::cli::run_calibrate(calibrate);
     if (swp->parsed()) return plinth::cli::run_sweep_command(sweep);

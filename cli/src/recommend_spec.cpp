@@ -219,8 +219,9 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
     throw SpecError("motions", "is required: a list of motion objects, or \"default\" for the built-in set");
   }
   const json& ms = spec.at("motions");
-  if (ms.is_string()) {
-    p.motions = parse_motions(spec, base_dir);  // "default" (and its error for other strings)
+  if (ms.is_string() || ms.is_object()) {
+    // "default" (and its error for other strings), or a site / floor set (docs/motions.md).
+    p.motions = parse_motions(spec, base_dir);
     for (const auto& g : p.motions) p.harmonic.push_back(default_member_is_harmonic(g));
     return;
   }

@@ -113,6 +113,12 @@ std::string get_string(const json& j, const std::string& key, const std::string&
   return v.get<std::string>();
 }
 
+double get_non_negative_or(const json& j, const std::string& key, const std::string& path, double fallback) {
+  const double x = get_number_or(j, key, path, fallback);
+  if (x < 0.0) throw SpecError(join(path, key), "must be zero or positive, got " + num(x));
+  return x;
+}
+
 }  // namespace json_fields
 
 namespace {
@@ -123,12 +129,6 @@ using namespace json_fields;
 std::optional<double> opt_positive(const json& j, const std::string& key, const std::string& path) {
   if (!j.contains(key)) return std::nullopt;
   return get_positive(j, key, path);
-}
-
-double get_non_negative_or(const json& j, const std::string& key, const std::string& path, double fallback) {
-  const double x = get_number_or(j, key, path, fallback);
-  if (x < 0.0) throw SpecError(join(path, key), "must be zero or positive, got " + num(x));
-  return x;
 }
 
 // --- JSON text ------------------------------------------------------------------------
@@ -337,6 +337,14 @@ double required_units_factor(const json& j, const std::string& path, const std::
   }
   return units_factor(parse_units_value(j, path));
 }
+
+}  // namespace
+
+double json_fields::acceleration_units(const json& j, const std::string& path, const std::string& for_key) {
+  return required_units_factor(j, path, for_key);
+}
+
+namespace {
 
 void check_samples(double length_s, double dt_s, const std::string& path) {
   if (length_s / dt_s > kMaxSamples) {
@@ -687,10 +695,33 @@ std::vector<GroundMotion> default_set_or_error(double pga_g, const std::string& 
   }
 }
 
+std::vector<GroundMotion> apply_floor(std::vector<GroundMotion> motions, const json& j, const std::string& path,
+                                      std::vector<FloorCheck>* floors) {
+  const FloorSpec floor = parse_floor(j, path);
+  for (auto& m : motions) {
+    GroundMotion f;
+    try {
+      f = floor_motion(m, floor);
+    } catch (const std::invalid_argument& e) {
+      throw SpecError(path, e.what());
+    }
+    if (floors) floors->push_back(floor_check(m, f, floor));
+    m = std::move(f);
+  }
+  return motions;
+}
+
 }  // namespace
 
-std::vector<GroundMotion> parse_motion(const json& j, const std::filesystem::path& base_dir, const std::string& path) {
+std::vector<GroundMotion> parse_motion(const json& j, const std::filesystem::path& base_dir, const std::string& path,
+                                       std::vector<FloorCheck>* floors) {
   require_object(j, path);
+  if (j.contains("floor")) {
+    // The motion as given, then the building: what the object feels is the floor's motion.
+    json ground = j;
+    ground.erase("floor");
+    return apply_floor(parse_motion(ground, base_dir, path), j.at("floor"), join(path, "floor"), floors);
+  }
   if (j.contains("type") && j.at("type").is_string() && j.at("type").get<std::string>() == "default_set") {
     reject_unknown_keys(j, path, {"type", "pga", "units", "scale"});
     double pga_g = 0.3;
@@ -708,37 +739,30 @@ std::vector<GroundMotion> parse_motion(const json& j, const std::filesystem::pat
 }
 
 std::vector<GroundMotion> parse_motions(const json& spec, const std::filesystem::path& base_dir) {
-  require_object(spec, "spec");
-  const bool has_one = spec.contains("motion"), has_many = spec.contains("motions");
-  if (has_one && has_many) {
-    throw SpecError("motion", "give either \"motion\" (one motion object) or \"motions\" (a list, or \"default\"), "
-                              "not both");
-  }
-  if (!has_one && !has_many) {
-    throw SpecError("motions", "is required: give \"motion\" (one motion object) or \"motions\" (a list of motion "
-                               "objects, or \"default\" for the built-in set)");
-  }
-  if (has_one) {
-    const json& m = spec.at("motion");
-    if (m.is_array()) throw SpecError("motion", "must be one motion object; use \"motions\" for a list");
-    return parse_motion(m, base_dir, "motion");
-  }
-  const json& ms = spec.at("motions");
+  return parse_motion_set(spec, base_dir).motions;
+}
+
+namespace {
+
+// "motions" as a list or "default" (path names it in messages).
+std::vector<GroundMotion> parse_motion_list(const json& ms, const std::filesystem::path& base_dir, const std::string& path,
+                                            std::vector<FloorCheck>* floors) {
   if (ms.is_string()) {
     if (ms.get<std::string>() != "default") {
-      throw SpecError("motions", "unknown value \"" + ms.get<std::string>() +
-                                     "\"; accepted: a list of motion objects or the string \"default\"");
+      throw SpecError(path, "unknown value \"" + ms.get<std::string>() +
+                                "\"; accepted: a list of motion objects or the string \"default\"");
     }
-    return default_set_or_error(0.3, "motions");
+    return default_set_or_error(0.3, path);
   }
   if (!ms.is_array()) {
-    throw SpecError("motions", "must be a list of motion objects or the string \"default\", got " + type_name(ms));
+    throw SpecError(path, "must be a list of motion objects, the string \"default\" or an object with \"site\" or "
+                          "\"list\" (and \"floor\"), got " + type_name(ms));
   }
-  if (ms.empty()) throw SpecError("motions", "is an empty list; give at least one motion");
+  if (ms.empty()) throw SpecError(path, "is an empty list; give at least one motion");
   std::vector<GroundMotion> out;
   std::vector<std::size_t> origin;  // list index each motion came from
   for (std::size_t i = 0; i < ms.size(); ++i) {
-    for (auto& m : parse_motion(ms[i], base_dir, index_path("motions", i))) {
+    for (auto& m : parse_motion(ms[i], base_dir, index_path(path, i), floors)) {
       out.push_back(std::move(m));
       origin.push_back(i);
     }
@@ -750,6 +774,54 @@ std::vector<GroundMotion> parse_motions(const json& spec, const std::filesystem:
     if (std::count(names.begin(), names.end(), names[a]) > 1) out[a].name = names[a] + "_" + std::to_string(origin[a]);
   }
   return out;
+}
+
+}  // namespace
+
+MotionSet parse_motion_set(const json& spec, const std::filesystem::path& base_dir) {
+  require_object(spec, "spec");
+  const bool has_one = spec.contains("motion"), has_many = spec.contains("motions");
+  if (has_one && has_many) {
+    throw SpecError("motion", "give either \"motion\" (one motion object) or \"motions\" (a list, or \"default\"), "
+                              "not both");
+  }
+  if (!has_one && !has_many) {
+    throw SpecError("motions", "is required: give \"motion\" (one motion object) or \"motions\" (a list of motion "
+                               "objects, or \"default\" for the built-in set)");
+  }
+  MotionSet set;
+  if (has_one) {
+    const json& m = spec.at("motion");
+    if (m.is_array()) throw SpecError("motion", "must be one motion object; use \"motions\" for a list");
+    set.motions = parse_motion(m, base_dir, "motion", &set.floors);
+    return set;
+  }
+  const json& ms = spec.at("motions");
+  if (!ms.is_object()) {
+    set.motions = parse_motion_list(ms, base_dir, "motions", &set.floors);
+    return set;
+  }
+  // {"site": {...}} or {"list": [...] | "default"}, with an optional "floor" for the whole set.
+  reject_unknown_keys(ms, "motions", {"site", "list", "floor"});
+  const bool has_site = ms.contains("site"), has_list = ms.contains("list");
+  if (has_site == has_list) {
+    throw SpecError("motions", std::string(has_site ? "both" : "neither") +
+                                   " of \"site\" (a hazard-defined set) and \"list\" (motion objects or \"default\") "
+                                   "given; give exactly one");
+  }
+  if (has_site) {
+    set = parse_site(ms.at("site"), base_dir, "motions.site");
+  } else {
+    set.motions = parse_motion_list(ms.at("list"), base_dir, "motions.list", &set.floors);
+  }
+  if (ms.contains("floor")) {
+    if (!set.floors.empty()) {
+      throw SpecError("motions.floor", "motion '" + set.floors.front().motion +
+                                           "' already has its own \"floor\"; give the floor once, on the set or on each motion");
+    }
+    set.motions = apply_floor(std::move(set.motions), ms.at("floor"), "motions.floor", &set.floors);
+  }
+  return set;
 }
 
 }  // namespace plinth

@@ -67,6 +67,22 @@ TEST(Site, SameSeedSameRecordsOtherSeedOtherRecords) {
   EXPECT_EQ(c[0].name, "site_1");
 }
 
+// Every step of the matching is linear in the target's amplitude (initial amplitudes, the
+// ratios target/Sa, the baseline correction), so the records for 3 a_g are 3 times those for
+// a_g, to rounding (1e-12 of the peak): a sweep over a_g is a sweep over a scale factor.
+TEST(Site, RecordsScaleWithTheDesignAcceleration) {
+  CompatibleRecordsOptions o;
+  o.target = ec8_c();
+  o.count = 1;
+  o.iterations = 4;
+  const auto a = compatible_records(o);
+  o.target.ec8.agr_mps2 *= 3.0;
+  const auto b = compatible_records(o);
+  double peak = 0;
+  for (double x : a[0].accel_h_mps2) peak = std::max(peak, std::abs(x));
+  for (std::size_t k = 0; k < a[0].size(); ++k) ASSERT_NEAR(b[0].accel_h_mps2[k], 3.0 * a[0].accel_h_mps2[k], 1e-12 * 3 * peak) << k;
+}
+
 TEST(Site, SaragoniHartEnvelopeAndAsce7Target) {
   Envelope e;
   e.shape = EnvelopeShape::SaragoniHart;

@@ -47,7 +47,7 @@ struct CompatibleRecordsOptions {
   double dt_s = 0.01;
   Envelope envelope;
   PeriodBand band;
-  int iterations = 30;           // spectrum-correction passes at most
+  int iterations = 10;           // spectrum-correction passes at most (the best pass is kept)
   double tolerance = 0.05;       // stop when |Sa / target - 1| <= tolerance at every control period
   std::string name_prefix = "site";
   bool operator==(const CompatibleRecordsOptions&) const = default;

@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "plinth/objects/body.hpp"
+#include "plinth/objects/floor.hpp"
 #include "plinth/objects/ground_motion.hpp"
+#include "plinth/objects/site.hpp"
 
 namespace plinth {
 
@@ -38,11 +40,38 @@ RigidBody parse_body(const nlohmann::json& j, const std::string& path = "object"
 Surface parse_surface(const nlohmann::json& j, const std::string& path = "surface");
 // One motion (record, inline, harmonic, pulse types, kanai_tajimi, default_set member).
 // base_dir resolves relative record paths. A "default_set" entry expands to several motions,
-// hence the vector.
+// hence the vector. A "floor" key filters the motion(s) through the building (floor.hpp); the
+// code check of each is appended to `floors` when given.
 std::vector<GroundMotion> parse_motion(const nlohmann::json& j, const std::filesystem::path& base_dir,
-                                       const std::string& path = "motion");
-// The spec's "motion" (one) or "motions" (a list, or the string "default"); exactly one of them.
+                                       const std::string& path = "motion", std::vector<FloorCheck>* floors = nullptr);
+// The spec's "motion" (one) or "motions" (a list, the string "default", or an object
+// {"site": {...} | "list": [...] | "default", "floor": {...}}); exactly one of them.
 std::vector<GroundMotion> parse_motions(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+
+// What a site-defined set was made from and how it complies (docs/motions.md, "Site hazard").
+struct SiteSummary {
+  std::string method;                // "synthetic" (spectrum-compatible) or "scaled" (real records)
+  TargetSpectrum target;
+  PeriodBand band;
+  SpectrumCompliance compliance;     // of the ground motions, before any floor
+  std::vector<double> scale_factors;  // "scaled": one per record
+};
+// parse_motions with what the hazard and floor parts computed, for reports.
+struct MotionSet {
+  std::vector<GroundMotion> motions;
+  std::optional<SiteSummary> site;
+  std::vector<FloorCheck> floors;  // one per motion that went through a floor
+};
+MotionSet parse_motion_set(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+
+// "floor": {"z_over_h" | "height" + "building_height", "building_period", "damping", "modes",
+//           "support": {"period", "damping"}, "tail"} (docs/spec.md).
+FloorSpec parse_floor(const nlohmann::json& j, const std::string& path);
+// The target spectrum part of a "site" object ("code": "EC8" | "ASCE7" | "table", ...).
+TargetSpectrum parse_target_spectrum(const nlohmann::json& j, const std::string& path);
+// "site": a target spectrum and either synthetic records or "scale_records" (a list of motion
+// objects scaled to it).
+MotionSet parse_site(const nlohmann::json& j, const std::filesystem::path& base_dir, const std::string& path);
 
 // Helpers for the other JSON layers (cli, optimizer specs): typed field access with paths.
 namespace json_fields {
@@ -54,6 +83,9 @@ double get_number(const nlohmann::json& j, const std::string& key, const std::st
 double get_number_or(const nlohmann::json& j, const std::string& key, const std::string& path,
                      double fallback);
 double get_positive(const nlohmann::json& j, const std::string& key, const std::string& path);
+double get_non_negative_or(const nlohmann::json& j, const std::string& key, const std::string& path, double fallback);
+// The factor to m/s^2 of j's required "units" ("g", "m/s2", "cm/s2"), which for_key is given in.
+double acceleration_units(const nlohmann::json& j, const std::string& path, const std::string& for_key);
 bool get_bool_or(const nlohmann::json& j, const std::string& key, const std::string& path,
                  bool fallback);
 std::string get_string(const nlohmann::json& j, const std::string& key, const std::string& path);
