@@ -47,7 +47,9 @@ nlohmann::ordered_json site_json(const SiteSummary& s) {
                              {"mean_over_target_max_period", c.max_ratio_period_s},
                              {"passes_90_percent_rule", c.passes_90},
                              {"mean_pga_g", c.mean_pga_mps2 / kStandardGravity},
-                             {"design_pga_g", c.design_pga_mps2 / kStandardGravity}};
+                             {"design_pga_g", c.design_pga_mps2 / kStandardGravity},
+                             // EN 1998-1 §3.2.3.1.2 (4b): the mean zero-period value at least a_g S.
+                             {"mean_pga_at_least_design", c.mean_pga_mps2 >= c.design_pga_mps2}};
   if (!s.scale_factors.empty()) out["scale_factors"] = s.scale_factors;
   return out;
 }
@@ -173,7 +175,8 @@ int run_motion_spectrum(const MotionSpectrumCommand& cmd) {
     }
     fig.series.push_back({"mean of " + std::to_string(sa.size()), periods, in_g(mean), "#1f77b4", true, false, {}, false});
     if (set.site) {
-      fig.series.push_back({"target: " + set.site->target.label(), periods, in_g(target), "#d62728", true, false, {}, false});
+      const std::string where = set.floors.empty() ? "" : " (at the ground)";
+      fig.series.push_back({"target" + where + ": " + set.site->target.label(), periods, in_g(target), "#d62728", true, false, {}, false});
       std::vector<double> t90 = in_g(target);
       for (double& x : t90) x *= 0.9;
       fig.series.push_back({"90 % of the target", periods, t90, "#d62728", true, false, {}, true});

@@ -72,6 +72,26 @@ TEST(SiteCli, SiteOnAFloorRunsThroughSimulate) {
   EXPECT_TRUE(k["site"]["passes_90_percent_rule"].get<bool>());
 }
 
+// The site's a_g is a spec field like any other, so `plinth sweep` runs an intensity axis in
+// terms of the hazard: the records for 0.3 g are 3 times those for 0.1 g (the matching is
+// linear in the target), so the PGA column scales by 3 to rounding.
+TEST(SiteCli, SweepOverTheSiteDesignAcceleration) {
+  TempDir dir;
+  const auto spec = dir.write("sweep.json", R"({
+    "object": {"shape": "block", "width": 0.3, "height": 0.9, "mass": 50},
+    "surface": {"mu_s": 0.5},
+    "motions": {"site": {"code": "EC8", "ag_g": 0.1, "ground_type": "C", "records": 1, "iterations": 3}},
+    "sweep": {"grid": {"motions.site.ag_g": {"values": [0.1, 0.3]}}, "outputs": ["first_mode", "motion.pga_g"]}})");
+  const RunResult r = run_plinth("sweep " + quote(spec.string()) + " --threads 1", dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 2u);
+  const double low = j["rows"][0]["outputs"]["motion.pga_g"].get<double>();
+  const double high = j["rows"][1]["outputs"]["motion.pga_g"].get<double>();
+  EXPECT_NEAR(high / low, 3.0, 1e-12);
+  EXPECT_EQ(j["rows"][1]["motion"], "site_1");
+}
+
 TEST(SiteCli, SpectrumOfASiteSetWritesCsvSvgAndTheCompliance) {
   TempDir dir;
   const auto spec = dir.write("site.json", std::string(R"({"motions": {"site": )") + kHazardDefault + "}}");

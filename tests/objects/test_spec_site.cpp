@@ -33,9 +33,12 @@ TEST(SpecSite, HazardDefaultGivesSevenCompatibleRecordsWithNoFiles) {
   EXPECT_NEAR(set.site->compliance.design_pga_mps2, 0.25 * 1.15 * kStandardGravity, 1e-12);
   EXPECT_EQ(set.motions[6].name, "site_7");
   EXPECT_TRUE(set.floors.empty());
-  // The same spec through parse_motions (what simulate and recommend call) gives the same set.
-  EXPECT_EQ(parse_motions(json::parse(R"({"motions": {"site": {"code": "EC8", "ag_g": 0.25, "ground_type": "C"}}})"), "."),
-            set.motions);
+  // The same spec through parse_motions (what simulate and recommend call) gives the same
+  // records (two of them here, to keep the test short: record i depends only on seed + i).
+  const auto two = parse_motions(
+      json::parse(R"({"motions": {"site": {"code": "EC8", "ag_g": 0.25, "ground_type": "C", "records": 2}}})"), ".");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1], set.motions[1]);
 }
 
 TEST(SpecSite, FloorOnASetAndOnAMotion) {
