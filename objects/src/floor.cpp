@@ -105,6 +105,11 @@ GroundMotion floor_motion(const GroundMotion& ground, const FloorSpec& f) {
   require(static_cast<double>(out.time_s.size() + n_tail) <= kMaxFloorSamples,
           "the floor motion would need " + std::to_string(out.time_s.size() + n_tail) +
               " samples (the shortest period " + std::to_string(t_min) + " s needs steps of T/40); at most 5e7 are accepted");
+  const double oscillators = static_cast<double>(f.modes.size()) + (f.support ? 1.0 : 0.0);
+  require(static_cast<double>(out.time_s.size() + n_tail) * oscillators <= 2e8,
+          "the floor motion would need " + std::to_string(out.time_s.size() + n_tail) + " samples for each of " +
+              std::to_string(static_cast<int>(oscillators)) + " oscillators; at most 2e8 steps are accepted: use fewer "
+              "modes or a shorter motion");
   const double t_end = out.time_s.back();
   for (std::size_t k = 1; k <= n_tail; ++k) {
     out.time_s.push_back(t_end + static_cast<double>(k) * h_tail);

@@ -149,6 +149,11 @@ std::vector<GroundMotion> compatible_records(const CompatibleRecordsOptions& o) 
 
   const auto n = static_cast<std::size_t>(std::llround(length / o.dt_s)) + 1;
   require(n <= 1u << 24, "the record would have more than 2^24 samples; increase dt or shorten the envelope");
+  // A typo such as dt 1e-4 or 1000 records must give an error, not hours of work: the cost is
+  // about 1e-7 s per sample, control period and pass (the hazard default is ~1e7 of them).
+  const double work = static_cast<double>(o.count) * static_cast<double>(n) * (o.iterations + 1.0) * o.band.points;
+  require(work <= 1e9, "records x samples x (iterations + 1) x band points = " + std::to_string(work) +
+                           " exceeds 1e9 (minutes of work); use fewer records, passes or band points, or a larger dt");
   std::size_t nfft = 1;
   while (nfft < n) nfft <<= 1;
   std::vector<double> t(n), env(n);

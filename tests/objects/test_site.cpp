@@ -143,6 +143,10 @@ TEST(Site, RejectsBadOptions) {
   o.band = {};
   o.envelope.strong_s = 0.0;
   EXPECT_THROW(compatible_records(o), std::invalid_argument);
+  o.envelope = {};
+  o.count = 100;
+  o.dt_s = 0.001;  // 100 records x 20001 samples x 11 passes x 60 periods > 1e9: refused, not run
+  EXPECT_THROW(compatible_records(o), std::invalid_argument);
 }
 
 }  // namespace
