@@ -408,7 +408,7 @@ void scale_in_place(GroundMotion& motion, double factor) {
 
 std::vector<std::string> with_common(std::vector<std::string> keys, bool allow_vertical) {
   keys.insert(keys.begin(), {"type", "name", "scale"});
-  if (allow_vertical) keys.push_back("vertical");
+  if (allow_vertical) keys.insert(keys.end(), {"vertical", "floor"});  // "floor" is taken off by parse_motion
   return keys;
 }
 
@@ -723,7 +723,7 @@ std::vector<GroundMotion> parse_motion(const json& j, const std::filesystem::pat
     return apply_floor(parse_motion(ground, base_dir, path), j.at("floor"), join(path, "floor"), floors);
   }
   if (j.contains("type") && j.at("type").is_string() && j.at("type").get<std::string>() == "default_set") {
-    reject_unknown_keys(j, path, {"type", "pga", "units", "scale"});
+    reject_unknown_keys(j, path, {"type", "pga", "units", "scale", "floor"});
     double pga_g = 0.3;
     if (j.contains("pga")) {
       pga_g = get_positive(j, "pga", path) * required_units_factor(j, path, "pga") / kStandardGravity;
