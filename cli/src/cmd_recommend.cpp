@@ -71,6 +71,16 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
+ordered_json friction_window_json(const RecommendSpec& spec, const FrictionWindow& w) {
+  auto motion = [&](int i) {
+    return i >= 0 ? ordered_json(spec.problem.motions[static_cast<std::size_t>(i)].name) : ordered_json(nullptr);
+  };
+  return {{"feasible", w.feasible},
+          {"mu_s_window", w.feasible ? ordered_json::array({w.mu_lo, w.mu_hi}) : ordered_json(nullptr)},
+          {"lower", {{"motion", motion(w.lower_motion)}, {"limit", w.feasible ? ordered_json(w.lower_limit) : nullptr}}},
+          {"upper", {{"motion", motion(w.upper_motion)}, {"limit", w.feasible ? ordered_json(w.upper_limit) : nullptr}}}};
+}
+
 }  // namespace
 
 ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r) {
@@ -83,6 +93,25 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
   j["margins"] = {{"upper", number_or_null(r.margin_upper)}, {"lower", number_or_null(r.margin_lower)}};
   j["message"] = r.message;
   j["criterion"] = r.criterion;
+  j["warnings"] = ordered_json::array();
+  for (const auto& w : r.warnings) {
+    j["warnings"].push_back(
+        {{"code", w.code},
+         {"message", w.message},
+         {"motion", w.motion >= 0 ? ordered_json(p.motions[static_cast<std::size_t>(w.motion)].name) : ordered_json(nullptr)},
+         {"field", w.field.empty() ? ordered_json(nullptr) : ordered_json(w.field)}});
+  }
+  j["safeguard"] = {{"applied", r.uplift_criterion == UpliftCriterion::Safeguard},
+                    {"safety_factor", r.safeguard.safety_factor},
+                    {"footprint_loss", r.safeguard.footprint_loss_m},
+                    {"footprint_loss_fraction", r.safeguard.footprint_loss_fraction},
+                    {"effective_half_width", effective_half_width(p.body, r.safeguard)},
+                    {"limit_demand_ratio", number_or_null(r.safeguard_limit_ratio)}};
+  j["rigid_window"] = friction_window_json(spec, r.rigid_window);
+  j["rigid_window"]["note"] = "best case: a perfectly flat, rigid contact";
+  j["placement"] = r.placement.empty() ? ordered_json(nullptr) : ordered_json(r.placement);
+  j["robust"] = r.feasible ? ordered_json(r.robust) : ordered_json(nullptr);
+  j["failing_rows"] = r.failing_rows;
   j["governing"] = {{"lower", window_bound_json(spec, r.lower, r.feasible)},
                     {"upper", window_bound_json(spec, r.upper, r.feasible)}};
   j["reason"] = r.feasible ? ordered_json(nullptr) : ordered_json(r.reason);
@@ -93,6 +122,19 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
                                                      : ordered_json(nullptr);
   j["best_mu_s"] = optional_json(r.best_mu_s);
   j["base_plate_half_width"] = optional_json(r.base_plate_half_width_m);
+  if (r.safeguard_plate) {
+    const SafeguardPlate& sp = *r.safeguard_plate;
+    j["safeguard_plate"] = {{"half_width", sp.half_width_m},
+                            {"total_width", 2 * sp.half_width_m},
+                            {"nominal_half_width", sp.nominal_half_width_m},
+                            {"motion", p.motions[static_cast<std::size_t>(sp.motion)].name},
+                            {"demand_ratio", sp.demand_ratio},
+                            {"demand_margin", sp.demand_margin},
+                            {"window", friction_window_json(spec, sp.window)},
+                            {"recommended_mu_s", number_or_null(sp.recommended_mu_s)}};
+  } else {
+    j["safeguard_plate"] = nullptr;
+  }
   if (r.base_plate) {
     const PlateDesign& d = *r.base_plate;
     j["base_plate"] = {{"half_width", d.half_width_m},
@@ -124,6 +166,8 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
     e["demand_ratio"] = number_or_null(m.demand_ratio);
     e["rock_bound"] = bound_json(m.rock_bound);
     e["rock_limit"] = m.rock_limit.empty() ? ordered_json(nullptr) : ordered_json(m.rock_limit);
+    e["rigid_rock_bound"] = bound_json(m.rigid_rock_bound);
+    e["above_safeguard_limit"] = m.above_safeguard_limit;
     e["slide_bound"] = bound_json(m.slide_bound);
     e["harmonic"] = m.harmonic;
     e["enlarged_uplift"] = optional_json(m.enlarged_uplift);
@@ -147,7 +191,9 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
                                 {"change", s.change},
                                 {"feasible", s.feasible},
                                 {"mu_lo", number_or_null(s.mu_lo)},
-                                {"mu_hi", number_or_null(s.mu_hi)}});
+                                {"mu_hi", number_or_null(s.mu_hi)},
+                                {"upper_limit", s.feasible ? ordered_json(s.upper_limit) : ordered_json(nullptr)},
+                                {"contains_recommendation", s.contains_recommendation}});
   }
   j["problem"] = {{"clearance", {{"left", p.clearance_left_m}, {"right", p.clearance_right_m}}},
                   {"mu_s_search", {p.mu_s_min, p.mu_s_max}},
@@ -199,7 +245,9 @@ int run_recommend(const RecommendCommand& cmd) {
   if (cmd.out) files.emplace_back(*cmd.out, text);
   write_files_atomically(files);
   if (!cmd.out) std::cout << text << std::flush;
-  return 0;
+  for (const auto& w : r.warnings) std::cerr << "plinth: warning [" << w.code << "]: " << w.message << "\n";
+  std::cerr << std::flush;
+  return cmd.strict && !r.warnings.empty() ? 2 : 0;
 }
 
 }  // namespace plinth::cli

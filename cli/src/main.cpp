@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   rec->add_option("--report", recommend.report, "Write a self-contained HTML report here");
   rec->add_option("--threads", recommend.threads, "Threads over motions (0 = all cores)")->check(CLI::NonNegativeNumber);
   rec->add_flag("--progress", recommend.progress, "Progress on stderr even when it is not a terminal");
+  rec->add_flag("--strict", recommend.strict, "Exit with code 2 when the result has any warning");
 
   plinth::cli::SweepCommand sweep;
   CLI::App* swp = app.add_subcommand("sweep", "Grid over any spec field x the motion set: one CSV row per point x motion");

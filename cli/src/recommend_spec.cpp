@@ -164,13 +164,54 @@ void parse_base_plate(const json& j, RecommendProblem& p) {
   p.base_plate = bp;
 }
 
+// "criterion": "safeguard" (default) | "rigid" | {"name": "safeguard", "safety_factor": FS,
+// "footprint_loss": m | {"fraction": f}} (docs/recommend.md "Criteria").
+void parse_criterion(const json& j, RecommendProblem& p) {
+  const std::string path = "criterion";
+  auto named = [&](const std::string& v, const std::string& at) {
+    if (v == "safeguard") return UpliftCriterion::Safeguard;
+    if (v == "rigid") return UpliftCriterion::Rigid;
+    throw SpecError(at, "unknown criterion \"" + v + "\"; accepted: \"safeguard\" (default), \"rigid\"");
+  };
+  if (j.is_string()) {
+    p.criterion = named(j.get<std::string>(), path);
+    return;
+  }
+  if (!j.is_object()) {
+    throw SpecError(path, "must be \"safeguard\", \"rigid\" or {\"name\", \"safety_factor\", \"footprint_loss\"}");
+  }
+  reject_unknown_keys(j, path, {"name", "safety_factor", "footprint_loss"});
+  p.criterion = j.contains("name") ? named(get_string(j, "name", path), join(path, "name")) : UpliftCriterion::Safeguard;
+  if (p.criterion == UpliftCriterion::Rigid && (j.contains("safety_factor") || j.contains("footprint_loss"))) {
+    throw SpecError(join(path, j.contains("safety_factor") ? "safety_factor" : "footprint_loss"),
+                    "belongs to the safeguard criterion, not to \"rigid\"");
+  }
+  if (j.contains("safety_factor")) {
+    const double fs = get_number(j, "safety_factor", path);
+    if (!(fs >= 1 && fs <= 10)) throw SpecError(join(path, "safety_factor"), "must be in [1, 10], got " + num(fs));
+    p.safeguard.safety_factor = fs;
+  }
+  if (j.contains("footprint_loss")) {
+    const json& l = j.at("footprint_loss");
+    const std::string lp = join(path, "footprint_loss");
+    if (l.is_object()) {
+      reject_unknown_keys(l, lp, {"fraction"});
+      p.safeguard.footprint_loss_fraction = fraction_in(l, "fraction", lp, 0.0, 0.9, false, 0.0);
+    } else {
+      const double x = get_number(j, "footprint_loss", path);
+      if (!(x >= 0)) throw SpecError(lp, "must be >= 0 (m), got " + num(x));
+      p.safeguard.footprint_loss_m = x;
+    }
+  }
+}
+
 void parse_options(const json& j, RecommendSpec& s) {
   const std::string path = "options";
   require_object(j, path);
   reject_unknown_keys(j, path,
                       {"rtol", "atol", "event_tol", "max_events", "after_motion", "scan_points", "mu_tol", "polish",
                        "polish_max_evaluations", "sensitivity", "sensitivity_step", "sensitivity_band", "curve_points",
-                       "base_plate_tol", "base_plate_points"});
+                       "base_plate_tol", "base_plate_points", "uncapped_lower_margin"});
   // The simulator's own keys go through the simulate parser (same rules, same messages).
   json sim = json::object();
   for (const char* k : {"rtol", "atol", "event_tol", "max_events", "after_motion"}) {
@@ -193,6 +234,7 @@ void parse_options(const json& j, RecommendSpec& s) {
   o.curve_points = whole_or(j, "curve_points", path, 0, 400, o.curve_points);
   o.base_plate_tol_m = fraction_in(j, "base_plate_tol", path, 0.0, 1.0, true, o.base_plate_tol_m);
   o.base_plate_points = whole_or(j, "base_plate_points", path, 2, 100, o.base_plate_points);
+  o.uncapped_lower_margin = fraction_in(j, "uncapped_lower_margin", path, 0.0, 0.5, false, o.uncapped_lower_margin);
 }
 
 bool default_member_is_harmonic(const GroundMotion& m) { return m.name.rfind("harmonic_", 0) == 0; }
@@ -292,7 +334,7 @@ RecommendSpec parse_recommend_spec(const json& spec, const std::filesystem::path
   if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
   reject_unknown_keys(spec, "",
                       {"description", "object", "clearance", "limits", "motion", "motions", "scale_to", "pad",
-                       "catalogue", "base_plate", "options"});
+                       "catalogue", "base_plate", "options", "criterion"});
   if (spec.contains("description") && !spec.at("description").is_string()) {
     throw SpecError("description", "must be a string (free text)");
   }
@@ -302,6 +344,7 @@ RecommendSpec parse_recommend_spec(const json& spec, const std::filesystem::path
   p.body = parse_body(spec.at("object"), "object");
   parse_clearance(spec, p);
   if (spec.contains("limits")) parse_limits(spec.at("limits"), p);
+  if (spec.contains("criterion")) parse_criterion(spec.at("criterion"), p);
   parse_recommend_motions(spec, base_dir, p);
   if (spec.contains("scale_to")) apply_scale_to(spec.at("scale_to"), p);
   if (spec.contains("pad")) parse_pad(spec.at("pad"), p);

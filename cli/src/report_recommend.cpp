@@ -136,8 +136,14 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
     << ".answer.no{border-color:#d62728;background:#fdf3f3}\n"
     << "table{border-collapse:collapse;margin:1em 0;font-size:.9em}td,th{border:1px solid #ccc;padding:.25em .6em;"
        "text-align:left}th{background:#f4f4f4}\n"
-    << ".small{color:#555;font-size:.85em}\n</style></head><body>\n";
+    << ".small{color:#555;font-size:.85em}\n"
+    << ".warnings{padding:.5em 1em;border-left:6px solid #ff7f0e;background:#fff7ef}\n</style></head><body>\n";
   h << "<h1>Pad friction recommendation</h1>\n";
+  if (!r.warnings.empty()) {
+    h << "<div class=\"warnings\"><strong>Warnings</strong><ul>\n";
+    for (const auto& w : r.warnings) h << "<li><code>" << esc(w.code) << "</code>: " << esc(w.message) << "</li>\n";
+    h << "</ul></div>\n";
+  }
   h << "<p class=\"answer" << (r.feasible ? "" : " no") << "\">" << esc(r.message) << "</p>\n";
 
   h << "<p class=\"small\">Object: half-widths " << fmt(p.body.half_width_left_m) << " / "
@@ -147,7 +153,16 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
     << fmt(100 * p.pad.mu_s_scatter, 2) << " %, mu_k/mu_s " << fmt(p.pad.mu_k_ratio_min, 2) << "&ndash;"
     << fmt(p.pad.mu_k_ratio_max, 2) << "; rocking limit: "
     << (p.limits.max_theta_over_alpha ? "|theta|/alpha &le; " + fmt(*p.limits.max_theta_over_alpha) : std::string("no uplift"))
-    << "; the window rests on the " << (r.criterion == "rigid" ? "rigid-body model" : "enlarged slide-rock criterion (seed eq. 3.2)")
+    << "; the window rests on the "
+    << (r.criterion == "safeguard"
+            ? "safeguard criterion (uplift when the demand ratio exceeds b_eff/(FS h) = " + fmt(r.safeguard_limit_ratio) +
+                  ", FS = " + fmt(r.safeguard.safety_factor) + ")"
+        : r.criterion == "rigid" ? std::string("rigid-body model alone")
+                                 : std::string("enlarged slide-rock criterion (seed eq. 3.2)"))
+    << "; the rigid model's best case (a perfectly flat, rigid contact) is "
+    << (r.rigid_window.feasible ? fmt(r.rigid_window.mu_lo) + "&ndash;" + fmt(r.rigid_window.mu_hi) : std::string("empty"))
+    << (r.feasible && !r.sensitivity.empty() ? (r.robust ? "; robust over every sensitivity row" : "; not robust over the sensitivity rows")
+                                             : std::string())
     << ". " << r.simulations << " simulations, " << fmt(r.wall_time_s, 2) << " s; bounds to &plusmn;" << fmt(r.mu_tol)
     << " in mu_s.</p>\n";
 
@@ -196,7 +211,7 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
 
   h << "<h2>Motions</h2>\n<table><tr><th>motion</th><th>PGA (g)</th><th>rocks above mu_s</th><th>limit</th>"
        "<th>slides too far below mu_s</th><th>mode at mu_s = " << fmt(r.reference_mu_s) << "</th><th>max slide (m)</th>"
-       "<th>max |theta|/alpha</th><th>peak accel. (g)</th><th>eq. 3.2 agrees</th></tr>\n";
+       "<th>max |theta|/alpha</th><th>peak accel. (g)</th><th>demand ratio</th><th>above safeguard limit</th></tr>\n";
   for (const auto& m : r.per_motion) {
     h << "<tr><td>" << esc(m.name) << "</td><td>" << fmt(m.pga_mps2 / kStandardGravity) << "</td><td>"
       << fmt(m.rock_bound) << "</td><td>" << esc(m.rock_limit) << "</td><td>" << fmt(m.slide_bound) << "</td>";
@@ -205,16 +220,17 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
         << "</td><td>" << fmt(m.at_reference.max_theta_over_alpha) << "</td><td>"
         << fmt(m.at_reference.peak_abs_acceleration_mps2 / kStandardGravity) << "</td>";
     }
-    h << "<td>" << (m.criteria_agree ? (*m.criteria_agree ? "yes" : "no") : "&ndash;") << "</td></tr>\n";
+    h << "<td>" << fmt(m.demand_ratio) << "</td><td>" << (m.above_safeguard_limit ? "yes" : "no") << "</td></tr>\n";
   }
   h << "</table>\n";
 
   if (!r.sensitivity.empty()) {
-    h << "<h2>Sensitivity</h2>\n<table><tr><th>input</th><th>change</th><th>mu_lo</th><th>mu_hi</th></tr>\n";
+    h << "<h2>Sensitivity</h2>\n<table><tr><th>input</th><th>change</th><th>mu_lo</th><th>mu_hi</th>"
+         "<th>contains the recommendation</th></tr>\n";
     for (const auto& s : r.sensitivity) {
       h << "<tr><td>" << esc(s.input) << "</td><td>" << (s.change > 0 ? "+" : "") << fmt(100 * s.change, 2)
         << " %</td><td>" << (s.feasible ? fmt(s.mu_lo) : "empty") << "</td><td>" << (s.feasible ? fmt(s.mu_hi) : "empty")
-        << "</td></tr>\n";
+        << "</td><td>" << (s.contains_recommendation ? "yes" : "no") << "</td></tr>\n";
     }
     h << "</table>\n";
   }

@@ -53,7 +53,9 @@ struct MotionBounds {
   double rock_ok = kInf;
   std::string rock_limit;
   double slide_ok = -kInf;
-  double rigid_rock_ok = kInf;  // the simulator's bound, before eq. 3.2
+  // The simulator's bound, before the safeguard criterion or eq. 3.2 close the motion; NaN when
+  // it was not computed (a closed motion in a run that needs no rigid window).
+  double rigid_rock_ok = kInf;
   std::string rigid_rock_limit;
   int evaluations = 0;
 };
@@ -178,11 +180,41 @@ class Recommender {
   }
   bool is_harmonic(std::size_t i) const { return i < p_.harmonic.size() && p_.harmonic[i]; }
 
+  // The limit that closes motion i at every friction by geometry alone: "safeguard" (D above
+  // b_eff / (FS h)), "enlarged_slide_rock" (rigid criterion with eq. 3.2, harmonic motions), or "".
+  // One pass over the samples; nothing is simulated.
+  std::string geometric_closure(const Scene& sc, std::size_t i) const {
+    if (p_.criterion == UpliftCriterion::Safeguard) {
+      const double d = peak_demand_ratio(sc.motions[i], o_.simulation.gravity_mps2);
+      return d > safeguard_limit_ratio(sc.body, p_.safeguard) ? "safeguard" : "";
+    }
+    if (p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i)) return "enlarged_slide_rock";
+    return "";
+  }
+
   // The bounds of motion i. hint: the nominal bounds, to start near them (sensitivity runs);
   // without a hint, the coarse scan over the whole range.
-  MotionBounds bounds(const Scene& sc, std::size_t i, const MotionBounds* hint) {
+  // need_rigid: also the rigid model's bounds of a motion that geometry closes (for the rigid
+  // window); otherwise such a motion costs no simulation.
+  MotionBounds bounds(const Scene& sc, std::size_t i, const MotionBounds* hint, bool need_rigid) {
     const GroundMotion& m = sc.motions[i];
     MotionBounds b;
+    const std::string closed = geometric_closure(sc, i);
+    if (!closed.empty() && !need_rigid) {
+      b.rock_ok = -kInf;
+      b.rock_limit = closed;
+      b.slide_ok = kInf;
+      b.rigid_rock_ok = NAN;
+      return b;
+    }
+    // Apply the geometric closure on every return path below (the rigid bounds are kept).
+    auto close = [&](MotionBounds r) {
+      if (!closed.empty()) {
+        r.rock_ok = -kInf;
+        r.rock_limit = closed;
+      }
+      return r;
+    };
     std::string limit_seen;
     auto rock_fails = [&](double mu) {
       const std::string v = upper_violation(sc, m, mu);
@@ -197,7 +229,7 @@ class Recommender {
       b.rock_limit = upper_violation(sc, m, br.fail);
     };
     const std::vector<double> g = grid();
-    if (hint == nullptr || !std::isfinite(hint->rock_ok)) {
+    if (hint == nullptr || !std::isfinite(hint->rigid_rock_ok)) {
       b.rock_ok = kInf;
       for (std::size_t k = 0; k < g.size(); ++k) {
         ++b.evaluations;
@@ -213,7 +245,7 @@ class Recommender {
       }
     } else {
       // Step geometrically from the hint until the status flips.
-      double mu = std::clamp(hint->rock_ok, p_.mu_s_min, p_.mu_s_max);
+      double mu = std::clamp(hint->rigid_rock_ok, p_.mu_s_min, p_.mu_s_max);
       const double step = 1.1;
       ++b.evaluations;
       if (rock_fails(mu)) {
@@ -251,13 +283,9 @@ class Recommender {
     }
     b.rigid_rock_ok = b.rock_ok;
     b.rigid_rock_limit = b.rock_limit;
-    if (p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i)) {
-      b.rock_ok = -kInf;  // eq. 3.2: uplift whatever the friction
-      b.rock_limit = "enlarged_slide_rock";
-    }
     if (b.rock_ok == -kInf) {
       b.slide_ok = kInf;  // nothing passes; the slide bound is moot
-      return b;
+      return close(b);
     }
 
     // Sliding: the highest failing mu below the rock bound (clearance broken for mu below it).
@@ -271,7 +299,7 @@ class Recommender {
     ++b.evaluations;
     if (slide_fail(top)) {
       b.slide_ok = kInf;
-      return b;
+      return close(b);
     }
     std::vector<double> down;
     if (hint == nullptr || !std::isfinite(hint->slide_ok)) {
@@ -293,18 +321,28 @@ class Recommender {
       }
       ok = mu;
     }
-    return b;
+    return close(b);
   }
 
   std::vector<MotionBounds> all_bounds(const Scene& sc, const std::vector<MotionBounds>* hints,
-                                       const std::vector<bool>* only, const std::string& stage) {
+                                       const std::vector<bool>* only, const std::string& stage,
+                                       bool need_rigid = false) {
     std::vector<MotionBounds> out(sc.motions.size());
     std::atomic<std::size_t> done{0};
     detail::parallel_for(sc.motions.size(), o_.threads, [&](std::size_t i) {
-      if (only && !(*only)[i] && hints) {
+      // The geometric closure is re-evaluated for every motion of every scene (a varied intensity
+      // or size moves D or b_eff across the limit); a nominally closed motion is re-solved.
+      const bool hint_closed = hints && (*hints)[i].rock_ok == -kInf &&
+                               ((*hints)[i].rock_limit == "safeguard" || (*hints)[i].rock_limit == "enlarged_slide_rock");
+      if (only && !(*only)[i] && hints && !hint_closed) {
         out[i] = (*hints)[i];
+        const std::string closed = geometric_closure(sc, i);
+        if (!closed.empty()) {
+          out[i].rock_ok = -kInf;
+          out[i].rock_limit = closed;
+        }
       } else {
-        out[i] = bounds(sc, i, hints ? &(*hints)[i] : nullptr);
+        out[i] = bounds(sc, i, hints ? &(*hints)[i] : nullptr, need_rigid);
       }
       progress(stage, double(++done) / double(sc.motions.size()));
     });
@@ -398,10 +436,7 @@ class Recommender {
     std::vector<int> f(sc.motions.size(), 0);
     detail::parallel_for(sc.motions.size(), o_.threads, [&](std::size_t i) {
       if (upper) {
-        f[i] = !upper_violation(sc, sc.motions[i], mu).empty() ||
-                       (p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i))
-                   ? 1
-                   : 0;
+        f[i] = !geometric_closure(sc, i).empty() || !upper_violation(sc, sc.motions[i], mu).empty() ? 1 : 0;
       } else {
         f[i] = slide_fails(sc, sc.motions[i], mu) ? 1 : 0;
       }
@@ -453,8 +488,7 @@ class Recommender {
     c.max_slide_right_m = std::max(lo.max_slide_right, hi.max_slide_right);
     c.max_theta_over_alpha = std::max(hi.max_theta_over_alpha, lo.max_theta_over_alpha);
     c.peak_abs_acceleration_mps2 = std::max(hi.peak_abs_acceleration_mps2, lo.peak_abs_acceleration_mps2);
-    const bool enlarged = p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i);
-    c.passes = upper_violation(hi).empty() && !enlarged && slide_excess(sc, lo) <= 0.0;
+    c.passes = upper_violation(hi).empty() && geometric_closure(sc, i).empty() && slide_excess(sc, lo) <= 0.0;
     if (rock_result) *rock_result = hi;
     return c;
   }
@@ -610,7 +644,9 @@ class Recommender {
     d.windows_evaluated = *evaluated;
     for (const auto& e : seen) {
       if (e.b >= chosen.b) continue;
-      for (const auto& b : e.bounds) d.set_by_enlarged_criterion |= b.rock_limit == "enlarged_slide_rock";
+      for (const auto& b : e.bounds) {
+        d.set_by_enlarged_criterion |= b.rock_limit == "enlarged_slide_rock" || b.rock_limit == "safeguard";
+      }
     }
     return std::make_pair(std::move(chosen), d);
   }
@@ -647,6 +683,19 @@ RigidBody widened_body(RigidBody b, double k) {
 }
 
 }  // namespace
+
+double effective_half_width(const RigidBody& body, const SafeguardCriterion& sg) {
+  return std::min(body.half_width_left_m, body.half_width_right_m) * (1 - sg.footprint_loss_fraction) -
+         sg.footprint_loss_m;
+}
+
+double safeguard_limit_ratio(const RigidBody& body, const SafeguardCriterion& sg) {
+  return std::max(0.0, effective_half_width(body, sg)) / (sg.safety_factor * body.cg_height_m);
+}
+
+double safeguard_plate_half_width(const RigidBody& body, const SafeguardCriterion& sg, double demand_ratio) {
+  return (sg.safety_factor * demand_ratio * body.cg_height_m + sg.footprint_loss_m) / (1 - sg.footprint_loss_fraction);
+}
 
 double shenton_slide_rock_boundary(double gamma, double mu) {
   const double den = 1 + 4 * gamma * gamma - 3 * gamma * mu;
@@ -717,7 +766,20 @@ void validate(const RecommendProblem& p, const RecommendOptions& o) {
   for (const auto& pad : p.catalogue) {
     if (!(pad.mu_s_min > 0 && pad.mu_s_min <= pad.mu_s_max)) bad("catalogue." + pad.name, "needs 0 < mu_s_min <= mu_s_max");
   }
+  const SafeguardCriterion& sg = p.safeguard;
+  if (!(sg.safety_factor >= 1 && sg.safety_factor <= 10)) bad("criterion.safety_factor", "must be in [1, 10]");
+  if (!(sg.footprint_loss_m >= 0) || !std::isfinite(sg.footprint_loss_m)) bad("criterion.footprint_loss", "must be >= 0 (m)");
+  if (!(sg.footprint_loss_fraction >= 0 && sg.footprint_loss_fraction < 1)) {
+    bad("criterion.footprint_loss.fraction", "must be in [0, 1)");
+  }
+  if (p.criterion == UpliftCriterion::Safeguard && !(effective_half_width(p.body, sg) > 0)) {
+    bad("criterion.footprint_loss", "leaves no footprint: it must be smaller than the narrower half-width " +
+                                        fmt(std::min(p.body.half_width_left_m, p.body.half_width_right_m)) + " m");
+  }
   if (o.scan_points < 2) bad("options.scan_points", "must be >= 2");
+  if (!(o.uncapped_lower_margin >= 0 && o.uncapped_lower_margin < 0.9)) {
+    bad("options.uncapped_lower_margin", "must be in [0, 0.9)");
+  }
   if (!(o.mu_tol > 0 && o.mu_tol < 0.1)) bad("options.mu_tol", "must be in (0, 0.1)");
   if (o.polish_max_evaluations < 0) bad("options.polish_max_evaluations", "must be >= 0");
   if (!(o.sensitivity_step > 0 && o.sensitivity_step < 0.5)) bad("options.sensitivity_step", "must be in (0, 0.5)");
@@ -740,16 +802,61 @@ std::string Recommendation::brief_report() const {
   return os.str();
 }
 
+namespace {
+
+// Where the recommendation sits in [lo, hi] (docs/recommend.md "Recommendation"). Capped above by
+// a motion: equal log margins to both ends (friction errors are multiplicative). Not capped (hi is
+// only the search bound): the lowest friction with lower_margin above lo, which does not move with
+// the search range; the geometric mean only when that point is beyond the range.
+std::pair<double, std::string> place_in(double lo, double hi, bool capped, double lower_margin) {
+  if (capped) return {std::sqrt(lo * hi), "geometric_mean"};
+  const double mu = lo / (1 - lower_margin);
+  if (mu <= hi) return {mu, "lowest_with_margin"};
+  return {std::sqrt(lo * hi), "search_bound_mean"};
+}
+
+FrictionWindow friction_window(const Window& w) {
+  FrictionWindow f;
+  f.feasible = w.feasible;
+  f.mu_lo = w.lo;
+  f.mu_hi = w.hi;
+  f.lower_motion = w.lo_motion;
+  f.upper_motion = w.hi_motion;
+  f.lower_limit = w.lo_limit;
+  f.upper_limit = w.hi_limit;
+  return f;
+}
+
+std::string row_name(const SensitivityRow& row) {
+  std::ostringstream os;
+  os << row.input << (row.change >= 0 ? "+" : "") << row.change;
+  return os.str();
+}
+
+// The motions that must pass, by D: the (m+1)-th largest demand ratio is the one a plate must
+// withstand when m motions may fail.
+std::size_t governing_by_demand(const std::vector<double>& demand, int allowed_failures) {
+  std::vector<std::size_t> order(demand.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return demand[a] > demand[b]; });
+  return order[std::min(static_cast<std::size_t>(std::max(0, allowed_failures)), order.size() - 1)];
+}
+
+}  // namespace
+
 Recommendation recommend(const RecommendProblem& problem, const RecommendOptions& options) {
   validate(problem, options);
   const auto t0 = std::chrono::steady_clock::now();
   Recommender rc(problem, options);
   Scene scene = scene_of(problem);
   const std::size_t n = problem.motions.size();
+  const bool safeguard = problem.criterion == UpliftCriterion::Safeguard;
 
   Recommendation out;
   out.mu_tol = options.mu_tol;
   out.required_motions = static_cast<int>(n) - rc.allowed_failures();
+  out.uplift_criterion = problem.criterion;
+  out.safeguard = problem.safeguard;
 
   // With a base plate the plate half-width is chosen first (with its window); everything below
   // (confirmation, re-simulation, sensitivity, curves) is then for the object on that plate.
@@ -763,22 +870,40 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
       w = design->first.w;
       out.base_plate = design->second;
       out.base_plate_half_width_m = design->second.half_width_m;
+      // The plate search skips the rigid bounds of closed motions; the rigid window needs them.
+      detail::parallel_for(n, options.threads, [&](std::size_t i) {
+        if (std::isnan(bs[i].rigid_rock_ok)) bs[i] = rc.bounds(scene, i, nullptr, true);
+      });
     }
   }
   if (!out.base_plate) {
-    bs = rc.all_bounds(scene, nullptr, nullptr, "bounds");
+    bs = rc.all_bounds(scene, nullptr, nullptr, "bounds", true);
     w = rc.window(bs);
   }
   auto name_of = [&](int i) { return i >= 0 ? problem.motions[static_cast<std::size_t>(i)].name : std::string("-"); };
+  out.safeguard_limit_ratio = safeguard_limit_ratio(scene.body, problem.safeguard);
+  {
+    std::vector<MotionBounds> rigid = bs;
+    for (auto& b : rigid) {
+      b.rock_ok = b.rigid_rock_ok;
+      b.rock_limit = b.rigid_rock_limit;
+    }
+    out.rigid_window = friction_window(rc.window(rigid));
+  }
 
   out.per_motion.resize(n);
+  std::vector<double> demand(n);
   bool enlarged_changed = false;
+  int closed_by_safeguard = 0;
   for (std::size_t i = 0; i < n; ++i) {
     MotionOutcome& mo = out.per_motion[i];
     mo.name = problem.motions[i].name;
     for (double a : problem.motions[i].accel_h_mps2) mo.pga_mps2 = std::max(mo.pga_mps2, std::abs(a));
-    mo.demand_ratio = peak_demand_ratio(problem.motions[i], options.simulation.gravity_mps2);
+    mo.demand_ratio = demand[i] = peak_demand_ratio(problem.motions[i], options.simulation.gravity_mps2);
+    mo.above_safeguard_limit = mo.demand_ratio > out.safeguard_limit_ratio;
+    if (safeguard && mo.above_safeguard_limit) ++closed_by_safeguard;
     mo.rock_bound = bs[i].rock_ok;
+    mo.rigid_rock_bound = bs[i].rigid_rock_ok;
     mo.slide_bound = bs[i].slide_ok;
     mo.rock_limit = bs[i].rock_limit;
     mo.harmonic = rc.is_harmonic(i);
@@ -789,48 +914,81 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   }
   // With a plate, eq. 3.2 may have ruled out the narrower plates though not the chosen one.
   if (out.base_plate && out.base_plate->set_by_enlarged_criterion) enlarged_changed = true;
-  out.criterion = enlarged_changed ? "enlarged_slide_rock" : "rigid";
+  out.criterion = safeguard ? "safeguard" : enlarged_changed ? "enlarged_slide_rock" : "rigid";
+  const double step = options.sensitivity ? options.sensitivity_step : 0.0;
 
   if (w.feasible) {
     out.feasible = true;
     out.termination = RecommendTermination::Feasible;
     out.mu_lo = w.lo;
     out.mu_hi = w.hi;
-    // Most robust point: equal log margins to both bounds (friction errors are multiplicative).
-    out.recommended_mu_s = std::sqrt(w.lo * w.hi);
-    out.margin_upper = w.hi / out.recommended_mu_s - 1;
-    out.margin_lower = 1 - w.lo / out.recommended_mu_s;
+    std::tie(out.recommended_mu_s, out.placement) =
+        place_in(w.lo, w.hi, w.hi_motion >= 0, options.uncapped_lower_margin);
     rc.progress("confirm", 0.0);
     out.upper = rc.confirm(scene, w.hi, w.hi_motion, w.hi_limit, true);
     out.lower = rc.confirm(scene, w.lo, w.lo_motion, w.lo_limit, false);
     for (const auto& pad : problem.catalogue) {
       if (pad.mu_s_min >= w.lo && pad.mu_s_max <= w.hi) out.pads.push_back(pad);
     }
-    std::ostringstream msg;
-    // A plate no wider than the object's narrower half-width changes nothing: none is needed.
-    const bool plate_widens =
-        out.base_plate &&
-        out.base_plate->half_width_m > std::min(problem.body.half_width_left_m, problem.body.half_width_right_m);
-    if (out.base_plate && !plate_widens) {
-      msg << "No base plate is needed (the object's own footprint gives the best margin net of plate cost): use";
-    } else if (out.base_plate) {
-      msg << "Mount it on a base plate of half-width " << fmt(out.base_plate->half_width_m) << " m (total width "
-          << fmt(2 * out.base_plate->half_width_m) << " m; margin " << fmt(out.base_plate->margin, 2) << " - plate cost "
-          << fmt(out.base_plate->cost, 2) << ") and use";
-    } else {
-      msg << "Use";
+  } else if (safeguard && closed_by_safeguard > rc.allowed_failures()) {
+    // Friction cannot help: the safeguard criterion lifts the object at any mu_s. The answer is
+    // the plate (sized in closed form), a restraint, or an isolator.
+    out.feasible = false;
+    out.termination = RecommendTermination::Infeasible;
+    const std::size_t gov = governing_by_demand(demand, rc.allowed_failures());
+    const SafeguardCriterion& sg = problem.safeguard;
+    SafeguardPlate sp;
+    sp.motion = static_cast<int>(gov);
+    sp.demand_ratio = demand[gov];
+    sp.nominal_half_width_m = safeguard_plate_half_width(problem.body, sg, demand[gov]);
+    // The same margin as the sensitivity rows: +step on the intensity (D) and on the size (h);
+    // then up to the next base_plate_tol, a width one can cut (and never below the need).
+    const double tol = options.base_plate_tol_m;
+    double b = std::ceil(safeguard_plate_half_width(problem.body, sg, demand[gov] * (1 + step)) / tol) * tol;
+    while (!(demand[gov] * (1 + step) <= safeguard_limit_ratio(on_base_plate(problem.body, b), sg))) b += tol;
+    sp.half_width_m = b;
+    const RigidBody plated = on_base_plate(problem.body, b);
+    sp.demand_margin = effective_half_width(plated, sg) / plated.cg_height_m / demand[gov];
+    Scene ps = scene;
+    ps.body = plated;
+    const Window pw = rc.window(rc.all_bounds(ps, nullptr, nullptr, "safeguard_plate"));
+    sp.window = friction_window(pw);
+    if (pw.feasible) sp.recommended_mu_s = place_in(pw.lo, pw.hi, pw.hi_motion >= 0, options.uncapped_lower_margin).first;
+    out.safeguard_plate = sp;
+    out.base_plate_half_width_m = b;
+    out.upper.mu_s = problem.mu_s_min;
+    out.upper.motion = static_cast<int>(gov);
+    out.upper.limit = "safeguard";
+
+    std::ostringstream why;
+    why << closed_by_safeguard << " of " << n << " motions exceed the safeguard limit: motion " << name_of(sp.motion)
+        << " has demand ratio D = max |a_h| / (g + a_v) = " << fmt(demand[gov]) << ", above b_eff / (FS h) = "
+        << fmt(out.safeguard_limit_ratio) << " (b_eff = " << fmt(effective_half_width(problem.body, sg)) << " m, FS = "
+        << fmt(sg.safety_factor) << ", h = " << fmt(problem.body.cg_height_m)
+        << " m), so friction alone cannot keep the object from rocking";
+    if (out.rigid_window.feasible) {
+      why << " (the rigid model's best case, a perfectly flat rigid contact, would allow mu_s " << fmt(out.rigid_window.mu_lo)
+          << " to " << fmt(out.rigid_window.mu_hi) << ")";
     }
-    msg << " a pad with static friction mu_s = " << fmt(out.recommended_mu_s, 2) << " (acceptable "
-        << fmt(w.lo, 2) << " to " << fmt(w.hi, 2) << "): above " << fmt(w.hi, 2) << " "
-        << (w.hi_motion >= 0 ? "motion " + name_of(w.hi_motion) + " makes it " +
-                                   (w.hi_limit == "acceleration" ? "exceed the acceleration limit" : "rock")
-                             : std::string("the search range ends"))
-        << ", below " << fmt(w.lo, 2) << " "
-        << (w.lo_motion >= 0 ? "motion " + name_of(w.lo_motion) + " slides past the clearance"
-                             : std::string("the search range ends"))
-        << " (" << out.required_motions << " of " << n << " motions required; pad scatter +-"
-        << fmt(100 * problem.pad.mu_s_scatter, 2) << " % included).";
-    out.message = msg.str();
+    out.reason = why.str();
+    std::ostringstream plate;
+    plate << "a base plate of half-width at least " << fmt(b) << " m (total width " << fmt(2 * b)
+          << " m) under the object: on it the object lifts only at a demand ratio of " << fmt(sp.demand_margin, 3)
+          << " times motion " << name_of(sp.motion) << "'s (safety factor " << fmt(sg.safety_factor)
+          << (step > 0 ? " with the +" + fmt(100 * step, 2) + " % intensity and size rows" : std::string()) << ")";
+    if (pw.feasible) {
+      plate << ", and a pad with mu_s = " << fmt(sp.recommended_mu_s, 2) << " (acceptable " << fmt(pw.lo, 2) << " to "
+            << fmt(pw.hi, 2) << ") under the plate";
+    } else {
+      plate << "; on it no friction in the search range keeps the slide within the clearance, so more clearance "
+               "is needed as well";
+    }
+    out.remedies.push_back(plate.str());
+    out.remedies.push_back("a restraint or mount that holds the object to its support");
+    out.remedies.push_back("a base isolator that keeps the demand ratio the object feels below " +
+                           fmt(out.safeguard_limit_ratio));
+    out.message = "No pad friction alone works: " + out.reason + ". What would: " + out.remedies[0] + "; or " +
+                  out.remedies[1] + "; or " + out.remedies[2] + ".";
   } else {
     out.feasible = false;
     out.termination = RecommendTermination::Infeasible;
@@ -914,22 +1072,6 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
     }() + ".";
   }
 
-  // Every motion re-simulated at the reference friction (the recommendation, else the best one).
-  out.reference_mu_s = out.feasible ? out.recommended_mu_s : (out.best_mu_s ? *out.best_mu_s : problem.mu_s_min);
-  {
-    std::vector<MotionCheck> checks(n);
-    std::vector<SimulationResult> rock_results(n);
-    detail::parallel_for(n, options.threads, [&](std::size_t i) {
-      checks[i] = rc.check(scene, i, out.reference_mu_s, &rock_results[i]);
-    });
-    for (std::size_t i = 0; i < n; ++i) {
-      MotionOutcome& mo = out.per_motion[i];
-      mo.at_reference = checks[i];
-      mo.rigid_uplift_at_reference = !std::isnan(rock_results[i].first_uplift_time_s);
-      if (mo.enlarged_uplift) mo.criteria_agree = (*mo.enlarged_uplift == mo.rigid_uplift_at_reference);
-    }
-  }
-
   if (options.sensitivity) {
     struct Variant {
       std::string input;
@@ -972,10 +1114,117 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
     for (std::size_t v = 0; v < variants.size(); ++v) {
       const std::vector<MotionBounds> vb = rc.all_bounds(variants[v].scene, &bs, &near, "sensitivity");
       const Window vw = rc.window(vb);
-      out.sensitivity.push_back({variants[v].input, variants[v].change, vw.lo, vw.hi, vw.feasible});
+      SensitivityRow row{variants[v].input, variants[v].change, vw.lo, vw.hi, vw.feasible, vw.hi_limit, false};
+      out.sensitivity.push_back(row);
     }
     std::stable_sort(out.sensitivity.begin(), out.sensitivity.end(),
                      [](const SensitivityRow& a, const SensitivityRow& b) { return a.input < b.input; });
+  }
+
+  // Robustness: the point that keeps the largest worst-case margin over the nominal window and
+  // every row is placed, by the same rule, in their common window [max lo, min hi] (rows whose top
+  // is only the search bound cap nothing). When the rows have no common window the nominal point
+  // stays and the result says which rows it fails.
+  if (out.feasible && !out.sensitivity.empty()) {
+    double lo = w.lo, hi = w.hi_motion >= 0 ? w.hi : kInf;
+    bool common = true;
+    for (const auto& row : out.sensitivity) {
+      if (!row.feasible) {
+        common = false;
+        continue;
+      }
+      lo = std::max(lo, row.mu_lo);
+      if (row.upper_limit != "search_bound") hi = std::min(hi, row.mu_hi);
+    }
+    const bool capped = std::isfinite(hi);
+    if (!capped) hi = std::min(w.hi, problem.mu_s_max);
+    if (common && lo <= hi) {
+      const auto [mu, how] = place_in(lo, hi, capped, options.uncapped_lower_margin);
+      if (std::abs(mu - out.recommended_mu_s) > 0.5 * options.mu_tol) {
+        out.recommended_mu_s = mu;
+        out.placement = "robust_" + how;
+      }
+    }
+  }
+  if (out.feasible) {
+    out.margin_upper = w.hi / out.recommended_mu_s - 1;
+    out.margin_lower = 1 - w.lo / out.recommended_mu_s;
+    for (auto& row : out.sensitivity) {
+      row.contains_recommendation =
+          row.feasible && row.mu_lo <= out.recommended_mu_s && out.recommended_mu_s <= row.mu_hi;
+      if (!row.contains_recommendation) {
+        out.robust = false;
+        out.failing_rows.push_back(row_name(row));
+      }
+    }
+
+    std::ostringstream msg;
+    // A plate no wider than the object's narrower half-width changes nothing: none is needed.
+    const bool plate_widens =
+        out.base_plate &&
+        out.base_plate->half_width_m > std::min(problem.body.half_width_left_m, problem.body.half_width_right_m);
+    if (out.base_plate && !plate_widens) {
+      msg << "No base plate is needed (the object's own footprint gives the best margin net of plate cost): use";
+    } else if (out.base_plate) {
+      msg << "Mount it on a base plate of half-width " << fmt(out.base_plate->half_width_m) << " m (total width "
+          << fmt(2 * out.base_plate->half_width_m) << " m; margin " << fmt(out.base_plate->margin, 2) << " - plate cost "
+          << fmt(out.base_plate->cost, 2) << ") and use";
+    } else {
+      msg << "Use";
+    }
+    std::string above;
+    if (w.hi_motion >= 0) {
+      above = "motion " + name_of(w.hi_motion) + " makes it " +
+              (w.hi_limit == "acceleration" ? "exceed the acceleration limit" : "rock");
+    } else if (safeguard) {
+      above = "the search range ends; no motion reaches the safeguard limit D = " + fmt(out.safeguard_limit_ratio) +
+              ", so nothing lifts it at any friction";
+    } else {
+      above = "the search range ends";
+    }
+    msg << " a pad with static friction mu_s = " << fmt(out.recommended_mu_s, 2) << " (acceptable " << fmt(w.lo, 2)
+        << " to " << fmt(w.hi, 2) << "): above " << fmt(w.hi, 2) << " " << above << ", below " << fmt(w.lo, 2) << " "
+        << (w.lo_motion >= 0 ? "motion " + name_of(w.lo_motion) + " slides past the clearance"
+                             : std::string("the search range ends"))
+        << " (" << out.required_motions << " of " << n << " motions required; pad scatter +-"
+        << fmt(100 * problem.pad.mu_s_scatter, 2) << " % included).";
+    if (!out.sensitivity.empty()) {
+      if (out.robust) {
+        msg << " It lies inside the window of every sensitivity row (+-" << fmt(100 * options.sensitivity_step, 2)
+            << " %).";
+      } else {
+        msg << " Not robust: it lies outside the window of the sensitivity row(s)";
+        for (std::size_t r = 0; r < out.failing_rows.size(); ++r) msg << (r ? ", " : " ") << out.failing_rows[r];
+        msg << ".";
+      }
+    }
+    out.message = msg.str();
+  }
+
+  // Every motion re-simulated at the reference friction: the recommendation; when infeasible the
+  // best friction, or the rigid window's point when the safeguard criterion closed it, else mu_s_min.
+  if (out.feasible) {
+    out.reference_mu_s = out.recommended_mu_s;
+  } else if (out.best_mu_s) {
+    out.reference_mu_s = *out.best_mu_s;
+  } else if (out.safeguard_plate && out.rigid_window.feasible) {
+    out.reference_mu_s = place_in(out.rigid_window.mu_lo, out.rigid_window.mu_hi, out.rigid_window.upper_motion >= 0,
+                                  options.uncapped_lower_margin).first;
+  } else {
+    out.reference_mu_s = problem.mu_s_min;
+  }
+  {
+    std::vector<MotionCheck> checks(n);
+    std::vector<SimulationResult> rock_results(n);
+    detail::parallel_for(n, options.threads, [&](std::size_t i) {
+      checks[i] = rc.check(scene, i, out.reference_mu_s, &rock_results[i]);
+    });
+    for (std::size_t i = 0; i < n; ++i) {
+      MotionOutcome& mo = out.per_motion[i];
+      mo.at_reference = checks[i];
+      mo.rigid_uplift_at_reference = !std::isnan(rock_results[i].first_uplift_time_s);
+      if (mo.enlarged_uplift) mo.criteria_agree = (*mo.enlarged_uplift == mo.rigid_uplift_at_reference);
+    }
   }
 
   if (options.curve_points > 0) out.curves = rc.curves(scene);
@@ -986,6 +1235,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
     out.message += " " + std::to_string(out.numerical_failures) +
                    " simulations ended in a numerical failure and were counted as breaking the limit.";
   }
+  out.warnings = recommend_warnings(problem, options, out);
   out.tolerances.rtol = options.simulation.rtol;
   out.tolerances.atol = effective_atol(options.simulation);
   out.tolerances.event_tol_s = effective_event_tol(options.simulation);

@@ -20,9 +20,11 @@ using namespace plinth::testing;
 // `plinth recommend <args>`, its streams captured in `scratch`.
 RunResult recommend(const std::string& args, const fs::path& scratch) { return run_plinth("recommend " + args, scratch); }
 
-// A quick spec: a b/h = 0.4 block under a 0.5 g harmonic and a rectangular pulse.
+// A quick spec: a b/h = 0.4 block under a 0.5 g harmonic and a rectangular pulse, under the rigid
+// criterion (Shenton's window; the safeguard criterion would close the harmonic).
 const char* kQuickSpec = R"({
   "object": {"shape": "block", "width": 0.2, "height": 0.5, "mass": 10},
+  "criterion": "rigid",
   "clearance": 0.1,
   "motions": [{"type": "harmonic", "acceleration_amplitude": 0.5, "units": "g", "frequency": 2, "duration": 3},
               {"type": "inline", "dt": 0.4, "accel": [0.3, 0.3], "units": "g", "name": "step"}],
@@ -74,6 +76,11 @@ TEST(RecommendCli, SpecErrorsNameTheirJsonPath) {
       {"scale_to", json{{"pga", 0.3}}, "scale_to.units"},
       {"base_plate", json{{"max_half_width", 0.05}}, "base_plate.max_half_width"},
       {"options", json{{"polish", "newton"}}, "options.polish"},
+      {"criterion", json("elastic"), "criterion"},
+      {"criterion", json{{"safety_factor", 0.9}}, "criterion.safety_factor"},
+      {"criterion", json{{"footprint_loss", {{"fraction", 0.95}}}}, "criterion.footprint_loss.fraction"},
+      {"criterion", json{{"footprint_loss", 0.2}}, "criterion.footprint_loss"},
+      {"criterion", json{{"name", "rigid"}, {"safety_factor", 1.5}}, "criterion.safety_factor"},
       {"colour", json("red"), "colour"},
   };
   for (const auto& c : cases) {
@@ -147,8 +154,20 @@ TEST(RecommendCli, DefaultExampleRunsWithNoFiles) {
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["per_motion"].size(), 8u);  // the built-in set
-  EXPECT_TRUE(j["feasible"].get<bool>());
   EXPECT_EQ(j["sensitivity"].size(), 10u);
+  // The marble figure (b/h = 0.275) under the set at 0.3 g: D = 0.3 > b/(1.3 h) = 0.2115, so under
+  // the safeguard criterion friction alone cannot do it; the answer is the plate, sized
+  // 1.3 x 0.3 x 1.1 x 0.4 m = 0.1716 m (the +10 % rows), rounded up to the 1 mm tolerance.
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["criterion"], "safeguard");
+  EXPECT_EQ(j["governing"]["upper"]["limit"], "safeguard");
+  ASSERT_TRUE(j["safeguard_plate"].is_object());
+  EXPECT_NEAR(j["safeguard_plate"]["half_width"].get<double>(), 0.1716, 1e-3 + 1e-9);
+  EXPECT_TRUE(j["safeguard_plate"]["window"]["feasible"].get<bool>());
+  EXPECT_EQ(j["remedies"].size(), 3u);
+  // The rigid model's best case is still reported, and disagrees.
+  EXPECT_TRUE(j["rigid_window"]["feasible"].get<bool>());
+  EXPECT_NE(r.err.find("warning [above_safeguard_limit]"), std::string::npos) << r.err;
   // --progress: one updating line on stderr once the run has taken a second, nothing before.
   // wall_time is measured inside recommend(), so 0.9-1.1 s is left undecided (process start-up).
   const double wall = j["wall_time"].get<double>();
@@ -166,6 +185,7 @@ TEST(RecommendCli, BasePlateIsChosenAndReportedWithItsObjective) {
   TempDir dir;
   const json spec = json::parse(R"({
     "object": {"shape": "block", "width": 0.2, "height": 1.0, "mass": 10},
+    "criterion": "rigid",
     "clearance": 0.15,
     "motions": [{"type": "inline", "dt": 0.3, "accel": [0.3, 0.3], "units": "g", "name": "step"}],
     "pad": {"scatter": 0.1, "mu_k_ratio": {"min": 0.8, "max": 0.95}},
@@ -234,7 +254,49 @@ TEST(RecommendCli, ReportIsDrawnInHeadlessChromium) {
   // 2 motions x 2 friction plots + clearance line + 2 + 1 history lines.
   EXPECT_GE(count("<polyline"), 8);
   EXPECT_NE(dom.find("Use a pad with static friction"), std::string::npos);
+  EXPECT_NE(dom.find("<code>rigid_criterion</code>"), std::string::npos);  // warnings at the top
   EXPECT_NE(dom.find("feasible window"), std::string::npos);  // the shaded band's legend
+}
+
+TEST(RecommendCli, WarningsAreInTheJsonOnStderrAndStrictMakesThemExitCode2) {
+  TempDir dir;
+  const fs::path p = dir.write("spec.json", kQuickSpec);  // criterion "rigid": a warning
+  const fs::path out = dir.path / "r.json";
+  const RunResult r = recommend(quote(p.string()) + " --out " + quote(out.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(read_file(out));
+  ASSERT_TRUE(j["warnings"].is_array());
+  std::vector<std::string> codes;
+  for (const auto& w : j["warnings"]) {
+    codes.push_back(w["code"].get<std::string>());
+    EXPECT_TRUE(w["message"].is_string());
+    EXPECT_TRUE(w.contains("motion") && w.contains("field"));
+  }
+  EXPECT_NE(std::find(codes.begin(), codes.end(), "rigid_criterion"), codes.end());
+  // The 0.5 g harmonic is above b/(1.3 h) = 0.31: the criteria disagree, on that motion.
+  bool harmonic_named = false;
+  for (const auto& w : j["warnings"]) {
+    harmonic_named |= w["code"] == "above_safeguard_limit" && w["motion"] == "harmonic_2hz";
+  }
+  EXPECT_TRUE(harmonic_named) << j["warnings"].dump();
+  EXPECT_NE(r.err.find("plinth: warning [rigid_criterion]"), std::string::npos) << r.err;
+  EXPECT_TRUE(j["rigid_window"]["feasible"].get<bool>());
+  EXPECT_EQ(j["safeguard"]["applied"], false);
+
+  const RunResult strict = recommend(quote(p.string()) + " --strict --out " + quote(out.string()), dir.path);
+  EXPECT_EQ(strict.code, 2) << strict.err;
+  EXPECT_TRUE(fs::exists(out));  // the answer is still written
+
+  // A spec with no warning: the step alone (D = 0.3 < 0.31) on a roomy shelf, safeguard criterion.
+  json quiet = json::parse(kQuickSpec);
+  quiet.erase("criterion");
+  quiet["motions"] = json::array({quiet["motions"][1]});
+  quiet["clearance"] = 0.2;
+  const fs::path q = dir.write("quiet.json", quiet.dump());
+  const RunResult ok = recommend(quote(q.string()) + " --strict", dir.path);
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(json::parse(ok.out)["warnings"].empty()) << ok.out;
+  EXPECT_EQ(ok.err.find("warning"), std::string::npos) << ok.err;
 }
 
 }  // namespace

@@ -41,8 +41,10 @@ double newmark_mu_lo(double accel_g, double td_s, double c_m, double s, double r
   return mu_k / (r_min * (1 - s));
 }
 
+// The rigid criterion: these tests check the rigid model's windows against theory.
 RecommendProblem problem_of(const RigidBody& body, std::vector<GroundMotion> motions, double clearance_m) {
   RecommendProblem p;
+  p.criterion = UpliftCriterion::Rigid;
   p.body = body;
   p.motions = std::move(motions);
   p.clearance_left_m = p.clearance_right_m = clearance_m;
@@ -108,7 +110,10 @@ TEST(Recommend, SlidingBoundFollowsNewmarksRectangularPulse) {
   // b/h = 1 and A = 0.3 g: it never lifts; the search range closes the window above.
   EXPECT_EQ(r.upper.limit, "search_bound");
   EXPECT_DOUBLE_EQ(r.mu_hi, p.mu_s_max);
-  EXPECT_NEAR(r.recommended_mu_s, std::sqrt(r.mu_lo * r.mu_hi), 1e-12);
+  // Nothing caps it above: the lowest friction with the uncapped margin (20 %) above mu_lo, not
+  // the geometric mean with the search bound.
+  EXPECT_EQ(r.placement, "lowest_with_margin");
+  EXPECT_NEAR(r.recommended_mu_s, r.mu_lo / (1 - RecommendOptions{}.uncapped_lower_margin), 1e-12);
 }
 
 TEST(Recommend, RecommendedValuePassesEveryLimitWhenResimulated) {

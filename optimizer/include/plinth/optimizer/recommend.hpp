@@ -59,9 +59,38 @@ struct RecommendLimits {
   // docs/recommend.md): uplift is predicted whenever the peak demand ratio
   // max_t |a_h(t)| / (g + a_v(t)) exceeds b/h, whatever mu_s (with no vertical channel: PGA > g b/h).
   // Applied to the motions marked harmonic in RecommendProblem::harmonic; conservative.
+  // Under the rigid criterion only (the safeguard criterion contains it: FS >= 1, all motions).
   bool enlarged_slide_rock = false;
   bool operator==(const RecommendLimits&) const = default;
 };
+
+// What decides uplift (docs/recommend.md "Criteria").
+enum class UpliftCriterion {
+  // Default. A motion with demand ratio D = max |a_h| / (g + a_v) > b_eff / (FS h) is taken to
+  // lift the object at any friction (the seed's eq. 3.2 generalised to every motion, with a
+  // safety factor: its specimens rocked at D = 1.02 b/h where the rigid model forbids it).
+  Safeguard,
+  // The rigid model alone (a perfectly flat, rigid contact): the best case, for research.
+  Rigid,
+};
+
+// The safeguard criterion's parameters. b_eff = b_min (1 - footprint_loss_fraction) -
+// footprint_loss_m, with b_min the narrower half-width (chamfers, worn edges, an uneven base and
+// pad compression move the pivot inwards).
+struct SafeguardCriterion {
+  double safety_factor = 1.3;           // FS >= 1 on the demand ratio (docs/recommend.md)
+  double footprint_loss_m = 0.0;        // absolute inward shift of the pivot, m
+  double footprint_loss_fraction = 0.0; // or as a fraction of b_min, [0, 1)
+  bool operator==(const SafeguardCriterion&) const = default;
+};
+
+// Half-width that the safeguard criterion lets the body tip about: b_min (1 - fraction) - loss.
+double effective_half_width(const RigidBody& body, const SafeguardCriterion& sg);
+// The demand ratio above which the safeguard criterion closes a motion: b_eff / (FS h).
+double safeguard_limit_ratio(const RigidBody& body, const SafeguardCriterion& sg);
+// The base-plate half-width at which a motion of demand ratio D passes the safeguard criterion:
+// b_p with b_p (1 - fraction) - loss = FS D h, i.e. (FS D h + loss) / (1 - fraction).
+double safeguard_plate_half_width(const RigidBody& body, const SafeguardCriterion& sg, double demand_ratio);
 
 // Optional design variable: a thin, massless base plate centred under the CG that widens the
 // footprint to half-width b_p on both sides (a wider footprint lifts at a larger acceleration).
@@ -89,6 +118,8 @@ struct RecommendProblem {
   double required_fraction = 1.0;  // of the motions that must pass (0 < f <= 1)
   std::vector<PadMaterial> catalogue;
   std::optional<BasePlate> base_plate;
+  UpliftCriterion criterion = UpliftCriterion::Safeguard;
+  SafeguardCriterion safeguard;  // used when criterion == Safeguard
 };
 
 enum class BoundPolish {
@@ -109,6 +140,11 @@ struct RecommendOptions {
   // sensitivity runs; the others keep their nominal bound (they are far from governing).
   double sensitivity_band = 1.5;
   int curve_points = 0;            // > 0: max theta/alpha and slide vs mu_s for every motion (report)
+  // When nothing caps the friction from above (the window's top is mu_s_max), the
+  // recommendation is the lowest friction with this relative margin above the clearance bound:
+  // mu = mu_lo / (1 - margin), so it does not move with the search range (less friction also
+  // transmits less acceleration to the contents).
+  double uncapped_lower_margin = 0.20;
   double base_plate_tol_m = 1e-3;  // the needed / chosen base-plate half-width, to within this
   int base_plate_points = 9;       // plate half-widths of the coarse grid before the 1-D refinement
   int threads = 0;                 // over motions; 0 = hardware concurrency
@@ -124,7 +160,7 @@ struct WindowBound {
   double mu_s = 0.0;
   int motion = -1;          // index into the problem's motions; -1 = the search bound closes it
   std::string limit;        // "uplift", "theta_over_alpha", "acceleration", "enlarged_slide_rock",
-                            // "clearance", or "search_bound"
+                            // "safeguard", "clearance", "numerical_failure" or "search_bound"
   bool confirmed = false;   // direct simulation passed just inside and failed just outside
   double inside_mu_s = 0.0, outside_mu_s = 0.0;  // where the confirmation simulated
 };
@@ -153,6 +189,9 @@ struct MotionOutcome {
   bool harmonic = false;
   std::optional<bool> enlarged_uplift;  // eq. 3.2's prediction (harmonic motions only)
   // At Recommendation::reference_mu_s (the recommended value, or the best friction when infeasible):
+  // Safeguard criterion: D above b_eff / (FS h), so it is taken to lift the object at any friction.
+  bool above_safeguard_limit = false;
+  double rigid_rock_bound = 0.0;  // the rigid model's own rocking bound (best case)
   bool rigid_uplift_at_reference = false;  // the simulator's answer (high corner)
   std::optional<bool> criteria_agree;      // harmonic only: rigid model vs eq. 3.2
   MotionCheck at_reference;
@@ -163,6 +202,38 @@ struct SensitivityRow {
   double change = 0.0;  // relative, e.g. -0.1
   double mu_lo = 0.0, mu_hi = 0.0;
   bool feasible = false;
+  std::string upper_limit;  // what closes this row's window above ("search_bound": nothing)
+  bool contains_recommendation = false;  // recommended_mu_s lies in [mu_lo, mu_hi]
+};
+
+// A friction window and what closes it above and below (motion -1: the search range).
+struct FrictionWindow {
+  bool feasible = false;
+  double mu_lo = NAN, mu_hi = NAN;
+  int lower_motion = -1, upper_motion = -1;
+  std::string lower_limit, upper_limit;
+};
+
+// One thing the user should know about the answer (docs/recommend.md "Warnings").
+struct RecommendWarning {
+  std::string code;     // stable identifier, e.g. "above_safeguard_limit"
+  std::string message;  // one sentence
+  int motion = -1;      // the motion it concerns (index), or -1
+  std::string field;    // the input or result field it concerns ("object", "sensitivity"), or ""
+};
+
+// The base plate that lets the object pass the safeguard criterion (infeasible on its own).
+struct SafeguardPlate {
+  int motion = -1;                  // the motion that sets it (largest D among those that must pass)
+  double demand_ratio = 0.0;        // its D
+  double nominal_half_width_m = 0.0;  // (FS D h + loss) / (1 - fraction)
+  // Sized with the sensitivity step on D h as well (the +intensity and +size rows), rounded up to
+  // base_plate_tol: the recommended plate.
+  double half_width_m = 0.0;
+  // The demand the plate withstands over the governing one: (b_eff(plate) / h) / D (>= FS).
+  double demand_margin = 0.0;
+  FrictionWindow window;              // on the plate (safeguard criterion)
+  double recommended_mu_s = NAN;      // on the plate, by the same rule as the object's own
 };
 
 struct FrictionCurve {  // nominal pad (mid mu_k ratio), full simulation at each mu_s
@@ -205,8 +276,25 @@ struct Recommendation {
   WindowBound lower, upper;
   // Normalised margins at the recommendation: mu_hi / mu - 1 and 1 - mu_lo / mu.
   double margin_upper = NAN, margin_lower = NAN;
-  // "rigid" or "enlarged_slide_rock": what the window (and a chosen plate's width) rests on.
+  // "safeguard" (the default criterion), or under the rigid criterion "rigid" /
+  // "enlarged_slide_rock" (eq. 3.2 closed a harmonic motion or a narrower plate).
   std::string criterion = "rigid";
+  UpliftCriterion uplift_criterion = UpliftCriterion::Safeguard;
+  SafeguardCriterion safeguard;     // its parameters (as used)
+  double safeguard_limit_ratio = NAN;  // b_eff / (FS h) of the object (on a chosen plate)
+  // The rigid model's window: the best case of a perfectly flat, rigid contact. Never the
+  // recommendation when the safeguard criterion closes a motion.
+  FrictionWindow rigid_window;
+  // How the recommendation was placed: "geometric_mean" (capped above by a motion),
+  // "lowest_with_margin" (nothing caps it: mu_lo / (1 - uncapped_lower_margin)),
+  // "search_bound_mean" (the rule's point is beyond mu_s_max), and "robust_" + either when the
+  // sensitivity rows moved it to their common window.
+  std::string placement;
+  // Every sensitivity row's window contains the recommendation (true when there is no table).
+  bool robust = true;
+  std::vector<std::string> failing_rows;  // "intensity+0.1", ... (robust == false)
+  std::vector<RecommendWarning> warnings;
+  std::optional<SafeguardPlate> safeguard_plate;  // infeasible by the safeguard criterion
   std::vector<PadMaterial> pads;    // catalogue entries whose range lies inside the window
   std::vector<MotionOutcome> per_motion;
   std::vector<SensitivityRow> sensitivity;
@@ -234,6 +322,11 @@ struct Recommendation {
 };
 
 Recommendation recommend(const RecommendProblem& problem, const RecommendOptions& options = {});
+
+// The warnings of a finished recommendation (codes in docs/recommend.md "Warnings"); recommend()
+// fills Recommendation::warnings with them.
+std::vector<RecommendWarning> recommend_warnings(const RecommendProblem& problem, const RecommendOptions& options,
+                                                 const Recommendation& result);
 
 // The seed's eq. 3.1 rock / slide-rock boundary in the corrected form, gamma = b/h, mu = mu_s:
 // A_sr = (mu (4 + gamma^2) - 3 gamma) / (1 + 4 gamma^2 - 3 gamma mu) (in g); +inf when the

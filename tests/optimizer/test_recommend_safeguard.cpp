@@ -1,0 +1,199 @@
+// The safeguard criterion of plinth::recommend (docs/recommend.md "Criteria"): a motion of demand
+// ratio D = max |a_h| / (g + a_v) above b_eff / (FS h) lifts the object at any friction; the
+// plate that passes it is (FS D h + loss) / (1 - fraction); the recommendation does not move with
+// the search range; the sensitivity rows it fails are named; every warning code has a spec that
+// produces it and one that does not.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "plinth/objects/generators.hpp"
+#include "plinth/objects/motion_readers.hpp"
+#include "plinth/optimizer/recommend.hpp"
+#include "test_support.hpp"
+
+namespace plinth {
+namespace {
+
+constexpr double kG = kStandardGravity;
+
+// b/h = 0.4 (b = 0.1 m, h = 0.25 m): the safeguard limit with FS 1.3 is 0.4 / 1.3 = 0.3077.
+RigidBody block() { return make_body({0.2, 0.5, 10.0}); }
+constexpr double kLimit = 0.4 / 1.3;
+
+GroundMotion harmonic(double accel_g, double duration_s = 3.0) {
+  HarmonicSpec h;
+  h.frequency_hz = 2.0;
+  h.acceleration_amplitude_mps2 = accel_g * kG;
+  h.duration_s = duration_s;
+  GroundMotion m = make_harmonic(h);
+  m.name = "harmonic";
+  return m;
+}
+
+// Scaled so that its demand ratio is exactly d (no vertical channel: D = PGA / g).
+GroundMotion with_demand(GroundMotion m, double d) {
+  const double d0 = peak_demand_ratio(m);
+  return scaled(std::move(m), d / d0);
+}
+
+RecommendProblem problem_of(std::vector<GroundMotion> motions, double clearance_m = 0.5) {
+  RecommendProblem p;
+  p.body = block();
+  p.motions = std::move(motions);
+  p.clearance_left_m = p.clearance_right_m = clearance_m;
+  p.pad.mu_s_scatter = 0.1;
+  return p;  // criterion: the default, safeguard with FS 1.3
+}
+
+RecommendOptions fast_options() {
+  RecommendOptions o;
+  o.sensitivity = false;
+  o.simulation.after_motion_s = 2.0;
+  return o;
+}
+
+bool has_warning(const Recommendation& r, const std::string& code) {
+  return std::any_of(r.warnings.begin(), r.warnings.end(), [&](const RecommendWarning& w) { return w.code == code; });
+}
+
+TEST(SafeguardCriterion, IsTheDefaultAndItsLimitIsBeffOverFsH) {
+  EXPECT_EQ(RecommendProblem{}.criterion, UpliftCriterion::Safeguard);
+  EXPECT_DOUBLE_EQ(RecommendProblem{}.safeguard.safety_factor, 1.3);
+  SafeguardCriterion sg;
+  EXPECT_NEAR(safeguard_limit_ratio(block(), sg), kLimit, 1e-12);
+  // Footprint loss: 1 cm off b = 0.1 m, or 10 %: b_eff = 0.09 m either way.
+  sg.footprint_loss_m = 0.01;
+  EXPECT_NEAR(effective_half_width(block(), sg), 0.09, 1e-12);
+  EXPECT_NEAR(safeguard_limit_ratio(block(), sg), 0.09 / (1.3 * 0.25), 1e-12);
+  sg = SafeguardCriterion{};
+  sg.footprint_loss_fraction = 0.1;
+  EXPECT_NEAR(effective_half_width(block(), sg), 0.09, 1e-12);
+}
+
+TEST(SafeguardCriterion, HarmonicsBelowTheLimitPassAndAboveItCloseEveryFriction) {
+  // D = 0.30 < 0.3077: nothing lifts in either model (D < b/h), so the window is open up to the
+  // search bound and the motion passes at the recommendation.
+  {
+    const Recommendation r = recommend(problem_of({harmonic(0.30)}), fast_options());
+    ASSERT_TRUE(r.feasible) << r.message;
+    EXPECT_EQ(r.criterion, "safeguard");
+    EXPECT_FALSE(r.per_motion[0].above_safeguard_limit);
+    EXPECT_EQ(r.per_motion[0].rock_bound, INFINITY);
+    EXPECT_EQ(r.upper.limit, "search_bound");
+    EXPECT_TRUE(r.per_motion[0].at_reference.passes);
+    EXPECT_FALSE(has_warning(r, "above_safeguard_limit"));
+  }
+  // D = 0.40 > 0.3077: closed at every mu_s of the search range (rock bound -inf, limit
+  // "safeguard"), although the rigid model allows mu_s below (b/h) / (1 + s) = 0.364.
+  {
+    const Recommendation r = recommend(problem_of({harmonic(0.40)}), fast_options());
+    EXPECT_FALSE(r.feasible);
+    EXPECT_TRUE(r.per_motion[0].above_safeguard_limit);
+    EXPECT_EQ(r.per_motion[0].rock_bound, -INFINITY);
+    EXPECT_EQ(r.per_motion[0].rock_limit, "safeguard");
+    EXPECT_EQ(r.upper.limit, "safeguard");
+    EXPECT_FALSE(r.per_motion[0].at_reference.passes);
+    // The rigid window is the best case and is still reported: below mu_s (1 + s) = b/h the rigid
+    // block cannot lift (Shenton), and the slide of a 3 s, 0.4 g harmonic fits in 0.5 m.
+    EXPECT_TRUE(r.rigid_window.feasible);
+    EXPECT_GE(r.rigid_window.mu_hi, 0.4 / 1.1 - 1e-3);
+    EXPECT_TRUE(has_warning(r, "above_safeguard_limit"));
+    ASSERT_EQ(r.remedies.size(), 3u);
+    EXPECT_NE(r.remedies[1].find("restraint"), std::string::npos);
+    EXPECT_NE(r.remedies[2].find("isolator"), std::string::npos);
+  }
+}
+
+TEST(SafeguardCriterion, PlateIsFsDhPlusTheLossToBasePlateTol) {
+  // D = 0.52 g = FS b/h: the plate is FS D h = 1.3 x 0.52 x 0.25 = 0.169 m; with a 5 mm loss
+  // 0.174 m. It is rounded up to base_plate_tol (1 mm), so it lies in [need, need + tol].
+  for (const double loss : {0.0, 0.005}) {
+    RecommendProblem p = problem_of({harmonic(0.52)});
+    p.safeguard.footprint_loss_m = loss;
+    const RecommendOptions o = fast_options();
+    const Recommendation r = recommend(p, o);
+    ASSERT_FALSE(r.feasible);
+    ASSERT_TRUE(r.safeguard_plate.has_value());
+    const double d = r.per_motion[0].demand_ratio;
+    EXPECT_NEAR(d, 0.52, 0.52e-3);  // the sampled sine's peak, to 0.1 %
+    const double need = 1.3 * d * 0.25 + loss;
+    EXPECT_NEAR(r.safeguard_plate->nominal_half_width_m, need, 1e-12);
+    EXPECT_GE(r.safeguard_plate->half_width_m, need - 1e-12) << loss;
+    EXPECT_LE(r.safeguard_plate->half_width_m, need + o.base_plate_tol_m) << loss;
+    EXPECT_DOUBLE_EQ(*r.base_plate_half_width_m, r.safeguard_plate->half_width_m);
+    EXPECT_GE(r.safeguard_plate->demand_margin, 1.3 - 1e-12);
+    // On the plate the motion passes and a friction window opens (the slide fits in 0.5 m).
+    EXPECT_TRUE(r.safeguard_plate->window.feasible);
+    EXPECT_TRUE(std::isfinite(r.safeguard_plate->recommended_mu_s));
+  }
+  // With the sensitivity table, the plate takes the same +10 % on D h (intensity and size rows).
+  RecommendProblem p = problem_of({harmonic(0.52)});
+  RecommendOptions o = fast_options();
+  o.sensitivity = true;
+  const Recommendation r = recommend(p, o);
+  ASSERT_TRUE(r.safeguard_plate.has_value());
+  const double need = 1.3 * r.per_motion[0].demand_ratio * 1.1 * 0.25;
+  EXPECT_GE(r.safeguard_plate->half_width_m, need - 1e-12);
+  EXPECT_LE(r.safeguard_plate->half_width_m, need + o.base_plate_tol_m);
+}
+
+TEST(SafeguardCriterion, NoiseJustAboveAndJustBelowTheLimitSwitchesTheAnswer) {
+  KanaiTajimiSpec k;
+  k.duration_s = 8.0;
+  k.plateau_end_s = 5.0;
+  k.seed = 7;
+  k.target_pga_mps2 = 0.3 * kG;
+  const GroundMotion noise = make_kanai_tajimi(k);
+  for (const double f : {0.99, 1.01}) {
+    const Recommendation r = recommend(problem_of({with_demand(noise, f * kLimit)}), fast_options());
+    EXPECT_EQ(r.feasible, f < 1) << f << ": " << r.message;
+    EXPECT_EQ(r.per_motion[0].above_safeguard_limit, f > 1) << f;
+  }
+}
+
+TEST(SafeguardCriterion, RecordJustAboveAndJustBelowTheLimitSwitchesTheAnswer) {
+  const auto dir = testing::records_dir();
+  if (!dir) GTEST_SKIP() << "no records folder";
+  RecordReadOptions ro;
+  const GroundMotion at2 = read_peer_at2(*dir / "at2/RSN763_LOMAP_GIL067.AT2", ro);
+  for (const double f : {0.99, 1.01}) {
+    const Recommendation r = recommend(problem_of({with_demand(at2, f * kLimit)}), fast_options());
+    EXPECT_EQ(r.feasible, f < 1) << f << ": " << r.message;
+    EXPECT_EQ(r.per_motion[0].above_safeguard_limit, f > 1) << f;
+  }
+}
+
+TEST(SafeguardCriterion, VerticalChannelLowersTheThresholdAsGPlusAvPredicts) {
+  // A steady downward base acceleration a_v = -0.2 g: D = A / (0.8 g), so the threshold on the
+  // horizontal amplitude is 0.8 x 0.3077 = 0.246 g. Amplitudes 2 % either side of it switch the
+  // answer; without the channel both pass (D = A < 0.3077).
+  const double threshold = 0.8 * kLimit;
+  for (const double f : {0.98, 1.02}) {
+    GroundMotion flat = harmonic(1.0);
+    flat = with_demand(flat, f * threshold);
+    GroundMotion down = flat;
+    down.accel_v_mps2.assign(down.accel_h_mps2.size(), -0.2 * kG);
+    EXPECT_NEAR(peak_demand_ratio(down), f * threshold / 0.8, 1e-12);
+    const Recommendation r = recommend(problem_of({flat, down}), fast_options());
+    EXPECT_FALSE(r.per_motion[0].above_safeguard_limit) << f;
+    EXPECT_EQ(r.per_motion[1].above_safeguard_limit, f > 1) << f;
+    EXPECT_EQ(r.feasible, f < 1) << f << ": " << r.message;
+  }
+}
+
+TEST(SafeguardCriterion, RigidCriterionIsAvailableAndWarns) {
+  RecommendProblem p = problem_of({harmonic(0.40)});
+  p.criterion = UpliftCriterion::Rigid;
+  const Recommendation r = recommend(p, fast_options());
+  EXPECT_TRUE(r.feasible) << r.message;  // D = 0.40 <= b/h: the rigid model never lifts it
+  EXPECT_EQ(r.criterion, "rigid");
+  EXPECT_TRUE(has_warning(r, "rigid_criterion"));
+  EXPECT_TRUE(has_warning(r, "above_safeguard_limit"));  // the two criteria disagree
+  const Recommendation s = recommend(problem_of({harmonic(0.30)}), fast_options());
+  EXPECT_FALSE(has_warning(s, "rigid_criterion"));
+}
+
+}  // namespace
+}  // namespace plinth
