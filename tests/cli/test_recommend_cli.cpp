@@ -299,5 +299,28 @@ TEST(RecommendCli, WarningsAreInTheJsonOnStderrAndStrictMakesThemExitCode2) {
   EXPECT_EQ(ok.err.find("warning"), std::string::npos) << ok.err;
 }
 
+TEST(RecommendCli, VaseAnswerDoesNotMoveWithTheSearchRange) {
+  // examples/recommend_vase.json: nothing lifts the squat vase (D = 0.3 < b/(1.3 h) = 0.615), so
+  // the window's top is pad.mu_s.max. The geometric mean with it gave 0.51, 0.72 and 1.13 for
+  // max = 1, 2 and 5; the rule (lowest friction with 20 % margin above the worst sensitivity
+  // row's mu_lo) gives one answer. Each bound is bracketed to mu_tol on a scan grid that depends
+  // on the range, so the answers agree to mu_tol / 0.8.
+  TempDir dir;
+  json spec = json::parse(read_file(kSource / "examples/recommend_vase.json"));
+  std::vector<double> answers;
+  for (const double top : {1.0, 2.0, 5.0}) {
+    spec["pad"]["mu_s"] = {{"min", 0.05}, {"max", top}};
+    const fs::path p = dir.write("vase.json", spec.dump());
+    const RunResult r = recommend(quote(p.string()), dir.path);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(r.out);
+    ASSERT_TRUE(j["feasible"].get<bool>()) << j["message"];
+    EXPECT_EQ(j["governing"]["upper"]["limit"], "search_bound");
+    EXPECT_TRUE(j["robust"].get<bool>());
+    answers.push_back(j["recommended_mu_s"].get<double>());
+  }
+  for (double a : answers) EXPECT_NEAR(a, answers[0], 1e-3 / 0.8) << a;
+}
+
 }  // namespace
 }  // namespace plinth

@@ -195,5 +195,132 @@ TEST(SafeguardCriterion, RigidCriterionIsAvailableAndWarns) {
   EXPECT_FALSE(has_warning(s, "rigid_criterion"));
 }
 
+TEST(RecommendPlacement, UncappedWindowGivesAnAnswerIndependentOfTheSearchRange) {
+  // D = 0.25 g < the limit: nothing lifts the block, the window's top is mu_s_max, and the
+  // answer is mu_lo / (1 - 0.2) whatever mu_s_max. mu_lo is bracketed to mu_tol on scan grids
+  // that differ with the range, so the answers agree to mu_tol / 0.8 (and to the rule's margin).
+  std::vector<double> answers;
+  for (const double top : {1.0, 2.0, 5.0}) {
+    RecommendProblem p = problem_of({harmonic(0.25)}, 0.03);
+    p.mu_s_max = top;
+    const RecommendOptions o = fast_options();
+    const Recommendation r = recommend(p, o);
+    ASSERT_TRUE(r.feasible) << r.message;
+    EXPECT_EQ(r.upper.limit, "search_bound");
+    EXPECT_EQ(r.placement, "lowest_with_margin");
+    EXPECT_NEAR(r.recommended_mu_s, r.mu_lo / 0.8, 1e-12);
+    answers.push_back(r.recommended_mu_s);
+  }
+  for (double a : answers) EXPECT_NEAR(a, answers[0], 1e-3 / 0.8) << a;
+  // When the rule's point lies beyond mu_s_max, the result says the search range set it.
+  RecommendProblem p = problem_of({harmonic(0.25)}, 0.03);
+  p.mu_s_max = 1.1 * answers[0] * 0.8;  // above mu_lo, below mu_lo / 0.8
+  const Recommendation r = recommend(p, fast_options());
+  ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_EQ(r.placement, "search_bound_mean");
+  EXPECT_TRUE(has_warning(r, "recommendation_set_by_search_bound"));
+  EXPECT_FALSE(has_warning(recommend(problem_of({harmonic(0.25)}, 0.03), fast_options()),
+                           "recommendation_set_by_search_bound"));
+}
+
+TEST(RecommendRobustness, RowsThatMoveDAcrossTheLimitAreNamedExactly) {
+  // D = 0.29 against 0.4 / 1.3 = 0.3077: +10 % intensity gives D = 0.319 and -10 % aspect ratio
+  // b/h = 0.36, limit 0.277; both close the motion, so exactly these two rows have no window.
+  // Size (b/h unchanged, no footprint loss), clearance (0.5 m is ample) and mu_k keep theirs.
+  RecommendProblem p = problem_of({harmonic(0.29)});
+  RecommendOptions o = fast_options();
+  o.sensitivity = true;
+  const Recommendation r = recommend(p, o);
+  ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_FALSE(r.robust);
+  std::vector<std::string> failing = r.failing_rows;
+  std::sort(failing.begin(), failing.end());
+  EXPECT_EQ(failing, (std::vector<std::string>{"aspect_ratio-0.1", "intensity+0.1"}));
+  int outside = 0;
+  for (const auto& w : r.warnings) outside += w.code == "outside_sensitivity_window" ? 1 : 0;
+  EXPECT_EQ(outside, 2);
+  EXPECT_NE(r.message.find("Not robust"), std::string::npos) << r.message;
+  for (const auto& row : r.sensitivity) {
+    const bool fails = (row.input == "intensity" && row.change > 0) || (row.input == "aspect_ratio" && row.change < 0);
+    EXPECT_EQ(row.feasible, !fails) << row.input << row.change;
+    EXPECT_EQ(row.contains_recommendation, !fails) << row.input << row.change;
+  }
+}
+
+TEST(RecommendRobustness, TheRecommendationIsPlacedInsideEveryRowsWindow) {
+  // D = 0.25: every row keeps D under its limit (0.275 < 0.3077; 0.25 < 0.277). With 3 cm of
+  // clearance the rows move mu_lo; the point is the rule applied to the worst row's mu_lo.
+  RecommendProblem p = problem_of({harmonic(0.25)}, 0.03);
+  RecommendOptions o = fast_options();
+  o.sensitivity = true;
+  const Recommendation r = recommend(p, o);
+  ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_TRUE(r.robust);
+  EXPECT_TRUE(r.failing_rows.empty());
+  EXPECT_FALSE(has_warning(r, "outside_sensitivity_window"));
+  double worst_lo = r.mu_lo;
+  for (const auto& row : r.sensitivity) {
+    ASSERT_TRUE(row.feasible) << row.input << row.change;
+    EXPECT_TRUE(row.contains_recommendation) << row.input << row.change;
+    EXPECT_LE(row.mu_lo, r.recommended_mu_s);
+    worst_lo = std::max(worst_lo, row.mu_lo);
+  }
+  EXPECT_GT(worst_lo, r.mu_lo);  // some row (less clearance, more intensity) needs more friction
+  EXPECT_NEAR(r.recommended_mu_s, worst_lo / 0.8, 1e-12);
+  EXPECT_EQ(r.placement, "robust_lowest_with_margin");
+}
+
+TEST(RecommendWarnings, EachCodeHasASpecThatGivesItAndOneThatDoesNot) {
+  const RecommendOptions o = fast_options();
+  const Recommendation plain = recommend(problem_of({harmonic(0.25)}, 0.03), o);
+  EXPECT_TRUE(plain.warnings.empty()) << plain.warnings.front().code;
+
+  // Centimetres typed as metres: a 36 x 170 "m" statue.
+  RecommendProblem cm = problem_of({harmonic(0.25)}, 0.03);
+  cm.body = make_body({36.0, 170.0, 400.0});
+  EXPECT_TRUE(has_warning(recommend(cm, o), "dimensions_look_like_cm"));
+  EXPECT_FALSE(has_warning(plain, "dimensions_look_like_cm"));
+
+  // A PGA above 2 g (a record in m/s2 read as g would be ~10 g).
+  RecommendProblem strong = problem_of({harmonic(0.25), harmonic(2.5)}, 0.03);
+  const Recommendation rs = recommend(strong, o);
+  ASSERT_TRUE(has_warning(rs, "pga_above_2g"));
+  for (const auto& w : rs.warnings) {
+    if (w.code == "pga_above_2g") {
+      EXPECT_EQ(w.motion, 1);
+    }
+  }
+  EXPECT_FALSE(has_warning(plain, "pga_above_2g"));
+
+  // A clearance larger than the object (1 m beside a 0.5 m block).
+  EXPECT_TRUE(has_warning(recommend(problem_of({harmonic(0.25)}, 1.0), o), "clearance_exceeds_height"));
+  EXPECT_FALSE(has_warning(plain, "clearance_exceeds_height"));
+
+  // A window narrower than twice the scatter: an acceleration limit of 0.2 g caps mu_s near 0.18
+  // and 2 cm of clearance puts mu_lo at 0.17 (width 0.011 < 2 x 0.1 x 0.176); with 3 cm mu_lo is
+  // 0.14 (width 0.04 > 0.032).
+  for (const double c : {0.02, 0.03}) {
+    RecommendProblem p = problem_of({harmonic(0.25)}, c);
+    p.limits.max_abs_acceleration_mps2 = 0.2 * kG;
+    const Recommendation r = recommend(p, o);
+    ASSERT_TRUE(r.feasible) << r.message;
+    EXPECT_EQ(r.upper.limit, "acceleration");
+    const bool narrow = r.mu_hi - r.mu_lo < 2 * 0.1 * r.recommended_mu_s;
+    EXPECT_EQ(narrow, c < 0.025) << c;
+    EXPECT_EQ(has_warning(r, "narrow_window"), narrow) << c;
+  }
+
+  // Numerical failures counted as breaking a limit: an event cap of 2 stops every run that
+  // changes mode more often (a 3 s, 0.25 g harmonic on mu_s ~ 0.1 slides and sticks twice a cycle).
+  RecommendOptions capped = o;
+  capped.simulation.max_events = 2;
+  const Recommendation rf = recommend(problem_of({harmonic(0.25)}, 0.03), capped);
+  EXPECT_GT(rf.numerical_failures, 0);
+  EXPECT_TRUE(has_warning(rf, "numerical_failures"));
+  EXPECT_FALSE(has_warning(plain, "numerical_failures"));
+  // (above_safeguard_limit, rigid_criterion: SafeguardCriterion tests; outside_sensitivity_window:
+  // RecommendRobustness.)
+}
+
 }  // namespace
 }  // namespace plinth
