@@ -43,6 +43,9 @@ struct Scene {
   std::vector<GroundMotion> motions;
   double clearance_left_m = 0.0, clearance_right_m = 0.0;
   double ratio_min = 0.8, ratio_max = 0.95;
+  // The safeguard criterion compares demand_factor x D with its limit: 1 for the object as it is,
+  // 1 + sensitivity_step when a base plate is sized (the plate takes the rows' margin).
+  double demand_factor = 1.0;
 };
 
 // One motion's own bounds. Failure sets: upper limit broken for mu > rock_ok (fails within
@@ -186,7 +189,7 @@ class Recommender {
   std::string geometric_closure(const Scene& sc, std::size_t i) const {
     if (p_.criterion == UpliftCriterion::Safeguard) {
       const double d = peak_demand_ratio(sc.motions[i], o_.simulation.gravity_mps2);
-      return d > safeguard_limit_ratio(sc.body, p_.safeguard) ? "safeguard" : "";
+      return sc.demand_factor * d > safeguard_limit_ratio(sc.body, p_.safeguard) ? "safeguard" : "";
     }
     if (p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i)) return "enlarged_slide_rock";
     return "";
@@ -564,6 +567,7 @@ class Recommender {
       e.b = b;
       Scene s2 = sc;
       s2.body = on_base_plate(sc.body, b);
+      if (p_.criterion == UpliftCriterion::Safeguard && o_.sensitivity) s2.demand_factor = 1 + o_.sensitivity_step;
       // Progress per window solve ("plate 7": the seventh plate width tried).
       e.bounds = all_bounds(s2, hint, nullptr, "plate " + std::to_string(*evaluated + 1));
       e.w = window(e.bounds);
@@ -972,8 +976,11 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
     }
     out.reason = why.str();
     std::ostringstream plate;
-    plate << "a base plate of half-width at least " << fmt(b) << " m (total width " << fmt(2 * b)
-          << " m) under the object: on it the object lifts only at a demand ratio of " << fmt(sp.demand_margin, 3)
+    plate << "a base plate of half-width at least " << fmt(b) << " m (total width " << fmt(2 * b) << " m"
+          << (problem.base_plate && b > problem.base_plate->max_half_width_m
+                  ? ", wider than base_plate.max_half_width " + fmt(problem.base_plate->max_half_width_m) + " m"
+                  : std::string())
+          << ") under the object: on it the object lifts only at a demand ratio of " << fmt(sp.demand_margin, 3)
           << " times motion " << name_of(sp.motion) << "'s (safety factor " << fmt(sg.safety_factor)
           << (step > 0 ? " with the +" + fmt(100 * step, 2) + " % intensity and size rows" : std::string()) << ")";
     if (pw.feasible) {

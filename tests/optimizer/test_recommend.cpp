@@ -45,6 +45,7 @@ double newmark_mu_lo(double accel_g, double td_s, double c_m, double s, double r
 RecommendProblem problem_of(const RigidBody& body, std::vector<GroundMotion> motions, double clearance_m) {
   RecommendProblem p;
   p.criterion = UpliftCriterion::Rigid;
+  p.pad.mu_s_scatter = 0.10;  // these tests were derived with a 10 % pad scatter
   p.body = body;
   p.motions = std::move(motions);
   p.clearance_left_m = p.clearance_right_m = clearance_m;

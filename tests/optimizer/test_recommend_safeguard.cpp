@@ -139,6 +139,24 @@ TEST(SafeguardCriterion, PlateIsFsDhPlusTheLossToBasePlateTol) {
   EXPECT_LE(r.safeguard_plate->half_width_m, need + o.base_plate_tol_m);
 }
 
+TEST(SafeguardCriterion, ChosenBasePlateTakesTheSameMarginAsTheRows) {
+  // With base_plate as a design variable and a cost on width, the narrowest plate that passes
+  // is chosen; under the safeguard criterion with the table on it must also pass the +10 %
+  // intensity and size rows: b_p >= 1.3 x 1.1 D h = 0.186 m for D = 0.52 (bisection to
+  // base_plate_tol, so within [need, need + tol]), and then every row contains the answer.
+  RecommendProblem p = problem_of({harmonic(0.52)});
+  p.base_plate = BasePlate{0.1, 0.3, 1.0};
+  RecommendOptions o = fast_options();
+  o.sensitivity = true;
+  const Recommendation r = recommend(p, o);
+  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.base_plate.has_value());
+  const double need = 1.3 * 1.1 * r.per_motion[0].demand_ratio * 0.25;
+  EXPECT_GE(r.base_plate->half_width_m, need - 1e-12);
+  EXPECT_LE(r.base_plate->half_width_m, need + o.base_plate_tol_m);
+  EXPECT_TRUE(r.robust) << r.message;
+}
+
 TEST(SafeguardCriterion, NoiseJustAboveAndJustBelowTheLimitSwitchesTheAnswer) {
   KanaiTajimiSpec k;
   k.duration_s = 8.0;

@@ -42,7 +42,8 @@ struct PadMaterial {
 // mu_s (1 - scatter), mu_k = mu_k_ratio_min mu_s; both at restitution_max (more rocking
 // energy kept per impact), or Housner's e when no range is given.
 struct PadUncertainty {
-  double mu_s_scatter = 0.10;    // relative: the pad's true mu_s is within nominal x (1 +- scatter)
+  // relative: the pad's true mu_s is within nominal x (1 +- scatter); 20 %: docs/pads.md "Scatter"
+  double mu_s_scatter = 0.20;
   double mu_k_ratio_min = 0.80;  // mu_k / mu_s range; the seed's fit is 0.88
   double mu_k_ratio_max = 0.95;
   std::optional<double> restitution_min, restitution_max;  // nullopt: Housner's value
