@@ -941,61 +941,67 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
     out.termination = RecommendTermination::Infeasible;
     const std::size_t gov = governing_by_demand(demand, rc.allowed_failures());
     const SafeguardCriterion& sg = problem.safeguard;
-    SafeguardPlate sp;
-    sp.motion = static_cast<int>(gov);
-    sp.demand_ratio = demand[gov];
-    sp.nominal_half_width_m = safeguard_plate_half_width(problem.body, sg, demand[gov]);
-    // The same margin as the sensitivity rows: +step on the intensity (D) and on the size (h);
-    // then up to the next base_plate_tol, a width one can cut (and never below the need).
-    const double tol = options.base_plate_tol_m;
-    double b = std::ceil(safeguard_plate_half_width(problem.body, sg, demand[gov] * (1 + step)) / tol) * tol;
-    while (!(demand[gov] * (1 + step) <= safeguard_limit_ratio(on_base_plate(problem.body, b), sg))) b += tol;
-    sp.half_width_m = b;
-    const RigidBody plated = on_base_plate(problem.body, b);
-    sp.demand_margin = effective_half_width(plated, sg) / plated.cg_height_m / demand[gov];
-    Scene ps = scene;
-    ps.body = plated;
-    const Window pw = rc.window(rc.all_bounds(ps, nullptr, nullptr, "safeguard_plate"));
-    sp.window = friction_window(pw);
-    if (pw.feasible) sp.recommended_mu_s = place_in(pw.lo, pw.hi, pw.hi_motion >= 0, options.uncapped_lower_margin).first;
-    out.safeguard_plate = sp;
-    out.base_plate_half_width_m = b;
     out.upper.mu_s = problem.mu_s_min;
     out.upper.motion = static_cast<int>(gov);
     out.upper.limit = "safeguard";
-
     std::ostringstream why;
-    why << closed_by_safeguard << " of " << n << " motions exceed the safeguard limit: motion " << name_of(sp.motion)
-        << " has demand ratio D = max |a_h| / (g + a_v) = " << fmt(demand[gov]) << ", above b_eff / (FS h) = "
-        << fmt(out.safeguard_limit_ratio) << " (b_eff = " << fmt(effective_half_width(problem.body, sg)) << " m, FS = "
-        << fmt(sg.safety_factor) << ", h = " << fmt(problem.body.cg_height_m)
-        << " m), so friction alone cannot keep the object from rocking";
+    why << closed_by_safeguard << " of " << n << " motions exceed the safeguard limit: motion " << name_of(out.upper.motion)
+        << " has demand ratio D = max |a_h| / (g + a_v) = "
+        << (std::isfinite(demand[gov]) ? fmt(demand[gov]) : std::string("inf (g + a_v <= 0: the base falls away)"))
+        << ", above b_eff / (FS h) = " << fmt(out.safeguard_limit_ratio) << " (b_eff = "
+        << fmt(effective_half_width(problem.body, sg)) << " m, FS = " << fmt(sg.safety_factor)
+        << ", h = " << fmt(problem.body.cg_height_m) << " m), so friction alone cannot keep the object from rocking";
     if (out.rigid_window.feasible) {
       why << " (the rigid model's best case, a perfectly flat rigid contact, would allow mu_s " << fmt(out.rigid_window.mu_lo)
           << " to " << fmt(out.rigid_window.mu_hi) << ")";
     }
     out.reason = why.str();
-    std::ostringstream plate;
-    plate << "a base plate of half-width at least " << fmt(b) << " m (total width " << fmt(2 * b) << " m"
-          << (problem.base_plate && b > problem.base_plate->max_half_width_m
-                  ? ", wider than base_plate.max_half_width " + fmt(problem.base_plate->max_half_width_m) + " m"
-                  : std::string())
-          << ") under the object: on it the object lifts only at a demand ratio of " << fmt(sp.demand_margin, 3)
-          << " times motion " << name_of(sp.motion) << "'s (safety factor " << fmt(sg.safety_factor)
-          << (step > 0 ? " with the +" + fmt(100 * step, 2) + " % intensity and size rows" : std::string()) << ")";
-    if (pw.feasible) {
-      plate << ", and a pad with mu_s = " << fmt(sp.recommended_mu_s, 2) << " (acceptable " << fmt(pw.lo, 2) << " to "
-            << fmt(pw.hi, 2) << ") under the plate";
-    } else {
-      plate << "; on it no friction in the search range keeps the slide within the clearance, so more clearance "
-               "is needed as well";
+    // No plate holds an object down whose base falls faster than g (D = inf).
+    if (std::isfinite(demand[gov])) {
+      SafeguardPlate sp;
+      sp.motion = static_cast<int>(gov);
+      sp.demand_ratio = demand[gov];
+      sp.nominal_half_width_m = safeguard_plate_half_width(problem.body, sg, demand[gov]);
+      // The same margin as the sensitivity rows: +step on the intensity (D) and on the size (h);
+      // then up to the next base_plate_tol, a width one can cut (and never below the need).
+      const double tol = options.base_plate_tol_m;
+      double b = std::ceil(safeguard_plate_half_width(problem.body, sg, demand[gov] * (1 + step)) / tol) * tol;
+      while (!(demand[gov] * (1 + step) <= safeguard_limit_ratio(on_base_plate(problem.body, b), sg))) b += tol;
+      sp.half_width_m = b;
+      const RigidBody plated = on_base_plate(problem.body, b);
+      sp.demand_margin = effective_half_width(plated, sg) / plated.cg_height_m / demand[gov];
+      Scene ps = scene;
+      ps.body = plated;
+      const Window pw = rc.window(rc.all_bounds(ps, nullptr, nullptr, "safeguard_plate"));
+      sp.window = friction_window(pw);
+      if (pw.feasible) sp.recommended_mu_s = place_in(pw.lo, pw.hi, pw.hi_motion >= 0, options.uncapped_lower_margin).first;
+      out.safeguard_plate = sp;
+      out.base_plate_half_width_m = b;
+      std::ostringstream plate;
+      plate << "a base plate of half-width at least " << fmt(b) << " m (total width " << fmt(2 * b) << " m"
+            << (problem.base_plate && b > problem.base_plate->max_half_width_m
+                    ? ", wider than base_plate.max_half_width " + fmt(problem.base_plate->max_half_width_m) + " m"
+                    : std::string())
+            << ") under the object: on it the object lifts only at a demand ratio of " << fmt(sp.demand_margin, 3)
+            << " times motion " << name_of(sp.motion) << "'s (safety factor " << fmt(sg.safety_factor)
+            << (step > 0 ? " with the +" + fmt(100 * step, 2) + " % intensity and size rows" : std::string()) << ")";
+      if (pw.feasible) {
+        plate << ", and a pad with mu_s = " << fmt(sp.recommended_mu_s, 2) << " (acceptable " << fmt(pw.lo, 2) << " to "
+              << fmt(pw.hi, 2) << ") under the plate";
+      } else {
+        plate << "; on it no friction in the search range keeps the slide within the clearance, so more clearance "
+                 "is needed as well";
+      }
+      out.remedies.push_back(plate.str());
     }
-    out.remedies.push_back(plate.str());
     out.remedies.push_back("a restraint or mount that holds the object to its support");
     out.remedies.push_back("a base isolator that keeps the demand ratio the object feels below " +
                            fmt(out.safeguard_limit_ratio));
-    out.message = "No pad friction alone works: " + out.reason + ". What would: " + out.remedies[0] + "; or " +
-                  out.remedies[1] + "; or " + out.remedies[2] + ".";
+    out.message = "No pad friction alone works: " + out.reason + ". What would: " + [&] {
+      std::string s;
+      for (std::size_t r = 0; r < out.remedies.size(); ++r) s += (r ? "; or " : "") + out.remedies[r];
+      return s;
+    }() + ".";
   } else {
     out.feasible = false;
     out.termination = RecommendTermination::Infeasible;

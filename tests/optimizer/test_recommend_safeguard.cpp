@@ -201,6 +201,21 @@ TEST(SafeguardCriterion, VerticalChannelLowersTheThresholdAsGPlusAvPredicts) {
   }
 }
 
+TEST(SafeguardCriterion, BaseFallingFasterThanGLeavesOnlyRestraintOrIsolator) {
+  // g + a_v <= 0 at a sample: D = inf, nothing holds the object down and no plate helps.
+  GroundMotion m = harmonic(0.1);
+  m.accel_v_mps2.assign(m.accel_h_mps2.size(), 0.0);
+  m.accel_v_mps2[m.size() / 2] = -1.2 * kG;
+  EXPECT_EQ(peak_demand_ratio(m), INFINITY);
+  const Recommendation r = recommend(problem_of({m}), fast_options());
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.upper.limit, "safeguard");
+  EXPECT_FALSE(r.safeguard_plate.has_value());
+  EXPECT_FALSE(r.base_plate_half_width_m.has_value());
+  ASSERT_EQ(r.remedies.size(), 2u);
+  EXPECT_NE(r.remedies[0].find("restraint"), std::string::npos);
+}
+
 TEST(SafeguardCriterion, RigidCriterionIsAvailableAndWarns) {
   RecommendProblem p = problem_of({harmonic(0.40)});
   p.criterion = UpliftCriterion::Rigid;
