@@ -183,6 +183,18 @@ class Recommender {
   }
   bool is_harmonic(std::size_t i) const { return i < p_.harmonic.size() && p_.harmonic[i]; }
 
+  // The rigid body cannot lift off under motion i at any friction, so the upper limits hold without
+  // a simulation: at rest a corner unloads only when h |a_h| > b_c (g + a_v), and while it slides
+  // the friction force mu_k N <= mu_s N < m |a_h| <= D N (it slides only when |a_h| > mu_s (g + a_v))
+  // is below the b_min / h N that would lift it (Shenton 1996 for the block; the moment balance
+  // holds for any rigid body). Hence D < b_min / h: no uplift, no rocking, no overturn. An
+  // acceleration limit still needs the simulation.
+  bool cannot_lift(const Scene& sc, std::size_t i) const {
+    if (p_.limits.max_abs_acceleration_mps2) return false;
+    const double b_min = std::min(sc.body.half_width_left_m, sc.body.half_width_right_m);
+    return peak_demand_ratio(sc.motions[i], o_.simulation.gravity_mps2) < b_min / sc.body.cg_height_m;
+  }
+
   // The limit that closes motion i at every friction by geometry alone: "safeguard" (D above
   // b_eff / (FS h)), "enlarged_slide_rock" (rigid criterion with eq. 3.2, harmonic motions), or "".
   // One pass over the samples; nothing is simulated.
@@ -232,7 +244,9 @@ class Recommender {
       b.rock_limit = upper_violation(sc, m, br.fail);
     };
     const std::vector<double> g = grid();
-    if (hint == nullptr || !std::isfinite(hint->rigid_rock_ok)) {
+    if (cannot_lift(sc, i)) {
+      b.rock_ok = kInf;  // proved, not simulated: the rocking limit holds at every friction
+    } else if (hint == nullptr || !std::isfinite(hint->rigid_rock_ok)) {
       b.rock_ok = kInf;
       for (std::size_t k = 0; k < g.size(); ++k) {
         ++b.evaluations;
@@ -520,6 +534,31 @@ class Recommender {
       progress("curves", double(++done) / double(total));
     });
     return fc;
+  }
+
+  // The bounds of every motion for the object on a plate (scene `plated`), reusing the object's
+  // clearance bound where that is exact: when the plate cannot lift (cannot_lift) and every
+  // slide run of the object's search had mu_s (1 - scatter) below b_min / h, neither body lifts
+  // in those runs, and a body that does not lift slides as a point mass, whatever its geometry;
+  // so the same runs would give the same bound. Other motions are solved, warm-started.
+  std::vector<MotionBounds> plate_bounds(const Scene& object, const std::vector<MotionBounds>& own, const Scene& plated) {
+    std::vector<MotionBounds> out(own.size());
+    std::vector<bool> solve(own.size(), false);
+    const double b_min = std::min(object.body.half_width_left_m, object.body.half_width_right_m);
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      const double top = std::min(p_.mu_s_max, own[i].rigid_rock_ok);
+      const bool pure_sliding = std::isfinite(top) && top * (1 - p_.pad.mu_s_scatter) < b_min / object.body.cg_height_m;
+      if (own[i].slide_ok != kInf && pure_sliding && cannot_lift(plated, i) && geometric_closure(plated, i).empty()) {
+        out[i].rock_ok = out[i].rigid_rock_ok = kInf;
+        out[i].slide_ok = own[i].slide_ok;
+      } else {
+        solve[i] = true;
+      }
+    }
+    detail::parallel_for(own.size(), o_.threads, [&](std::size_t i) {
+      if (solve[i]) out[i] = bounds(plated, i, &own[i], false);
+    });
+    return out;
   }
 
   // The smallest base-plate half-width in [lo, hi] that opens the window (nullopt: none does).
@@ -972,7 +1011,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
       sp.demand_margin = effective_half_width(plated, sg) / plated.cg_height_m / demand[gov];
       Scene ps = scene;
       ps.body = plated;
-      const Window pw = rc.window(rc.all_bounds(ps, nullptr, nullptr, "safeguard_plate"));
+      const Window pw = rc.window(rc.plate_bounds(scene, bs, ps));
       sp.window = friction_window(pw);
       if (pw.feasible) sp.recommended_mu_s = place_in(pw.lo, pw.hi, pw.hi_motion >= 0, options.uncapped_lower_margin).first;
       out.safeguard_plate = sp;

@@ -11,6 +11,7 @@
 #include "plinth/objects/generators.hpp"
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/optimizer/recommend.hpp"
+#include "plinth/solver/simulate.hpp"
 #include "test_support.hpp"
 
 namespace plinth {
@@ -110,7 +111,7 @@ TEST(SafeguardCriterion, PlateIsFsDhPlusTheLossToBasePlateTol) {
   // D = 0.52 g = FS b/h: the plate is FS D h = 1.3 x 0.52 x 0.25 = 0.169 m; with a 5 mm loss
   // 0.174 m. It is rounded up to base_plate_tol (1 mm), so it lies in [need, need + tol].
   for (const double loss : {0.0, 0.005}) {
-    RecommendProblem p = problem_of({harmonic(0.52)});
+    RecommendProblem p = problem_of({harmonic(0.52)}, 0.03);  // 3 cm: a clearance bound to check
     p.safeguard.footprint_loss_m = loss;
     const RecommendOptions o = fast_options();
     const Recommendation r = recommend(p, o);
@@ -124,9 +125,18 @@ TEST(SafeguardCriterion, PlateIsFsDhPlusTheLossToBasePlateTol) {
     EXPECT_LE(r.safeguard_plate->half_width_m, need + o.base_plate_tol_m) << loss;
     EXPECT_DOUBLE_EQ(*r.base_plate_half_width_m, r.safeguard_plate->half_width_m);
     EXPECT_GE(r.safeguard_plate->demand_margin, 1.3 - 1e-12);
-    // On the plate the motion passes and a friction window opens (the slide fits in 0.5 m).
+    // On the plate the motion passes and a friction window opens above the clearance bound.
     EXPECT_TRUE(r.safeguard_plate->window.feasible);
     EXPECT_TRUE(std::isfinite(r.safeguard_plate->recommended_mu_s));
+    // The plate's window reuses the object's clearance bound (pure sliding in both); solving the
+    // object on that plate from scratch gives the same window to mu_tol (both are brackets).
+    RecommendProblem on_plate = p;
+    on_plate.body = on_base_plate(p.body, r.safeguard_plate->half_width_m);
+    const Recommendation direct = recommend(on_plate, o);
+    ASSERT_TRUE(direct.feasible) << direct.message;
+    EXPECT_NEAR(direct.mu_lo, r.safeguard_plate->window.mu_lo, o.mu_tol);
+    EXPECT_EQ(direct.lower.limit, "clearance");
+    EXPECT_DOUBLE_EQ(direct.mu_hi, r.safeguard_plate->window.mu_hi);
   }
   // With the sensitivity table, the plate takes the same +10 % on D h (intensity and size rows).
   RecommendProblem p = problem_of({harmonic(0.52)});
@@ -214,6 +224,49 @@ TEST(SafeguardCriterion, BaseFallingFasterThanGLeavesOnlyRestraintOrIsolator) {
   EXPECT_FALSE(r.base_plate_half_width_m.has_value());
   ASSERT_EQ(r.remedies.size(), 2u);
   EXPECT_NE(r.remedies[0].find("restraint"), std::string::npos);
+}
+
+TEST(SafeguardCriterion, NoUpliftBelowBOverHIsProvedAndTheSimulatorAgrees) {
+  // The recommender skips the rocking scan when D < b_min / h (no rigid body lifts then, at any
+  // friction: docs/recommend.md). The general path must agree: full simulations at sticking
+  // (mu_s = 2) and sliding (mu_s = 0.15) friction, for a symmetric block and for an off-centre
+  // body (b_l = 0.08, b_r = 0.12, h = 0.25: b_min / h = 0.32), under a harmonic and a noise record
+  // at 0.99 b_min / h, never lift off.
+  RigidBody off = block();
+  off.half_width_left_m = 0.08;
+  off.half_width_right_m = 0.12;
+  KanaiTajimiSpec k;
+  k.duration_s = 8.0;
+  k.plateau_end_s = 5.0;
+  k.target_pga_mps2 = 0.3 * kG;
+  for (const RigidBody& body : {block(), off}) {
+    const double gamma = std::min(body.half_width_left_m, body.half_width_right_m) / body.cg_height_m;
+    for (const GroundMotion& m0 : {harmonic(1.0), make_kanai_tajimi(k)}) {
+      const GroundMotion m = with_demand(m0, 0.99 * gamma);
+      for (const double mu : {2.0, 0.15}) {
+        SimulationOptions so;
+        so.after_motion_s = 2.0;
+        const SimulationResult r = simulate(body, Surface{mu, 0.9 * mu, {}}, m, so);
+        EXPECT_TRUE(std::isnan(r.first_uplift_time_s)) << gamma << " " << mu << " " << m.name;
+        EXPECT_EQ(r.max_theta_over_alpha, 0.0);
+      }
+      // And for the symmetric block the threshold is sharp: 2 % above it a sticking block lifts.
+      // (The off-centre body's peak may push towards its wider side, which needs more: b_min is
+      // the conservative bound.)
+      if (body.half_width_left_m == body.half_width_right_m) {
+        SimulationOptions so;
+        so.after_motion_s = 2.0;
+        so.stop_at_first_uplift = true;
+        const GroundMotion above = with_demand(m0, 1.02 * gamma);
+        EXPECT_FALSE(std::isnan(simulate(body, Surface{2.0, 1.8, {}}, above, so).first_uplift_time_s)) << m.name;
+      }
+      RecommendProblem p = problem_of({m});
+      p.body = body;
+      p.criterion = UpliftCriterion::Rigid;
+      const Recommendation r = recommend(p, fast_options());
+      EXPECT_EQ(r.per_motion[0].rock_bound, INFINITY) << m.name;
+    }
+  }
 }
 
 TEST(SafeguardCriterion, RigidCriterionIsAvailableAndWarns) {
