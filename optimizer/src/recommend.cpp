@@ -1125,35 +1125,33 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   }
 
   if (options.sensitivity) {
-    struct Variant {
-      std::string input;
-      double change;
-      Scene scene;
-    };
-    std::vector<Variant> variants;
     // Size and aspect ratio vary the object; a chosen plate stays as it is (it is massless, and
-    // widening the plated footprint would add inertia the object does not have).
+    // widening the plated footprint would add inertia the object does not have). Each row's scene
+    // is built when it is solved (a scene holds every motion: ten stored copies cost more than
+    // the rows whose motions the safeguard closes without a simulation).
     auto on_chosen_plate = [&](const RigidBody& object) {
       return out.base_plate ? on_base_plate(object, out.base_plate->half_width_m) : object;
     };
-    for (double d : {-options.sensitivity_step, options.sensitivity_step}) {
+    auto variant = [&](const std::string& input, double d) {
       Scene s = scene;
-      s.body = on_chosen_plate(scaled_body(problem.body, 1 + d));
-      variants.push_back({"size", d, s});
-      s = scene;
-      s.body = on_chosen_plate(widened_body(problem.body, 1 + d));
-      variants.push_back({"aspect_ratio", d, s});
-      s = scene;
-      s.clearance_left_m *= 1 + d;
-      s.clearance_right_m *= 1 + d;
-      variants.push_back({"clearance", d, s});
-      s = scene;
-      for (auto& m : s.motions) m = scaled(std::move(m), 1 + d);
-      variants.push_back({"intensity", d, s});
-      s = scene;
-      s.ratio_min = std::min(1.0, scene.ratio_min * (1 + d));
-      s.ratio_max = std::min(1.0, scene.ratio_max * (1 + d));
-      variants.push_back({"mu_k_ratio", d, s});
+      if (input == "size") s.body = on_chosen_plate(scaled_body(problem.body, 1 + d));
+      if (input == "aspect_ratio") s.body = on_chosen_plate(widened_body(problem.body, 1 + d));
+      if (input == "clearance") {
+        s.clearance_left_m *= 1 + d;
+        s.clearance_right_m *= 1 + d;
+      }
+      if (input == "intensity") {
+        for (auto& m : s.motions) m = scaled(std::move(m), 1 + d);
+      }
+      if (input == "mu_k_ratio") {
+        s.ratio_min = std::min(1.0, scene.ratio_min * (1 + d));
+        s.ratio_max = std::min(1.0, scene.ratio_max * (1 + d));
+      }
+      return s;
+    };
+    std::vector<std::pair<std::string, double>> variants;
+    for (double d : {-options.sensitivity_step, options.sensitivity_step}) {
+      for (const char* input : {"size", "aspect_ratio", "clearance", "intensity", "mu_k_ratio"}) variants.emplace_back(input, d);
     }
     // Only motions near a window bound are re-solved (sensitivity_band); the rest keep theirs.
     std::vector<bool> near(n, false);
@@ -1163,10 +1161,10 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
       if (std::isfinite(bs[i].rock_ok) && (std::isnan(hi_ref) || bs[i].rock_ok <= hi_ref * band)) near[i] = true;
       if (std::isfinite(bs[i].slide_ok) && (std::isnan(lo_ref) || bs[i].slide_ok >= lo_ref / band)) near[i] = true;
     }
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      const std::vector<MotionBounds> vb = rc.all_bounds(variants[v].scene, &bs, &near, "sensitivity");
+    for (const auto& [input, d] : variants) {
+      const std::vector<MotionBounds> vb = rc.all_bounds(variant(input, d), &bs, &near, "sensitivity");
       const Window vw = rc.window(vb);
-      SensitivityRow row{variants[v].input, variants[v].change, vw.lo, vw.hi, vw.feasible, vw.hi_limit, false};
+      SensitivityRow row{input, d, vw.lo, vw.hi, vw.feasible, vw.hi_limit, false};
       out.sensitivity.push_back(row);
     }
     std::stable_sort(out.sensitivity.begin(), out.sensitivity.end(),
