@@ -4,6 +4,8 @@
 // docs/physics.md holds the equations, the transition table and the event functions.
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -58,6 +60,16 @@ const char* to_string(Termination t) {
   return "?";
 }
 
+namespace {
+// A number in messages: the shortest decimal that reads back as the same double (std::to_string
+// printed 1e300 with 300 digits, and 1.7e9 s with six decimals that mean nothing).
+std::string shortest(double v) {
+  std::array<char, 32> buffer{};
+  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v).ptr;
+  return std::string(buffer.data(), end);
+}
+}  // namespace
+
 void validate(const SimulationOptions& o) {
   // The message is built only on failure: simulate() validates on every call.
   auto require = [](bool ok, auto&& message) {
@@ -69,9 +81,9 @@ void validate(const SimulationOptions& o) {
     }
   };
   require(std::isfinite(o.rtol) && o.rtol > 0 && o.rtol < 1,
-          [&] { return "rtol must be in (0, 1), got " + std::to_string(o.rtol); });
+          [&] { return "rtol must be in (0, 1), got " + shortest(o.rtol); });
   require(!o.atol || (std::isfinite(*o.atol) && *o.atol > 0),
-          [&] { return "atol must be positive, got " + std::to_string(*o.atol); });
+          [&] { return "atol must be positive, got " + shortest(*o.atol); });
   require(!o.event_tol_s || (std::isfinite(*o.event_tol_s) && *o.event_tol_s > 0), "event_tol must be positive");
   require(o.max_events > 0, "max_events must be positive");
   require(std::isfinite(o.gravity_mps2) && o.gravity_mps2 > 0, "gravity must be positive");
@@ -251,7 +263,7 @@ class Simulation {
   }
   void fail(const std::string& why) {
     res_.termination = Termination::NumericalFailure;
-    res_.message = why + " at t = " + std::to_string(t_) + " s";
+    res_.message = why + " at t = " + shortest(t_) + " s";
     done_ = true;
   }
   State current_state() const;
@@ -563,7 +575,7 @@ void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) 
   if (events_ >= opt_.max_events && !done_) {
     res_.termination = Termination::EventCapReached;
     res_.message = "stopped after max_events = " + std::to_string(opt_.max_events) + " events at t = " +
-                   std::to_string(t_) + " s; the result covers the motion up to then";
+                   shortest(t_) + " s; the result covers the motion up to then";
     done_ = true;
   }
   if (stalled_events_ > 1000 && !done_) fail("no progress: more than 1000 mode changes at one instant");
@@ -1433,7 +1445,7 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
         overturn_guard_angle_ = kInf;
         if (opt_.stop_on_overturn || opt_.overturn_angle_rad >= std::numbers::pi / 2 - 1e-12) {
           res_.termination = Termination::Overturned;
-          res_.message = "overturned: |theta| reached " + std::to_string(opt_.overturn_angle_rad) + " rad";
+          res_.message = "overturned: |theta| reached " + shortest(opt_.overturn_angle_rad) + " rad";
           done_ = true;
         }
         return;
