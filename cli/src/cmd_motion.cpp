@@ -30,6 +30,7 @@ MotionSet read_motions(const MotionInfoCommand& cmd, bool& from_spec_list) {
   nlohmann::json record = {{"type", "record"}, {"path", std::filesystem::absolute(cmd.input).string()},
                            {"format", cmd.format}, {"scale", cmd.scale}};
   if (cmd.units) record["units"] = *cmd.units;
+  if (cmd.component) record["component"] = *cmd.component;
   MotionSet set;
   set.motions = parse_motion(record, ".", "record");
   return set;

@@ -1,5 +1,6 @@
 #pragma once
-// `plinth motion info FILE|SPEC [--units g|m/s2|cm/s2] [--format auto|at2|two_column] [--scale S]`
+// `plinth motion info FILE|SPEC [--units g|m/s2|cm/s2] [--format auto|at2|two_column|csmip_v2|geonet_v2a|itaca]
+//  [--component K] [--scale S]`
 // `plinth motion spectrum FILE|SPEC [--csv F] [--svg F] [--damping z] [--t-min s] [--t-max s] [--points n] ...`
 #include <filesystem>
 #include <optional>
@@ -10,8 +11,9 @@ namespace plinth::cli {
 struct MotionInfoCommand {
   std::filesystem::path input;  // a record file, or a spec (".json") whose motion(s) are measured
   std::optional<std::string> units;  // units of a record file's values: "g", "m/s2", "cm/s2"
-  std::string format = "auto";       // record file format: "auto", "at2", "two_column"
+  std::string format = "auto";       // record file format: "auto", "at2", "two_column", "csmip_v2", ...
   double scale = 1.0;                // record file scale factor
+  std::optional<int> component;      // component of a multi-component record file, from 1
 };
 
 // Prints the intensity measures as JSON to stdout (with the site compliance and the floor code

@@ -105,11 +105,13 @@ int main(int argc, char** argv) {
   CLI::App* motion = app.add_subcommand("motion", "Inspect ground motions");
   motion->require_subcommand(1);
   CLI::App* motion_info = motion->add_subcommand("info", "Intensity measures (JSON) of a record file or a spec's motions");
-  motion_info->add_option("input", info.input, "Record file (.AT2, two-column text) or spec (.json)")->required();
+  motion_info->add_option("input", info.input, "Record file (.AT2, .V2, .V2A, ITACA .cor.acc, two-column text) or spec (.json)")->required();
   motion_info->add_option("--units", info.units, "Units of the record's values")
       ->check(CLI::IsMember({"g", "m/s2", "cm/s2"}));
   motion_info->add_option("--format", info.format, "Record format")
-      ->check(CLI::IsMember({"auto", "at2", "two_column"}));
+      ->check(CLI::IsMember({"auto", "at2", "two_column", "csmip_v2", "geonet_v2a", "itaca"}));
+  motion_info->add_option("--component", info.component, "Component of a multi-component file (CSMIP V2, GeoNet V2A), from 1")
+      ->check(CLI::PositiveNumber);
   motion_info->add_option("--scale", info.scale, "Scale factor applied to the record");
 
   plinth::cli::MotionSpectrumCommand spectrum;

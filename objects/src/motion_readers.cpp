@@ -205,6 +205,206 @@ void parse_at2_counts(const std::string& origin, std::string_view line, double& 
     fail(origin, 4, expected);
 }
 
+
+// ---- helpers of the header-described formats (CSMIP V2, GeoNet V2A, ITACA) ----
+
+std::vector<std::string_view> split_lines(std::string_view text) {
+  std::vector<std::string_view> out;
+  LineReader lines(text);
+  std::string_view line;
+  while (lines.next(line)) out.push_back(line);
+  return out;
+}
+
+bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+
+// Units as a header states them; `units` is nullopt for those a spec cannot name (mm/s/s).
+struct StatedUnits {
+  double to_mps2 = 1.0;
+  std::optional<AccelUnits> units;
+  std::string name;
+};
+
+std::optional<StatedUnits> stated_units(std::string_view word) {
+  const std::string w = upper(trim(word));
+  if (w == "G") return StatedUnits{kStandardGravity, AccelUnits::G, "g"};
+  for (const char* cm : {"CM/SEC/SEC", "CM/S/S", "CM/S2", "CM/SEC2", "CM/S^2", "CM/S**2", "GAL"})
+    if (w == cm) return StatedUnits{0.01, AccelUnits::CentimetresPerSecond2, "cm/s2"};
+  for (const char* m : {"M/SEC/SEC", "M/S/S", "M/S2", "M/SEC2", "M/S^2", "M/S**2"})
+    if (w == m) return StatedUnits{1.0, AccelUnits::MetresPerSecond2, "m/s2"};
+  for (const char* mm : {"MM/SEC/SEC", "MM/S/S", "MM/S2", "MM/SEC2", "MM/S^2", "MM/S**2"})
+    if (w == mm) return StatedUnits{0.001, std::nullopt, "mm/s2"};
+  return std::nullopt;
+}
+
+// The header's units, checked against units given explicitly.
+double checked_units(const StatedUnits& stated, const RecordReadOptions& options, const std::string& origin,
+                     std::size_t line) {
+  if (options.units && stated.units != options.units)
+    fail(origin, line, "the header says units of " + stated.name + " but units " + units_name(*options.units) +
+                           " were requested; leave units unset for this format");
+  return stated.to_mps2;
+}
+
+void check_common_options(const RecordReadOptions& options, const std::string& origin, bool multi_component) {
+  if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + num(options.scale) + " must be a finite number");
+  if (options.column)
+    fail(origin, 0, "column applies to two-column text files only" +
+                        std::string(multi_component ? "; choose a component of this file with component" : ""));
+  if (options.component && !multi_component)
+    fail(origin, 0, "component applies to files with several components (CSMIP V2, GeoNet V2A) only");
+}
+
+// A sample count or a step from a header, bounded before any cast.
+std::size_t checked_npts(double npts, const std::string& origin, std::size_t line) {
+  if (!(npts >= 0.0 && npts <= 1e9) || npts != std::floor(npts))
+    fail(origin, line, "number of points " + num(npts) + " is not a sample count");
+  if (npts < 2) fail(origin, line, "number of points " + num(npts) + ": a record needs at least 2 samples");
+  return static_cast<std::size_t>(npts);
+}
+
+void check_dt(double dt, const std::string& origin, std::size_t line) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) fail(origin, line, "time step " + num(dt) + " s: must be > 0");
+}
+
+// The first number in s (after optional text such as "AT"), or false.
+bool first_number(std::string_view s, double& out) {
+  std::vector<std::string_view> fields;
+  split_fields(s, fields);
+  for (std::string_view f : fields) {
+    if (parse_number(f, out) == NumberParse::Ok) return true;
+  }
+  return false;
+}
+
+// One component (channel) of a multi-component file, in the file's units.
+struct Component {
+  std::string name;  // orientation as the file states it: "90 DEG", "N28W"
+  double dt_s = 0.0;
+  double to_mps2 = 1.0;
+  std::vector<double> accel;
+};
+
+// `count` values in fixed-width fields, `per_line` to a line (the last line may hold fewer),
+// starting at lines[first]: the Fortran layouts of V2 (8F10.3) and V2A (10F8.1), where a wide
+// negative value can touch its neighbour. Returns the index of the line after the values.
+std::size_t read_fixed_width(const std::vector<std::string_view>& lines, std::size_t first, std::size_t count,
+                             std::size_t width, std::size_t per_line, const std::string& origin,
+                             std::vector<double>& out) {
+  out.clear();
+  // Bounded by what the remaining lines can hold, whatever the header claims.
+  out.reserve(std::min(count, (lines.size() - std::min(first, lines.size())) * per_line));
+  std::size_t i = first;
+  while (out.size() < count) {
+    if (i >= lines.size())
+      fail(origin, lines.size(), "file ends after " + std::to_string(out.size()) + " of the " + std::to_string(count) +
+                                     " values the header announces");
+    const std::string_view line = lines[i];
+    const std::size_t want = std::min(per_line, count - out.size());
+    for (std::size_t k = 0; k < want; ++k) {
+      const std::string_view field = k * width < line.size() ? trim(line.substr(k * width, width)) : std::string_view{};
+      double v = 0.0;
+      const NumberParse r = parse_number(field, v);
+      if (r == NumberParse::NonFinite)
+        fail(origin, i + 1, "value " + quoted(field) + " is not finite; NaN or infinite samples are not accepted");
+      if (r != NumberParse::Ok)
+        fail(origin, i + 1, "field " + std::to_string(k + 1) + " (" + quoted(field) + ") is not a number; expected " +
+                                std::to_string(want) + " values of " + std::to_string(width) + " characters");
+      out.push_back(v);
+    }
+    if (line.size() > want * width && !trim(line.substr(want * width)).empty())
+      fail(origin, i + 1, "more than the " + std::to_string(want) + " values expected on this line");
+    ++i;
+  }
+  return i;
+}
+
+std::string component_list(const std::vector<Component>& components) {
+  std::string out;
+  for (std::size_t k = 0; k < components.size(); ++k)
+    out += (k ? ", " : "") + std::to_string(k + 1) + ": " + components[k].name;
+  return out;
+}
+
+GroundMotion motion_of_component(const std::vector<Component>& components, const RecordReadOptions& options,
+                                 const std::string& origin, const char* fallback_name) {
+  const std::size_t n = components.size();
+  std::size_t index = 0;
+  if (options.component) {
+    if (*options.component < 1 || static_cast<std::size_t>(*options.component) > n)
+      fail(origin, 0, "component " + std::to_string(*options.component) + " does not exist; the file holds " +
+                          std::to_string(n) + " (" + component_list(components) + ")");
+    index = static_cast<std::size_t>(*options.component - 1);
+  } else if (n != 1) {
+    fail(origin, 0, "the file holds " + std::to_string(n) + " components (" + component_list(components) +
+                        "); choose one with component (1-" + std::to_string(n) + ")");
+  }
+  const Component& c = components[index];
+  GroundMotion m;
+  m.name = record_name(origin, fallback_name);
+  if (n > 1) {  // the name says which component: "ce36456p_CE36456_90DEG"
+    m.name += '_';
+    for (char ch : c.name)
+      if (std::isalnum(static_cast<unsigned char>(ch))) m.name += ch;
+  }
+  const double factor = c.to_mps2 * options.scale;
+  m.time_s.resize(c.accel.size());
+  m.accel_h_mps2.resize(c.accel.size());
+  for (std::size_t i = 0; i < c.accel.size(); ++i) {
+    m.time_s[i] = static_cast<double>(i) * c.dt_s;
+    m.accel_h_mps2[i] = c.accel[i] * factor;
+    if (!std::isfinite(m.accel_h_mps2[i]))
+      fail(origin, 0, "sample " + std::to_string(i) + " of component " + c.name + " overflows after unit conversion");
+  }
+  return m;
+}
+
+// Numbers in a line of E-format values that may run together ("-1.37E-07-2.68E-07"): a sign
+// starts a new number unless it follows an exponent letter.
+void split_touching_numbers(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
+  std::vector<std::string_view> fields;
+  split_fields(line, fields);
+  for (std::string_view f : fields) {
+    std::size_t start = 0;
+    for (std::size_t i = 1; i < f.size(); ++i) {
+      const char prev = f[i - 1];
+      if ((f[i] == '-' || f[i] == '+') && prev != 'E' && prev != 'e' && prev != 'D' && prev != 'd') {
+        out.push_back(f.substr(start, i - start));
+        start = i;
+      }
+    }
+    out.push_back(f.substr(start));
+  }
+}
+
+constexpr const char* kFormatsRead =
+    "plinth reads PEER NGA AT2 (.AT2), CSMIP/CDMG V2 corrected accelerograms (.V2), GeoNet V2A (.V2A), "
+    "ITACA corrected ASCII (smtk .cor.acc) and two-column text 'time acceleration' (give its units)";
+
+bool is_itaca_series_line(std::string_view line) {
+  const std::string up = upper(trim(line));
+  return starts_with(up, "ACCELARATION TIME SERIES") || starts_with(up, "ACCELERATION TIME SERIES");
+}
+
+// A line that is all numbers (a data row of a two-column file), ignoring '#' comments.
+bool is_numeric_row(std::string_view line) {
+  const std::size_t hash = line.find('#');
+  if (hash != std::string_view::npos) line = line.substr(0, hash);
+  std::vector<std::string_view> fields;
+  split_fields(line, fields);
+  if (fields.empty()) return false;
+  for (std::string_view f : fields) {
+    double v = 0.0;
+    if (parse_number(f, v) == NumberParse::NotANumber) return false;
+  }
+  return true;
+}
+
+bool is_blank_or_comment(std::string_view line) {
+  const std::size_t hash = line.find('#');
+  return trim(hash == std::string_view::npos ? line : line.substr(0, hash)).empty();
+}
 }  // namespace
 
 double to_mps2(AccelUnits units) {
@@ -217,6 +417,8 @@ double to_mps2(AccelUnits units) {
 }
 
 GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, const RecordReadOptions& options) {
+  if (options.component)
+    fail(origin, 0, "component applies to files with several components (CSMIP V2, GeoNet V2A) only");
   if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + num(options.scale) + " must be a finite number");
   if (trim(text).empty()) fail(origin, 0, "empty file: expected a PEER AT2 record (4 header lines, then values)");
   LineReader lines(text);
@@ -281,6 +483,9 @@ GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, 
 }
 
 GroundMotion parse_two_column(const std::string& text, const std::string& origin, const RecordReadOptions& options) {
+  if (options.component)
+    fail(origin, 0, "component applies to files with several components (CSMIP V2, GeoNet V2A) only; a two-column "
+                    "file chooses its value column with column");
   if (!options.units)
     fail(origin, 0, "two-column files carry no units: set units to g, m/s2 or cm/s2");
   if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + num(options.scale) + " must be a finite number");
@@ -367,22 +572,258 @@ GroundMotion read_two_column(const fs::path& path, const RecordReadOptions& opti
 }
 
 GroundMotion read_record(const fs::path& path, const RecordReadOptions& options) {
-  switch (options.format) {
-    case RecordFormat::PeerAt2: return read_peer_at2(path, options);
-    case RecordFormat::TwoColumn: return read_two_column(path, options);
-    case RecordFormat::Auto: break;
+  return parse_record(read_text_file(path), path.string(), options);
+}
+
+GroundMotion parse_csmip_v2(const std::string& text, const std::string& origin, const RecordReadOptions& options) {
+  check_common_options(options, origin, true);
+  if (trim(text).empty()) fail(origin, 0, "empty file: expected a CSMIP V2 corrected accelerogram");
+  const std::vector<std::string_view> lines = split_lines(text);
+  if (starts_with(upper(trim(lines.front())), "UNCORRECTED"))
+    fail(origin, 1, "this is an uncorrected (Volume 1) accelerogram; plinth reads the corrected Volume 2 (.V2) file");
+  std::vector<Component> components;
+  std::string channel;
+  std::size_t i = 0;
+  while (i < lines.size()) {
+    const std::string up = upper(trim(lines[i]));
+    if (starts_with(up, "CHAN")) {  // "CHAN  1:  90 DEG": the latest names the next data block
+      const std::size_t colon = up.find(':');
+      channel = std::string(trim(std::string_view(up).substr(colon == std::string::npos ? 4 : colon + 1)));
+    }
+    // "3251 POINTS OF ACCEL DATA EQUALLY SPACED AT  .020 SEC.  (UNITS: CM/SEC/SEC)"
+    const std::size_t pos = up.find(" POINTS OF ACCEL DATA");
+    if (pos == std::string::npos) {
+      ++i;
+      continue;
+    }
+    const std::size_t line_no = i + 1;
+    double npts_d = 0.0, dt = 0.0;
+    const std::size_t at = up.find(" AT ", pos);
+    const std::size_t units_pos = up.find("UNITS:", pos);
+    if (parse_number(trim(std::string_view(up).substr(0, pos)), npts_d) != NumberParse::Ok ||
+        at == std::string::npos || !first_number(std::string_view(up).substr(at + 4), dt) ||
+        units_pos == std::string::npos)
+      fail(origin, line_no, "expected 'n POINTS OF ACCEL DATA EQUALLY SPACED AT dt SEC. (UNITS: ...)', found " +
+                                quoted(trim(lines[i])));
+    const std::size_t close = up.find(')', units_pos);
+    const std::string_view units_word =
+        std::string_view(up).substr(units_pos + 6, close == std::string::npos ? std::string::npos : close - units_pos - 6);
+    const std::optional<StatedUnits> units = stated_units(units_word);
+    if (!units) fail(origin, line_no, "unknown acceleration units " + quoted(trim(units_word)));
+    Component c;
+    c.name = channel.empty() ? "channel " + std::to_string(components.size() + 1) : channel;
+    c.dt_s = dt;
+    check_dt(dt, origin, line_no);
+    c.to_mps2 = checked_units(*units, options, origin, line_no);
+    i = read_fixed_width(lines, i + 1, checked_npts(npts_d, origin, line_no), 10, 8, origin, c.accel);
+    components.push_back(std::move(c));
   }
-  const std::string text = read_text_file(path);
-  bool at2 = upper(path.extension().string()) == ".AT2";
-  if (!at2) {
-    LineReader lines(text);
-    std::string_view first;
-    if (lines.next(first)) {
-      const std::string up = upper(first);
-      at2 = up.find("STRONG MOTION") != std::string::npos || up.find("STRONG-MOTION") != std::string::npos;
+  if (components.empty())
+    fail(origin, 0, "no line 'n POINTS OF ACCEL DATA EQUALLY SPACED AT dt SEC.': not a CSMIP V2 corrected accelerogram");
+  return motion_of_component(components, options, origin, "csmip_v2");
+}
+
+GroundMotion parse_geonet_v2a(const std::string& text, const std::string& origin, const RecordReadOptions& options) {
+  check_common_options(options, origin, true);
+  if (trim(text).empty()) fail(origin, 0, "empty file: expected a GeoNet V2A corrected accelerogram");
+  const std::vector<std::string_view> lines = split_lines(text);
+  // Per component: 16 text lines, 4 integer and 6 real header lines, then acceleration,
+  // velocity and displacement, each npts values 10 to a line.
+  constexpr std::size_t kTextLines = 16, kHeaderLines = 26, kPerLine = 10;
+  std::vector<Component> components;
+  std::size_t i = 0;
+  while (true) {
+    while (i < lines.size() && trim(lines[i]).empty()) ++i;
+    if (i >= lines.size()) break;
+    const std::string first = upper(trim(lines[i]));
+    if (starts_with(first, "UNCORRECTED"))
+      fail(origin, i + 1, "this is an uncorrected (V1A) accelerogram; plinth reads the corrected V2A file");
+    if (!starts_with(first, "CORRECTED ACCELEROGRAM"))
+      fail(origin, i + 1, "expected a component block starting 'Corrected accelerogram', found " + quoted(trim(lines[i])));
+    if (i + kHeaderLines > lines.size())
+      fail(origin, lines.size(), "file ends inside the " + std::to_string(kHeaderLines) + " header lines of component " +
+                                     std::to_string(components.size() + 1));
+    Component c;
+    std::optional<double> npts_d, dt;
+    std::optional<StatedUnits> units;
+    std::size_t units_line = i + 1;
+    for (std::size_t k = i; k < i + kTextLines; ++k) {
+      const std::string up = upper(trim(lines[k]));
+      double v = 0.0;
+      if (starts_with(up, "NUMBER OF POINTS") && first_number(std::string_view(up).substr(16), v)) npts_d = v;
+      // "Instrument corrected data at 0.020 sec intervals"
+      const std::size_t at = up.find("DATA AT");
+      if (at != std::string::npos && up.find("INTERVALS") != std::string::npos &&
+          first_number(std::string_view(up).substr(at + 7), v))
+        dt = v;
+      if (starts_with(up, "COMPONENT")) {
+        std::vector<std::string_view> f;
+        split_fields(lines[k], f);
+        if (f.size() >= 2) c.name = std::string(f[1]);
+      }
+      if (starts_with(up, "ACCELERATION:")) {  // "Acceleration:  peak  -9733.1 mm/s/s at ..."
+        std::vector<std::string_view> f;
+        split_fields(lines[k], f);
+        for (std::string_view w : f)
+          if (!units) units = stated_units(w);
+        units_line = k + 1;
+      }
+    }
+    const std::string which = " in the text header of component " + std::to_string(components.size() + 1) +
+                              " (lines " + std::to_string(i + 1) + "-" + std::to_string(i + kTextLines) + ")";
+    if (!npts_d) fail(origin, i + 1, "no 'Number of points n'" + which);
+    if (!dt) fail(origin, i + 1, "no 'data at dt sec intervals'" + which);
+    if (!units) fail(origin, i + 1, "no acceleration units ('Acceleration: peak ... mm/s/s')" + which);
+    if (c.name.empty()) c.name = "component " + std::to_string(components.size() + 1);
+    const std::size_t npts = checked_npts(*npts_d, origin, i + 10);
+    check_dt(*dt, origin, i + 11);
+    c.dt_s = *dt;
+    c.to_mps2 = checked_units(*units, options, origin, units_line);
+    const std::size_t rows = (npts + kPerLine - 1) / kPerLine;
+    const std::size_t data = i + kHeaderLines;
+    read_fixed_width(lines, data, npts, 8, kPerLine, origin, c.accel);
+    if (data + 3 * rows > lines.size())
+      fail(origin, lines.size(), "file ends inside the velocity and displacement data of component " + c.name);
+    i = data + 3 * rows;
+    components.push_back(std::move(c));
+  }
+  return motion_of_component(components, options, origin, "geonet_v2a");
+}
+
+GroundMotion parse_itaca(const std::string& text, const std::string& origin, const RecordReadOptions& options) {
+  check_common_options(options, origin, false);
+  if (trim(text).empty()) fail(origin, 0, "empty file: expected an ITACA corrected ASCII record");
+  const std::vector<std::string_view> lines = split_lines(text);
+  std::optional<double> npts_d, dt;
+  std::size_t npts_line = 0, dt_line = 0, series = lines.size();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (is_itaca_series_line(lines[i])) {
+      series = i;
+      break;
+    }
+    const std::size_t colon = lines[i].find(':');
+    if (colon == std::string_view::npos) continue;
+    const std::string key = upper(trim(lines[i].substr(0, colon)));
+    double v = 0.0;
+    const bool number = parse_number(trim(lines[i].substr(colon + 1)), v) == NumberParse::Ok;
+    if (key == "NUMBER OF DATA" && number) {
+      npts_d = v;
+      npts_line = i + 1;
+    }
+    if (key == "TIME INCREMENT (S)" && number) {
+      dt = v;
+      dt_line = i + 1;
     }
   }
-  return at2 ? parse_peer_at2(text, path.string(), options) : parse_two_column(text, path.string(), options);
+  if (series == lines.size())
+    fail(origin, 0, "no line 'Acceleration time series in <units>' ends the header: not an ITACA corrected ASCII file");
+  if (!npts_d) fail(origin, series + 1, "no 'Number of Data : n' line in the header");
+  if (!dt) fail(origin, series + 1, "no 'Time Increment (s) : dt' line in the header");
+  const std::size_t npts = checked_npts(*npts_d, origin, npts_line);
+  check_dt(*dt, origin, dt_line);
+  // "Accelaration time series in m/s/s" (sic in the smtk files)
+  const std::string up = upper(trim(lines[series]));
+  const std::size_t in = up.rfind(" IN ");
+  const std::optional<StatedUnits> units =
+      in == std::string::npos ? std::nullopt : stated_units(std::string_view(up).substr(in + 4));
+  if (!units) fail(origin, series + 1, "no known units after 'in' in " + quoted(trim(lines[series])));
+  const double factor = checked_units(*units, options, origin, series + 1) * options.scale;
+
+  GroundMotion m;
+  m.name = record_name(origin, "itaca");
+  m.accel_h_mps2.reserve(std::min(npts, text.size() / 2 + 1));
+  std::vector<std::string_view> fields;
+  for (std::size_t i = series + 1; i < lines.size(); ++i) {
+    split_touching_numbers(lines[i], fields);
+    for (std::string_view f : fields) {
+      double v = 0.0;
+      const NumberParse r = parse_number(f, v);
+      if (r == NumberParse::NonFinite)
+        fail(origin, i + 1, "value " + quoted(f) + " is not finite; NaN or infinite samples are not accepted");
+      if (r != NumberParse::Ok) fail(origin, i + 1, quoted(f) + " is not a number");
+      if (m.accel_h_mps2.size() == npts)
+        fail(origin, i + 1, "more values than the " + std::to_string(npts) + " of 'Number of Data' (line " +
+                                std::to_string(npts_line) + ")");
+      const double a = v * factor;
+      if (!std::isfinite(a)) fail(origin, i + 1, "value " + quoted(f) + " overflows after unit conversion");
+      m.accel_h_mps2.push_back(a);
+    }
+  }
+  if (m.accel_h_mps2.size() != npts)
+    fail(origin, lines.size(), "'Number of Data' (line " + std::to_string(npts_line) + ") says " +
+                                   std::to_string(npts) + " but the file holds " +
+                                   std::to_string(m.accel_h_mps2.size()) + " values");
+  m.time_s.resize(npts);
+  for (std::size_t i = 0; i < npts; ++i) m.time_s[i] = static_cast<double>(i) * *dt;
+  return m;
+}
+
+const char* to_string(RecordFormat format) {
+  switch (format) {
+    case RecordFormat::Auto: return "auto";
+    case RecordFormat::PeerAt2: return "at2";
+    case RecordFormat::TwoColumn: return "two_column";
+    case RecordFormat::CsmipV2: return "csmip_v2";
+    case RecordFormat::GeonetV2a: return "geonet_v2a";
+    case RecordFormat::Itaca: return "itaca";
+  }
+  return "?";
+}
+
+RecordFormat record_format_of(const std::string& text, const std::string& origin) {
+  const std::string ext = upper(fs::path(origin).extension().string());
+  if (ext == ".AT2") return RecordFormat::PeerAt2;
+  if (ext == ".V2") return RecordFormat::CsmipV2;
+  if (ext == ".V2A") return RecordFormat::GeonetV2a;
+  if (trim(text).empty()) fail(origin, 0, "empty file: no record in it");
+  const std::vector<std::string_view> lines = split_lines(text);
+  std::size_t first = 0;
+  while (first < lines.size() && trim(lines[first]).empty()) ++first;
+  const std::string_view line = trim(lines[first]);
+  const std::string up = upper(line);
+  if (up.find("STRONG MOTION") != std::string::npos || up.find("STRONG-MOTION") != std::string::npos)
+    return RecordFormat::PeerAt2;
+  // GeoNet writes "Corrected accelerogram ... GNS Science"; CSMIP "CORRECTED ACCELEROGRAM ... CHAN".
+  if (starts_with(line, "Corrected accelerogram") || up.find("GNS SCIENCE") != std::string::npos)
+    return RecordFormat::GeonetV2a;
+  if (starts_with(up, "CORRECTED ACCELEROGRAM")) return RecordFormat::CsmipV2;
+  if (starts_with(up, "UNCORRECTED ACCELEROGRAM"))
+    fail(origin, first + 1, "an uncorrected (Volume 1 / V1A) accelerogram is not read; use the corrected V2 / V2A file");
+  for (std::size_t i = first; i < lines.size() && i < first + 60; ++i)
+    if (is_itaca_series_line(lines[i])) return RecordFormat::Itaca;
+  // Two-column text: the first content row is numbers, or the second after one header row.
+  int rows = 0;
+  for (std::size_t i = first; i < lines.size() && rows < 2; ++i) {
+    if (is_blank_or_comment(lines[i])) continue;
+    if (is_numeric_row(lines[i])) return RecordFormat::TwoColumn;
+    ++rows;
+  }
+  fail(origin, first + 1, "unrecognised record format (the file starts " + quoted(line) + "); " + kFormatsRead);
+}
+
+GroundMotion parse_record(const std::string& text, const std::string& origin, const RecordReadOptions& options) {
+  const RecordFormat format = options.format == RecordFormat::Auto ? record_format_of(text, origin) : options.format;
+  switch (format) {
+    case RecordFormat::PeerAt2: return parse_peer_at2(text, origin, options);
+    case RecordFormat::TwoColumn: return parse_two_column(text, origin, options);
+    case RecordFormat::CsmipV2: return parse_csmip_v2(text, origin, options);
+    case RecordFormat::GeonetV2a: return parse_geonet_v2a(text, origin, options);
+    case RecordFormat::Itaca: return parse_itaca(text, origin, options);
+    case RecordFormat::Auto: break;
+  }
+  throw std::invalid_argument("parse_record: unknown RecordFormat value");
+}
+
+GroundMotion read_csmip_v2(const fs::path& path, const RecordReadOptions& options) {
+  return parse_csmip_v2(read_text_file(path), path.string(), options);
+}
+
+GroundMotion read_geonet_v2a(const fs::path& path, const RecordReadOptions& options) {
+  return parse_geonet_v2a(read_text_file(path), path.string(), options);
+}
+
+GroundMotion read_itaca(const fs::path& path, const RecordReadOptions& options) {
+  return parse_itaca(read_text_file(path), path.string(), options);
 }
 
 }  // namespace plinth

@@ -524,7 +524,7 @@ std::vector<std::string> with_common(std::vector<std::string> keys, bool allow_v
 
 GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, const std::string& path,
                           bool allow_vertical) {
-  reject_unknown_keys(j, path, with_common({"path", "format", "units", "column"}, allow_vertical));
+  reject_unknown_keys(j, path, with_common({"path", "format", "units", "column", "component"}, allow_vertical));
   const std::string file = get_string(j, "path", path);
   const std::string pp = join(path, "path");
   if (file.empty()) throw SpecError(pp, "must not be empty");
@@ -533,12 +533,17 @@ GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, 
   RecordReadOptions opts;
   if (j.contains("format")) {
     const std::string f = get_string(j, "format", path);
-    if (f == "auto") opts.format = RecordFormat::Auto;
-    else if (f == "at2") opts.format = RecordFormat::PeerAt2;
-    else if (f == "two_column") opts.format = RecordFormat::TwoColumn;
-    else
-      throw SpecError(join(path, "format"),
-                      "unknown format \"" + f + "\"; accepted: \"auto\", \"at2\", \"two_column\"");
+    bool known = false;
+    std::string accepted;
+    for (RecordFormat r : {RecordFormat::Auto, RecordFormat::PeerAt2, RecordFormat::TwoColumn, RecordFormat::CsmipV2,
+                           RecordFormat::GeonetV2a, RecordFormat::Itaca}) {
+      accepted += std::string(accepted.empty() ? "" : ", ") + "\"" + to_string(r) + "\"";
+      if (f == to_string(r)) {
+        opts.format = r;
+        known = true;
+      }
+    }
+    if (!known) throw SpecError(join(path, "format"), "unknown format \"" + f + "\"; accepted: " + accepted);
   }
   if (j.contains("units")) opts.units = parse_units_value(j, path);
   if (j.contains("column")) {
@@ -547,6 +552,14 @@ GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, 
       throw SpecError(join(path, "column"), "must be a whole number >= 1 (the value column after the time column)");
     }
     opts.column = static_cast<int>(c.get<std::int64_t>());
+  }
+  if (j.contains("component")) {
+    const json& c = j.at("component");
+    if (!c.is_number_integer() || c.get<std::int64_t>() < 1 || c.get<std::int64_t>() > 1000) {
+      throw SpecError(join(path, "component"),
+                      "must be a whole number >= 1 (the component of a CSMIP V2 or GeoNet V2A file, in file order)");
+    }
+    opts.component = static_cast<int>(c.get<std::int64_t>());
   }
   std::error_code ec;
   if (!std::filesystem::exists(resolved, ec)) {
