@@ -13,6 +13,8 @@ option(PLINTH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(PLINTH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PLINTH_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(PLINTH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
+option(PLINTH_INSTALL "Generate the install rules, the CMake package and plinth.pc (cmake/install.cmake)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(PLINTH_MPI "Build plinth sweep with MPI (OpenMPI from Debian; scripts/test-mpi.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
@@ -44,6 +46,9 @@ add_subdirectory(objects)
 add_subdirectory(solver)
 add_subdirectory(optimizer)
 add_subdirectory(cli)
+if(PLINTH_INSTALL)
+  include(cmake/install.cmake)
+endif()
 
 if(PLINTH_BUILD_TESTS)
   enable_testing()

@@ -13,9 +13,9 @@ add_library(plinth_objects
   src/spec_site.cpp
 )
 add_library(plinth::objects ALIAS plinth_objects)
-target_include_directories(plinth_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(plinth_objects PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(plinth_objects
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE plinth_warnings)
+  PRIVATE $<BUILD_INTERFACE:plinth_warnings>)
 # Only the `#pragma omp simd` loop of motion validation: no OpenMP runtime is linked.
 target_compile_options(plinth_objects PRIVATE -fopenmp-simd)

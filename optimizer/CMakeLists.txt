@@ -1,7 +1,7 @@
 file(GLOB plinth_optimizer_sources CONFIGURE_DEPENDS src/*.cpp)
 add_library(plinth_optimizer ${plinth_optimizer_sources})
 add_library(plinth::optimizer ALIAS plinth_optimizer)
-target_include_directories(plinth_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(plinth_optimizer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(plinth_optimizer
   PUBLIC plinth::solver
-  PRIVATE plinth_warnings Threads::Threads NLopt::nlopt_cxx PkgConfig::IPOPT)
+  PRIVATE $<BUILD_INTERFACE:plinth_warnings> Threads::Threads NLopt::nlopt_cxx PkgConfig::IPOPT)

@@ -38,6 +38,16 @@ if(cli_tests)
   add_dependencies(test_cli plinth)
 endif()
 
+# An outside project built against an installed prefix (tests/consumer/run.sh), through
+# find_package and through pkg-config. The sanitizer build is left out: a consumer of
+# instrumented archives would need the sanitizer flags too.
+if(PLINTH_INSTALL AND NOT PLINTH_SANITIZE)
+  add_test(NAME consumer.install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+  set_tests_properties(consumer.install PROPERTIES LABELS install TIMEOUT 300)
+endif()
+
 # libFuzzer targets (scripts/fuzz.sh); libFuzzer comes with clang only.
 if(PLINTH_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_subdirectory(fuzz)
