@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages plinth needs (only those missing) and builds it in build/.
 # Idempotent: a second run with nothing changed only re-checks and re-links nothing.
-# Usage: scripts/setup.sh [extra cmake args]
+# Usage: [PLINTH_BUILD_TARGET=target] scripts/setup.sh [extra cmake args]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,4 +23,5 @@ fi
 
 build_dir=${PLINTH_BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build "$build_dir" -j "$(nproc)"
+# PLINTH_BUILD_TARGET (e.g. plinth, for scripts/demo.sh) builds that target only; default: all.
+cmake --build "$build_dir" -j "$(nproc)" ${PLINTH_BUILD_TARGET:+--target "$PLINTH_BUILD_TARGET"}
