@@ -15,13 +15,22 @@ if(PLINTH_MPI)  # `mpirun -np N plinth sweep ...` (cli/src/sweep_mpi.cpp); C API
   target_compile_definitions(plinth_cli PRIVATE PLINTH_HAVE_MPI=1)
 endif()
 
+# Start-up: `plinth` is a front that runs simulate and motion info itself and execs
+# plinth-full (next to it; every command) for the rest, so that a simulation does not load
+# Ipopt, NLopt and their BLAS/LAPACK/MUMPS/Scotch stack: with static plinth libraries the front
+# links only the objects it calls, and --as-needed drops the shared libraries none of them use.
+add_executable(plinth-full src/main.cpp)
+target_link_libraries(plinth-full PRIVATE plinth::cli plinth_warnings)
+target_compile_definitions(plinth-full PRIVATE PLINTH_VERSION="${PROJECT_VERSION}")
 add_executable(plinth src/main.cpp)
 target_link_libraries(plinth PRIVATE plinth::cli plinth_warnings)
-target_compile_definitions(plinth PRIVATE PLINTH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(plinth PRIVATE PLINTH_VERSION="${PROJECT_VERSION}" PLINTH_FRONT=1)
+target_link_options(plinth PRIVATE -Wl,--as-needed)
+add_dependencies(plinth plinth-full)
 if(PLINTH_MPI)
   # Sequential MUMPS (through Ipopt) exports dummy MPI_* symbols; libmpi must come first in the
   # binary's NEEDED list or MPI_Finalize resolves to the dummy and mpirun reports an abort.
-  target_link_libraries(plinth PRIVATE MPI::MPI_CXX)
+  target_link_libraries(plinth-full PRIVATE MPI::MPI_CXX)
 endif()
 
 # The built-in pad catalogue (objects/data/pads.json) is embedded at build time so that the

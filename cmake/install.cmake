@@ -22,7 +22,7 @@ foreach(lib IN LISTS plinth_exported_libraries ITEMS plinth_cli)
 endforeach()
 # The installed executable finds the installed shared libraries next to it, wherever the prefix is.
 file(RELATIVE_PATH plinth_bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
-set_target_properties(plinth PROPERTIES INSTALL_RPATH "$ORIGIN/${plinth_bin_to_lib}")
+set_target_properties(plinth plinth-full PROPERTIES INSTALL_RPATH "$ORIGIN/${plinth_bin_to_lib}")
 
 install(TARGETS ${plinth_exported_libraries} plinth
   EXPORT plinthTargets
@@ -30,6 +30,8 @@ install(TARGETS ${plinth_exported_libraries} plinth
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The front `plinth` execs plinth-full from its own folder for the optimisation commands.
+install(TARGETS plinth-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The executable's own library (CLI11 subcommands) is not an API: installed only when it is a
 # shared library the executable needs at run time, and never exported.
 get_target_property(plinth_cli_type plinth_cli TYPE)

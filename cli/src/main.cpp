@@ -3,7 +3,12 @@
 // 0 success, 2 bad spec or input (SpecError, MotionReadError, usage), 1 any other failure.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <stdexcept>
@@ -45,6 +50,19 @@ int fail(int code, const std::string& message) {
   std::cerr << "plinth: error: " << message << std::endl;
   return code;
 }
+
+#ifdef PLINTH_FRONT
+// This `plinth` is the front (cli/CMakeLists.txt): it parses every command, runs simulate and
+// motion info itself, and hands the optimisation commands to plinth-full next to it, with the
+// same arguments, so that a simulation never loads Ipopt, NLopt and their BLAS/MUMPS stack.
+int exec_full(char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path full = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "plinth-full";
+  ::execv(full.c_str(), argv);
+  return fail(1, "cannot run " + full.string() + " (the optimisation commands live there): " + std::strerror(errno));
+}
+#endif
 
 }  // namespace
 
@@ -148,12 +166,16 @@ int main(int argc, char** argv) {
     if (sim->parsed()) return plinth::cli::run_simulate(simulate);
     if (motion_info->parsed()) return plinth::cli::run_motion_info(info);
     if (motion_spectrum->parsed()) return plinth::cli::run_motion_spectrum(spectrum);
+#ifdef PLINTH_FRONT
+    return exec_full(argv);
+#else
     if (rec->parsed()) return plinth::cli::run_recommend(recommend);
     if (cal->parsed()) return plinth::cli::run_calibrate(calibrate);
     if (swp->parsed()) return plinth::cli::run_sweep_command(sweep);
     if (mrg->parsed()) return plinth::cli::run_merge_command(merge);
     if (frg->parsed()) return plinth::cli::run_fragility_command(fragility);
     return fail(2, "no command given (see plinth --help)");
+#endif
   } catch (const plinth::SpecError& e) {
     return fail(2, e.what());
   } catch (const plinth::MotionReadError& e) {

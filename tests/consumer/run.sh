@@ -13,6 +13,14 @@ prefix=$work_dir/prefix
 cmake --install "$build_dir" --prefix "$prefix" >/dev/null
 test -x "$prefix/bin/plinth"
 "$prefix/bin/plinth" --version
+# The installed front hands the optimisation commands to the installed plinth-full: its own
+# spec error (exit 2), not "cannot run plinth-full" (exit 1).
+set +e
+"$prefix/bin/plinth" calibrate "$work_dir/no-such-spec.json" 2>"$work_dir/calibrate.err"
+code=$?
+set -e
+grep -q "no-such-spec.json" "$work_dir/calibrate.err" && [ "$code" -eq 2 ] ||
+  { echo "installed plinth calibrate: exit $code, $(cat "$work_dir/calibrate.err")"; exit 1; }
 
 # 1. CMake: find_package(plinth) from the prefix only.
 cmake -S "$here" -B "$work_dir/cmake-build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
