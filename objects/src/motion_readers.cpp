@@ -126,6 +126,19 @@ NumberParse parse_number(std::string_view field, double& out) {
   return std::isfinite(out) ? NumberParse::Ok : NumberParse::NonFinite;
 }
 
+// One acceleration value of a record, times factor (units and scale): NaN, infinities, garbage
+// and values that overflow in the conversion are errors on that line.
+double sample_value(std::string_view field, double factor, const std::string& origin, std::size_t line) {
+  double v = 0.0;
+  const NumberParse r = parse_number(field, v);
+  if (r == NumberParse::NonFinite)
+    fail(origin, line, "value " + quoted(field) + " is not finite; NaN or infinite samples are not accepted");
+  if (r != NumberParse::Ok) fail(origin, line, quoted(field) + " is not a number");
+  const double a = v * factor;
+  if (!std::isfinite(a)) fail(origin, line, "value " + quoted(field) + " overflows after unit conversion");
+  return a;
+}
+
 std::string record_name(const std::string& origin, const char* fallback) {
   std::string stem = fs::path(origin).stem().string();
   return stem.empty() ? fallback : stem;
@@ -461,16 +474,10 @@ GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, 
   while (lines.next(line)) {
     split_fields(line, fields);
     for (std::string_view f : fields) {
-      double v = 0.0;
-      const NumberParse r = parse_number(f, v);
-      if (r == NumberParse::NonFinite)
-        fail(origin, lines.number(), "value " + quoted(f) + " is not finite; NaN or infinite samples are not accepted");
-      if (r != NumberParse::Ok) fail(origin, lines.number(), quoted(f) + " is not a number");
+      const double a = sample_value(f, factor, origin, lines.number());
       if (m.accel_h_mps2.size() == npts)
         fail(origin, lines.number(), "more values than NPTS = " + std::to_string(npts) + " stated on line 4" +
                                          decimal_comma_hint(line));
-      const double a = v * factor;
-      if (!std::isfinite(a)) fail(origin, lines.number(), "value " + quoted(f) + " overflows after unit conversion");
       m.accel_h_mps2.push_back(a);
     }
   }
@@ -736,16 +743,10 @@ GroundMotion parse_itaca(const std::string& text, const std::string& origin, con
   for (std::size_t i = series + 1; i < lines.size(); ++i) {
     split_touching_numbers(lines[i], fields);
     for (std::string_view f : fields) {
-      double v = 0.0;
-      const NumberParse r = parse_number(f, v);
-      if (r == NumberParse::NonFinite)
-        fail(origin, i + 1, "value " + quoted(f) + " is not finite; NaN or infinite samples are not accepted");
-      if (r != NumberParse::Ok) fail(origin, i + 1, quoted(f) + " is not a number");
+      const double a = sample_value(f, factor, origin, i + 1);
       if (m.accel_h_mps2.size() == npts)
         fail(origin, i + 1, "more values than the " + std::to_string(npts) + " of 'Number of Data' (line " +
                                 std::to_string(npts_line) + ")");
-      const double a = v * factor;
-      if (!std::isfinite(a)) fail(origin, i + 1, "value " + quoted(f) + " overflows after unit conversion");
       m.accel_h_mps2.push_back(a);
     }
   }
