@@ -8,6 +8,35 @@ target_link_libraries(plinth_cli
   PUBLIC plinth::optimizer plinth::solver plinth::objects nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE plinth_warnings)
 target_compile_definitions(plinth_cli PRIVATE PLINTH_VERSION="${PROJECT_VERSION}")
+# The commit in every JSON result (src/provenance.cpp): read at configure time, and a new commit
+# re-runs the configure step (git's HEAD and the branch's ref are configure dependencies).
+set(plinth_commit "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE plinth_git_head RESULT_VARIABLE plinth_git_rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(plinth_git_rc EQUAL 0)
+    set(plinth_commit ${plinth_git_head})
+    execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --path-format=absolute --git-path HEAD --git-path packed-refs
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE plinth_git_files ERROR_QUIET
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${GIT_EXECUTABLE} symbolic-ref -q HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE plinth_git_ref ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(plinth_git_ref)
+      execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --path-format=absolute --git-path ${plinth_git_ref}
+                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE plinth_git_ref_file ERROR_QUIET
+                      OUTPUT_STRIP_TRAILING_WHITESPACE)
+      string(APPEND plinth_git_files "\n${plinth_git_ref_file}")
+    endif()
+    string(REPLACE "\n" ";" plinth_git_files "${plinth_git_files}")
+    foreach(file IN LISTS plinth_git_files)
+      if(EXISTS "${file}")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
+      endif()
+    endforeach()
+  endif()
+endif()
+set_source_files_properties(src/provenance.cpp PROPERTIES COMPILE_DEFINITIONS PLINTH_COMMIT="${plinth_commit}")
 if(PLINTH_MPI)  # `mpirun -np N plinth sweep ...` (cli/src/sweep_mpi.cpp); C API only
   set(MPI_CXX_SKIP_MPICXX ON)
   find_package(MPI REQUIRED COMPONENTS CXX)

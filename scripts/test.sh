@@ -11,6 +11,10 @@ export PLINTH_EXTRA_PACKAGES="$PLINTH_EXTRA_PACKAGES clang libclang-rt-14-dev"
 # OpenMPI for the optional MPI build of plinth sweep (scripts/test-mpi.sh).
 export PLINTH_EXTRA_PACKAGES="$PLINTH_EXTRA_PACKAGES libopenmpi-dev openmpi-bin"
 
+# The date in JSON results comes from SOURCE_DATE_EPOCH when set: the commit's, so that runs
+# compared byte for byte agree even across midnight.
+export SOURCE_DATE_EPOCH="${SOURCE_DATE_EPOCH:-$(git log -1 --format=%ct 2>/dev/null || echo 0)}"
+
 scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
 

@@ -7,6 +7,7 @@
 #include "output.hpp"
 #include "run_files.hpp"
 #include "svg_plot.hpp"
+#include "provenance.hpp"
 
 namespace plinth::cli {
 
@@ -180,7 +181,7 @@ int run_calibrate(const CalibrateCommand& cmd) {
   check_outputs(outputs, spec_inputs(cmd.spec));
   const CalibrateSpec spec = load_calibrate_spec(cmd.spec);
   const CalibrationResult r = calibrate(spec.problem, spec.options);
-  const std::string text = calibration_json(spec, r).dump(2) + "\n";
+  const std::string text = with_provenance(calibration_json(spec, r)).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.report) files.emplace_back(*cmd.report, calibration_report_html(spec, r));
   if (cmd.out) files.emplace_back(*cmd.out, text);

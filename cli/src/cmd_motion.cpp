@@ -9,6 +9,7 @@
 #include "plinth/objects/spec.hpp"
 #include "plinth/objects/spectra.hpp"
 #include "svg_plot.hpp"
+#include "provenance.hpp"
 
 namespace plinth::cli {
 
@@ -105,7 +106,7 @@ int run_motion_info(const MotionInfoCommand& cmd) {
     out = intensity_json(set.motions.front(), intensity_measures(set.motions.front()));
     if (!set.floors.empty()) out["floor"] = floor_json(set.floors.front());
   }
-  std::cout << out.dump(2) << "\n" << std::flush;
+  std::cout << with_provenance(std::move(out)).dump(2) << "\n" << std::flush;
   return 0;
 }
 
@@ -191,7 +192,7 @@ int run_motion_spectrum(const MotionSpectrumCommand& cmd) {
   if (cmd.csv) out["csv"] = cmd.csv->string();
   if (cmd.svg) out["svg"] = cmd.svg->string();
   add_set_reports(set, out);
-  std::cout << out.dump(2) << "\n" << std::flush;
+  std::cout << with_provenance(std::move(out)).dump(2) << "\n" << std::flush;
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include "output.hpp"
 #include "report_recommend.hpp"
 #include "run_files.hpp"
+#include "provenance.hpp"
 
 namespace plinth::cli {
 
@@ -198,7 +199,7 @@ int run_recommend(const RecommendCommand& cmd) {
   const Recommendation r = recommend(spec.problem, spec.options);
   spec.options.progress = nullptr;
 
-  const std::string text = recommendation_json(spec, r).dump(2) + "\n";
+  const std::string text = with_provenance(recommendation_json(spec, r)).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.report) files.emplace_back(*cmd.report, recommend_report_html(spec, r));
   if (cmd.out) files.emplace_back(*cmd.out, text);

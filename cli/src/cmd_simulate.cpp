@@ -6,6 +6,7 @@
 #include "plinth/optimizer/batch.hpp"
 #include "run_files.hpp"
 #include "spec_options.hpp"
+#include "provenance.hpp"
 
 namespace plinth::cli {
 
@@ -32,7 +33,7 @@ int run_simulate(const SimulateCommand& cmd) {
   } else {
     summary = summary_json(results.front(), spec.options.points, spec.options.record_events);
   }
-  const std::string text = summary.dump(2) + "\n";
+  const std::string text = with_provenance(std::move(summary)).dump(2) + "\n";
 
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.histories) {

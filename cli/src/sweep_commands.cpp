@@ -13,6 +13,7 @@
 #include "sweep_plots.hpp"
 #include "sweep_run.hpp"
 #include "sweep_spec.hpp"
+#include "provenance.hpp"
 
 namespace plinth::cli {
 
@@ -72,7 +73,7 @@ int run_sweep_command(const SweepCommand& cmd) {
   const SweepTable table = run_table_on_ranks(sweep_job(sweep), options);
   if (mpi.rank() != 0) return 0;
 
-  const std::string json_text = sweep_json(sweep_csv(table)).dump(2) + "\n";
+  const std::string json_text = with_provenance(sweep_json(sweep_csv(table))).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.out_json) files.emplace_back(*cmd.out_json, json_text);
   write_files_atomically(files);
@@ -95,7 +96,7 @@ int run_merge_command(const MergeCommand& cmd) {
   for (const auto& p : cmd.inputs) files.emplace_back(p.string(), read_input_file(p));
   const std::string merged = merge_sweep_csv(files);
   std::vector<std::pair<std::filesystem::path, std::string>> out{{cmd.out, merged}};
-  if (cmd.out_json) out.emplace_back(*cmd.out_json, sweep_json(merged).dump(2) + "\n");
+  if (cmd.out_json) out.emplace_back(*cmd.out_json, with_provenance(sweep_json(merged)).dump(2) + "\n");
   write_files_atomically(out);
   return 0;
 }

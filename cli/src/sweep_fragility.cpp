@@ -15,6 +15,7 @@
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
 #include "sweep_spec.hpp"
+#include "provenance.hpp"
 
 namespace plinth::cli {
 
@@ -379,7 +380,7 @@ int run_fragility_command(const FragilityCommand& cmd) {
   const SweepTable table = run_table_on_ranks(fragility_job(spec, intensity), run);
   if (mpi.rank() != 0 || run.shard.count > 1) return 0;
   const FragilityResult result = fragility_from_table(spec, intensity, table);
-  const std::string text = fragility_json(spec, result).dump(2) + "\n";
+  const std::string text = with_provenance(fragility_json(spec, result)).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.out_csv) files.emplace_back(*cmd.out_csv, fragility_csv(spec, result));
   if (cmd.out_json) files.emplace_back(*cmd.out_json, text);
