@@ -20,9 +20,11 @@ endif()
 foreach(lib IN LISTS plinth_exported_libraries ITEMS plinth_cli)
   set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${plinth_soversion})
 endforeach()
-# The installed executable finds the installed shared libraries next to it, wherever the prefix is.
+# The installed executables find the installed shared libraries, and those find each other
+# (RUNPATH does not carry over to a library's own dependencies), wherever the prefix is.
 file(RELATIVE_PATH plinth_bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(plinth plinth-full PROPERTIES INSTALL_RPATH "$ORIGIN/${plinth_bin_to_lib}")
+set_target_properties(${plinth_exported_libraries} plinth_cli PROPERTIES INSTALL_RPATH "$ORIGIN")
 
 install(TARGETS ${plinth_exported_libraries} plinth
   EXPORT plinthTargets

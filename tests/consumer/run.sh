@@ -32,6 +32,8 @@ pc_file=$(find "$prefix" -name plinth.pc)
 export PKG_CONFIG_PATH=$(dirname "$pc_file")
 echo "pkg-config: plinth $(pkg-config --modversion plinth)"
 # shellcheck disable=SC2046  # the flags are meant to be split
-c++ -std=c++20 -O2 "$here/main.cpp" -o "$work_dir/consumer-pc" $(pkg-config --cflags --libs plinth)
+# (-rpath: a shared-library build in a non-system prefix, as any pkg-config user must say.)
+c++ -std=c++20 -O2 "$here/main.cpp" -o "$work_dir/consumer-pc" $(pkg-config --cflags --libs plinth) \
+  -Wl,-rpath,"$(pkg-config --variable=libdir plinth)"
 "$work_dir/consumer-pc"
 echo "consumer: find_package and pkg-config builds pass"
