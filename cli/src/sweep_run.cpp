@@ -170,8 +170,8 @@ std::string bad_output_cell(const std::string& column, const std::string& cell) 
 
 std::size_t axis_columns(const std::vector<std::string>& header, const std::string& origin) {
   const auto it = std::find(header.begin(), header.end(), "motion_index");
-  if (header.empty() || header[0] != "point" || it == header.end()) {
-    throw SpecError("", origin + ": the header must start with \"point\" and contain \"motion_index\"");
+  if (header.empty() || header[0] != "point" || it == header.end() || it + 1 == header.end() || it[1] != "motion") {
+    throw SpecError("", origin + ": the header must start with \"point\" and contain \"motion_index,motion\"");
   }
   return static_cast<std::size_t>(it - header.begin()) - 1;
 }
@@ -700,7 +700,7 @@ ordered_json sweep_json(const std::string& csv_text) {
   ordered_json rows = ordered_json::array();
   for (std::size_t i = 2; i < lines.size(); ++i) {
     const auto f = split_csv_line(lines[i]);
-    if (f.size() != header.size()) throw std::runtime_error("sweep CSV: line " + std::to_string(i + 1) + " has " + std::to_string(f.size()) + " fields, the header " + std::to_string(header.size()));
+    if (f.size() != header.size()) throw SpecError("", "sweep CSV: line " + std::to_string(i + 1) + " has " + std::to_string(f.size()) + " fields, the header " + std::to_string(header.size()));
     ordered_json row;
     row["point"] = typed(f[0]);
     ordered_json params = ordered_json::object();

@@ -182,6 +182,14 @@ TEST(SweepRun, ShardsMergeIntoTheSerialTable) {
   EXPECT_THROW(merge_sweep_csv(twice), std::runtime_error);
 }
 
+// Found by fuzz_resume: a header that ends at "motion_index" has no room for the motion and
+// output columns; it must be refused as input (SpecError, exit 2), not overrun.
+TEST(SweepRun, AHeaderWithoutTheMotionColumnIsRefused) {
+  const std::string csv = "# plinth sweep points=1 rows=1 spec=0123456789abcdef\npoint,surface.mu_s,motion_index\n";
+  EXPECT_THROW(sweep_json(csv), plinth::SpecError);
+  EXPECT_THROW(merge_sweep_csv({{"a.csv", csv}}), plinth::SpecError);
+}
+
 TEST(SweepSpecs, InvalidPathsAndEmptyRangesFailWithTheirName) {
   json base = json::parse(read_file(kSource / "examples" / "sweep_mu_gamma.json"));
   base["sweep"].erase("plots");  // they name the example's axes

@@ -19,6 +19,7 @@ struct Ec8Spectrum {
   int type = 1;                   // 1 or 2
   double importance_factor = 1.0;  // gamma_I (§4.2.5)
   double damping = 0.05;          // viscous damping ratio; eta = sqrt(10 / (5 + 100 zeta)) >= 0.55
+  bool operator==(const Ec8Spectrum&) const = default;
 };
 
 // The soil factor and corner periods of Table 3.2 (type 1) or 3.3 (type 2).
@@ -34,12 +35,14 @@ struct Asce7Spectrum {
   double sds_g = 0.0;
   double sd1_g = 0.0;
   double tl_s = 8.0;
+  bool operator==(const Asce7Spectrum&) const = default;
 };
 
 // A user table of (T, Sa) points, Sa in m/s^2, interpolated linearly in T between points and
 // refused outside [T_first, T_last]. Periods strictly increasing, T_first may be 0.
 struct TableSpectrum {
   std::vector<std::pair<double, double>> points;
+  bool operator==(const TableSpectrum&) const = default;
 };
 
 // One target spectrum: exactly the member named by `code` is used.
