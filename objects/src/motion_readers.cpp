@@ -280,6 +280,13 @@ void check_dt(double dt, const std::string& origin, std::size_t line) {
   if (!(dt > 0.0) || !std::isfinite(dt)) fail(origin, line, "time step " + num(dt) + " s: must be > 0");
 }
 
+// A finite step can still overflow the times it generates (DT = 1e308 with 8 points).
+void check_duration(std::size_t npts, double dt, const std::string& origin, std::size_t line) {
+  const double duration = static_cast<double>(npts - 1) * dt;
+  if (!std::isfinite(duration))
+    fail(origin, line, "time step " + num(dt) + " s over " + std::to_string(npts) + " points: the duration is not a finite number");
+}
+
 // The first number in s (after optional text such as "AT"), or false.
 bool first_number(std::string_view s, double& out) {
   std::vector<std::string_view> fields;
@@ -462,6 +469,7 @@ GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, 
   const auto npts = static_cast<std::size_t>(npts_d);
   if (npts < 2) fail(origin, 4, "NPTS = " + std::to_string(npts) + ": a record needs at least 2 samples");
   if (!(dt > 0.0) || !std::isfinite(dt)) fail(origin, 4, "DT = " + num(dt) + " s: the time step must be > 0");
+  check_duration(npts, dt, origin, 4);
 
   const double factor = to_mps2(units) * options.scale;
   GroundMotion m;
@@ -621,8 +629,10 @@ GroundMotion parse_csmip_v2(const std::string& text, const std::string& origin, 
     c.name = channel.empty() ? "channel " + std::to_string(components.size() + 1) : channel;
     c.dt_s = dt;
     check_dt(dt, origin, line_no);
+    const std::size_t npts = checked_npts(npts_d, origin, line_no);
+    check_duration(npts, dt, origin, line_no);
     c.to_mps2 = checked_units(*units, options, origin, line_no);
-    i = read_fixed_width(lines, i + 1, checked_npts(npts_d, origin, line_no), 10, 8, origin, c.accel);
+    i = read_fixed_width(lines, i + 1, npts, 10, 8, origin, c.accel);
     components.push_back(std::move(c));
   }
   if (components.empty())
@@ -684,6 +694,7 @@ GroundMotion parse_geonet_v2a(const std::string& text, const std::string& origin
     if (c.name.empty()) c.name = "component " + std::to_string(components.size() + 1);
     const std::size_t npts = checked_npts(*npts_d, origin, i + 10);
     check_dt(*dt, origin, i + 11);
+    check_duration(npts, *dt, origin, i + 11);
     c.dt_s = *dt;
     c.to_mps2 = checked_units(*units, options, origin, units_line);
     const std::size_t rows = (npts + kPerLine - 1) / kPerLine;
@@ -728,6 +739,7 @@ GroundMotion parse_itaca(const std::string& text, const std::string& origin, con
   if (!dt) fail(origin, series + 1, "no 'Time Increment (s) : dt' line in the header");
   const std::size_t npts = checked_npts(*npts_d, origin, npts_line);
   check_dt(*dt, origin, dt_line);
+  check_duration(npts, *dt, origin, dt_line);
   // "Accelaration time series in m/s/s" (sic in the smtk files)
   const std::string up = upper(trim(lines[series]));
   const std::size_t in = up.rfind(" IN ");

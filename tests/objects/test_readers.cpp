@@ -249,6 +249,8 @@ TEST(PeerAt2, ErrorsNameFileLineAndCause) {
   EXPECT_HAS(error_of_at2(kAt2Header + "NPTS= 0, DT= .01 SEC\n"), "NPTS = 0");
   EXPECT_HAS(error_of_at2(kAt2Header + "NPTS= 2.5, DT= .01 SEC\n .1 .2\n"), "not a sample count");
   EXPECT_HAS(error_of_at2(kAt2Header + "NPTS= 2, DT= 0 SEC\n .1 .2\n"), "DT = 0");
+  // A finite DT whose times overflow (found by fuzz_records: 8 points at DT = 1e308).
+  EXPECT_HAS(error_of_at2(kAt2Header + "NPTS= 3, DT= 1E308 SEC\n .1 .2 .3\n"), "t.AT2:4: time step 1e+308 s over 3 points");
   // Lying headers, both ways.
   EXPECT_HAS(error_of_at2(kAt2Header + "NPTS= 4, DT= .01 SEC\n .1 .2\n .3\n"),
              "t.AT2:6: line 4 says NPTS = 4 but the file holds 3 values");
