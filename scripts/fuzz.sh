@@ -14,7 +14,9 @@ build_dir=${PLINTH_FUZZ_BUILD_DIR:-build-fuzz}
 
 # Everything instrumented for coverage and sanitizers; libFuzzer's main only in the fuzz targets.
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# Line tables only (-g1): symbolised stack traces at half the compile time of full debug info.
 cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$flags" -DPLINTH_FUZZ=ON -DPLINTH_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build_dir" --target fuzz_records fuzz_spec fuzz_resume -j "$(nproc)"
 
@@ -27,7 +29,12 @@ export ASAN_OPTIONS=abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_er
 for target in fuzz_records fuzz_spec fuzz_resume; do
   corpus="$work/$target"
   cp -r "tests/fuzz/corpus/$target" "$corpus"
-  [ "$target" = fuzz_spec ] && cp examples/*.json "$corpus/"
+  if [ "$target" = fuzz_spec ]; then
+    cp examples/*.json "$corpus/"
+    # Its seven 20 s spectrum-matched records take ~50 s to build under the fuzzer's
+    # instrumentation (0.7 s in Release); corpus/fuzz_spec/site_floor_small.json seeds the same keys.
+    rm "$corpus/recommend_site_floor.json"
+  fi
   echo "fuzz.sh: $target for ${seconds} s over $(ls "$corpus" | wc -l) seed inputs"
   # The spec loader may legitimately build a motion of up to 5e7 samples (400 MB a channel),
   # which takes ~40 s and ~2 GB here under ASan: only an input running 120 s counts as a hang.

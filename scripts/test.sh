@@ -18,8 +18,10 @@ export SOURCE_DATE_EPOCH="${SOURCE_DATE_EPOCH:-$(git log -1 --format=%ct 2>/dev/
 scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
 
+# -O1 -g1 (line tables): symbolised sanitizer reports at about half the compile time of -O2 -g,
+# the longest step of this script.
 PLINTH_BUILD_DIR=build-asan scripts/setup.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPLINTH_SANITIZE=ON \
-  -DPLINTH_BUILD_BENCH=OFF
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DPLINTH_BUILD_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow
 scripts/fuzz.sh
