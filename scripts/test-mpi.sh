@@ -22,7 +22,8 @@ run 1 "$plinth" sweep "$spec" --threads 1 --out-csv "$out/serial.csv" --out-json
 run 2 "$plinth" sweep "$spec" --threads 1 --out-csv "$out/mpi.csv" --out-json "$out/mpi.json"
 cmp "$out/serial.csv" "$out/mpi.csv"
 cmp "$out/serial.json" "$out/mpi.json"
-echo "test-mpi.sh: 2-rank sweep equals the serial one ($(($(wc -l < "$out/mpi.csv") - 2)) rows)"
+cmp "$out/serial.csv.meta.json" "$out/mpi.csv.meta.json"  # the sidecars: same identity and provenance
+echo "test-mpi.sh: 2-rank sweep equals the serial one ($(($(wc -l < "$out/mpi.csv") - 1)) rows)"
 
 # Interrupt a 2-rank sweep once rows have reached the CSV, check that both ranks' rows are there
 # (rank 1 has the odd points), then resume it under 2 ranks.
@@ -35,20 +36,20 @@ JSON
 t0=$(date +%s.%N)
 run 1 "$plinth" sweep "$big" --threads 1 --out-csv "$out/big_serial.csv"
 t1=$(date +%s.%N)
-rows=$(($(wc -l < "$out/big_serial.csv") - 2))
+rows=$(($(wc -l < "$out/big_serial.csv") - 1))
 run 2 "$plinth" sweep "$big" --threads 1 --out-csv "$out/big.csv" &
 pid=$!
 # Wait until rank 1's rows have reached the CSV (at most 0.1 s after each finishes, but a loaded
 # machine may delay them), then interrupt; give up after 20 s or when the sweep ends by itself.
 for _ in $(seq 1 2000); do
   kill -0 "$pid" 2>/dev/null || break
-  if [ -f "$out/big.csv" ] && [ "$(awk -F, 'NR > 2 && $1 % 2 == 1' "$out/big.csv" | wc -l)" -gt 0 ]; then break; fi
+  if [ -f "$out/big.csv" ] && [ "$(awk -F, 'NR > 1 && $1 % 2 == 1' "$out/big.csv" | wc -l)" -gt 0 ]; then break; fi
   sleep 0.01
 done
 kill -TERM "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
-kept=$(($(wc -l < "$out/big.csv") - 2))
-odd=$(awk -F, 'NR > 2 && $1 % 2 == 1' "$out/big.csv" | wc -l)
+kept=$(($(wc -l < "$out/big.csv") - 1))
+odd=$(awk -F, 'NR > 1 && $1 % 2 == 1' "$out/big.csv" | wc -l)
 if [ "$kept" -ge "$rows" ]; then
   echo "test-mpi.sh: the sweep finished before the interruption; resume is checked on a complete file"
 elif [ "$odd" -eq 0 ]; then
@@ -72,7 +73,7 @@ if [ -f "${PLINTH_BENCH_SPEC:-}" ]; then
   for np in 1 2; do
     full=$(wall run "$np" "$plinth" sweep "$PLINTH_BENCH_SPEC" --threads 1 --out-csv "$out/bench_$np.csv")
     fixed=$(wall run "$np" "$plinth" sweep "$PLINTH_BENCH_SPEC" --threads 1 --shard 1/1000000 --out-csv "$out/bench_fixed.csv")
-    rows=$(($(wc -l < "$out/bench_$np.csv") - 2))
+    rows=$(($(wc -l < "$out/bench_$np.csv") - 1))
     echo "test-mpi.sh: bench spec, $np rank(s): $full s wall, $fixed s of it start-up and parse;" \
          "$(echo "$rows / ($full - $fixed)" | bc) rows/s after start-up"
   done

@@ -27,8 +27,9 @@ int whole_or(const json& j, const std::string& key, const std::string& path, int
   return static_cast<int>(x);
 }
 
-// Units of a measured channel: factor to SI. Never guessed (docs/spec.md "Conventions").
-double channel_units(const json& j, const std::string& path, Channel c, std::string& si_name) {
+// Units of a measured channel: factor to SI, "g" being the run's g. Never guessed (docs/spec.md
+// "Conventions").
+double channel_units(const json& j, const std::string& path, Channel c, double gravity_mps2, std::string& si_name) {
   if (!j.contains("units")) {
     throw SpecError(join(path, "units"), std::string("is required: ") +
                                              (c == Channel::PointAcceleration ? "\"g\", \"m/s2\" or \"cm/s2\""
@@ -38,7 +39,7 @@ double channel_units(const json& j, const std::string& path, Channel c, std::str
   const std::string u = get_string(j, "units", path);
   if (c == Channel::PointAcceleration) {
     si_name = "m/s2";
-    if (u == "g") return kStandardGravity;
+    if (u == "g") return gravity_mps2;
     if (u == "m/s2") return 1.0;
     if (u == "cm/s2") return 0.01;
     throw SpecError(join(path, "units"), "unknown units \"" + u + "\" for an acceleration; accepted: \"g\", \"m/s2\", \"cm/s2\"");
@@ -70,7 +71,7 @@ std::vector<double> number_list(const json& j, const std::string& key, const std
 }
 
 MeasuredChannel parse_measured(const json& j, const std::string& path, const RigidBody& body,
-                               const std::filesystem::path& base_dir, std::string& si_units) {
+                               const std::filesystem::path& base_dir, double gravity_mps2, std::string& si_units) {
   require_object(j, path);
   reject_unknown_keys(j, path, {"channel", "name", "point", "path", "column", "time", "values", "units", "weight", "sampling"});
   MeasuredChannel m;
@@ -94,7 +95,7 @@ MeasuredChannel parse_measured(const json& j, const std::string& path, const Rig
   } else if (j.contains("point")) {
     throw SpecError(join(path, "point"), "only point_acceleration channels take a point");
   }
-  const double factor = channel_units(j, path, m.channel, si_units);
+  const double factor = channel_units(j, path, m.channel, gravity_mps2, si_units);
   const bool from_file = j.contains("path");
   if (from_file == (j.contains("time") || j.contains("values"))) {
     throw SpecError(path, "give either \"path\" (a CSV of t, value) or inline \"time\" and \"values\"");
@@ -170,7 +171,7 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
   CalibrationProblem& pr = out.problem;
   pr.body = parse_body(spec.at("object"), "object");
   pr.surface = parse_surface(spec.at("surface"), "surface");
-  const std::vector<GroundMotion> motions = parse_motions(spec, base_dir);
+  const std::vector<GroundMotion> motions = parse_motions(spec, base_dir, parse_run_gravity(spec));  // one g per run
   if (motions.size() != 1) throw SpecError("motion", "a calibration needs exactly one base motion (the test's), got " + std::to_string(motions.size()));
   pr.motion = motions.front();
 
@@ -212,7 +213,8 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
   if (!measured.is_array() || measured.empty()) throw SpecError("measured", "must be a non-empty list of channels");
   for (std::size_t i = 0; i < measured.size(); ++i) {
     std::string units;
-    pr.measured.push_back(parse_measured(measured[i], index_path("measured", i), pr.body, base_dir, units));
+    pr.measured.push_back(parse_measured(measured[i], index_path("measured", i), pr.body, base_dir,
+                                         pr.simulation.gravity_mps2, units));
     out.units.push_back(units);
   }
 

@@ -164,7 +164,7 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
     ordered_json e;
     e["name"] = m.name;
     e["pga"] = m.pga_mps2;
-    e["pga_g"] = m.pga_mps2 / kStandardGravity;
+    e["pga_g"] = m.pga_mps2 / spec.options.simulation.gravity_mps2;  // in the run's g
     e["demand_ratio"] = number_or_null(m.demand_ratio);
     e["rock_bound"] = bound_json(m.rock_bound);
     e["rock_limit"] = m.rock_limit.empty() ? ordered_json(nullptr) : ordered_json(m.rock_limit);

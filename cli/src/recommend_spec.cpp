@@ -8,6 +8,8 @@
 #include "plinth/objects/default_set.hpp"
 #include "plinth/objects/spec.hpp"
 #include "plinth_pads_json.hpp"
+#include "plinth/optimizer/memory.hpp"
+#include "run_files.hpp"
 #include "spec_options.hpp"
 
 namespace plinth::cli {
@@ -16,17 +18,6 @@ using nlohmann::json;
 using namespace plinth::json_fields;
 
 namespace {
-
-double units_factor(const json& j, const std::string& path, const std::string& for_key) {
-  if (!j.contains("units")) {
-    throw SpecError(join(path, "units"), "is required with \"" + for_key + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
-  }
-  const std::string u = get_string(j, "units", path);
-  if (u == "g") return kStandardGravity;
-  if (u == "m/s2") return 1.0;
-  if (u == "cm/s2") return 0.01;
-  throw SpecError(join(path, "units"), "unknown units \"" + u + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
-}
 
 double fraction_in(const json& j, const std::string& key, const std::string& path, double lo, double hi,
                    bool lo_open, double fallback) {
@@ -83,7 +74,7 @@ void parse_clearance(const json& spec, RecommendProblem& p) {
   p.clearance_right_m = get_positive(c, "right", "clearance");
 }
 
-void parse_limits(const json& j, RecommendProblem& p) {
+void parse_limits(const json& j, double gravity_mps2, RecommendProblem& p) {
   const std::string path = "limits";
   require_object(j, path);
   reject_unknown_keys(j, path, {"rocking", "max_theta_over_alpha", "max_acceleration", "units", "enlarged_slide_rock"});
@@ -105,7 +96,8 @@ void parse_limits(const json& j, RecommendProblem& p) {
     p.limits.max_theta_over_alpha = fraction_in(j, "max_theta_over_alpha", path, 0.0, 1.0, true, 0.0);
   }
   if (j.contains("max_acceleration")) {
-    p.limits.max_abs_acceleration_mps2 = get_positive(j, "max_acceleration", path) * units_factor(j, path, "max_acceleration");
+    p.limits.max_abs_acceleration_mps2 = get_positive(j, "max_acceleration", path) *
+                                           acceleration_units(j, path, "max_acceleration", gravity_mps2);
   } else if (j.contains("units")) {
     throw SpecError(join(path, "units"), "applies to \"max_acceleration\" only");
   }
@@ -209,12 +201,12 @@ void parse_options(const json& j, RecommendSpec& s) {
   const std::string path = "options";
   require_object(j, path);
   reject_unknown_keys(j, path,
-                      {"rtol", "atol", "event_tol", "max_events", "after_motion", "scan_points", "mu_tol", "polish",
+                      {"rtol", "atol", "event_tol", "max_events", "after_motion", "gravity", "scan_points", "mu_tol", "polish",
                        "polish_max_evaluations", "sensitivity", "sensitivity_step", "sensitivity_band", "curve_points",
                        "base_plate_tol", "base_plate_points", "uncapped_lower_margin"});
   // The simulator's own keys go through the simulate parser (same rules, same messages).
   json sim = json::object();
-  for (const char* k : {"rtol", "atol", "event_tol", "max_events", "after_motion"}) {
+  for (const char* k : {"rtol", "atol", "event_tol", "max_events", "after_motion", "gravity"}) {
     if (j.contains(k)) sim[k] = j.at(k);
   }
   s.options.simulation = parse_simulation_options(sim, s.problem.body, path);
@@ -241,7 +233,8 @@ bool default_member_is_harmonic(const GroundMotion& m) { return m.name.rfind("ha
 
 // Motions with a per-motion "harmonic" flag (eq. 3.2 applies to the harmonic generator and the
 // default set's harmonic members). Repeated names get their list index, as in simulate.
-void parse_recommend_motions(const json& spec, const std::filesystem::path& base_dir, RecommendProblem& p) {
+void parse_recommend_motions(const json& spec, const std::filesystem::path& base_dir, double gravity_mps2,
+                             RecommendProblem& p) {
   if (spec.contains("motion") && spec.contains("motions")) {
     throw SpecError("motion", "give either \"motion\" (one motion object) or \"motions\" (a list, or \"default\"), not both");
   }
@@ -251,7 +244,7 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
   if (spec.contains("motion")) {
     const json& m = spec.at("motion");
     if (m.is_array()) throw SpecError("motion", "must be one motion object; use \"motions\" for a list");
-    for (auto& g : parse_motion(m, base_dir, "motion")) {
+    for (auto& g : parse_motion(m, base_dir, "motion", nullptr, gravity_mps2)) {
       p.harmonic.push_back(is_harmonic_entry(m) || default_member_is_harmonic(g));
       p.motions.push_back(std::move(g));
     }
@@ -263,7 +256,7 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
   const json& ms = spec.at("motions");
   if (ms.is_string() || ms.is_object()) {
     // "default" (and its error for other strings), or a site / floor set (docs/motions.md).
-    p.motions = parse_motions(spec, base_dir);
+    p.motions = parse_motions(spec, base_dir, gravity_mps2);
     for (const auto& g : p.motions) p.harmonic.push_back(default_member_is_harmonic(g));
     return;
   }
@@ -273,7 +266,7 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
   for (std::size_t i = 0; i < ms.size(); ++i) {
     const bool default_set = ms[i].is_object() && ms[i].contains("type") && ms[i].at("type").is_string() &&
                              ms[i].at("type").get<std::string>() == "default_set";
-    for (auto& g : parse_motion(ms[i], base_dir, index_path("motions", i))) {
+    for (auto& g : parse_motion(ms[i], base_dir, index_path("motions", i), nullptr, gravity_mps2)) {
       p.harmonic.push_back(is_harmonic_entry(ms[i]) || (default_set && default_member_is_harmonic(g)));
       p.motions.push_back(std::move(g));
       origin.push_back(i);
@@ -286,11 +279,11 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
   }
 }
 
-void apply_scale_to(const json& j, RecommendProblem& p) {
+void apply_scale_to(const json& j, double gravity_mps2, RecommendProblem& p) {
   const std::string path = "scale_to";
   require_object(j, path);
   reject_unknown_keys(j, path, {"pga", "units"});
-  const double target = get_positive(j, "pga", path) * units_factor(j, path, "pga");
+  const double target = get_positive(j, "pga", path) * acceleration_units(j, path, "pga", gravity_mps2);
   for (std::size_t i = 0; i < p.motions.size(); ++i) {
     double pga = 0.0;
     for (double a : p.motions[i].accel_h_mps2) pga = std::max(pga, std::abs(a));
@@ -344,10 +337,12 @@ RecommendSpec parse_recommend_spec(const json& spec, const std::filesystem::path
   RecommendProblem& p = s.problem;
   p.body = parse_body(spec.at("object"), "object");
   parse_clearance(spec, p);
-  if (spec.contains("limits")) parse_limits(spec.at("limits"), p);
+  // One g per run: options.gravity converts every value in g, read before the motions.
+  const double gravity = parse_run_gravity(spec);
+  if (spec.contains("limits")) parse_limits(spec.at("limits"), gravity, p);
   if (spec.contains("criterion")) parse_criterion(spec.at("criterion"), p);
-  parse_recommend_motions(spec, base_dir, p);
-  if (spec.contains("scale_to")) apply_scale_to(spec.at("scale_to"), p);
+  parse_recommend_motions(spec, base_dir, gravity, p);
+  if (spec.contains("scale_to")) apply_scale_to(spec.at("scale_to"), gravity, p);
   if (spec.contains("pad")) parse_pad(spec.at("pad"), p);
   p.catalogue = builtin_pad_catalogue();
   if (spec.contains("catalogue")) {
@@ -370,6 +365,10 @@ RecommendSpec parse_recommend_spec(const json& spec, const std::filesystem::path
     // validate() names the field first ("pad.mu_k_ratio: ..."), i.e. already a JSON path.
     throw SpecError("", e.what());
   }
+  // Refused before the search when the motions' copies (scene, sensitivity scenes) cannot fit.
+  const unsigned threads = s.options.threads > 0 ? static_cast<unsigned>(s.options.threads) : hardware_threads();
+  check_memory_estimate(recommend_memory(s.problem, s.options, std::min(threads, hardware_threads())),
+                        "the recommendation over " + std::to_string(s.problem.motions.size()) + " motions");
   return s;
 }
 

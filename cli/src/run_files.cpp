@@ -13,10 +13,12 @@
 #include <csignal>
 #include <cstring>
 #include <system_error>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "plinth/objects/spec.hpp"
+#include "plinth/optimizer/memory.hpp"
 
 namespace plinth::cli {
 
@@ -176,6 +178,16 @@ std::string bytes_text(double bytes) {
   else std::snprintf(buf, sizeof buf, "%.0f MB", std::ceil(bytes / 1e6));
   return buf;
 }
+
+void check_memory_estimate(const MemoryEstimate& estimate, const std::string& what) {
+  const double budget = static_cast<double>(memory_budget_bytes());
+  if (estimate.bytes > budget) {
+    throw SpecError(estimate.field, what + " would need about " + bytes_text(estimate.bytes) + " of memory, more than the " +
+                                        bytes_text(budget) + " this process may use; " + estimate.change);
+  }
+}
+
+unsigned hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 void remove_temporaries_on_signal() {
   struct sigaction action {};

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+namespace plinth {
+struct MemoryEstimate;  // plinth/optimizer/memory.hpp
+}  // namespace plinth
+
 namespace plinth::cli {
 
 // An output of a command, named by the option that gave it ("--out", "--histories").
@@ -35,6 +39,11 @@ void check_output_folder(const std::string& option, const std::filesystem::path&
 std::uintmax_t memory_budget_bytes();
 // "1.2 GB" for messages.
 std::string bytes_text(double bytes);
+// Refuses a run whose estimate exceeds memory_budget_bytes(): SpecError (exit 2) at the
+// estimate's field, "<what> would need about 12.3 GB of memory, more than ...; <change>".
+void check_memory_estimate(const MemoryEstimate& estimate, const std::string& what);
+// The threads a run may use at most: the hardware's (at least 1).
+unsigned hardware_threads();
 
 // Installs the SIGINT/SIGTERM handler that removes the temporaries of write_files_atomically
 // and then ends the process with the signal's default action. Once, from main.

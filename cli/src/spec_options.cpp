@@ -27,6 +27,20 @@ double positive_or(const json& j, const std::string& key, const std::string& pat
   return j.contains(key) ? get_positive(j, key, path) : fallback;
 }
 
+// Physical range (docs/spec.md, Ranges): from a small moon's to well beyond Jupiter's (24.8).
+constexpr double kMinGravity = 0.1, kMaxGravity = 100.0;  // m/s^2
+
+double gravity_or(const json& j, const std::string& path, double fallback) {
+  if (!j.contains("gravity")) return fallback;
+  const double g = get_positive(j, "gravity", path);
+  if (!(g >= kMinGravity && g <= kMaxGravity)) {
+    throw SpecError(join(path, "gravity"), num(g) + " m/s^2 is outside the accepted range [" + num(kMinGravity) + ", " +
+                                               num(kMaxGravity) + "] m/s^2 (docs/spec.md, Ranges); it is g in m/s^2, "
+                                               "not in g");
+  }
+  return g;
+}
+
 // Integers may be written 200000 or 2e5; anything with a fraction is an error.
 int positive_int_or(const json& j, const std::string& key, const std::string& path, int fallback) {
   if (!j.contains(key)) return fallback;
@@ -143,7 +157,7 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
     else if (r == "linearized") o.rocking = RockingModel::Linearized;
     else throw SpecError(join(path, "rocking"), "unknown value \"" + r + "\"; accepted: \"nonlinear\", \"linearized\"");
   }
-  o.gravity_mps2 = positive_or(j, "gravity", path, o.gravity_mps2);
+  o.gravity_mps2 = gravity_or(j, path, o.gravity_mps2);
   o.overturn_angle_rad = positive_or(j, "overturn_angle", path, o.overturn_angle_rad);
   if (!(o.overturn_angle_rad <= std::numbers::pi / 2)) {
     throw SpecError(join(path, "overturn_angle"), "must be in (0, pi/2] rad, got " + num(o.overturn_angle_rad));
@@ -200,6 +214,11 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
   return o;
 }
 
+double parse_run_gravity(const json& spec) {
+  if (!spec.is_object() || !spec.contains("options") || !spec.at("options").is_object()) return kStandardGravity;
+  return gravity_or(spec.at("options"), "options", kStandardGravity);
+}
+
 InitialState parse_initial_state(const json& j, const std::string& path) {
   require_object(j, path);
   reject_unknown_keys(j, path, {"theta", "theta_dot", "x", "x_dot"});
@@ -237,7 +256,7 @@ SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& 
   SimulateSpec out;
   out.body = parse_body(spec.at("object"), "object");
   out.surface = parse_surface(spec.at("surface"), "surface");
-  out.motions = parse_motions(spec, base_dir);
+  out.motions = parse_motions(spec, base_dir, parse_run_gravity(spec));
   out.motion_list = spec.contains("motions");
   if (spec.contains("options")) out.options = parse_simulation_options(spec.at("options"), out.body, "options");
   if (spec.contains("initial")) out.options.initial = parse_initial_state(spec.at("initial"), "initial");

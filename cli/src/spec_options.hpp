@@ -18,6 +18,9 @@ namespace plinth::cli {
 // ({0, top_height}) that the "top_acceleration" history adds.
 SimulationOptions parse_simulation_options(const nlohmann::json& j, const RigidBody& body,
                                            const std::string& path = "options");
+// The run's g, m/s^2: options.gravity of a spec (default 9.80665), read before the motions so
+// that every value in g converts with the same g the simulation uses (one g per run).
+double parse_run_gravity(const nlohmann::json& spec);
 // "initial": {"theta", "theta_dot", "x", "x_dot"} (all default 0).
 InitialState parse_initial_state(const nlohmann::json& j, const std::string& path = "initial");
 

@@ -64,7 +64,10 @@ int run_sweep_command(const SweepCommand& cmd) {
   MpiContext mpi;
   // Everything is validated before any simulation: spec, grid points, outputs, shard.
   std::vector<OutputFile> outputs;
-  if (cmd.out_csv) outputs.push_back({"--out-csv", *cmd.out_csv});
+  if (cmd.out_csv) {
+    outputs.push_back({"--out-csv", *cmd.out_csv});
+    if (writes_sidecar(*cmd.out_csv)) outputs.push_back({"--out-csv", meta_path(*cmd.out_csv)});
+  }
   if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
   check_outputs(outputs, spec_inputs(cmd.spec));
   if (cmd.plots) check_output_folder("--plots", *cmd.plots);
@@ -90,12 +93,22 @@ int run_sweep_command(const SweepCommand& cmd) {
 
 int run_merge_command(const MergeCommand& cmd) {
   std::vector<OutputFile> outputs{{"--out", cmd.out}};
+  if (writes_sidecar(cmd.out)) outputs.push_back({"--out", meta_path(cmd.out)});
   if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
-  check_outputs(outputs, cmd.inputs);
+  std::vector<std::filesystem::path> inputs = cmd.inputs;
+  for (const auto& p : cmd.inputs) inputs.push_back(meta_path(p));
+  check_outputs(outputs, inputs);
+  // Each input with its sidecar (or in the earlier one-file layout); the result is written
+  // header-first with a sidecar of its own.
   std::vector<std::pair<std::string, std::string>> files;
-  for (const auto& p : cmd.inputs) files.emplace_back(p.string(), read_input_file(p));
-  const std::string merged = merge_sweep_csv(files);
-  std::vector<std::pair<std::filesystem::path, std::string>> out{{cmd.out, merged}};
+  std::vector<std::size_t> line_shifts;
+  for (const auto& p : cmd.inputs) {
+    std::size_t shift = 0;
+    files.emplace_back(p.string(), read_table_text(p, &shift));
+    line_shifts.push_back(shift);
+  }
+  const std::string merged = merge_sweep_csv(files, line_shifts);
+  std::vector<std::pair<std::filesystem::path, std::string>> out = table_files(cmd.out, merged);
   if (cmd.out_json) out.emplace_back(*cmd.out_json, with_provenance(sweep_json(merged)).dump(2) + "\n");
   write_files_atomically(out);
   return 0;

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "output.hpp"
+#include "plinth/optimizer/memory.hpp"
 #include "run_files.hpp"
 #include "plinth/objects/spec.hpp"
 #include "svg_plot.hpp"
@@ -98,7 +99,7 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
     else if (out.units == "cm/s") factor = 0.01;
     else throw SpecError(join(path, "units"), "unknown units \"" + out.units + "\" for pgv; accepted: \"m/s\", \"cm/s\"");
   } else {
-    if (out.units == "g") factor = kStandardGravity;
+    if (out.units == "g") factor = out.sim.options.gravity_mps2;  // the run's g, as for the motions
     else if (out.units == "m/s2") factor = 1.0;
     else if (out.units == "cm/s2") factor = 0.01;
     else throw SpecError(join(path, "units"), "unknown units \"" + out.units + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
@@ -160,6 +161,10 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
     o.bootstrap_samples = static_cast<int>(n);
     o.bootstrap_seed = static_cast<std::uint64_t>(seed);
   }
+  // Refused before the first run when the runs' table and the records' copies cannot fit.
+  check_memory_estimate(fragility_memory(out.sim.motions, out.levels.size(), o.limit_states.size(), hardware_threads()),
+                        "the " + std::to_string(out.sim.motions.size()) + " records x " + std::to_string(out.levels.size()) +
+                            " levels");
   return out;
 }
 
@@ -364,7 +369,10 @@ FragilityResult fragility_from_table(const FragilitySpec& spec, const std::vecto
 int run_fragility_command(const FragilityCommand& cmd) {
   MpiContext mpi;
   std::vector<OutputFile> outputs;
-  if (cmd.runs_csv) outputs.push_back({"--runs-csv", *cmd.runs_csv});
+  if (cmd.runs_csv) {
+    outputs.push_back({"--runs-csv", *cmd.runs_csv});
+    if (writes_sidecar(*cmd.runs_csv)) outputs.push_back({"--runs-csv", meta_path(*cmd.runs_csv)});
+  }
   if (cmd.out_csv) outputs.push_back({"--out-csv", *cmd.out_csv});
   if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
   check_outputs(outputs, spec_inputs(cmd.spec));

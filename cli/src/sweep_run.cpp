@@ -1,8 +1,9 @@
 #include "sweep_run.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <atomic>
+#include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
@@ -20,6 +21,7 @@
 
 #include "output.hpp"
 #include "plinth/objects/spec.hpp"
+#include "provenance.hpp"
 #include "plinth/objects/intensity.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
@@ -209,11 +211,11 @@ CellWriter fast_writer(const std::string& key) {
   return it == writers.end() ? nullptr : it->second;
 }
 
-// ",<value>" of one motion.* output of a motion with measures `im`.
-std::string motion_cell(const IntensityMeasures& im, const std::string& key) {
+// ",<value>" of one motion.* output of a motion with measures `im`; pga_g in the run's g.
+std::string motion_cell(const IntensityMeasures& im, const std::string& key, double gravity_mps2) {
   std::string cell = ",";
   if (key == "motion.pga") append_number(cell, im.pga_mps2);
-  else if (key == "motion.pga_g") append_number(cell, im.pga_mps2 / kStandardGravity);
+  else if (key == "motion.pga_g") append_number(cell, im.pga_mps2 / gravity_mps2);
   else if (key == "motion.pgv") append_number(cell, im.pgv_mps);
   else if (key == "motion.duration") append_number(cell, im.duration_s);
   return cell;
@@ -232,7 +234,9 @@ class SweepRows {
       columns_.push_back(std::move(c));
     }
     if (!sweep.motions_vary) {
-      for (const GroundMotion& m : sweep.motions) shared_.push_back(prepare(m));
+      // Gravity is then the same at every point (a gravity axis makes the motions vary).
+      const double g = sweep.point_specs.empty() ? kStandardGravity : sweep.point_specs.front().options.gravity_mps2;
+      for (const GroundMotion& m : sweep.motions) shared_.push_back(prepare(m, g));
     }
   }
 
@@ -242,7 +246,7 @@ class SweepRows {
     if (sweep_.motions_vary) own = parse_simulate_spec(point_json(sweep_, point), sweep_.base_dir).motions;
     const GroundMotion& motion = sweep_.motions_vary ? own.at(motion_index) : sweep_.motions.at(motion_index);
     const SimulationResult r = simulate(ps.body, ps.surface, motion, ps.options);
-    const Prepared prepared = sweep_.motions_vary ? prepare(motion) : Prepared{};
+    const Prepared prepared = sweep_.motions_vary ? prepare(motion, ps.options.gravity_mps2) : Prepared{};
     const Prepared& m = sweep_.motions_vary ? prepared : shared_.at(motion_index);
 
     row += std::to_string(point);
@@ -285,14 +289,14 @@ class SweepRows {
     std::string name;                // CSV field of the motion's name
     std::vector<std::string> cells;  // ",<value>" of each motion.* output, in order
   };
-  Prepared prepare(const GroundMotion& m) const {
+  Prepared prepare(const GroundMotion& m, double gravity_mps2) const {
     Prepared p;
     p.name = csv_field(m.name);
     std::optional<IntensityMeasures> im;  // once per motion, and only when a column needs it
     for (const Column& c : columns_) {
       if (!c.motion) continue;
       if (!im) im = intensity_measures(m);
-      p.cells.push_back(motion_cell(*im, c.key));
+      p.cells.push_back(motion_cell(*im, c.key, gravity_mps2));
     }
     return p;
   }
@@ -399,7 +403,7 @@ constexpr auto kFlushInterval = std::chrono::milliseconds(100);
 }  // namespace
 
 std::vector<std::string> resumed_rows(const std::string& text, const std::string& origin, const RowJob& job,
-                                      const Shard& shard) {
+                                      const Shard& shard, std::size_t line_shift) {
   const std::size_t total_rows = job.row_offset.at(job.points);
   const std::size_t columns = split_csv_line(job.header).size();
   const std::string meta = table_meta(job.kind, job.points, total_rows, job.hash, shard);
@@ -440,7 +444,7 @@ std::vector<std::string> resumed_rows(const std::string& text, const std::string
   for (std::size_t i = 2; i < lines.size(); ++i) {
     // An interrupted write leaves at most the last line cut short: drop it.
     if (i + 1 == lines.size() && !complete) break;
-    const std::string where = origin + ": line " + std::to_string(line_no[i]) + ": ";
+    const std::string where = origin + ": line " + std::to_string(line_no[i] - line_shift) + ": ";
     const auto fields = split_csv_line(lines[i]);
     if (fields.size() != columns) {
       throw SpecError("", where + "has " + std::to_string(fields.size()) + " fields, the header " +
@@ -464,7 +468,7 @@ std::vector<std::string> resumed_rows(const std::string& text, const std::string
     std::string& slot = rows[row_id(p, k)];
     if (!slot.empty() && slot != lines[i]) {
       throw SpecError("", where + "point " + std::to_string(p) + " motion " + std::to_string(k) +
-                              " differs from line " + std::to_string(row_line[row_id(p, k)]) +
+                              " differs from line " + std::to_string(row_line[row_id(p, k)] - line_shift) +
                               "; remove the wrong one (or both, to recompute it)");
     }
     slot = lines[i];
@@ -495,7 +499,9 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
   std::string done_text;
   if (rank == 0 && options.csv) {
     if (options.resume && std::filesystem::exists(*options.csv)) {
-      table.rows = resumed_rows(slurp(*options.csv), options.csv->string(), job, options.shard);
+      std::size_t shift = 0;
+      const std::string text = read_table_text(*options.csv, &shift);
+      table.rows = resumed_rows(text, options.csv->string(), job, options.shard, shift);
       for (std::size_t id = 0; id < total_rows; ++id) {
         if (!table.rows[id].empty()) done_text += std::to_string(id) + "\n";
       }
@@ -504,7 +510,7 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
     for (const auto& r : table.rows) {
       if (!r.empty()) kept += r + "\n";
     }
-    write_files_atomically({{*options.csv, kept}});
+    write_files_atomically(table_files(*options.csv, kept));
     out = std::fopen(options.csv->c_str(), "ab");
     if (!out) throw std::runtime_error(options.csv->string() + ": cannot open for appending");
     std::setvbuf(out, nullptr, _IOFBF, std::size_t{1} << 16);
@@ -671,7 +677,7 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
   if (rank == 0 && options.csv) {
     std::fclose(out);
     closer.f = nullptr;
-    if (!in_order) write_files_atomically({{*options.csv, sweep_csv(table)}});
+    if (!in_order) write_files_atomically({{*options.csv, csv_part(sweep_csv(table))}});
   }
   return table;
 }
@@ -682,6 +688,88 @@ std::string sweep_csv(const SweepTable& table) {
     if (!r.empty()) s += r + "\n";
   }
   return s;
+}
+
+std::filesystem::path meta_path(const std::filesystem::path& csv) {
+  std::filesystem::path m = csv;
+  m += ".meta.json";
+  return m;
+}
+
+bool writes_sidecar(const std::filesystem::path& csv) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(csv, ec);
+  return !std::filesystem::exists(st) || std::filesystem::is_regular_file(st);
+}
+
+std::string csv_part(const std::string& table_text) {
+  const std::size_t nl = table_text.find('\n');
+  return nl == std::string::npos ? std::string() : table_text.substr(nl + 1);
+}
+
+std::vector<std::pair<std::filesystem::path, std::string>> table_files(const std::filesystem::path& csv,
+                                                                       const std::string& table_text) {
+  const std::size_t nl = table_text.find('\n');
+  const Meta m = parse_meta(table_text.substr(0, nl), csv.string());
+  ordered_json j;
+  j["kind"] = m.kind;
+  j["points"] = m.points;
+  j["rows"] = m.rows;
+  j["spec_hash"] = m.spec;
+  if (!m.shard.empty()) j["shard"] = m.shard;
+  // Provenance lives here rather than in the CSV, so that the CSVs of two runs (threads, ranks,
+  // shards + merge, resume) still compare byte for byte; its date follows SOURCE_DATE_EPOCH.
+  j = with_provenance(std::move(j));
+  if (!writes_sidecar(csv)) return {{csv, csv_part(table_text)}};
+  return {{meta_path(csv), j.dump(2) + "\n"}, {csv, csv_part(table_text)}};
+}
+
+std::string identity_from_meta_json(const std::string& text, const std::string& origin) {
+  const auto bad = [&](const std::string& why) {
+    return SpecError("", origin + ": not the metadata of a plinth sweep or fragility CSV (" + why + ")");
+  };
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw bad("not a JSON object");
+  const auto plain = [](const std::string& v, const std::string& extra) {
+    return !v.empty() && v.size() <= 64 &&
+           std::all_of(v.begin(), v.end(), [&](char c) { return std::isalnum(static_cast<unsigned char>(c)) || extra.find(c) != std::string::npos; });
+  };
+  const auto text_of = [&](const char* key, const std::string& extra, bool required) -> std::string {
+    if (!j.contains(key)) {
+      if (required) throw bad(std::string("\"") + key + "\" is missing");
+      return "";
+    }
+    if (!j.at(key).is_string() || !plain(j.at(key).get<std::string>(), extra)) {
+      throw bad(std::string("\"") + key + "\" must be plain text");
+    }
+    return j.at(key).get<std::string>();
+  };
+  const auto count_of = [&](const char* key) -> std::size_t {
+    if (!j.contains(key) || !j.at(key).is_number_unsigned()) throw bad(std::string("\"") + key + "\" must be a whole number");
+    return j.at(key).get<std::size_t>();
+  };
+  const std::string kind = text_of("kind", "", true);
+  if (kind != "sweep" && kind != "fragility") throw bad("\"kind\" must be \"sweep\" or \"fragility\"");
+  const std::size_t points = count_of("points"), rows = count_of("rows");
+  const std::string hash = text_of("spec_hash", "", true), shard = text_of("shard", "/", false);
+  std::string line = "# plinth " + kind + " points=" + std::to_string(points) + " rows=" + std::to_string(rows) +
+                     " spec=" + hash;
+  if (!shard.empty()) line += " shard=" + shard;
+  return line;
+}
+
+std::string read_table_text(const std::filesystem::path& csv, std::size_t* line_shift) {
+  const std::string text = slurp(csv);
+  if (line_shift) *line_shift = 0;
+  if (text.starts_with("# plinth ")) return text;  // the one-file layout of earlier versions
+  const std::filesystem::path m = meta_path(csv);
+  std::error_code ec;
+  if (!std::filesystem::exists(m, ec)) {
+    throw SpecError("", csv.string() + ": its metadata file " + m.string() +
+                            " is missing (it records the spec and shard the rows belong to); keep the two together");
+  }
+  if (line_shift) *line_shift = 1;
+  return identity_from_meta_json(slurp(m), m.string()) + "\n" + text;
 }
 
 ordered_json sweep_json(const std::string& csv_text) {
@@ -716,13 +804,16 @@ ordered_json sweep_json(const std::string& csv_text) {
   return {{meta.kind, info}, {"rows", rows}};
 }
 
-std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files) {
+std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files,
+                            const std::vector<std::size_t>& line_shifts) {
   if (files.empty()) throw SpecError("", "merge: no input files");
   Meta first;
   std::string header, meta_line;
   std::map<std::pair<std::size_t, std::size_t>, std::pair<std::string, std::string>> rows;  // key -> (line, file)
   for (std::size_t f = 0; f < files.size(); ++f) {
     const auto& [name, text] = files[f];
+    const std::size_t shift = f < line_shifts.size() ? line_shifts[f] : 0;
+    const auto line = [&](std::size_t i) { return "line " + std::to_string(i + 1 - shift); };
     bool complete = true;
     const auto lines = lines_of(text, &complete);
     if (lines.size() < 2) throw SpecError("", name + ": missing metadata or header line");
@@ -748,14 +839,14 @@ std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string
         if (fields.size() != header_fields.size()) throw std::invalid_argument("");
         key = row_key(fields, axes);
       } catch (const std::exception&) {
-        throw SpecError("", name + ": line " + std::to_string(i + 1) + " is not a " + first.kind + " row");
+        throw SpecError("", name + ": " + line(i) + " is not a " + first.kind + " row");
       }
       for (std::size_t c = axes + 3; c < fields.size(); ++c) {
         if (const std::string why = bad_output_cell(header_fields[c], fields[c]); !why.empty()) {
-          throw SpecError("", name + ": line " + std::to_string(i + 1) + ": " + header_fields[c] + ": " + why);
+          throw SpecError("", name + ": " + line(i) + ": " + header_fields[c] + ": " + why);
         }
       }
-      if (key.first >= first.points) throw SpecError("", name + ": line " + std::to_string(i + 1) + ": point " + std::to_string(key.first) + " is outside the table");
+      if (key.first >= first.points) throw SpecError("", name + ": " + line(i) + ": point " + std::to_string(key.first) + " is outside the table");
       const auto [it, inserted] = rows.emplace(key, std::make_pair(lines[i], name));
       if (!inserted) {
         throw SpecError("", name + ": point " + std::to_string(key.first) + " motion " + std::to_string(key.second) +

@@ -4,10 +4,16 @@
 // CSV and JSON hold the rows sorted by (point, motion_index), so they are byte-identical for any
 // thread count, rank count, completion order, resume or shard + merge.
 //
-// CSV layout (docs/sweep.md):
-//   # plinth sweep points=<N> rows=<R> spec=<hash>[ shard=<i>/<n>]
+// On disk (docs/sweep.md) a table is two files: the CSV, header first so that pandas and
+// spreadsheets open it as it is,
 //   point,<axis path>...,motion_index,motion,<output>...
 //   0,0.1,...,0,harmonic_9.2hz,...
+// and its metadata beside it in "<csv>.meta.json" (kind, points, rows, spec hash, shard, and the
+// plinth version, commit and date that wrote it). In memory, and in the readers below, a table
+// is its "table text": the identity line
+//   # plinth sweep points=<N> rows=<R> spec=<hash>[ shard=<i>/<n>]
+// followed by the CSV, which is also the one-file layout of earlier plinth versions, still read
+// on --resume and merge (read_table_text).
 
 #include <filesystem>
 #include <functional>
@@ -60,7 +66,7 @@ struct RowJob {
   // Appends row (point, motion_index) without its newline. Called from several threads.
   std::function<void(std::size_t point, std::size_t motion_index, std::string& out)> row;
 };
-// "# plinth <kind> points=.. rows=.. spec=..[ shard=i/N]"
+// The identity line "# plinth <kind> points=.. rows=.. spec=..[ shard=i/N]".
 std::string table_meta(const std::string& kind, std::size_t points, std::size_t rows, const std::string& hash,
                        const Shard& shard);
 // Runs the rows of the shard that are not yet in the CSV (all of them on MPI rank 0, which
@@ -71,8 +77,10 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options);
 // = absent): blank lines and CRLF accepted, a last line cut short dropped; SpecError naming the
 // line for another spec or shard, a row of the wrong width, index or shard, a cell plinth
 // cannot have written, or two different rows for one (point, motion).
+// line_shift: 1 when the identity line came from the sidecar, so that messages give the CSV
+// file's own line numbers.
 std::vector<std::string> resumed_rows(const std::string& text, const std::string& origin, const RowJob& job,
-                                      const Shard& shard);
+                                      const Shard& shard, std::size_t line_shift = 0);
 
 std::string sweep_header(const SweepSpec& sweep);
 RowJob sweep_job(const SweepSpec& sweep);
@@ -80,14 +88,37 @@ RowJob sweep_job(const SweepSpec& sweep);
 // run_rows over the sweep's grid points x motions.
 SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options);
 
-// Meta, header and the present rows in order, each line ending in '\n'.
+// The table text: identity line, header and the present rows in order, each line ending in '\n'.
 std::string sweep_csv(const SweepTable& table);
+
+// "<csv>.meta.json", the sidecar that holds a table CSV's metadata.
+std::filesystem::path meta_path(const std::filesystem::path& csv);
+// Whether a table written to `csv` gets a sidecar: not when csv is a device or FIFO (the rows
+// are streamed through, nothing there can be resumed, and /dev/null.meta.json must not appear).
+bool writes_sidecar(const std::filesystem::path& csv);
+// The files of a table text on disk: the sidecar (identity as JSON, with the provenance), then
+// the header-first CSV. The sidecar comes first so that an all-or-none write that is cut
+// between its renames never leaves a CSV without its metadata.
+std::vector<std::pair<std::filesystem::path, std::string>> table_files(const std::filesystem::path& csv,
+                                                                       const std::string& table_text);
+// The CSV part of a table text (everything after the identity line).
+std::string csv_part(const std::string& table_text);
+// The identity line of a sidecar's text; SpecError naming `origin` when it is not one plinth
+// wrote (not JSON, a key missing or of the wrong type, a hash or shard that is not plain text).
+std::string identity_from_meta_json(const std::string& text, const std::string& origin);
+// The table text of a CSV on disk: the CSV with its sidecar's identity line in front, or, for
+// the earlier one-file layout (first line "# plinth ..."), the file as it is. SpecError when the
+// CSV has neither. *line_shift (when given) becomes 1 when the identity line came from the
+// sidecar, 0 when from the file.
+std::string read_table_text(const std::filesystem::path& csv, std::size_t* line_shift = nullptr);
 // The JSON form of a sweep CSV: {"sweep": {...}, "rows": [...]} ("fragility" for those), typed from the CSV cells so
 // that a merged CSV gives the same JSON as a serial run.
 nlohmann::ordered_json sweep_json(const std::string& csv_text);
 // Merges shard CSVs (name, text) of a sweep or a fragility run into the serial CSV. Throws std::runtime_error naming the file
 // when metadata or headers differ, a row is duplicated, or rows are missing (SpecError: exit 2).
-std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files);
+// line_shifts[f]: as resumed_rows' line_shift, for file f (0 when absent).
+std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files,
+                            const std::vector<std::size_t>& line_shifts = {});
 
 // The CSV text of a grid value (numbers as the shortest text that reads back exactly).
 std::string value_cell(const nlohmann::json& value);

@@ -344,7 +344,8 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
         check_settable(out.base, toks, path, where);
       }
       const json::json_pointer ptr = to_pointer(toks);
-      axis.motion = axis.motion || top == "motion" || top == "motions";
+      // The run's g converts the motions' values in g, so a gravity axis re-reads them too.
+      axis.motion = axis.motion || top == "motion" || top == "motions" || path == "options.gravity";
       for (std::size_t o = 0; o < all_pointers.size(); ++o) {
         const std::string a = all_pointers[o].to_string(), b = ptr.to_string();
         if (a == b || b.starts_with(a + "/") || a.starts_with(b + "/")) {

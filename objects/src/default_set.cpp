@@ -5,7 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "plinth/objects/body.hpp"  // kStandardGravity
 #include "plinth/objects/generators.hpp"
 
 namespace plinth {
@@ -38,13 +37,13 @@ GroundMotion kanai_tajimi(double omega, double zeta, std::uint64_t seed, double 
 
 }  // namespace
 
-std::vector<GroundMotion> default_seismic_set(double pga_g) {
+std::vector<GroundMotion> default_seismic_set(double pga_g, double gravity_mps2) {
   if (!std::isfinite(pga_g) || pga_g <= 0.0 || pga_g > 10.0) {
     std::ostringstream os;
     os << "pga_g " << pga_g << " is not accepted: give a peak ground acceleration in (0, 10] g";
     throw std::invalid_argument(os.str());
   }
-  const double pga = pga_g * kStandardGravity;
+  const double pga = pga_g * gravity_mps2;
   std::vector<GroundMotion> set;
   set.reserve(8);
   // Firm soil (Kanai 1957 / Tajimi 1960 values, omega_g = 15.6 rad/s, zeta_g = 0.6), 20 s.

@@ -256,7 +256,7 @@ double checked_units(const StatedUnits& stated, const RecordReadOptions& options
   if (options.units && stated.units != options.units)
     fail(origin, line, "the header says units of " + stated.name + " but units " + units_name(*options.units) +
                            " were requested; leave units unset for this format");
-  return stated.to_mps2;
+  return stated.units == AccelUnits::G ? options.gravity_mps2 : stated.to_mps2;
 }
 
 void check_common_options(const RecordReadOptions& options, const std::string& origin, bool multi_component) {
@@ -427,9 +427,9 @@ bool is_blank_or_comment(std::string_view line) {
 }
 }  // namespace
 
-double to_mps2(AccelUnits units) {
+double to_mps2(AccelUnits units, double gravity_mps2) {
   switch (units) {
-    case AccelUnits::G: return kStandardGravity;
+    case AccelUnits::G: return gravity_mps2;
     case AccelUnits::MetresPerSecond2: return 1.0;
     case AccelUnits::CentimetresPerSecond2: return 0.01;
   }
@@ -471,7 +471,7 @@ GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, 
   if (!(dt > 0.0) || !std::isfinite(dt)) fail(origin, 4, "DT = " + num(dt) + " s: the time step must be > 0");
   check_duration(npts, dt, origin, 4);
 
-  const double factor = to_mps2(units) * options.scale;
+  const double factor = to_mps2(units, options.gravity_mps2) * options.scale;
   GroundMotion m;
   m.name = record_name(origin, "at2");
   // Every value takes at least two bytes (digit + separator), so the text bounds the honest
@@ -507,7 +507,7 @@ GroundMotion parse_two_column(const std::string& text, const std::string& origin
   if (options.column && *options.column < 1)
     fail(origin, 0, "column " + std::to_string(*options.column) + " is not accepted: 1 is the first value column after time");
   if (trim(text).empty()) fail(origin, 0, "empty file: expected rows 'time acceleration'");
-  const double factor = to_mps2(*options.units) * options.scale;
+  const double factor = to_mps2(*options.units, options.gravity_mps2) * options.scale;
   const std::size_t value_index = options.column ? static_cast<std::size_t>(*options.column) : 1;
 
   GroundMotion m;

@@ -421,15 +421,6 @@ namespace {
 // A generous guard: a typo like "dt": 1e-9 must give an error, not exhaust memory.
 constexpr double kMaxSamples = 5.0e7;
 
-double units_factor(AccelUnits u) {
-  switch (u) {
-    case AccelUnits::G: return kStandardGravity;
-    case AccelUnits::MetresPerSecond2: return 1.0;
-    case AccelUnits::CentimetresPerSecond2: return 0.01;
-  }
-  return 1.0;
-}
-
 AccelUnits parse_units_value(const json& j, const std::string& path) {
   const std::string u = get_string(j, "units", path);
   if (u == "g") return AccelUnits::G;
@@ -440,18 +431,21 @@ AccelUnits parse_units_value(const json& j, const std::string& path) {
 
 // Units are never defaulted where the spec gives an acceleration: 0.3 in g and in m/s^2
 // differ by a factor of ten, which is not a mistake to guess about.
-double required_units_factor(const json& j, const std::string& path, const std::string& for_key) {
+// Values in g convert with the run's g (gravity_mps2), the same g the simulation uses.
+double required_units_factor(const json& j, const std::string& path, const std::string& for_key,
+                             double gravity_mps2) {
   if (!j.contains("units")) {
     throw SpecError(join(path, "units"),
                     "is required with \"" + for_key + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
   }
-  return units_factor(parse_units_value(j, path));
+  return to_mps2(parse_units_value(j, path), gravity_mps2);
 }
 
 }  // namespace
 
-double json_fields::acceleration_units(const json& j, const std::string& path, const std::string& for_key) {
-  return required_units_factor(j, path, for_key);
+double json_fields::acceleration_units(const json& j, const std::string& path, const std::string& for_key,
+                                       double gravity_mps2) {
+  return required_units_factor(j, path, for_key, gravity_mps2);
 }
 
 namespace {
@@ -523,7 +517,7 @@ std::vector<std::string> with_common(std::vector<std::string> keys, bool allow_v
 }
 
 GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, const std::string& path,
-                          bool allow_vertical) {
+                          bool allow_vertical, double gravity_mps2) {
   reject_unknown_keys(j, path, with_common({"path", "format", "units", "column", "component"}, allow_vertical));
   const std::string file = get_string(j, "path", path);
   const std::string pp = join(path, "path");
@@ -531,6 +525,7 @@ GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, 
   std::filesystem::path resolved(file);
   if (resolved.is_relative()) resolved = base_dir / resolved;  // relative to the spec's folder
   RecordReadOptions opts;
+  opts.gravity_mps2 = gravity_mps2;
   if (j.contains("format")) {
     const std::string f = get_string(j, "format", path);
     bool known = false;
@@ -580,9 +575,9 @@ GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, 
   return m;
 }
 
-GroundMotion parse_inline(const json& j, const std::string& path, bool allow_vertical) {
+GroundMotion parse_inline(const json& j, const std::string& path, bool allow_vertical, double gravity_mps2) {
   reject_unknown_keys(j, path, with_common({"dt", "time", "start", "accel", "accel_v", "units"}, allow_vertical));
-  const double factor = required_units_factor(j, path, "accel");
+  const double factor = required_units_factor(j, path, "accel", gravity_mps2);
   std::vector<double> accel = number_list(j, "accel", path);
   if (accel.size() < 2) {
     throw SpecError(join(path, "accel"), "needs at least 2 samples, got " + std::to_string(accel.size()));
@@ -636,7 +631,7 @@ GroundMotion parse_inline(const json& j, const std::string& path, bool allow_ver
   return m;
 }
 
-GroundMotion parse_harmonic(const json& j, const std::string& path, bool allow_vertical) {
+GroundMotion parse_harmonic(const json& j, const std::string& path, bool allow_vertical, double gravity_mps2) {
   reject_unknown_keys(j, path,
                       with_common({"frequency", "displacement_amplitude", "acceleration_amplitude", "units",
                                    "duration", "phase", "ramp", "start", "dt"},
@@ -657,7 +652,7 @@ GroundMotion parse_harmonic(const json& j, const std::string& path, bool allow_v
     h.displacement_amplitude_m = get_positive(j, "displacement_amplitude", path);
   } else {
     h.acceleration_amplitude_mps2 =
-        get_positive(j, "acceleration_amplitude", path) * required_units_factor(j, path, "acceleration_amplitude");
+        get_positive(j, "acceleration_amplitude", path) * required_units_factor(j, path, "acceleration_amplitude", gravity_mps2);
   }
   h.duration_s = get_positive(j, "duration", path);
   h.phase_rad = get_number_or(j, "phase", path, 0.0);
@@ -674,7 +669,8 @@ GroundMotion parse_harmonic(const json& j, const std::string& path, bool allow_v
   return m;
 }
 
-GroundMotion parse_pulse(const json& j, const std::string& type, const std::string& path, bool allow_vertical) {
+GroundMotion parse_pulse(const json& j, const std::string& type, const std::string& path, bool allow_vertical,
+                         double gravity_mps2) {
   PulseSpec p;
   const bool has_phase = type == "one_sine" || type == "one_cosine";  // the others have a fixed shape
   if (type == "one_sine") p.shape = PulseShape::OneSine;
@@ -685,7 +681,7 @@ GroundMotion parse_pulse(const json& j, const std::string& type, const std::stri
   std::vector<std::string> keys{"amplitude", "units", "frequency", "duration", "start", "total", "dt"};
   if (has_phase) keys.push_back("phase");
   reject_unknown_keys(j, path, with_common(keys, allow_vertical));
-  p.amplitude_mps2 = get_number(j, "amplitude", path) * required_units_factor(j, path, "amplitude");
+  p.amplitude_mps2 = get_number(j, "amplitude", path) * required_units_factor(j, path, "amplitude", gravity_mps2);
   const bool has_f = j.contains("frequency"), has_d = j.contains("duration");
   if (has_f == has_d) {
     throw SpecError(path, std::string(has_f ? "both" : "neither") +
@@ -706,7 +702,7 @@ GroundMotion parse_pulse(const json& j, const std::string& type, const std::stri
   return m;
 }
 
-GroundMotion parse_kanai_tajimi(const json& j, const std::string& path, bool allow_vertical) {
+GroundMotion parse_kanai_tajimi(const json& j, const std::string& path, bool allow_vertical, double gravity_mps2) {
   reject_unknown_keys(j, path,
                       with_common({"omega_g", "zeta_g", "s0", "pga", "units", "duration", "dt", "seed", "enveloped",
                                    "rise", "plateau_end", "decay"},
@@ -724,7 +720,7 @@ GroundMotion parse_kanai_tajimi(const json& j, const std::string& path, bool all
     if (j.contains("units")) throw SpecError(join(path, "units"), "applies to \"pga\" only; s0 is in m^2/s^3");
     k.s0_m2_s3 = get_positive(j, "s0", path);
   } else {
-    k.target_pga_mps2 = get_positive(j, "pga", path) * required_units_factor(j, path, "pga");
+    k.target_pga_mps2 = get_positive(j, "pga", path) * required_units_factor(j, path, "pga", gravity_mps2);
   }
   if (j.contains("duration")) k.duration_s = get_positive(j, "duration", path);
   if (j.contains("dt")) k.dt_s = get_positive(j, "dt", path);
@@ -762,18 +758,18 @@ std::string motion_types_text(bool with_default_set) {
 
 // One motion object; allow_vertical is false inside "vertical" (no nesting, no default_set).
 GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, const std::string& path,
-                          bool allow_vertical) {
+                          bool allow_vertical, double gravity_mps2) {
   require_object(j, path);
   const std::string type = get_string(j, "type", path);
   GroundMotion m;
   try {
-    if (type == "record") m = parse_record(j, base_dir, path, allow_vertical);
-    else if (type == "inline") m = parse_inline(j, path, allow_vertical);
-    else if (type == "harmonic") m = parse_harmonic(j, path, allow_vertical);
+    if (type == "record") m = parse_record(j, base_dir, path, allow_vertical, gravity_mps2);
+    else if (type == "inline") m = parse_inline(j, path, allow_vertical, gravity_mps2);
+    else if (type == "harmonic") m = parse_harmonic(j, path, allow_vertical, gravity_mps2);
     else if (type == "one_sine" || type == "one_cosine" || type == "half_sine" || type == "rectangular" ||
              type == "ricker")
-      m = parse_pulse(j, type, path, allow_vertical);
-    else if (type == "kanai_tajimi") m = parse_kanai_tajimi(j, path, allow_vertical);
+      m = parse_pulse(j, type, path, allow_vertical, gravity_mps2);
+    else if (type == "kanai_tajimi") m = parse_kanai_tajimi(j, path, allow_vertical, gravity_mps2);
     else if (type == "default_set")
       throw SpecError(join(path, "type"), "\"default_set\" is a set of horizontal motions and cannot be used here; "
                                           "accepted: " + motion_types_text(false));
@@ -789,7 +785,7 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
   if (j.contains("vertical")) {
     const std::string vp = join(path, "vertical");
     if (m.has_vertical()) throw SpecError(vp, "this motion already has a vertical channel");
-    const GroundMotion v = parse_single(j.at("vertical"), base_dir, vp, false);
+    const GroundMotion v = parse_single(j.at("vertical"), base_dir, vp, false, gravity_mps2);
     // The merged motion lives on the union of both sample grids: bound it like one channel.
     const auto inside = std::count_if(v.time_s.begin(), v.time_s.end(),
                                       [&](double t) { return t > m.start_time() && t < m.end_time(); });
@@ -823,9 +819,9 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
   return m;
 }
 
-std::vector<GroundMotion> default_set_or_error(double pga_g, const std::string& path) {
+std::vector<GroundMotion> default_set_or_error(double pga_g, const std::string& path, double gravity_mps2) {
   try {
-    return default_seismic_set(pga_g);
+    return default_seismic_set(pga_g, gravity_mps2);
   } catch (const std::invalid_argument& e) {
     throw SpecError(path, in_spec_words(e.what()));
   }
@@ -850,45 +846,46 @@ std::vector<GroundMotion> apply_floor(std::vector<GroundMotion> motions, const j
 }  // namespace
 
 std::vector<GroundMotion> parse_motion(const json& j, const std::filesystem::path& base_dir, const std::string& path,
-                                       std::vector<FloorCheck>* floors) {
+                                       std::vector<FloorCheck>* floors, double gravity_mps2) {
   require_object(j, path);
   if (j.contains("floor")) {
     // The motion as given, then the building: what the object feels is the floor's motion.
     json ground = j;
     ground.erase("floor");
-    return apply_floor(parse_motion(ground, base_dir, path), j.at("floor"), join(path, "floor"), floors);
+    return apply_floor(parse_motion(ground, base_dir, path, nullptr, gravity_mps2), j.at("floor"), join(path, "floor"),
+                       floors);
   }
   if (j.contains("type") && j.at("type").is_string() && j.at("type").get<std::string>() == "default_set") {
     reject_unknown_keys(j, path, {"type", "pga", "units", "scale", "floor"});
     double pga_g = 0.3;
     if (j.contains("pga")) {
-      pga_g = get_positive(j, "pga", path) * required_units_factor(j, path, "pga") / kStandardGravity;
+      pga_g = get_positive(j, "pga", path) * required_units_factor(j, path, "pga", gravity_mps2) / gravity_mps2;
     } else if (j.contains("units")) {
       throw SpecError(join(path, "units"), "applies to \"pga\" only (the default is 0.3 g)");
     }
-    std::vector<GroundMotion> set = default_set_or_error(pga_g, path);
+    std::vector<GroundMotion> set = default_set_or_error(pga_g, path, gravity_mps2);
     const double scale = get_number_or(j, "scale", path, 1.0);
     for (auto& m : set) scale_in_place(m, scale);
     return set;
   }
-  return {parse_single(j, base_dir, path, true)};
+  return {parse_single(j, base_dir, path, true, gravity_mps2)};
 }
 
-std::vector<GroundMotion> parse_motions(const json& spec, const std::filesystem::path& base_dir) {
-  return parse_motion_set(spec, base_dir).motions;
+std::vector<GroundMotion> parse_motions(const json& spec, const std::filesystem::path& base_dir, double gravity_mps2) {
+  return parse_motion_set(spec, base_dir, gravity_mps2).motions;
 }
 
 namespace {
 
 // "motions" as a list or "default" (path names it in messages).
 std::vector<GroundMotion> parse_motion_list(const json& ms, const std::filesystem::path& base_dir, const std::string& path,
-                                            std::vector<FloorCheck>* floors) {
+                                            std::vector<FloorCheck>* floors, double gravity_mps2) {
   if (ms.is_string()) {
     if (ms.get<std::string>() != "default") {
       throw SpecError(path, "unknown value \"" + ms.get<std::string>() +
                                 "\"; accepted: a list of motion objects or the string \"default\"");
     }
-    return default_set_or_error(0.3, path);
+    return default_set_or_error(0.3, path, gravity_mps2);
   }
   if (!ms.is_array()) {
     throw SpecError(path, "must be a list of motion objects, the string \"default\" or an object with \"site\" or "
@@ -898,7 +895,7 @@ std::vector<GroundMotion> parse_motion_list(const json& ms, const std::filesyste
   std::vector<GroundMotion> out;
   std::vector<std::size_t> origin;  // list index each motion came from
   for (std::size_t i = 0; i < ms.size(); ++i) {
-    for (auto& m : parse_motion(ms[i], base_dir, index_path(path, i), floors)) {
+    for (auto& m : parse_motion(ms[i], base_dir, index_path(path, i), floors, gravity_mps2)) {
       out.push_back(std::move(m));
       origin.push_back(i);
     }
@@ -914,7 +911,7 @@ std::vector<GroundMotion> parse_motion_list(const json& ms, const std::filesyste
 
 }  // namespace
 
-MotionSet parse_motion_set(const json& spec, const std::filesystem::path& base_dir) {
+MotionSet parse_motion_set(const json& spec, const std::filesystem::path& base_dir, double gravity_mps2) {
   require_object(spec, "spec");
   const bool has_one = spec.contains("motion"), has_many = spec.contains("motions");
   if (has_one && has_many) {
@@ -929,12 +926,12 @@ MotionSet parse_motion_set(const json& spec, const std::filesystem::path& base_d
   if (has_one) {
     const json& m = spec.at("motion");
     if (m.is_array()) throw SpecError("motion", "must be one motion object; use \"motions\" for a list");
-    set.motions = parse_motion(m, base_dir, "motion", &set.floors);
+    set.motions = parse_motion(m, base_dir, "motion", &set.floors, gravity_mps2);
     return set;
   }
   const json& ms = spec.at("motions");
   if (!ms.is_object()) {
-    set.motions = parse_motion_list(ms, base_dir, "motions", &set.floors);
+    set.motions = parse_motion_list(ms, base_dir, "motions", &set.floors, gravity_mps2);
     return set;
   }
   // {"site": {...}} or {"list": [...] | "default"}, with an optional "floor" for the whole set.
@@ -946,9 +943,9 @@ MotionSet parse_motion_set(const json& spec, const std::filesystem::path& base_d
                                    "given; give exactly one");
   }
   if (has_site) {
-    set = parse_site(ms.at("site"), base_dir, "motions.site");
+    set = parse_site(ms.at("site"), base_dir, "motions.site", gravity_mps2);
   } else {
-    set.motions = parse_motion_list(ms.at("list"), base_dir, "motions.list", &set.floors);
+    set.motions = parse_motion_list(ms.at("list"), base_dir, "motions.list", &set.floors, gravity_mps2);
   }
   if (ms.contains("floor")) {
     if (!set.floors.empty()) {

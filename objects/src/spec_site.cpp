@@ -164,7 +164,8 @@ TargetSpectrum parse_target_spectrum(const json& j, const std::string& path) {
   return t;
 }
 
-MotionSet parse_site(const json& j, const std::filesystem::path& base_dir, const std::string& path) {
+MotionSet parse_site(const json& j, const std::filesystem::path& base_dir, const std::string& path,
+                     double gravity_mps2) {
   require_object(j, path);
   static const std::vector<std::string> spectrum_keys{"code", "ag_g", "ground_type", "spectrum_type", "importance_factor",
                                                       "damping", "S_DS", "S_D1", "T_L", "table", "units"};
@@ -205,7 +206,9 @@ MotionSet parse_site(const json& j, const std::filesystem::path& base_dir, const
           throw SpecError(join(index_path(rp, i), "floor"), "records scaled to a site spectrum are ground motions; put "
                                                             "\"floor\" on the set (\"motions\": {\"site\": ..., \"floor\": ...})");
         }
-        for (auto& m : parse_motion(list[i], base_dir, index_path(rp, i))) set.motions.push_back(std::move(m));
+        for (auto& m : parse_motion(list[i], base_dir, index_path(rp, i), nullptr, gravity_mps2)) {
+          set.motions.push_back(std::move(m));
+        }
       }
       site.scale_factors = scale_factors_to_target(set.motions, site.target, band);
       for (std::size_t i = 0; i < set.motions.size(); ++i) set.motions[i] = scaled(std::move(set.motions[i]), site.scale_factors[i]);

@@ -278,6 +278,34 @@ TEST(HostileMemory, AGridTooLargeForMemoryIsRefusedBeforeItIsBuilt) {
   EXPECT_THAT(r.err, HasSubstr("does not exist"));
 }
 
+TEST(HostileMemory, FragilityAndRecommendRunsTooLargeForMemoryAreRefusedBeforeTheyStart) {
+  // The budget is 3/4 of the 2 GiB address limit (1.6 GB); under AddressSanitizer there is no
+  // limit and the budget is the machine's, so the refusals are checked in the Release run.
+  if (!kAddressLimit) GTEST_SKIP() << "no address-space limit under AddressSanitizer";
+  TempDir dir;
+  // 8 records x 1e7 levels: 8e7 rows of the runs table, tens of GB.
+  const fs::path frag = dir.write("f.json", R"({
+    "object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 12}, "surface": {"mu_s": 0.5},
+    "motions": "default",
+    "fragility": {"measure": "pga", "units": "g", "levels": {"from": 0.05, "to": 2, "steps": 10000000}}})");
+  RunResult r = run_limited("fragility " + quote(frag.string()) + " --runs-csv " + quote((dir.path / "runs.csv").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: fragility.levels: the 8 records x 10000000 levels would need about "));
+  EXPECT_THAT(r.err, HasSubstr("use fewer levels"));
+  EXPECT_FALSE(fs::exists(dir.path / "runs.csv"));
+  // Under a 1 GiB limit (budget 0.8 GB) two 9e6-sample motions (290 MB) parse, but with the
+  // search scene's copy and at least one sensitivity scene's they would not fit: refused at
+  // "motions" before the search (6 s, most of it generating the samples).
+  const fs::path rec = dir.write("r.json", R"({
+    "object": {"shape": "block", "width": 0.3, "height": 0.6, "mass": 20}, "clearance": 0.1,
+    "motions": {"list": [{"type": "harmonic", "frequency": 2, "acceleration_amplitude": 0.2, "units": "g", "duration": 900, "dt": 1e-4},
+                         {"type": "harmonic", "frequency": 3, "acceleration_amplitude": 0.2, "units": "g", "duration": 900, "dt": 1e-4}]}})");
+  r = run_shell("timeout -s KILL 60 sh -c " +
+                quote("ulimit -v 1048576; exec " + quote(PLINTH_BINARY) + " recommend " + quote(rec.string())));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, StartsWith("plinth: error: motions: the recommendation over 2 motions would need about "));
+}
+
 TEST(HostileMemory, ThreadCountsAreWholeNumbersAndCappedAtTheCores) {
   TempDir dir;
   const fs::path spec = dir.write("s.json", kSmallSpec);
@@ -386,15 +414,15 @@ TEST(HostileResume, BlankLinesAndCrlfAreAcceptedAndGiveTheSerialResult) {
 TEST(HostileResume, ConflictingRowsAreRefusedWithBothLineNumbers) {
   ResumeCase c;
   std::vector<std::string> ls(c.lines.begin(), c.lines.begin() + 6);
-  // Line 7 repeats point 0 (line 3) with another max_abs_slide.
-  std::string other = c.lines[2];
+  // Line 7 repeats point 0 (line 2, under the header) with another max_abs_slide.
+  std::string other = c.lines[1];
   other.replace(other.find(",0.00"), 5, ",0.01");
   ls.push_back(other);
   RunResult r = c.resume(c.joined(ls));
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("line 7: point 0 motion 0 differs from line 3"));
+  EXPECT_THAT(r.err, HasSubstr("line 7: point 0 motion 0 differs from line 2"));
   // The same row twice is harmless.
-  ls.back() = c.lines[2];
+  ls.back() = c.lines[1];
   r = c.resume(c.joined(ls));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(read_file(c.csv), c.full);
@@ -407,12 +435,12 @@ TEST(HostileResume, CellsPlinthCannotHaveWrittenAreRefusedWithTheColumn) {
       {"slide", "sliding"}};
   for (const auto& [from, to] : damage) {
     std::vector<std::string> ls(c.lines.begin(), c.lines.begin() + 6);
-    const auto at = ls[2].find(from);
-    ASSERT_NE(at, std::string::npos) << ls[2];
-    ls[2].replace(at, from.size(), to);
+    const auto at = ls[1].find(from);
+    ASSERT_NE(at, std::string::npos) << ls[1];
+    ls[1].replace(at, from.size(), to);
     const RunResult r = c.resume(c.joined(ls));
     EXPECT_EQ(r.code, 2) << to << ": " << r.err;
-    EXPECT_THAT(r.err, HasSubstr("line 3: ")) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("line 2: ")) << r.err;  // the CSV file's own line numbers
     EXPECT_THAT(r.err, HasSubstr(to)) << r.err;
   }
   // A point index out of range, a negative or huge one, a missing column.

@@ -133,14 +133,17 @@ TEST(SweepRun, ResumeAfterAnInterruptionGivesTheSameTable) {
   o.csv = dir.path / "rows.csv";
   const SweepTable full = run_sweep(sweep, o);
   const std::string reference = read_file(*o.csv);
-  ASSERT_EQ(reference, sweep_csv(full));
+  // On disk: the header-first CSV, and the identity line's content in the sidecar.
+  ASSERT_EQ(reference, csv_part(sweep_csv(full)));
+  ASSERT_TRUE(reference.starts_with("point,"));
+  ASSERT_EQ(read_table_text(*o.csv), sweep_csv(full));
   // An interrupted run: the file cut mid-line, rows in completion order (shuffled here).
   auto lines = split_csv_line("");  // reuse as a vector<string>
   lines.clear();
   std::istringstream in(reference);
   for (std::string l; std::getline(in, l);) lines.push_back(l);
-  std::string cut = lines[0] + "\n" + lines[1] + "\n";
-  for (std::size_t i = lines.size() - 1; i >= 2 && cut.size() < reference.size() / 2; --i) cut += lines[i] + "\n";
+  std::string cut = lines[0] + "\n";
+  for (std::size_t i = lines.size() - 1; i >= 1 && cut.size() < reference.size() / 2; --i) cut += lines[i] + "\n";
   cut += lines[5].substr(0, lines[5].size() / 2);  // a row cut short by the interruption
   write_file(*o.csv, cut);
   o.resume = true;
@@ -150,9 +153,52 @@ TEST(SweepRun, ResumeAfterAnInterruptionGivesTheSameTable) {
   EXPECT_EQ(read_file(*o.csv), reference);
   // Resuming a finished table computes nothing.
   EXPECT_EQ(run_sweep(sweep, o).computed, 0u);
-  // Another spec's CSV is refused.
+  // The earlier one-file layout (identity line first) is read, and rewritten header-first.
+  write_file(*o.csv, sweep_csv(full).substr(0, sweep_csv(full).size() / 2));
+  fs::remove(meta_path(*o.csv));
+  EXPECT_GT(run_sweep(sweep, o).computed, 0u);
+  EXPECT_EQ(read_file(*o.csv), reference);
+  EXPECT_TRUE(fs::exists(meta_path(*o.csv)));
+  // Another spec's CSV is refused, in either layout; so is a CSV whose sidecar is gone.
+  const std::string sidecar = read_file(meta_path(*o.csv));
+  json other = json::parse(sidecar);
+  other["spec_hash"] = "0000000000000000";
+  write_file(meta_path(*o.csv), other.dump());
+  EXPECT_THROW(run_sweep(sweep, o), SpecError);
+  fs::remove(meta_path(*o.csv));
+  EXPECT_THROW(run_sweep(sweep, o), SpecError);
   write_file(*o.csv, "# plinth sweep points=24 rows=24 spec=0000000000000000\n");
   EXPECT_THROW(run_sweep(sweep, o), std::runtime_error);
+}
+
+TEST(SweepRun, TheSidecarHoldsTheIdentityAndTheProvenanceAndIsCheckedOnReading) {
+  TempDir dir;
+  SweepRunOptions o;
+  o.progress = false;
+  o.csv = dir.path / "rows.csv";
+  o.shard = Shard{1, 3};
+  const SweepTable t = run_sweep(example_sweep(), o);
+  const json meta = json::parse(read_file(meta_path(*o.csv)));
+  EXPECT_EQ(meta["kind"], "sweep");
+  EXPECT_EQ(meta["points"], 24);
+  EXPECT_EQ(meta["rows"], 24);
+  EXPECT_EQ(meta["shard"], "1/3");
+  EXPECT_EQ(meta["spec_hash"], example_sweep().hash);
+  for (const char* key : {"plinth_version", "plinth_commit", "date"}) EXPECT_TRUE(meta[key].is_string()) << key;
+  EXPECT_EQ(identity_from_meta_json(meta.dump(), "m"), t.meta);
+  // Sidecars plinth cannot have written: refused as input (SpecError, exit 2) naming the file.
+  for (const std::string& bad : {std::string("[]"), std::string("{"), std::string(R"({"kind": "sweep"})"),
+                                 std::string(R"({"kind": "table", "points": 1, "rows": 1, "spec_hash": "a"})"),
+                                 std::string(R"({"kind": "sweep", "points": -1, "rows": 1, "spec_hash": "a"})"),
+                                 std::string(R"({"kind": "sweep", "points": 1, "rows": 1, "spec_hash": "a b"})"),
+                                 std::string(R"({"kind": "sweep", "points": 1, "rows": 1, "spec_hash": "a", "shard": "1/2\n"})")}) {
+    try {
+      identity_from_meta_json(bad, "x.csv.meta.json");
+      ADD_FAILURE() << bad;
+    } catch (const SpecError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("x.csv.meta.json: ")) << bad;
+    }
+  }
 }
 
 TEST(SweepRun, ShardsMergeIntoTheSerialTable) {
@@ -321,15 +367,15 @@ TEST(FragilityRuns, ResumeAndShardsPlusMergeEqualTheSerialRun) {
   const SweepTable serial = run_rows(fragility_job(spec, im), o);
   const std::string reference = read_file(*o.csv);
   const std::string reference_json = fragility_json(spec, fragility_from_table(spec, im, serial)).dump();
-  ASSERT_EQ(std::count(reference.begin(), reference.end(), '\n'), 2 + 16);
+  ASSERT_EQ(std::count(reference.begin(), reference.end(), '\n'), 1 + 16);  // header first, no metadata line
 
   // Interrupted: a third of the runs in completion order, the last one cut short.
   std::vector<std::string> lines;
   std::istringstream in(reference);
   for (std::string l; std::getline(in, l);) lines.push_back(l);
-  std::string cut = lines[0] + "\n" + lines[1] + "\n";
-  for (std::size_t i = 17; i >= 12; --i) cut += lines[i] + "\n";
-  cut += lines[7].substr(0, 20);
+  std::string cut = lines[0] + "\n";
+  for (std::size_t i = 16; i >= 11; --i) cut += lines[i] + "\n";
+  cut += lines[6].substr(0, 20);
   write_file(*o.csv, cut);
   o.resume = true;
   const SweepTable resumed = run_rows(fragility_job(spec, im), o);
@@ -344,10 +390,10 @@ TEST(FragilityRuns, ResumeAndShardsPlusMergeEqualTheSerialRun) {
     o.shard = Shard{i, 3};
     o.csv = dir.path / ("runs" + std::to_string(i) + ".csv");
     run_rows(fragility_job(spec, im), o);
-    parts.emplace_back(o.csv->string(), read_file(*o.csv));
+    parts.emplace_back(o.csv->string(), read_table_text(*o.csv));
   }
   const std::string merged = merge_sweep_csv(parts);
-  EXPECT_EQ(merged, reference);
+  EXPECT_EQ(csv_part(merged), reference);
   EXPECT_EQ(sweep_json(merged).begin().key(), "fragility");
 }
 
@@ -419,7 +465,7 @@ TEST(SweepBinary, ShentonMapExampleWritesItsPlane) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir.path / "plots" / "shenton_gamma_0.5.svg"));
   const std::string csv = read_file(dir.path / "map.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2 + 60 * 60);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 60 * 60);  // header first, metadata in the sidecar
 }
 
 TEST(SweepBinary, InvalidSweepFailsBeforeAnyWork) {

@@ -1,8 +1,11 @@
 // libFuzzer target: the readers of streamed sweep/fragility CSVs (scripts/fuzz.sh), i.e. what
 // --resume keeps (resumed_rows) and what `plinth merge` joins (merge_sweep_csv, then
-// sweep_json). The contract: a CSV is either accepted or refused with SpecError (exit 2);
-// any other exception, a crash, a sanitizer report or a hang is a finding. A kept row must be
-// one of the input's lines, and a merged CSV must read back as JSON.
+// sweep_json), and the sidecar reader (identity_from_meta_json). An input holding "\n}\n" is a
+// sidecar (up to and with that "}") followed by its header-first CSV, as plinth writes them; any
+// other input is a CSV in the earlier one-file layout (identity line first). The contract: the
+// input is either accepted or refused with SpecError (exit 2); any other exception, a crash, a
+// sanitizer report or a hang is a finding. A kept row must be one of the input's lines, and a
+// merged CSV must read back as JSON.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -27,11 +30,22 @@ plinth::cli::RowJob small_job() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
+  const std::string input(reinterpret_cast<const char*>(data), size);
   static const plinth::cli::RowJob job = small_job();
+  std::string text = input;
+  std::size_t shift = 0;
+  if (const std::size_t end = input.find("\n}\n"); end != std::string::npos) {
+    try {
+      text = plinth::cli::identity_from_meta_json(input.substr(0, end + 2), "fuzz.csv.meta.json") + "\n" +
+             input.substr(end + 3);
+      shift = 1;
+    } catch (const plinth::SpecError&) {
+      return 0;  // the documented refusal of a sidecar plinth cannot have written
+    }
+  }
   for (const plinth::Shard shard : {plinth::Shard{}, plinth::Shard{1, 2}}) {
     try {
-      for (const std::string& row : plinth::cli::resumed_rows(text, "fuzz.csv", job, shard)) {
+      for (const std::string& row : plinth::cli::resumed_rows(text, "fuzz.csv", job, shard, shift)) {
         if (!row.empty() && text.find(row) == std::string::npos) __builtin_trap();  // a row it made up
       }
     } catch (const plinth::SpecError&) {
@@ -39,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   try {
-    const std::string merged = plinth::cli::merge_sweep_csv({{"a.csv", text}});
+    const std::string merged = plinth::cli::merge_sweep_csv({{"a.csv", text}}, {shift});
     (void)plinth::cli::sweep_json(merged);  // a merged CSV must read back
   } catch (const plinth::SpecError&) {
   }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plinth/objects/body.hpp"  // kStandardGravity
 #include "plinth/objects/ground_motion.hpp"
 
 namespace plinth {
@@ -36,6 +37,8 @@ struct RecordReadOptions {
   // CSMIP V2 and GeoNet V2A files hold several components (channels) one after the other:
   // which one, counting from 1 in file order. nullopt: the file must hold exactly one.
   std::optional<int> component;
+  // The run's g (m/s^2) for values in g: one g per run, the same as the simulation's gravity.
+  double gravity_mps2 = kStandardGravity;
 };
 
 // PEER NGA .AT2 (both "NPTS=  n, DT=  d SEC" and "n  d  NPTS, DT" header lines, and the older
@@ -78,6 +81,7 @@ GroundMotion parse_itaca(const std::string& text, const std::string& origin, con
 // Dispatches on options.format on text in memory (Auto: record_format_of).
 GroundMotion parse_record(const std::string& text, const std::string& origin, const RecordReadOptions& options);
 
-double to_mps2(AccelUnits units);  // conversion factor to m/s^2
+// Conversion factor to m/s^2; values in g use gravity_mps2 (the run's g).
+double to_mps2(AccelUnits units, double gravity_mps2 = kStandardGravity);
 
 }  // namespace plinth

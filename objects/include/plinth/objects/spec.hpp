@@ -48,12 +48,15 @@ Surface parse_surface(const nlohmann::json& j, const std::string& path = "surfac
 // One motion (record, inline, harmonic, pulse types, kanai_tajimi, default_set member).
 // base_dir resolves relative record paths. A "default_set" entry expands to several motions,
 // hence the vector. A "floor" key filters the motion(s) through the building (floor.hpp); the
-// code check of each is appended to `floors` when given.
+// code check of each is appended to `floors` when given. Values in g convert with gravity_mps2,
+// the run's g (options.gravity), so that one run has one g.
 std::vector<GroundMotion> parse_motion(const nlohmann::json& j, const std::filesystem::path& base_dir,
-                                       const std::string& path = "motion", std::vector<FloorCheck>* floors = nullptr);
+                                       const std::string& path = "motion", std::vector<FloorCheck>* floors = nullptr,
+                                       double gravity_mps2 = kStandardGravity);
 // The spec's "motion" (one) or "motions" (a list, the string "default", or an object
 // {"site": {...} | "list": [...] | "default", "floor": {...}}); exactly one of them.
-std::vector<GroundMotion> parse_motions(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+std::vector<GroundMotion> parse_motions(const nlohmann::json& spec, const std::filesystem::path& base_dir,
+                                        double gravity_mps2 = kStandardGravity);
 
 // What a site-defined set was made from and how it complies (docs/motions.md, "Site hazard").
 struct SiteSummary {
@@ -69,7 +72,8 @@ struct MotionSet {
   std::optional<SiteSummary> site;
   std::vector<FloorCheck> floors;  // one per motion that went through a floor
 };
-MotionSet parse_motion_set(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+MotionSet parse_motion_set(const nlohmann::json& spec, const std::filesystem::path& base_dir,
+                           double gravity_mps2 = kStandardGravity);
 
 // "floor": {"z_over_h" | "height" + "building_height", "building_period", "damping", "modes",
 //           "support": {"period", "damping"}, "tail"} (docs/spec.md).
@@ -78,7 +82,10 @@ FloorSpec parse_floor(const nlohmann::json& j, const std::string& path);
 TargetSpectrum parse_target_spectrum(const nlohmann::json& j, const std::string& path);
 // "site": a target spectrum and either synthetic records or "scale_records" (a list of motion
 // objects scaled to it).
-MotionSet parse_site(const nlohmann::json& j, const std::filesystem::path& base_dir, const std::string& path);
+// The code spectra (EC8 ag_g, ASCE 7 S_DS / S_D1, a table in g) are in standard g, as the codes
+// define them; gravity_mps2 converts the scaled records' own values in g.
+MotionSet parse_site(const nlohmann::json& j, const std::filesystem::path& base_dir, const std::string& path,
+                     double gravity_mps2 = kStandardGravity);
 
 // Helpers for the other JSON layers (cli, optimizer specs): typed field access with paths.
 namespace json_fields {
@@ -91,8 +98,10 @@ double get_number_or(const nlohmann::json& j, const std::string& key, const std:
                      double fallback);
 double get_positive(const nlohmann::json& j, const std::string& key, const std::string& path);
 double get_non_negative_or(const nlohmann::json& j, const std::string& key, const std::string& path, double fallback);
-// The factor to m/s^2 of j's required "units" ("g", "m/s2", "cm/s2"), which for_key is given in.
-double acceleration_units(const nlohmann::json& j, const std::string& path, const std::string& for_key);
+// The factor to m/s^2 of j's required "units" ("g", "m/s2", "cm/s2"), which for_key is given in;
+// "g" is gravity_mps2, the run's g.
+double acceleration_units(const nlohmann::json& j, const std::string& path, const std::string& for_key,
+                          double gravity_mps2 = kStandardGravity);
 bool get_bool_or(const nlohmann::json& j, const std::string& key, const std::string& path,
                  bool fallback);
 std::string get_string(const nlohmann::json& j, const std::string& key, const std::string& path);
