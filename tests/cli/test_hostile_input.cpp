@@ -283,14 +283,14 @@ TEST(HostileMemory, FragilityAndRecommendRunsTooLargeForMemoryAreRefusedBeforeTh
   // limit and the budget is the machine's, so the refusals are checked in the Release run.
   if (!kAddressLimit) GTEST_SKIP() << "no address-space limit under AddressSanitizer";
   TempDir dir;
-  // 8 records x 1e7 levels: 8e7 rows of the runs table, tens of GB.
+  // 8 records x 1e6 levels: 8e6 rows of the runs table, about 20 GB.
   const fs::path frag = dir.write("f.json", R"({
     "object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 12}, "surface": {"mu_s": 0.5},
     "motions": "default",
-    "fragility": {"measure": "pga", "units": "g", "levels": {"from": 0.05, "to": 2, "steps": 10000000}}})");
+    "fragility": {"measure": "pga", "units": "g", "levels": {"from": 0.05, "to": 2, "steps": 1000000}}})");
   RunResult r = run_limited("fragility " + quote(frag.string()) + " --runs-csv " + quote((dir.path / "runs.csv").string()));
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_THAT(r.err, StartsWith("plinth: error: fragility.levels: the 8 records x 10000000 levels would need about "));
+  EXPECT_THAT(r.err, StartsWith("plinth: error: fragility.levels: the 8 records x 1000000 levels would need about "));
   EXPECT_THAT(r.err, HasSubstr("use fewer levels"));
   EXPECT_FALSE(fs::exists(dir.path / "runs.csv"));
   // Under a 1 GiB limit (budget 0.8 GB) two 9e6-sample motions (290 MB) parse, but with the
