@@ -2,12 +2,13 @@
 
 #include <unistd.h>
 
-#include <chrono>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "output.hpp"
+#include "plinth/objects/spec.hpp"
 #include "report_recommend.hpp"
 #include "run_files.hpp"
 #include "provenance.hpp"
@@ -46,32 +47,6 @@ ordered_json window_bound_json(const RecommendSpec& spec, const WindowBound& b, 
   }
   return j;
 }
-
-// Prints "recommend: <stage> 42%" over itself on stderr, starting only after a second.
-class Progress {
- public:
-  Progress(bool enabled, bool terminal)
-      : enabled_(enabled), terminal_(terminal), start_(std::chrono::steady_clock::now()) {}
-  ~Progress() {
-    // A terminal gets its line back; a log file (--progress) keeps the last state on its own line.
-    if (printed_) std::cerr << (terminal_ ? "\r\033[K" : "\n") << std::flush;
-  }
-  void operator()(const std::string& stage, double f) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - start_ < std::chrono::seconds(1)) return;
-    if (printed_ && now - last_ < std::chrono::milliseconds(100) && f < 1.0) return;
-    last_ = now;
-    printed_ = true;
-    std::fprintf(stderr, "\rrecommend: %-12s %3d%%", stage.c_str(), static_cast<int>(100 * f + 0.5));
-    std::fflush(stderr);
-  }
-
- private:
-  bool enabled_, terminal_;
-  bool printed_ = false;
-  std::chrono::steady_clock::time_point start_, last_;
-};
 
 ordered_json friction_window_json(const RecommendSpec& spec, const FrictionWindow& w) {
   auto motion = [&](int i) {
@@ -159,6 +134,27 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
   for (const auto& pad : r.pads) {
     j["pads"].push_back({{"name", pad.name}, {"mu_s_min", pad.mu_s_min}, {"mu_s_max", pad.mu_s_max}, {"source", pad.source}});
   }
+  j["pads_ranked"] = ordered_json::array();
+  for (const auto& rp : r.pads_ranked) {
+    j["pads_ranked"].push_back({{"name", rp.pad.name},
+                                {"mu_s_min", rp.pad.mu_s_min},
+                                {"mu_s_max", rp.pad.mu_s_max},
+                                {"fits", rp.fits},
+                                {"overlap_fraction", rp.overlap_fraction},
+                                {"gap", rp.gap},
+                                {"source", rp.pad.source}});
+  }
+  if (r.acceptance_test) {
+    const AcceptanceTest& t = *r.acceptance_test;
+    j["acceptance_test"] = {{"method", "tilting_plane"},
+                            {"mu_s_window", {t.mu_lo, t.mu_hi}},
+                            {"angle_deg", {t.angle_lo_deg, t.angle_hi_deg}},
+                            {"repeats", t.repeats},
+                            {"max_scatter", t.scatter},
+                            {"on_base_plate", t.on_base_plate}};
+  } else {
+    j["acceptance_test"] = nullptr;
+  }
   j["per_motion"] = ordered_json::array();
   for (const auto& m : r.per_motion) {
     ordered_json e;
@@ -230,27 +226,88 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
   return j;
 }
 
+namespace {
+
+// Shortest decimal that reads back to the same double (std::to_chars); inf / -inf / nan as such.
+std::string csv_number(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+std::string per_motion_csv(const Recommendation& r) {
+  std::string out =
+      "motion,pga_g,demand_ratio,above_safeguard_limit,rock_bound_mu_s,rock_limit,rigid_rock_bound_mu_s,"
+      "slide_bound_mu_s,harmonic,reference_mu_s,mode_at_reference,max_slide_m,max_slide_left_m,max_slide_right_m,"
+      "max_theta_over_alpha,peak_abs_acceleration_g,passes\n";
+  for (const MotionOutcome& m : r.per_motion) {
+    const MotionCheck& c = m.at_reference;
+    out += csv_text(m.name) + ',' + csv_number(m.pga_mps2 / kStandardGravity) + ',' + csv_number(m.demand_ratio) + ',' +
+           (m.above_safeguard_limit ? "true" : "false") + ',' + csv_number(m.rock_bound) + ',' + csv_text(m.rock_limit) +
+           ',' + csv_number(m.rigid_rock_bound) + ',' + csv_number(m.slide_bound) + ',' + (m.harmonic ? "true" : "false") +
+           ',' + csv_number(r.reference_mu_s) + ',' + csv_text(c.mode_reached) + ',' + csv_number(c.max_slide_m) + ',' +
+           csv_number(c.max_slide_left_m) + ',' + csv_number(c.max_slide_right_m) + ',' +
+           csv_number(c.max_theta_over_alpha) + ',' + csv_number(c.peak_abs_acceleration_mps2 / kStandardGravity) + ',' +
+           (c.passes ? "true" : "false") + '\n';
+  }
+  return out;
+}
+
+std::vector<ProgressStage> recommend_progress_plan(const RecommendSpec& spec) {
+  // Weights in units of "one bound solve of every motion"; measured shares on the examples are
+  // rough (a plate search is several window solves, a sensitivity row re-solves only the motions
+  // near a bound, the curves are curve_points plain simulations per motion).
+  std::vector<ProgressStage> plan;
+  if (spec.problem.base_plate) plan.push_back({"plate", 4.0, spec.options.base_plate_points + 6});
+  plan.push_back({"bounds", 1.0, 1});
+  plan.push_back({"confirm", 0.05, 1});
+  plan.push_back({"base_plate", 0.3, 8});  // only when infeasible: the plate that would open it
+  if (spec.options.sensitivity) plan.push_back({"sensitivity", 3.0, 10});
+  if (spec.options.curve_points > 0) plan.push_back({"curves", 0.5, 1});
+  return plan;
+}
+
 int run_recommend(const RecommendCommand& cmd) {
   std::vector<OutputFile> outputs;  // checked before the search (run_files.hpp)
   if (cmd.out) outputs.push_back({"--out", *cmd.out});
+  if (cmd.out_csv) outputs.push_back({"--out-csv", *cmd.out_csv});
   if (cmd.report) outputs.push_back({"--report", *cmd.report});
   check_outputs(outputs, spec_inputs(cmd.spec));
   RecommendSpec spec = load_recommend_spec(cmd.spec);
+  // The conservation-file record: the spec as typed and every file it reads, hashed before the run.
+  RunRecord run{cmd.spec.string(), ordered_json::parse(read_input_file(cmd.spec)), hash_spec_inputs(cmd.spec)};
   spec.options.threads = cmd.threads;
   // The report's friction plots need the curves; a spec may ask for its own number of points.
   if (cmd.report && spec.options.curve_points == 0) spec.options.curve_points = 25;
-  const bool terminal = ::isatty(STDERR_FILENO) == 1;
-  Progress progress(cmd.progress || terminal, terminal);
-  spec.options.progress = [&progress](const std::string& stage, double f) { progress(stage, f); };
+  // On a terminal by default, on request (--progress) into a log.
+  ProgressReporter progress(recommend_progress_plan(spec),
+                            stderr_progress("recommend", cmd.progress || ::isatty(STDERR_FILENO) == 1));
+  spec.options.progress = [&progress](const std::string& stage, double f) { progress.update(stage, f); };
   const Recommendation r = recommend(spec.problem, spec.options);
   spec.options.progress = nullptr;
+  progress.finish();
 
-  const std::string text = with_provenance(recommendation_json(spec, r)).dump(2) + "\n";
+  ordered_json result = recommendation_json(spec, r);
+  result["conservation_record"] = conservation_record_json(spec, r, run);
+  const std::string text = with_provenance(std::move(result)).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;
-  if (cmd.report) files.emplace_back(*cmd.report, recommend_report_html(spec, r));
+  if (cmd.report) files.emplace_back(*cmd.report, recommend_report_html(spec, r, run));
   if (cmd.out) files.emplace_back(*cmd.out, text);
+  if (cmd.out_csv) files.emplace_back(*cmd.out_csv, per_motion_csv(r));
   write_files_atomically(files);
-  if (!cmd.out) std::cout << text << std::flush;
+  // The same rule for every command: JSON on stdout only when no --out* file is given.
+  if (!cmd.out && !cmd.out_csv) std::cout << text << std::flush;
   for (const auto& w : r.warnings) std::cerr << "plinth: warning [" << w.code << "]: " << w.message << "\n";
   std::cerr << std::flush;
   return cmd.strict && !r.warnings.empty() ? 2 : 0;

@@ -1,18 +1,21 @@
 #pragma once
-// `plinth recommend SPEC [--out result.json] [--report report.html] [--threads N] [--progress] [--strict]`
+// `plinth recommend SPEC [--out result.json] [--out-csv per_motion.csv] [--report report.html] [--threads N]
+//                       [--progress] [--strict]`
 #include <filesystem>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "plinth/optimizer/recommend.hpp"
+#include "progress.hpp"
 #include "recommend_spec.hpp"
 
 namespace plinth::cli {
 
 struct RecommendCommand {
   std::filesystem::path spec;
-  std::optional<std::filesystem::path> out;     // JSON result; stdout when absent
+  std::optional<std::filesystem::path> out;     // JSON result; stdout when no --out* file is given
+  std::optional<std::filesystem::path> out_csv;  // per_motion table as CSV (per_motion_csv)
   std::optional<std::filesystem::path> report;  // self-contained HTML report
   int threads = 0;                              // 0 = all cores
   bool progress = false;  // progress on stderr even when it is not a terminal
@@ -21,6 +24,13 @@ struct RecommendCommand {
 
 // The result as JSON (docs/recommend.md "Output").
 nlohmann::ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r);
+
+// The per_motion table as a header-first CSV (one row per motion; bounds outside the search
+// range as inf / -inf; numbers as the shortest decimal that reads back to the same double).
+std::string per_motion_csv(const Recommendation& r);
+
+// The stages recommend() reports, with their expected share of the work, for the progress line.
+std::vector<ProgressStage> recommend_progress_plan(const RecommendSpec& spec);
 
 // Runs the spec and writes its outputs (all or none); prints the warnings on stderr. Returns the
 // exit code (0 also when the window is empty: that is an answer, stated in "feasible" and

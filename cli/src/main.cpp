@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
   CLI::App* rec = app.add_subcommand("recommend", "Recommend the pad friction that keeps SPEC's object out of rocking");
   rec->add_option("spec", recommend.spec, "JSON spec (docs/spec.md, \"plinth recommend\")")->required();
   rec->add_option("--out", recommend.out, "Write the JSON result here instead of stdout");
+  rec->add_option("--out-csv", recommend.out_csv, "Write the per-motion table as CSV here (no JSON on stdout then)");
   rec->add_option("--report", recommend.report, "Write a self-contained HTML report here");
   rec->add_option("--threads", recommend.threads, "Threads over motions (0 = all cores; at most the core count)")->check(kThreads);
   rec->add_flag("--progress", recommend.progress, "Progress on stderr even when it is not a terminal");

@@ -1,6 +1,14 @@
 #pragma once
 // Provenance of every JSON result (issue 19): which plinth made it, from which commit, on
-// which day, so that a result file can be traced back to the code that produced it.
+// which day, so that a result file can be traced back to the code that produced it; and the
+// files a run read, each with its SHA-256, so that a conservation file can prove which records
+// an answer rests on (issue 16).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 namespace plinth::cli {
@@ -13,5 +21,26 @@ nlohmann::ordered_json provenance();
 
 // The result with the provenance keys appended (an object stays an object).
 nlohmann::ordered_json with_provenance(nlohmann::ordered_json result);
+
+// "plinth 0.1.0 (commit 2b8e181c2a9d), 2026-12-17" and, when given, "; spec NAME": the footer
+// line of every plot and report.
+std::string provenance_line(const std::string& spec_file = "");
+
+// SHA-256 (FIPS 180-4) of bytes, as 64 lowercase hex digits.
+std::string sha256_hex(std::string_view bytes);
+
+// A file a run read, as named (resolved against the spec's folder), with its size and hash.
+struct InputFileRecord {
+  std::string path;
+  std::uintmax_t bytes = 0;
+  std::string sha256;
+};
+
+// The spec and every record file it reads (run_files.hpp spec_inputs), hashed; the spec first.
+// A file that cannot be read throws (SpecError naming it).
+std::vector<InputFileRecord> hash_spec_inputs(const std::filesystem::path& spec);
+
+// [{"path", "bytes", "sha256"}, ...].
+nlohmann::ordered_json input_files_json(const std::vector<InputFileRecord>& files);
 
 }  // namespace plinth::cli

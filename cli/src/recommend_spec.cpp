@@ -302,7 +302,7 @@ std::vector<PadMaterial> parse_pad_list(const json& j, const std::string& path) 
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string p = index_path(path, i);
     require_object(j[i], p);
-    reject_unknown_keys(j[i], p, {"name", "mu_s_min", "mu_s_max", "source"});
+    reject_unknown_keys(j[i], p, {"name", "mu_s_min", "mu_s_max", "source", "purchasable"});
     PadMaterial m;
     m.name = get_string(j[i], "name", p);
     if (m.name.empty()) throw SpecError(join(p, "name"), "must not be empty");
@@ -312,6 +312,10 @@ std::vector<PadMaterial> parse_pad_list(const json& j, const std::string& path) 
       throw SpecError(join(p, "mu_s_min"), num(m.mu_s_min) + " is larger than mu_s_max " + num(m.mu_s_max));
     }
     m.source = j[i].contains("source") ? get_string(j[i], "source", p) : std::string("user");
+    if (j[i].contains("purchasable")) {
+      if (!j[i]["purchasable"].is_boolean()) throw SpecError(join(p, "purchasable"), "must be true or false");
+      m.purchasable = j[i]["purchasable"].get<bool>();
+    }
     out.push_back(std::move(m));
   }
   return out;

@@ -1,17 +1,39 @@
 #pragma once
 // The curator's HTML report of `plinth recommend`: one self-contained page (inline SVG and CSS,
-// no scripts, no network): the recommendation in one sentence, max theta/alpha and max slide
-// against mu_s for every motion with the window shaded, the time history of the governing
-// motion at the recommended value, and the pad, motion and sensitivity tables.
+// no scripts, no network) that opens with "What to do" in plain words (what to put under the
+// object, why, how sure), then the pads to buy ranked against the window with the tilting-plane
+// acceptance test, the plots (peak rocking and slide against friction with the window shaded,
+// the governing motions at the friction where they set the window's edges), the motion and
+// sensitivity tables, and the conservation-file record (inputs as typed, plinth version and
+// commit, date, spec and record files with their SHA-256, criterion). Prints on A4.
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "plinth/optimizer/recommend.hpp"
+#include "provenance.hpp"
 #include "recommend_spec.hpp"
 
 namespace plinth::cli {
 
+// What the run knows beyond the result: the record of the conservation file.
+struct RunRecord {
+  std::string spec_file;               // as given on the command line ("" when none)
+  nlohmann::ordered_json typed;        // the spec as read, keys in the file's order (inputs as typed)
+  std::vector<InputFileRecord> files;  // the spec and every record file it reads, hashed
+};
+
+// {"description", "object" (as typed), "clearance" (as typed), "spec_file", "files",
+//  "criterion": {...}, "plinth_version", "plinth_commit", "date"}.
+nlohmann::ordered_json conservation_record_json(const RecommendSpec& spec, const Recommendation& r,
+                                                const RunRecord& run);
+
+// The plain-words "What to do" block (HTML, no headings): exposed for tests.
+std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r);
+
 // r.curves should be present (RecommendOptions::curve_points > 0) for the friction plots;
-// without them the page says so. Runs one extra simulation for the time history.
-std::string recommend_report_html(const RecommendSpec& spec, const Recommendation& r);
+// without them the page says so. Runs a few extra simulations for the governing motions.
+std::string recommend_report_html(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run = {});
 
 }  // namespace plinth::cli

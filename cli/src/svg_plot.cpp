@@ -81,12 +81,16 @@ struct Tick {
   std::string label;  // SVG text content (may contain a <tspan> for exponents)
 };
 
-std::string format_linear(double v, double step) {
+// One notation per axis: exponent form (as many mantissa decimals as the step needs against the
+// axis' largest value) when the axis reaches 1e5 or its step is below 1e-3, fixed decimals (as
+// many as the step needs) otherwise.
+std::string format_linear(double v, double step, double largest, bool exponent) {
   if (std::abs(v) < step * 1e-9) v = 0.0;  // no "-0" or 1e-17 at the origin
   char buf[32];
-  const double mag = std::max(std::abs(v), step);
-  if (mag >= 1e5 || mag < 1e-3) {
-    std::snprintf(buf, sizeof buf, "%.3g", v);
+  if (exponent) {
+    const int decimals = std::max(0, static_cast<int>(std::floor(std::log10(largest) + 1e-9) -
+                                                      std::floor(std::log10(step) + 1e-9)));
+    std::snprintf(buf, sizeof buf, "%.*e", decimals, v);
   } else {
     const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
@@ -103,44 +107,96 @@ std::vector<Tick> linear_ticks(double lo, double hi, int target) {
     step = m * mag;
     if (step >= raw) break;
   }
+  const double largest = std::max(std::abs(lo), std::abs(hi));
+  const bool exponent = largest >= 1e5 || step < 1e-3;
   std::vector<Tick> ticks;
   for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1.0)
-    ticks.push_back({k * step, format_linear(k * step, step)});
+    ticks.push_back({k * step, format_linear(k * step, step, largest, exponent)});
   return ticks;
 }
 
-std::string decade_label(int k) {
-  if (k == 0) return "1";
-  if (k == 1) return "10";
-  return "10<tspan dy=\"-0.45em\" font-size=\"75%\">" + std::to_string(k) + "</tspan>";
+std::string power_label(double mantissa, int k) {
+  const std::string m = mantissa == 1.0 ? std::string() : (mantissa == 2.0 ? "2×" : "5×");
+  return m + "10<tspan dy=\"-0.45em\" font-size=\"75%\">" + std::to_string(k) + "</tspan>";
 }
 
 // Decade ticks 10^k (every n-th decade when there are many); within less than two decades add
-// 2x and 5x so the axis is never bare.
+// 2x and 5x so the axis is never bare. One notation for the whole axis: plain decimals ("0.05,
+// 0.1, 0.2") when every tick lies in [1e-3, 1e4], powers of ten otherwise.
 std::vector<Tick> log_ticks(double lo, double hi) {
   const int k0 = static_cast<int>(std::ceil(lo - 1e-9)), k1 = static_cast<int>(std::floor(hi + 1e-9));
-  std::vector<Tick> ticks;
+  std::vector<std::pair<double, int>> marks;  // (mantissa, exponent)
   if (k1 - k0 >= 2) {
     const int every = std::max(1, (k1 - k0 + 7) / 8);
     for (int k = k0; k <= k1; ++k)
-      if ((k - k0) % every == 0) ticks.push_back({std::pow(10.0, k), decade_label(k)});
-    return ticks;
-  }
-  for (int k = static_cast<int>(std::floor(lo)); k <= k1; ++k) {
-    for (const double m : {1.0, 2.0, 5.0}) {
-      const double t = std::log10(m) + k;
-      if (t < lo - 1e-9 || t > hi + 1e-9) continue;
-      const double v = m * std::pow(10.0, k);
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%g", v);
-      ticks.push_back({v, m == 1.0 ? decade_label(k) : std::string(buf)});
+      if ((k - k0) % every == 0) marks.emplace_back(1.0, k);
+  } else {
+    for (int k = static_cast<int>(std::floor(lo)); k <= k1; ++k) {
+      for (const double m : {1.0, 2.0, 5.0}) {
+        const double t = std::log10(m) + k;
+        if (t < lo - 1e-9 || t > hi + 1e-9) continue;
+        marks.emplace_back(m, k);
+      }
     }
+  }
+  bool plain = true;
+  for (const auto& [m, k] : marks) plain = plain && k >= -3 && m * std::pow(10.0, k) <= 1e4;
+  std::vector<Tick> ticks;
+  for (const auto& [m, k] : marks) {
+    const double v = m * std::pow(10.0, k);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    ticks.push_back({v, plain ? std::string(buf) : power_label(m, k)});
   }
   return ticks;
 }
 
 std::vector<Tick> ticks_for(const Scale& s, int target) {
   return s.log ? log_ticks(s.lo, s.hi) : linear_ticks(s.lo, s.hi, target);
+}
+
+}  // namespace
+
+namespace {
+
+// A legend entry: series with a label, then bands.
+struct Entry {
+  std::string label, color;
+  bool line, marker, dashed, band;
+  double opacity;
+  MarkerShape shape;
+};
+
+struct Box {
+  double x, y, w, h;
+};
+
+// Liang-Barsky: does the segment a-b meet the box (edges included)?
+bool segment_meets(const Box& r, double ax, double ay, double bx, double by) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = bx - ax, dy = by - ay;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {ax - r.x, r.x + r.w - ax, ay - r.y, r.y + r.h - ay};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0) return false;
+    } else {
+      const double t = q[i] / p[i];
+      if (p[i] < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      if (t0 > t1) return false;
+    }
+  }
+  return true;
+}
+
+void marker(std::ostringstream& o, MarkerShape shape, double x, double y, const std::string& color) {
+  if (shape == MarkerShape::TriangleUp) {
+    o << "<path class=\"marker\" d=\"M" << px(x) << ' ' << px(y - 5) << " L" << px(x + 4.5) << ' ' << px(y + 3.5)
+      << " L" << px(x - 4.5) << ' ' << px(y + 3.5) << " Z\" fill=\"" << escape(color) << "\"/>\n";
+  } else {
+    o << "<circle cx=\"" << px(x) << "\" cy=\"" << px(y) << "\" r=\"3\" fill=\"" << escape(color) << "\"/>\n";
+  }
 }
 
 }  // namespace
@@ -164,9 +220,82 @@ std::string render_svg(const Figure& figure) {
   fit_range(sx, xs, axes.x_min, axes.x_max);
   fit_range(sy, ys, axes.y_min, axes.y_max);
 
+  std::vector<std::string> colors;
+  int next_palette = 0;
+  for (const Series& s : figure.series)
+    colors.push_back(s.color.empty() ? kPalette[next_palette++ % kPaletteSize] : s.color);
+
+  // Where every series is drawn, in px: polyline runs (broken at unusable points) and markers.
+  std::vector<std::vector<std::vector<std::pair<double, double>>>> runs(figure.series.size());
+  for (std::size_t k = 0; k < figure.series.size(); ++k) {
+    const Series& s = figure.series[k];
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    std::vector<std::pair<double, double>> run;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!sx.usable(s.x[i]) || !sy.usable(s.y[i])) {
+        if (!run.empty()) runs[k].push_back(std::move(run));
+        run.clear();
+        continue;
+      }
+      run.emplace_back(sx.to_px(s.x[i]), sy.to_px(s.y[i]));
+    }
+    if (!run.empty()) runs[k].push_back(std::move(run));
+  }
+
+  std::vector<Entry> entries;
+  for (std::size_t k = 0; k < figure.series.size(); ++k) {
+    const Series& s = figure.series[k];
+    if (!s.label.empty())
+      entries.push_back({s.label, colors[k], s.line, s.markers, s.dashed, false, 1.0, s.marker_shape});
+  }
+  for (const Band& b : figure.bands)
+    if (!b.label.empty()) entries.push_back({b.label, b.color, false, false, false, true, b.opacity, MarkerShape::Circle});
+  const bool legend = !entries.empty() && figure.legend != LegendPosition::None;
+  std::size_t longest = 0;
+  for (const Entry& e : entries) longest = std::max(longest, e.label.size());
+  const double row = 16, box_w = 34 + 6.5 * static_cast<double>(longest), box_h = row * entries.size() + 8;
+
+  // A box is free when no marker (radius 3 px, plus 2 px of air) and no drawn segment meets it.
+  auto covers_nothing = [&](const Box& b) {
+    const Box grown{b.x - 5, b.y - 5, b.w + 10, b.h + 10};
+    for (std::size_t k = 0; k < figure.series.size(); ++k) {
+      const Series& s = figure.series[k];
+      for (const auto& run : runs[k]) {
+        for (std::size_t i = 0; i < run.size(); ++i) {
+          if (s.markers && segment_meets(grown, run[i].first, run[i].second, run[i].first, run[i].second)) return false;
+          if (s.line && i > 0 && segment_meets(b, run[i - 1].first, run[i - 1].second, run[i].first, run[i].second))
+            return false;
+        }
+      }
+    }
+    return true;
+  };
+  auto corner_box = [&](LegendPosition pos) {
+    const bool at_left = pos == LegendPosition::TopLeft || pos == LegendPosition::BottomLeft;
+    const bool at_bottom = pos == LegendPosition::BottomRight || pos == LegendPosition::BottomLeft;
+    return Box{at_left ? left + 6 : right - box_w - 6, at_bottom ? bottom - box_h - 6 : top + 6, box_w, box_h};
+  };
+  LegendPosition where = figure.legend;
+  if (legend && where == LegendPosition::Auto) {
+    where = LegendPosition::Outside;
+    for (const LegendPosition c : {LegendPosition::TopRight, LegendPosition::TopLeft, LegendPosition::BottomRight,
+                                   LegendPosition::BottomLeft}) {
+      if (covers_nothing(corner_box(c))) {
+        where = c;
+        break;
+      }
+    }
+  }
+  const bool outside = legend && where == LegendPosition::Outside;
+  // Outside: to the right of the plot area, the figure widened by the box.
+  const double total_width = outside ? width + box_w + 4 : width;
+  const double total_height =
+      std::max(height, outside ? top + box_h + 8 : 0.0) + (figure.footer.empty() ? 0.0 : 16.0);
+  const Box box = outside ? Box{right + 12, top, box_w, box_h} : corner_box(where);
+
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-    << "\" viewBox=\"0 0 " << width << ' ' << height
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << total_width << "\" height=\"" << total_height
+    << "\" viewBox=\"0 0 " << total_width << ' ' << total_height
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   // The clip id must be unique when several plots are inlined in one HTML page; derive it from
   // the figure's content so the output stays deterministic.
@@ -177,7 +306,7 @@ std::string render_svg(const Figure& figure) {
   o << "<defs><clipPath id=\"" << clip_id << "\"><rect x=\"" << px(left) << "\" y=\"" << px(top)
     << "\" width=\"" << px(right - left) << "\" height=\"" << px(bottom - top)
     << "\"/></clipPath></defs>\n";
-  o << "<rect x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << height << "\" fill=\"white\"/>\n";
+  o << "<rect x=\"0\" y=\"0\" width=\"" << total_width << "\" height=\"" << total_height << "\" fill=\"white\"/>\n";
 
   // Bands under everything else.
   o << "<g clip-path=\"url(#" << clip_id << ")\">\n";
@@ -217,43 +346,25 @@ std::string render_svg(const Figure& figure) {
   o << "</g>\n";
 
   // Series: polylines broken at unusable points, then markers on top.
-  std::vector<std::string> colors;
-  int next_palette = 0;
-  for (const Series& s : figure.series)
-    colors.push_back(s.color.empty() ? kPalette[next_palette++ % kPaletteSize] : s.color);
   o << "<g clip-path=\"url(#" << clip_id << ")\">\n";
   for (std::size_t k = 0; k < figure.series.size(); ++k) {
     const Series& s = figure.series[k];
-    const std::size_t n = std::min(s.x.size(), s.y.size());
     if (s.line) {
-      std::string points;
-      std::size_t count = 0;
-      auto flush = [&] {
-        if (count >= 2) {
-          o << "<polyline fill=\"none\" stroke=\"" << escape(colors[k]) << "\" stroke-width=\"1.5\""
-            << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"" << points << "\"/>\n";
-        }
-        points.clear();
-        count = 0;
-      };
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!sx.usable(s.x[i]) || !sy.usable(s.y[i])) {
-          flush();
-          continue;
-        }
-        if (count > 0) points += ' ';
-        points += px(sx.to_px(s.x[i])) + ',' + px(sy.to_px(s.y[i]));
-        ++count;
+      for (const auto& run : runs[k]) {
+        if (run.size() < 2) continue;
+        o << "<polyline fill=\"none\" stroke=\"" << escape(colors[k]) << "\" stroke-width=\"1.5\""
+          << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
+        for (std::size_t i = 0; i < run.size(); ++i) o << (i ? " " : "") << px(run[i].first) << ',' << px(run[i].second);
+        o << "\"/>\n";
       }
-      flush();
     }
     if (s.markers) {
+      const std::size_t n = std::min(s.x.size(), s.y.size());
       for (std::size_t i = 0; i < n; ++i) {
         if (!sx.usable(s.x[i]) || !sy.usable(s.y[i])) continue;
         const std::string& c =
             i < s.point_colors.size() && !s.point_colors[i].empty() ? s.point_colors[i] : colors[k];
-        o << "<circle cx=\"" << px(sx.to_px(s.x[i])) << "\" cy=\"" << px(sy.to_px(s.y[i]))
-          << "\" r=\"3\" fill=\"" << escape(c) << "\"/>\n";
+        marker(o, s.marker_shape, sx.to_px(s.x[i]), sy.to_px(s.y[i]), c);
       }
     }
   }
@@ -275,27 +386,13 @@ std::string render_svg(const Figure& figure) {
       << " transform=\"rotate(-90 " << px(cx) << ' ' << px(cy) << ")\">" << escape(axes.y_label)
       << "</text>\n";
   }
-
-  // Legend in a corner of the plot area (top right by default): series with a label, then bands.
-  struct Entry {
-    std::string label, color;
-    bool line, marker, dashed, band;
-    double opacity;
-  };
-  std::vector<Entry> entries;
-  for (std::size_t k = 0; k < figure.series.size(); ++k) {
-    const Series& s = figure.series[k];
-    if (!s.label.empty()) entries.push_back({s.label, colors[k], s.line, s.markers, s.dashed, false, 1.0});
+  if (!figure.footer.empty()) {
+    o << "<text class=\"footer\" x=\"4\" y=\"" << px(total_height - 4) << "\" font-size=\"9\" fill=\"#777\">"
+      << escape(figure.footer) << "</text>\n";
   }
-  for (const Band& b : figure.bands)
-    if (!b.label.empty()) entries.push_back({b.label, b.color, false, false, false, true, b.opacity});
-  if (!entries.empty() && figure.legend != LegendPosition::None) {
-    std::size_t longest = 0;
-    for (const Entry& e : entries) longest = std::max(longest, e.label.size());
-    const double row = 16, box_w = 34 + 6.5 * static_cast<double>(longest), box_h = row * entries.size() + 8;
-    const bool at_left = figure.legend == LegendPosition::TopLeft || figure.legend == LegendPosition::BottomLeft;
-    const bool at_bottom = figure.legend == LegendPosition::BottomRight || figure.legend == LegendPosition::BottomLeft;
-    const double bx = at_left ? left + 6 : right - box_w - 6, by = at_bottom ? bottom - box_h - 6 : top + 6;
+
+  if (legend) {
+    const double bx = box.x, by = box.y;
     o << "<g class=\"legend\">\n<rect x=\"" << px(bx) << "\" y=\"" << px(by) << "\" width=\"" << px(box_w)
       << "\" height=\"" << px(box_h) << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n";
     for (std::size_t i = 0; i < entries.size(); ++i) {
@@ -311,9 +408,7 @@ std::string render_svg(const Figure& figure) {
           << px(y) << "\" stroke=\"" << c << "\" stroke-width=\"1.5\""
           << (e.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n";
       }
-      if (e.marker) {
-        o << "<circle cx=\"" << px(bx + 16) << "\" cy=\"" << px(y) << "\" r=\"3\" fill=\"" << c << "\"/>\n";
-      }
+      if (e.marker) marker(o, e.shape, bx + 16, y, e.color);
       o << "<text x=\"" << px(bx + 30) << "\" y=\"" << px(y + 4) << "\">" << escape(e.label) << "</text>\n";
     }
     o << "</g>\n";

@@ -1,7 +1,10 @@
 #pragma once
 // Small self-contained SVG plots (no network, no dependencies) for reports and benchmarks:
 // line/marker series on linear or log axes, shaded vertical bands (e.g. a friction window),
-// and per-point colours (e.g. a Shenton-plane map coloured by mode).
+// and per-point colours (e.g. a Shenton-plane map coloured by mode). The legend never covers a
+// plotted point or line: by default it takes a free corner of the plot area, else it goes to
+// the right of it (the figure grows). Each axis uses one tick notation (plain decimals, or
+// powers of ten on a log axis spanning more than 10^-3..10^4).
 
 #include <filesystem>
 #include <optional>
@@ -9,6 +12,8 @@
 #include <vector>
 
 namespace plinth::plot {
+
+enum class MarkerShape { Circle, TriangleUp };
 
 struct Series {
   std::string label;               // legend entry ("" = none)
@@ -18,6 +23,7 @@ struct Series {
   bool markers = false;
   std::vector<std::string> point_colors;  // optional per-point marker colours (same length)
   bool dashed = false;
+  MarkerShape marker_shape = MarkerShape::Circle;  // e.g. a triangle for "overturned, drawn at the cap"
 };
 
 struct Band {  // a shaded x-interval across the whole plot
@@ -33,14 +39,17 @@ struct Axes {
   std::optional<double> x_min, x_max, y_min, y_max;  // default: data range with 5 % margin
 };
 
-enum class LegendPosition { TopRight, TopLeft, BottomRight, BottomLeft, None };
+// Auto: the first corner (top right, top left, bottom right, bottom left) whose box covers no
+// point or line segment, else Outside. The named corners are used as asked.
+enum class LegendPosition { Auto, TopRight, TopLeft, BottomRight, BottomLeft, Outside, None };
 
 struct Figure {
   Axes axes;
   std::vector<Series> series;
   std::vector<Band> bands;
   int width = 640, height = 400;  // px
-  LegendPosition legend = LegendPosition::TopRight;  // a corner inside the plot area
+  LegendPosition legend = LegendPosition::Auto;
+  std::string footer;  // small grey line under the plot (provenance), "" = none; adds 16 px
 };
 
 // A complete <svg ...>...</svg> element (embeddable inline in HTML, or a file on its own).

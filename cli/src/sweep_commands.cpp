@@ -86,7 +86,7 @@ int run_sweep_command(const SweepCommand& cmd) {
     if (anchor) plots = anchor->parent_path().empty() ? std::filesystem::path(".") : anchor->parent_path();
     else std::cerr << "plinth: note: the spec asks for plots; give --plots DIR to write them" << std::endl;
   }
-  if (plots) write_sweep_plots(sweep, table, *plots);
+  if (plots) write_sweep_plots(sweep, table, *plots, provenance_line(cmd.spec.string()));
   if (!cmd.out_json && !cmd.out_csv) std::cout << json_text << std::flush;
   return 0;
 }

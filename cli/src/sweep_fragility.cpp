@@ -394,10 +394,13 @@ int run_fragility_command(const FragilityCommand& cmd) {
   if (cmd.out_json) files.emplace_back(*cmd.out_json, text);
   if (cmd.plots) {
     std::filesystem::create_directories(*cmd.plots);
-    files.emplace_back(*cmd.plots / "fragility.svg", plot::render_svg(fragility_figure(spec, result)));
+    plot::Figure fig = fragility_figure(spec, result);
+    fig.footer = provenance_line(cmd.spec.string());
+    files.emplace_back(*cmd.plots / "fragility.svg", plot::render_svg(fig));
   }
   write_files_atomically(files);
-  if (!cmd.out_json) std::cout << text << std::flush;
+  // The same rule for every command: JSON on stdout only when no --out* file is given.
+  if (!cmd.out_json && !cmd.out_csv) std::cout << text << std::flush;
   return 0;
 }
 

@@ -44,8 +44,12 @@ std::string fmt(double x) {
 std::string label_of(const std::string& key) {
   if (key.ends_with("frequency_ratio")) return "omega_p / p (pulse frequency / frequency parameter of the block)";
   if (key.ends_with("amplitude_ratio")) return "A_p / (g tan alpha)";
-  if (key == "max_theta_over_alpha") return "max |theta| / alpha";
+  if (key == "max_theta_over_alpha") return "max |theta| / alpha (-)";
   if (key.ends_with(".frequency")) return key + " (Hz)";
+  // The unit is in the column's name (max_slide_m, pga_g): say it on the axis too.
+  for (const auto& [suffix, unit] : {std::pair{"_mps2", "m/s^2"}, {"_m", "m"}, {"_g", "g"}, {"_s", "s"}, {"_kg", "kg"}}) {
+    if (key.ends_with(suffix)) return key + " (" + unit + ")";
+  }
   return key;
 }
 
@@ -195,6 +199,16 @@ std::vector<std::pair<std::string, plot::Figure>> sweep_figures(const SweepSpec&
     fig.axes.y_label = label_of(p.y);
     fig.axes.log_x = p.log_x;
     fig.axes.log_y = p.log_y;
+    // Overturning (theta/alpha of 10 or more) would squash everything below 1 into the bottom of
+    // the plot: cap the axis and draw what lies above as triangles at the cap.
+    const bool capped_axis = p.y == "max_theta_over_alpha" && !p.log_y;
+    constexpr double kCap = 1.5;
+    plot::Series capped;
+    capped.label = "overturned or above 1.5 (drawn at the cap)";
+    capped.color = "#d62728";
+    capped.line = false;
+    capped.markers = true;
+    capped.marker_shape = plot::MarkerShape::TriangleUp;
     for (const std::string& label : order) {
       auto pts = lines[label];
       std::stable_sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -203,9 +217,16 @@ std::vector<std::pair<std::string, plot::Figure>> sweep_figures(const SweepSpec&
       s.markers = pts.size() < 60;
       for (const auto& [x, y] : pts) {
         s.x.push_back(x);
-        s.y.push_back(y);
+        const bool above = capped_axis && !(y <= kCap);
+        s.y.push_back(above ? NAN : y);
+        if (above) capped.x.push_back(x), capped.y.push_back(kCap);
       }
       fig.series.push_back(std::move(s));
+    }
+    if (capped_axis) {
+      fig.axes.y_min = 0.0;
+      fig.axes.y_max = kCap;
+      if (!capped.x.empty()) fig.series.push_back(std::move(capped));
     }
     out.emplace_back(p.name, std::move(fig));
   }
@@ -213,19 +234,21 @@ std::vector<std::pair<std::string, plot::Figure>> sweep_figures(const SweepSpec&
 }
 
 std::vector<std::filesystem::path> write_sweep_plots(const SweepSpec& sweep, const SweepTable& table,
-                                                     const std::filesystem::path& dir) {
+                                                     const std::filesystem::path& dir, const std::string& footer) {
   std::vector<std::filesystem::path> written;
   if (!sweep.shenton_map && sweep.plots.empty()) return written;
   std::filesystem::create_directories(dir);
   if (sweep.shenton_map) {
-    for (const auto& [gamma, fig] : shenton_figures(sweep, table)) {
+    for (auto& [gamma, fig] : shenton_figures(sweep, table)) {
+      fig.footer = footer;
       char name[64];
       std::snprintf(name, sizeof name, "shenton_gamma_%.4g.svg", gamma);
       plot::write_svg(dir / name, fig);
       written.push_back(dir / name);
     }
   }
-  for (const auto& [name, fig] : sweep_figures(sweep, table)) {
+  for (auto& [name, fig] : sweep_figures(sweep, table)) {
+    fig.footer = footer;
     plot::write_svg(dir / (name + ".svg"), fig);
     written.push_back(dir / (name + ".svg"));
   }

@@ -27,9 +27,10 @@ double seed_enlarged_slide_rock_edge(double gamma, double mu);
 std::vector<std::pair<double, plot::Figure>> shenton_figures(const SweepSpec& sweep, const SweepTable& table);
 // The spec's "plots": one figure each.
 std::vector<std::pair<std::string, plot::Figure>> sweep_figures(const SweepSpec& sweep, const SweepTable& table);
-// Writes every map and plot of the spec into dir (created); returns the files written.
+// Writes every map and plot of the spec into dir (created); returns the files written. Each
+// figure carries `footer` (provenance_line()) under it.
 std::vector<std::filesystem::path> write_sweep_plots(const SweepSpec& sweep, const SweepTable& table,
-                                                     const std::filesystem::path& dir);
+                                                     const std::filesystem::path& dir, const std::string& footer = "");
 
 std::string mode_color(const std::string& mode_name);
 

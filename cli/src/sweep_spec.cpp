@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -32,6 +34,20 @@ std::string value_text(const json& v) {
     return buf;
   }
   return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+// A grid value as the decimal a user would type: 0.1 + 2 x 0.1 is 0.30000000000000004 in
+// binary. Rounded to 15 significant digits (above the ~1e-16 relative error of the
+// interpolation) it reads "0.3": when that is a short decimal (at most 12 digits), the value
+// is that decimal's double, which nlohmann prints as "0.3". A value that needs all its digits
+// (1/3, a log grid) stays exactly as computed.
+double decimal_as_typed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.14e", v);  // d.dddddddddddddde+XX: 15 significant digits
+  std::string mantissa(buf, std::strchr(buf, 'e'));
+  while (!mantissa.empty() && mantissa.back() == '0') mantissa.pop_back();
+  const auto digits = std::count_if(mantissa.begin(), mantissa.end(), [](char c) { return c >= '0' && c <= '9'; });
+  return digits > 12 ? v : std::strtod(buf, nullptr);
 }
 
 // "motions[1].scale" -> {"motions", "1", "scale"}; the tokens of a JSON pointer.
@@ -257,7 +273,20 @@ std::vector<json> parse_range(const json& j, const std::string& path) {
       throw SpecError(path, "log spacing needs from > 0 and to > 0");
     }
     if (steps > 1 && from == to) throw SpecError(path, "from equals to but steps > 1: every value would repeat");
-    for (double v : grid_values(from, to, static_cast<int>(steps), spacing)) values.emplace_back(v);
+    const auto n = static_cast<long long>(steps);
+    const json& jf = j.at("from");
+    const json& jt = j.at("to");
+    if (spacing == Spacing::Linear && jf.is_number_integer() && jt.is_number_integer() &&
+        (n == 1 || (jt.get<long long>() - jf.get<long long>()) % (n - 1) == 0)) {
+      // Whole ends and a whole step: an integer grid (motion.seed from 1 to 100), so that integer
+      // fields accept its values and they print as typed.
+      const long long a = jf.get<long long>(), step = n == 1 ? 0 : (jt.get<long long>() - a) / (n - 1);
+      for (long long i = 0; i < n; ++i) values.emplace_back(a + i * step);
+    } else {
+      for (double v : grid_values(from, to, static_cast<int>(steps), spacing)) {
+        values.emplace_back(spacing == Spacing::Linear ? decimal_as_typed(v) : v);
+      }
+    }
   } else {
     throw SpecError(path, "must be a list of values, {\"values\": [...]} or {\"from\", \"to\", \"steps\"[, \"spacing\"]}");
   }

@@ -971,7 +971,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
     out.upper = rc.confirm(scene, w.hi, w.hi_motion, w.hi_limit, true);
     out.lower = rc.confirm(scene, w.lo, w.lo_motion, w.lo_limit, false);
     for (const auto& pad : problem.catalogue) {
-      if (pad.mu_s_min >= w.lo && pad.mu_s_max <= w.hi) out.pads.push_back(pad);
+      if (pad.purchasable && pad.mu_s_min >= w.lo && pad.mu_s_max <= w.hi) out.pads.push_back(pad);
     }
   } else if (safeguard && closed_by_safeguard > rc.allowed_failures()) {
     // Friction cannot help: the safeguard criterion lifts the object at any mu_s. The answer is
@@ -1278,6 +1278,19 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   }
 
   if (options.curve_points > 0) out.curves = rc.curves(scene);
+
+  // What to buy and how to check it: against the window, or the plate's when the object needs one.
+  if (out.feasible) {
+    out.pads_ranked = rank_pads(problem.catalogue, out.mu_lo, out.mu_hi, out.reference_mu_s);
+    out.acceptance_test = acceptance_test(out.mu_lo, out.mu_hi, problem.pad.mu_s_scatter);
+  } else if (out.safeguard_plate && out.safeguard_plate->window.feasible) {
+    const FrictionWindow& pw = out.safeguard_plate->window;
+    out.pads_ranked = rank_pads(problem.catalogue, pw.mu_lo, pw.mu_hi, out.reference_mu_s);
+    out.acceptance_test = acceptance_test(pw.mu_lo, pw.mu_hi, problem.pad.mu_s_scatter);
+    out.acceptance_test->on_base_plate = true;
+  } else {
+    out.pads_ranked = rank_pads(problem.catalogue, NAN, NAN, out.reference_mu_s);
+  }
 
   out.simulations = rc.simulations();
   out.numerical_failures = rc.numerical_failures();

@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <regex>
 
 #include "cli_helpers.hpp"
 #include "plinth/objects/spec.hpp"
+#include "provenance.hpp"
 #include "recommend_spec.hpp"
 
 namespace plinth {
@@ -321,6 +324,198 @@ TEST(RecommendCli, VaseAnswerDoesNotMoveWithTheSearchRange) {
     answers.push_back(j["recommended_mu_s"].get<double>());
   }
   for (double a : answers) EXPECT_NEAR(a, answers[0], 1e-3 / 0.8) << a;
+}
+
+
+// ---- issue 16: the curator's report ----
+
+double deg(double mu) { return std::atan(mu) * 180.0 / std::numbers::pi; }
+
+TEST(RecommendReport, OpensWithWhatToDoThenRanksPadsWithTheTiltAngles) {
+  TempDir dir;
+  const fs::path spec = dir.write("spec.json", kQuickSpec);
+  const fs::path report = dir.path / "r.html", out = dir.path / "r.json";
+  const RunResult r = recommend(quote(spec.string()) + " --out " + quote(out.string()) + " --report " +
+                                    quote(report.string()),
+                                dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());  // --out given: nothing on stdout
+  const json j = json::parse(read_file(out));
+  const std::string html = read_file(report);
+  // The first section after the title is "What to do", with its three parts, before everything.
+  const auto first_h2 = html.find("<h2");
+  ASSERT_NE(first_h2, std::string::npos);
+  EXPECT_EQ(html.compare(first_h2, 18, "<h2>What to do</h2"), 0) << html.substr(first_h2, 40);
+  EXPECT_LT(html.find("<section id=\"what-to-do\""), first_h2);
+  const auto todo_end = html.find("</section>");
+  for (const char* part : {"What to put under it.", "Why.", "How sure."}) {
+    const auto at = html.find(part);
+    EXPECT_LT(at, todo_end) << part;
+  }
+  EXPECT_LT(todo_end, html.find("<h2 id=\"pads\">"));
+  EXPECT_LT(html.find("<h2 id=\"pads\">"), html.find("<h2>Response against friction</h2>"));
+
+  // The acceptance test: atan of the window's ends, in degrees, in the JSON and the report, to 0.01 deg.
+  ASSERT_TRUE(j["feasible"].get<bool>());
+  const double lo = j["mu_s_window"][0].get<double>(), hi = j["mu_s_window"][1].get<double>();
+  const json& t = j["acceptance_test"];
+  ASSERT_TRUE(t.is_object()) << j.dump();
+  EXPECT_NEAR(t["angle_deg"][0].get<double>(), deg(lo), 0.01);
+  EXPECT_NEAR(t["angle_deg"][1].get<double>(), deg(hi), 0.01);
+  EXPECT_GE(t["repeats"].get<int>(), 3);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(html, m, std::regex("class=\"angle-lo\">([0-9.]+)<")));
+  EXPECT_NEAR(std::stod(m[1]), deg(lo), 0.01);
+  ASSERT_TRUE(std::regex_search(html, m, std::regex("class=\"angle-hi\">([0-9.]+)<")));
+  EXPECT_NEAR(std::stod(m[1]), deg(hi), 0.01);
+
+  // Ranked: every purchasable pad, fitting ones first, then by overlap (falling), then by gap
+  // (rising); each entry's overlap and fit recomputed from its range and the window.
+  const json& ranked = j["pads_ranked"];
+  std::size_t purchasable = 0;
+  for (const auto& p : cli::builtin_pad_catalogue()) purchasable += p.purchasable ? 1 : 0;
+  ASSERT_EQ(ranked.size(), purchasable);
+  for (std::size_t i = 0; i < ranked.size(); ++i) {
+    const json& p = ranked[i];
+    EXPECT_EQ(p["name"].get<std::string>().rfind("seed_support", 0), std::string::npos) << p;
+    const double a = p["mu_s_min"].get<double>(), b = p["mu_s_max"].get<double>();
+    EXPECT_EQ(p["fits"].get<bool>(), a >= lo && b <= hi) << p;
+    const double overlap = b > a ? std::clamp((std::min(b, hi) - std::max(a, lo)) / (b - a), 0.0, 1.0) : (a >= lo && b <= hi);
+    EXPECT_NEAR(p["overlap_fraction"].get<double>(), overlap, 1e-12) << p;
+    if (i == 0) continue;
+    const json& q = ranked[i - 1];
+    EXPECT_GE(q["fits"].get<bool>(), p["fits"].get<bool>());
+    if (q["fits"] == p["fits"]) {
+      EXPECT_GE(q["overlap_fraction"].get<double>(), p["overlap_fraction"].get<double>());
+      if (q["overlap_fraction"] == p["overlap_fraction"]) EXPECT_LE(q["gap"].get<double>(), p["gap"].get<double>());
+    }
+  }
+  // The report shows the nearest pads even when none fits wholly, and says test supports are left out.
+  EXPECT_NE(html.find("test-only catalogue entries"), std::string::npos);
+  EXPECT_NE(html.find(ranked[0]["name"].get<std::string>()), std::string::npos);
+}
+
+TEST(RecommendReport, TestOnlyPadsAreNeverRecommended) {
+  TempDir dir;
+  json spec = json::parse(kQuickSpec);
+  const fs::path p0 = dir.write("spec.json", spec.dump());
+  const json first = json::parse(recommend(quote(p0.string()), dir.path).out);
+  ASSERT_TRUE(first["feasible"].get<bool>());
+  const double lo = first["mu_s_window"][0].get<double>(), hi = first["mu_s_window"][1].get<double>();
+  // A test support exactly inside the window, and a pad one can buy well above it.
+  spec["catalogue"] = {{"replace", json::array({json{{"name", "test_rig"}, {"mu_s_min", 0.5 * (lo + hi)},
+                                                     {"mu_s_max", 0.5 * (lo + hi)}, {"purchasable", false}},
+                                                json{{"name", "buyable"}, {"mu_s_min", 2 * hi}, {"mu_s_max", 3 * hi}}})}};
+  const fs::path p = dir.write("spec2.json", spec.dump());
+  const fs::path report = dir.path / "r.html";
+  const RunResult r = recommend(quote(p.string()) + " --report " + quote(report.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j["pads"].empty()) << j["pads"];
+  ASSERT_EQ(j["pads_ranked"].size(), 1u);
+  EXPECT_EQ(j["pads_ranked"][0]["name"], "buyable");
+  EXPECT_FALSE(j["pads_ranked"][0]["fits"].get<bool>());
+  EXPECT_NEAR(j["pads_ranked"][0]["gap"].get<double>(), 1.0, 1e-12);  // 2 hi / hi - 1
+  const std::string html = read_file(report);
+  EXPECT_EQ(html.find("test_rig"), std::string::npos);
+  EXPECT_NE(html.find("No catalogue pad is sure to fit; the nearest are buyable"), std::string::npos);
+  // A bad flag names its path.
+  spec["catalogue"]["replace"][0]["purchasable"] = "no";
+  const fs::path bad = dir.write("bad.json", spec.dump());
+  const RunResult e = recommend(quote(bad.string()), dir.path);
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find("catalogue.replace[0].purchasable"), std::string::npos) << e.err;
+  // The built-in catalogue marks exactly the seed's five supports as test-only.
+  int test_only = 0;
+  for (const auto& pad : cli::builtin_pad_catalogue()) {
+    EXPECT_EQ(pad.purchasable, pad.name.rfind("seed_support_", 0) != 0) << pad.name;
+    test_only += pad.purchasable ? 0 : 1;
+  }
+  EXPECT_EQ(test_only, 5);
+}
+
+TEST(RecommendReport, Sha256MatchesTheStandardVectors) {
+  // FIPS 180-4 / NIST examples: "", "abc", and the 56-byte message whose padding spills into a
+  // second block.
+  EXPECT_EQ(cli::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(cli::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(cli::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(cli::sha256_hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+std::optional<fs::path> records_dir() {
+  const char* candidates[] = {std::getenv("PLINTH_RECORDS_DIR"), PLINTH_RECORDS_DIR, "/work/shared/records"};
+  for (const char* c : candidates) {
+    if (c && fs::is_regular_file(fs::path(c) / "MANIFEST.csv")) return fs::path(c);
+  }
+  return std::nullopt;
+}
+
+TEST(RecommendReport, ConservationRecordHashesEveryFileAndKeepsTheInputsAsTyped) {
+  const auto records = records_dir();
+  if (!records) GTEST_SKIP() << "no records folder";
+  TempDir dir;
+  const fs::path at2 = *records / "at2/RSN763_LOMAP_GIL067.AT2";
+  json spec = json::parse(kQuickSpec);
+  spec["description"] = "Marble bust, inv. 1234";
+  spec["object"] = {{"shape", "block"}, {"width", 0.2}, {"height", 0.5}, {"mass", 10}};
+  spec["motions"] = json::array({spec["motions"][1], json{{"type", "record"}, {"path", at2.string()}, {"units", "g"}}});
+  spec["options"]["curve_points"] = 4;
+  const fs::path p = dir.write("bust.json", spec.dump(2));
+  const fs::path report = dir.path / "r.html", out = dir.path / "r.json";
+  const RunResult r = recommend(quote(p.string()) + " --out " + quote(out.string()) + " --report " + quote(report.string()),
+                                dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json c = json::parse(read_file(out))["conservation_record"];
+  EXPECT_EQ(c["description"], "Marble bust, inv. 1234");
+  EXPECT_EQ(c["object"], spec["object"]);  // as typed: the width and height, not half-widths
+  EXPECT_EQ(c["clearance"], spec["clearance"]);
+  EXPECT_EQ(c["spec_file"], p.string());
+  EXPECT_EQ(c["criterion"]["name"], "rigid");
+  for (const char* key : {"plinth_version", "plinth_commit", "date"}) EXPECT_TRUE(c[key].is_string()) << key;
+  // The spec and the record, each hashed as coreutils' sha256sum hashes it.
+  ASSERT_EQ(c["files"].size(), 2u);
+  const std::string html = read_file(report);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const fs::path f = c["files"][i]["path"].get<std::string>();
+    EXPECT_TRUE(fs::equivalent(f, i == 0 ? p : at2)) << f;
+    const RunResult sum = run_shell("sha256sum " + quote(f.string()), dir.path);
+    ASSERT_EQ(sum.code, 0);
+    EXPECT_EQ(c["files"][i]["sha256"].get<std::string>(), sum.out.substr(0, 64)) << f;
+    EXPECT_EQ(c["files"][i]["bytes"].get<std::uintmax_t>(), fs::file_size(f));
+    EXPECT_NE(html.find(sum.out.substr(0, 64)), std::string::npos);
+  }
+  EXPECT_NE(html.find("Record for the conservation file"), std::string::npos);
+  EXPECT_NE(html.find("Marble bust, inv. 1234"), std::string::npos);
+  EXPECT_NE(html.find("object.width (as typed)"), std::string::npos);
+  EXPECT_NE(html.find("@media print"), std::string::npos);
+  EXPECT_NE(html.find("size:A4"), std::string::npos);
+}
+
+TEST(RecommendReport, PerMotionCsvAndJsonOnStdoutOnlyWithoutOutFiles) {
+  TempDir dir;
+  const fs::path p = dir.write("spec.json", kQuickSpec);
+  const fs::path csv = dir.path / "m.csv";
+  const RunResult r = recommend(quote(p.string()) + " --out-csv " + quote(csv.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;  // an --out* file is given: nothing on stdout
+  const json j = json::parse(recommend(quote(p.string()), dir.path).out);
+  std::istringstream in(read_file(csv));
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("motion,pga_g,demand_ratio,", 0), 0u) << header;  // header first, units in names
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), j["per_motion"].size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto comma = rows[i].find(',');
+    EXPECT_EQ(rows[i].substr(0, comma), j["per_motion"][i]["name"].get<std::string>());
+    // The shortest round-trip decimal: reads back to exactly the JSON's double.
+    const auto next = rows[i].find(',', comma + 1);
+    EXPECT_EQ(std::stod(rows[i].substr(comma + 1, next - comma - 1)), j["per_motion"][i]["pga_g"].get<double>());
+  }
 }
 
 }  // namespace

@@ -153,12 +153,135 @@ TEST(SvgPlot, LogAxesPutDecadesAtEqualSpacing) {
   EXPECT_NEAR(pts[1].x - pts[0].x, pts[2].x - pts[1].x, 0.02);
   EXPECT_GT(pts[1].x - pts[0].x, 50.0);
   EXPECT_NEAR(pts[0].y - pts[1].y, pts[1].y - pts[2].y, 0.02);
-  // Decade tick labels 10^k: 1, 10 and 100 on x.
+  // Decade ticks: plain 1, 10 and 100 on x (all within 1e-3..1e4); powers of ten on y, which
+  // reaches 1e-6 (one notation per axis, so 1 is 10^0 there).
   EXPECT_THAT(svg, HasSubstr("class=\"xtick\""));
   EXPECT_THAT(svg, HasSubstr(">1</text>"));
   EXPECT_THAT(svg, HasSubstr(">10</text>"));
-  EXPECT_THAT(svg, HasSubstr("10<tspan dy=\"-0.45em\" font-size=\"75%\">2</tspan>"));
-  EXPECT_THAT(svg, HasSubstr(">-3</tspan>"));
+  EXPECT_THAT(svg, HasSubstr(">100</text>"));
+  EXPECT_THAT(svg, HasSubstr("10<tspan dy=\"-0.45em\" font-size=\"75%\">-3</tspan>"));
+  EXPECT_THAT(svg, HasSubstr(">0</tspan>"));
+}
+
+// The labels of one axis ("xtick" or "ytick"), as written.
+std::vector<std::string> tick_labels(const std::string& svg, const std::string& axis) {
+  std::vector<std::string> out;
+  const std::regex re("class=\"" + axis + "\"[^>]*>(.*?)</text>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1].str());
+  return out;
+}
+
+TEST(SvgPlot, EachAxisUsesOneTickNotation) {
+  // The case: a friction axis 0.05..0.5 read "0.05, 10^-1, 0.2".
+  Figure f;
+  f.axes.log_x = true;
+  f.axes.x_min = 0.05;
+  f.axes.x_max = 0.5;
+  f.series.push_back(Series{"", {0.05, 0.5}, {0.0, 1.0}, "", true, false, {}, false});
+  const std::vector<std::string> x = tick_labels(render_svg(f), "xtick");
+  EXPECT_EQ(x, (std::vector<std::string>{"0.05", "0.1", "0.2", "0.5"}));
+  // A log axis beyond 1e-3..1e4: every label a power of ten, mantissas included.
+  f.axes.x_min = 2e-5;
+  f.axes.x_max = 1e-4;
+  for (const std::string& label : tick_labels(render_svg(f), "xtick")) EXPECT_THAT(label, HasSubstr("10<tspan")) << label;
+  // A linear axis of small numbers: all in exponent form, including the origin.
+  Figure g;
+  g.series.push_back(Series{"", {0.0, 1.0}, {0.0, 4e-4}, "", true, false, {}, false});
+  const std::vector<std::string> y = tick_labels(render_svg(g), "ytick");
+  ASSERT_GE(y.size(), 3u);
+  for (const std::string& label : y) EXPECT_NE(label.find('e'), std::string::npos) << label;  // 0.0e+00 too
+}
+
+struct Rect {
+  double x, y, w, h;
+};
+
+Rect legend_box(const std::string& svg) {
+  const std::regex re("<g class=\"legend\">\n<rect x=\"([-0-9.]+)\" y=\"([-0-9.]+)\" width=\"([-0-9.]+)\" height=\"([-0-9.]+)\"");
+  std::smatch m;
+  if (!std::regex_search(svg, m, re)) return {NAN, NAN, NAN, NAN};
+  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4])};
+}
+
+// Plotted markers (outside the legend group): circle centres.
+std::vector<Point> markers(const std::string& svg) {
+  const std::string plot = svg.substr(0, svg.find("<g class=\"legend\">"));
+  std::vector<Point> out;
+  const std::regex re("<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\"");
+  for (auto it = std::sregex_iterator(plot.begin(), plot.end(), re); it != std::sregex_iterator(); ++it)
+    out.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+  return out;
+}
+
+bool inside(const Rect& r, const Point& p) { return p.x >= r.x && p.x <= r.x + r.w && p.y >= r.y && p.y <= r.y + r.h; }
+
+TEST(SvgPlot, AutomaticLegendCoversNoPointOrLine) {
+  // High at both ends (the top corners are taken), low in the middle: the legend must go to a
+  // bottom corner. The points of the line, sampled every 0.5 px, and every marker stay clear.
+  Figure f;
+  Series s;
+  s.label = "curve";
+  s.markers = true;
+  for (int i = 0; i <= 40; ++i) {
+    const double x = i / 40.0;
+    s.x.push_back(x);
+    s.y.push_back(4 * (x - 0.5) * (x - 0.5) + 0.5);
+  }
+  f.series.push_back(s);
+  const std::string svg = render_svg(f);
+  const Rect box = legend_box(svg);
+  ASSERT_TRUE(std::isfinite(box.x));
+  EXPECT_GT(box.y, f.height / 2.0);  // a bottom corner
+  for (const Point& p : markers(svg)) EXPECT_FALSE(inside(box, p)) << p.x << "," << p.y;
+  for (const auto& line : polylines(svg)) {
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      for (double t = 0; t <= 1.0; t += 0.01) {
+        const Point q{line[i - 1].x + t * (line[i].x - line[i - 1].x), line[i - 1].y + t * (line[i].y - line[i - 1].y)};
+        EXPECT_FALSE(inside(box, q)) << q.x << "," << q.y;
+      }
+    }
+  }
+}
+
+TEST(SvgPlot, LegendGoesOutsideWhenEveryCornerIsTaken) {
+  // A scatter over the whole area: no corner is free, so the legend goes right of the plot
+  // and the figure grows by its width.
+  Figure f;
+  Series s;
+  s.label = "scatter";
+  s.line = false;
+  s.markers = true;
+  for (int i = 0; i <= 30; ++i)
+    for (int j = 0; j <= 30; ++j) s.x.push_back(i), s.y.push_back(j);
+  f.series.push_back(s);
+  const std::string svg = render_svg(f);
+  const Rect box = legend_box(svg);
+  EXPECT_GT(box.x, f.width - 20.0);  // right of the plot area (its right edge is width - 20)
+  for (const Point& p : markers(svg)) EXPECT_FALSE(inside(box, p));
+  const std::regex w("<svg[^>]* width=\"([0-9.]+)\"");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(svg, m, w));
+  EXPECT_GE(std::stod(m[1]), box.x + box.w);
+}
+
+TEST(SvgPlot, FooterAndTriangleMarkersAreDrawn) {
+  Figure f = simple_figure();
+  f.footer = "plinth 0.1.0 (commit abc), 2026-12-17";
+  Series t;
+  t.label = "overturned";
+  t.line = false;
+  t.markers = true;
+  t.marker_shape = MarkerShape::TriangleUp;
+  t.x = {1, 2};
+  t.y = {1, 1};
+  f.series.push_back(t);
+  const std::string svg = render_svg(f);
+  EXPECT_EQ(check_balanced(svg), "");
+  EXPECT_THAT(svg, HasSubstr("class=\"footer\""));
+  EXPECT_THAT(svg, HasSubstr(">plinth 0.1.0 (commit abc), 2026-12-17<"));
+  EXPECT_EQ(count(svg, "<path class=\"marker\""), 3u);  // two points and the legend swatch
+  EXPECT_THAT(svg, HasSubstr("height=\"416\""));         // 400 + the footer's 16 px
 }
 
 TEST(SvgPlot, NonFinitePointsBreakTheLine) {
@@ -248,6 +371,7 @@ Point legend_corner(const std::string& svg) {
 
 TEST(SvgPlot, LegendGoesToTheRequestedCornerOrNowhere) {
   Figure f = simple_figure();
+  f.legend = LegendPosition::TopRight;
   const Point top_right = legend_corner(render_svg(f));
   f.legend = LegendPosition::BottomLeft;
   const Point bottom_left = legend_corner(render_svg(f));

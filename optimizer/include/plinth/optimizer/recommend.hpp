@@ -34,6 +34,9 @@ struct PadMaterial {
   double mu_s_min = 0.0;
   double mu_s_max = 0.0;
   std::string source;
+  // false: a test support (the seed's Table 1), kept to compare with the paper, never to buy;
+  // such an entry is never recommended nor ranked (docs/pads.md).
+  bool purchasable = true;
   bool operator==(const PadMaterial&) const = default;
 };
 
@@ -237,6 +240,39 @@ struct SafeguardPlate {
   double recommended_mu_s = NAN;      // on the plate, by the same rule as the object's own
 };
 
+// A catalogue pad against the window it should fall in (docs/recommend.md "Pads").
+struct RankedPad {
+  PadMaterial pad;
+  bool fits = false;              // its whole mu_s range lies inside the window
+  double overlap_fraction = 0.0;  // of its mu_s range inside the window (a single value: 0 or 1)
+  // Relative gap to the window when they do not overlap: pad_min / mu_hi - 1 above it,
+  // mu_lo / pad_max - 1 below it; 0 when they overlap.
+  double gap = 0.0;
+};
+
+// The tilting-plane check of a candidate pad against the window [mu_lo, mu_hi]: a sample of the
+// object's base material (or the object) on the pad, the pad tilted slowly until it slides; the
+// tilt at which it starts gives mu_s = tan(angle) (the seed measured its Table 1 so).
+struct AcceptanceTest {
+  double mu_lo = NAN, mu_hi = NAN;           // the window the pad must fall in
+  double angle_lo_deg = NAN, angle_hi_deg = NAN;  // atan(mu_lo), atan(mu_hi) in degrees
+  int repeats = 5;  // tilts per pad (the spread of repeats is the pad's scatter)
+  // The window the spread of the repeats is checked against: every repeat's angle must lie in
+  // [angle_lo, angle_hi], and (max - min) / 2 of the repeats' tan(angle), over their mean, must
+  // not exceed the scatter the recommendation assumed.
+  double scatter = 0.0;
+  bool on_base_plate = false;  // the window is that of the object on the safeguard plate
+};
+
+// The purchasable catalogue ranked against [mu_lo, mu_hi]: the pads that fit wholly first, then
+// by overlap fraction (largest first), then by gap (smallest first), ties by name. With no window
+// (mu_lo, mu_hi not finite) the pads are ranked by |log(mid / reference_mu_s)|, all with fits
+// false. Test-only entries (purchasable false) are left out.
+std::vector<RankedPad> rank_pads(const std::vector<PadMaterial>& catalogue, double mu_lo, double mu_hi,
+                                 double reference_mu_s);
+// The tilting-plane acceptance test of a window (angles in degrees).
+AcceptanceTest acceptance_test(double mu_lo, double mu_hi, double scatter, int repeats = 5);
+
 struct FrictionCurve {  // nominal pad (mid mu_k ratio), full simulation at each mu_s
   std::vector<double> mu_s;
   std::vector<std::vector<double>> max_theta_over_alpha;  // [motion][k]
@@ -296,7 +332,13 @@ struct Recommendation {
   std::vector<std::string> failing_rows;  // "intensity+0.1", ... (robust == false)
   std::vector<RecommendWarning> warnings;
   std::optional<SafeguardPlate> safeguard_plate;  // infeasible by the safeguard criterion
-  std::vector<PadMaterial> pads;    // catalogue entries whose range lies inside the window
+  std::vector<PadMaterial> pads;    // purchasable catalogue entries whose range lies inside the window
+  // The purchasable catalogue ranked against the window (on the safeguard plate when the object
+  // needs one; against reference_mu_s when there is no window at all): rank_pads().
+  std::vector<RankedPad> pads_ranked;
+  // The tilting-plane test for a candidate pad (the window, or the plate's window); nullopt when
+  // there is no window to test against.
+  std::optional<AcceptanceTest> acceptance_test;
   std::vector<MotionOutcome> per_motion;
   std::vector<SensitivityRow> sensitivity;
   std::optional<FrictionCurve> curves;
