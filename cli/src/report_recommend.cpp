@@ -255,10 +255,11 @@ std::string pad_names(const Recommendation& r, std::size_t n) {
   return s;
 }
 
-std::string acceptance_sentence(const AcceptanceTest& t) {
+std::string acceptance_sentence(const AcceptanceTest& t, bool top_is_search_bound) {
   return "Check the pad before use: put the object, or a sample of its base material, on the pad and tilt it slowly; "
          "it must start to slide at a tilt between <strong>" + fixed(t.angle_lo_deg, 1) + "&deg; and " +
-         fixed(t.angle_hi_deg, 1) + "&deg;</strong>.";
+         fixed(t.angle_hi_deg, 1) + "&deg;</strong>" +
+         (top_is_search_bound ? " (the upper angle is only the end of the range searched)" : "") + ".";
 }
 
 }  // namespace
@@ -300,7 +301,9 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
       h << "No catalogue pad is sure to fit; the nearest are " << pad_names(r, 3)
         << ": buy samples and keep one only if it passes the tilt test. ";
     }
-    if (r.acceptance_test) h << acceptance_sentence(*r.acceptance_test);
+    const bool search_top = r.feasible ? r.upper.motion < 0
+                                       : r.safeguard_plate && r.safeguard_plate->window.upper_motion < 0;
+    if (r.acceptance_test) h << acceptance_sentence(*r.acceptance_test, search_top);
   }
   h << "</p>\n<p><strong>Why.</strong> ";
   if (r.feasible) {
@@ -330,9 +333,16 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
   }
   h << "</p>\n<p><strong>How sure.</strong> ";
   if (r.feasible) {
-    h << "The aim is " << percent(r.margin_upper) << " below the tipping side and " << percent(r.margin_lower)
-      << " above the sliding side, after allowing for a pad that differs from its nominal friction by &plusmn;"
-      << percent(p.pad.mu_s_scatter) << ". ";
+    // In the curator's terms: how far the aim is from each edge, relative to that edge.
+    if (r.upper.motion >= 0) {
+      h << "The aim is " << percent(r.margin_upper / (1 + r.margin_upper)) << " below the tipping side and "
+        << percent(r.margin_lower / (1 - r.margin_lower)) << " above the sliding side";
+    } else {
+      h << "Nothing tips it in the range searched; the aim is " << percent(r.margin_lower / (1 - r.margin_lower))
+        << " above the sliding side";
+    }
+    h << ", after allowing for a pad that differs from its nominal friction by &plusmn;" << percent(p.pad.mu_s_scatter)
+      << ". ";
     if (!r.sensitivity.empty()) {
       if (r.robust) {
         h << "It stays right when the object's size, its proportions, the clearance, the earthquakes' strength or the "

@@ -279,7 +279,9 @@ plot::Figure fragility_figure(const FragilitySpec& spec, const FragilityResult& 
   for (std::size_t s = 0; s < spec.options.limit_states.size(); ++s) {
     const std::string color = palette[s % palette.size()];
     plot::Series obs;
-    obs.label = spec.options.limit_states[s].name + " (observed)";
+    // The observed fraction at each level is k of n records: n says how much a point weighs.
+    obs.label = spec.options.limit_states[s].name + " (observed, " + std::to_string(spec.sim.motions.size()) +
+                " records per level)";
     obs.color = color;
     obs.line = false;
     obs.markers = true;
@@ -289,11 +291,12 @@ plot::Figure fragility_figure(const FragilitySpec& spec, const FragilityResult& 
     }
     fig.series.push_back(obs);
     const FragilityFit& fit = r.fits[s];
-    if (fit.status == FitStatus::Converged || fit.status == FitStatus::Separated) {
+    const std::string& name = spec.options.limit_states[s].name;
+    char label[160];
+    if (fit.status == FitStatus::Converged) {
       plot::Series curve;
-      char label[128];
-      std::snprintf(label, sizeof label, "%s: median %.3g %s, beta %.2f", spec.options.limit_states[s].name.c_str(),
-                    fit.median / factor, spec.units.c_str(), fit.beta);
+      std::snprintf(label, sizeof label, "%s: median %.3g %s, beta %.2f", name.c_str(), fit.median / factor,
+                    spec.units.c_str(), fit.beta);
       curve.label = label;
       curve.color = color;
       for (int i = 0; i <= 200; ++i) {
@@ -302,6 +305,24 @@ plot::Figure fragility_figure(const FragilitySpec& spec, const FragilityResult& 
         curve.y.push_back(lognormal_fragility(x, fit.median / factor, fit.beta));
       }
       fig.series.push_back(curve);
+      // Where a bootstrap gave the median's interval, shade it.
+      if (fit.interval_method == "bootstrap" && std::isfinite(fit.median_lo) && std::isfinite(fit.median_hi)) {
+        std::snprintf(label, sizeof label, "%s: median, %.0f %% bootstrap interval", name.c_str(),
+                      100 * spec.options.fit.confidence);
+        fig.bands.push_back(plot::Band{fit.median_lo / factor, fit.median_hi / factor, color, label, 0.12});
+      }
+    } else if (fit.status == FitStatus::Separated) {
+      // No level has both outcomes: the data fix no beta, so this is a step at the separating
+      // level, not a fit (a lognormal with beta 0 would look like a measured curve).
+      plot::Series step;
+      std::snprintf(label, sizeof label, "%s: separated at %.3g %s (a step, not a fit)", name.c_str(),
+                    fit.median / factor, spec.units.c_str());
+      step.label = label;
+      step.color = color;
+      step.dashed = true;
+      step.x = {lo, fit.median / factor, fit.median / factor, hi};
+      step.y = {0.0, 0.0, 1.0, 1.0};
+      fig.series.push_back(step);
     }
   }
   return fig;

@@ -387,7 +387,9 @@ TEST(RecommendReport, OpensWithWhatToDoThenRanksPadsWithTheTiltAngles) {
     EXPECT_GE(q["fits"].get<bool>(), p["fits"].get<bool>());
     if (q["fits"] == p["fits"]) {
       EXPECT_GE(q["overlap_fraction"].get<double>(), p["overlap_fraction"].get<double>());
-      if (q["overlap_fraction"] == p["overlap_fraction"]) EXPECT_LE(q["gap"].get<double>(), p["gap"].get<double>());
+      if (q["overlap_fraction"] == p["overlap_fraction"]) {
+        EXPECT_LE(q["gap"].get<double>(), p["gap"].get<double>());
+      }
     }
   }
   // The report shows the nearest pads even when none fits wholly, and says test supports are left out.

@@ -265,7 +265,8 @@ struct AcceptanceTest {
 };
 
 // The purchasable catalogue ranked against [mu_lo, mu_hi]: the pads that fit wholly first, then
-// by overlap fraction (largest first), then by gap (smallest first), ties by name. With no window
+// by overlap fraction (largest first), then by gap (smallest first), then by how near the pad's
+// centre is to reference_mu_s (|log(mid / reference)|), ties by name. With no window
 // (mu_lo, mu_hi not finite) the pads are ranked by |log(mid / reference_mu_s)|, all with fits
 // false. Test-only entries (purchasable false) are left out.
 std::vector<RankedPad> rank_pads(const std::vector<PadMaterial>& catalogue, double mu_lo, double mu_hi,
