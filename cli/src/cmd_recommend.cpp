@@ -286,7 +286,15 @@ int run_recommend(const RecommendCommand& cmd) {
   check_outputs(outputs, spec_inputs(cmd.spec));
   RecommendSpec spec = load_recommend_spec(cmd.spec);
   // The conservation-file record: the spec as typed and every file it reads, hashed before the run.
-  RunRecord run{cmd.spec.string(), ordered_json::parse(read_input_file(cmd.spec)), hash_spec_inputs(cmd.spec)};
+  RunRecord run{cmd.spec.string(), ordered_json::parse(read_input_file(cmd.spec)), hash_spec_inputs(cmd.spec), {}, {}};
+  // A site-defined set or a floor filter: what they computed, for the checks beside the answer
+  // (the motions are made again from the spec; cheap next to the search).
+  if (run.typed.dump().find("\"floor\"") != std::string::npos ||
+      (run.typed.contains("motions") && run.typed["motions"].is_object())) {
+    MotionSet set = parse_motion_set(read_json_file(cmd.spec), cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path());
+    run.site = std::move(set.site);
+    run.floors = std::move(set.floors);
+  }
   spec.options.threads = cmd.threads;
   // The report's friction plots need the curves; a spec may ask for its own number of points.
   if (cmd.report && spec.options.curve_points == 0) spec.options.curve_points = 25;
@@ -299,6 +307,7 @@ int run_recommend(const RecommendCommand& cmd) {
   progress.finish();
 
   ordered_json result = recommendation_json(spec, r);
+  result["site_checks"] = site_checks_json(r, run);
   result["conservation_record"] = conservation_record_json(spec, r, run);
   const std::string text = with_provenance(std::move(result)).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;

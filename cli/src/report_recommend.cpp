@@ -398,6 +398,42 @@ ordered_json conservation_record_json(const RecommendSpec& spec, const Recommend
   return j;
 }
 
+namespace {
+
+// The largest demand ratio of the three code formulas for the floor (ASCE 7-16, 7-22, EN 1998-1).
+double code_demand(const FloorCheck& f) {
+  return std::max({f.asce7_16_demand_ratio, f.asce7_22_demand_ratio, f.ec8_demand_ratio});
+}
+
+}  // namespace
+
+ordered_json site_checks_json(const Recommendation& r, const RunRecord& run) {
+  ordered_json j;
+  if (run.site) {
+    const SpectrumCompliance& c = run.site->compliance;
+    j["site"] = {{"method", run.site->method},
+                 {"target", run.site->target.label()},
+                 {"mean_over_target_min", c.min_ratio},
+                 {"mean_over_target_max", c.max_ratio},
+                 {"passes_90_percent_rule", c.passes_90},
+                 {"mean_pga_at_least_design", c.mean_pga_mps2 >= c.design_pga_mps2}};
+  } else {
+    j["site"] = nullptr;
+  }
+  j["floors"] = ordered_json::array();
+  for (const FloorCheck& f : run.floors) {
+    j["floors"].push_back({{"motion", f.motion},
+                           {"ground_pga_g", f.ground_pga_mps2 / kStandardGravity},
+                           {"floor_pfa_g", f.floor_pfa_mps2 / kStandardGravity},
+                           {"amplification", f.amplification},
+                           {"demand_ratio", f.demand_ratio},
+                           {"code_demand_ratio", code_demand(f)},
+                           {"code_above_safeguard_limit",
+                            std::isfinite(r.safeguard_limit_ratio) && code_demand(f) > r.safeguard_limit_ratio}});
+  }
+  return j;
+}
+
 std::string recommend_report_html(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run) {
   const RecommendProblem& p = spec.problem;
   const std::string footer = provenance_line(run.spec_file);
@@ -539,6 +575,35 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
         << "</td><td>" << (s.contains_recommendation ? "yes" : "no") << "</td></tr>\n";
     }
     h << "</table>\n";
+  }
+
+  if (run.site || !run.floors.empty()) {
+    h << "<h2 id=\"site\">Site hazard and floor</h2>\n";
+    if (run.site) {
+      const SpectrumCompliance& c = run.site->compliance;
+      h << "<p>The motions were made for " << esc(run.site->target.label()) << " (" << esc(run.site->method)
+        << "). Their mean spectrum is " << fmt(c.min_ratio, 3) << "&ndash;" << fmt(c.max_ratio, 3)
+        << " times the target over the period band: "
+        << (c.passes_90 ? "it meets" : "<strong>it does not meet</strong>")
+        << " the 90 % rule; their mean PGA is " << (c.mean_pga_mps2 >= c.design_pga_mps2 ? "at least" : "<strong>below</strong>")
+        << " the design value (" << fmt(c.mean_pga_mps2 / kStandardGravity) << " g against "
+        << fmt(c.design_pga_mps2 / kStandardGravity) << " g).</p>\n";
+    }
+    if (!run.floors.empty()) {
+      h << "<table><tr><th>motion</th><th>ground PGA (g)</th><th>floor PFA (g)</th><th>amplification</th>"
+           "<th>demand ratio (g)</th><th>largest code formula (g)</th><th>code above the safeguard limit "
+        << fmt(r.safeguard_limit_ratio) << "</th></tr>\n";
+      for (const FloorCheck& f : run.floors) {
+        const bool above = std::isfinite(r.safeguard_limit_ratio) && code_demand(f) > r.safeguard_limit_ratio;
+        h << "<tr><td>" << esc(f.motion) << "</td><td>" << fmt(f.ground_pga_mps2 / kStandardGravity) << "</td><td>"
+          << fmt(f.floor_pfa_mps2 / kStandardGravity) << "</td><td>" << fmt(f.amplification) << "</td><td>"
+          << fmt(f.demand_ratio) << "</td><td>" << fmt(code_demand(f)) << "</td><td>" << (above ? "yes" : "no")
+          << "</td></tr>\n";
+      }
+      h << "</table>\n<p class=\"small\">The answer rests on the floor's time histories; the code formulas "
+           "(ASCE 7-16, ASCE 7-22, EN 1998-1) are the check beside them: where one is above the safeguard limit "
+           "and the time history is not, the building model is the optimistic one.</p>\n";
+    }
   }
 
   // The conservation-file record.

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plinth/objects/spec.hpp"
 #include "plinth/optimizer/recommend.hpp"
 #include "provenance.hpp"
 #include "recommend_spec.hpp"
@@ -22,7 +23,17 @@ struct RunRecord {
   std::string spec_file;               // as given on the command line ("" when none)
   nlohmann::ordered_json typed;        // the spec as read, keys in the file's order (inputs as typed)
   std::vector<InputFileRecord> files;  // the spec and every record file it reads, hashed
+  // What a site-defined set and the floor filter computed (issue 18), when the spec has them.
+  std::optional<SiteSummary> site;
+  std::vector<FloorCheck> floors;
 };
+
+// {"site": {method, target, mean_over_target_min/_max, passes_90_percent_rule,
+//  mean_pga_at_least_design} or null, "floors": [{motion, ground_pga_g, floor_pfa_g, amplification,
+//  demand_ratio, code_demand_ratio, code_above_safeguard_limit}]}: whether the motions the answer
+// rests on meet the hazard, and whether a code's floor formula would push the object past the
+// safeguard limit where the time history does not.
+nlohmann::ordered_json site_checks_json(const Recommendation& r, const RunRecord& run);
 
 // {"description", "object" (as typed), "clearance" (as typed), "spec_file", "files",
 //  "criterion": {...}, "plinth_version", "plinth_commit", "date"}.

@@ -520,5 +520,42 @@ TEST(RecommendReport, PerMotionCsvAndJsonOnStdoutOnlyWithoutOutFiles) {
   }
 }
 
+
+TEST(RecommendReport, SiteAndFloorChecksStandBesideTheAnswer) {
+  // examples/recommend_site_floor.json: seven EC8-compatible records on the third of five floors.
+  TempDir dir;
+  const fs::path spec = kSource / "examples/recommend_site_floor.json";
+  const fs::path out = dir.path / "r.json", report = dir.path / "r.html";
+  const RunResult r = recommend(quote(spec.string()) + " --out " + quote(out.string()) + " --report " +
+                                    quote(report.string()),
+                                dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(read_file(out));
+  const json& sc = j["site_checks"];
+  ASSERT_TRUE(sc["site"].is_object()) << sc;
+  // The same compliance as `plinth motion info` reports for the spec.
+  const RunResult info = run_plinth("motion info " + quote(spec.string()), dir.path);
+  ASSERT_EQ(info.code, 0) << info.err;
+  const json mi = json::parse(info.out);
+  EXPECT_EQ(sc["site"]["passes_90_percent_rule"], mi["site"]["passes_90_percent_rule"]);
+  EXPECT_EQ(sc["site"]["mean_over_target_min"], mi["site"]["mean_over_target_min"]);
+  // One floor check per motion; what the object stands on is the floor motion, so the floor's
+  // peak is the per-motion PGA the answer used (same double: the same motion).
+  ASSERT_EQ(sc["floors"].size(), j["per_motion"].size());
+  const double limit = j["safeguard"]["limit_demand_ratio"].get<double>();
+  for (std::size_t i = 0; i < sc["floors"].size(); ++i) {
+    const json& f = sc["floors"][i];
+    EXPECT_EQ(f["motion"].get<std::string>() + "@floor", j["per_motion"][i]["name"].get<std::string>());
+    EXPECT_NEAR(f["floor_pfa_g"].get<double>(), j["per_motion"][i]["pga_g"].get<double>(), 1e-12);
+    EXPECT_EQ(f["code_above_safeguard_limit"].get<bool>(), f["code_demand_ratio"].get<double>() > limit);
+  }
+  EXPECT_NE(read_file(report).find("<h2 id=\"site\">Site hazard and floor</h2>"), std::string::npos);
+  // A spec without site or floor has neither.
+  const fs::path q = dir.write("q.json", kQuickSpec);
+  const json plain = json::parse(recommend(quote(q.string()), dir.path).out);
+  EXPECT_TRUE(plain["site_checks"]["site"].is_null());
+  EXPECT_TRUE(plain["site_checks"]["floors"].empty());
+}
+
 }  // namespace
 }  // namespace plinth
