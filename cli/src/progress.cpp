@@ -19,6 +19,7 @@ ProgressOptions stderr_progress(std::string command, bool enabled) {
 
 std::string eta_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+  if (seconds >= 100 * 3600.0) return ">99 h";  // also keeps lround in range
   const long s = std::lround(seconds);
   char buf[32];
   if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);

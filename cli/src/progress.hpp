@@ -69,7 +69,7 @@ class ProgressReporter {
 // terminal, steady clock.
 ProgressOptions stderr_progress(std::string command, bool enabled);
 
-// "MM:SS" (or "H:MM:SS"), "--:--" when not known.
+// "MM:SS" (or "H:MM:SS"), "--:--" when not known, ">99 h" beyond.
 std::string eta_text(double seconds);
 
 }  // namespace plinth::cli

@@ -124,6 +124,7 @@ TEST(Progress, EtaText) {
   EXPECT_EQ(eta_text(61.4), "01:01");
   EXPECT_EQ(eta_text(3725), "1:02:05");
   EXPECT_EQ(eta_text(NAN), "--:--");
+  EXPECT_EQ(eta_text(1e30), ">99 h");
 }
 
 }  // namespace

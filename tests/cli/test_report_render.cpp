@@ -1,6 +1,6 @@
 // Every report and plot kind rendered in headless Chromium (skipped when /usr/bin/chromium is
 // absent): the recommend report (a feasible window, and an object that needs a base plate), the
-// calibrate report, the sweep plots and the fragility plot. In each, no legend box covers a
+// calibrate report, the sweep plots, the fragility plot and the motion spectrum plot. In each, no legend box covers a
 // plotted point or line and the page logs no error. The check runs in a copy of the page with
 // a script appended (the reports themselves carry none).
 #include <gtest/gtest.h>
@@ -179,6 +179,14 @@ TEST(ReportRender, SweepAndFragilityPlots) {
                  dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
   expect_clean(render(page_of_svgs({fplots / "fragility.svg"}), dir, "fragility"), 1, "fragility plot");
+
+  // The response spectra of a site-defined set (plinth motion spectrum --svg).
+  const fs::path sa = dir.path / "sa.svg";
+  r = run_plinth("motion spectrum " + quote((kSource / "examples/recommend_site_floor.json").string()) + " --svg " +
+                     quote(sa.string()),
+                 dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_clean(render(page_of_svgs({sa}), dir, "spectrum"), 1, "motion spectrum plot");
 }
 
 }  // namespace
