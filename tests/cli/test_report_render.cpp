@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
+#include "svg_plot.hpp"
 
 namespace plinth {
 namespace {
@@ -123,6 +124,28 @@ const char* kRigidSpec = R"({
   "pad": {"scatter": 0.1},
   "options": {"sensitivity": false, "after_motion": 3, "curve_points": 8}
 })";
+
+TEST(ReportRender, TheCheckSeesAnOverlapAndAConsoleError) {
+  // Negative control: a legend forced into a corner full of points, and a page that logs an
+  // error, must be caught (otherwise the checks below could not fail).
+  if (!fs::exists(kChromium)) GTEST_SKIP() << "chromium is not installed";
+  TempDir dir;
+  plot::Figure f;
+  plot::Series s;
+  s.label = "scatter";
+  s.line = false;
+  s.markers = true;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j) s.x.push_back(i), s.y.push_back(j);
+  f.series.push_back(s);
+  f.legend = plot::LegendPosition::TopLeft;
+  const std::string page = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>t</title></head><body>\n" +
+                           plot::render_svg(f) + "<script>console.error('broken');</script>\n</body></html>\n";
+  const Rendered d = render(page, dir, "control");
+  EXPECT_EQ(d.legends, 1) << d.log;
+  EXPECT_GT(d.overlaps, 0);
+  EXPECT_GE(d.errors, 1);
+}
 
 TEST(ReportRender, RecommendReportsFeasibleAndOnAPlate) {
   if (!fs::exists(kChromium)) GTEST_SKIP() << "chromium is not installed";
