@@ -218,11 +218,16 @@ std::string history_plots(const RecommendSpec& spec, const Recommendation& r, co
                                       "#000000", true, false, {}, true});
   slide.series.push_back(plot::Series{"", {t0, t1}, {-spec.problem.clearance_left_m, -spec.problem.clearance_left_m},
                                       "#000000", true, false, {}, true});
-  plot::Figure tilt = panel("Tilt of " + m.name + " at mu_s = " + fmt(mu), "tilt theta/alpha (-)", 240);
+  double peak = 0.0;
+  for (double x : theta) peak = std::max(peak, std::isfinite(x) ? std::abs(x) : 0.0);
+  // The tipping angle stays in view (a flat line at 0 then means: it does not tip); a motion at
+  // the onset of uplift lifts by far less, so its scale is magnified and the title says so.
+  const bool magnified = peak > 0 && peak < 0.05;
+  plot::Figure tilt = panel("Tilt of " + m.name + " at mu_s = " + fmt(mu) + (magnified ? " (scale magnified)" : ""),
+                            "tilt theta/alpha (-)", 240);
   tilt.series.push_back(plot::Series{"theta / alpha", t, theta, "#ff7f0e", true, false, {}, false});
-  // Never a flat line at 0 with no scale: the tipping angle stays in view.
-  tilt.axes.y_min = -1.05;
-  tilt.axes.y_max = 1.05;
+  tilt.axes.y_min = magnified ? -1.1 * peak : -1.05;
+  tilt.axes.y_max = magnified ? 1.1 * peak : 1.05;
   plot::Figure ground = panel("Ground acceleration of " + m.name, "a_g (g)", 220);
   ground.series.push_back(plot::Series{"ground", t, ag, "#7f7f7f", true, false, {}, false});
   ground.footer = footer;
