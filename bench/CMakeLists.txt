@@ -20,6 +20,8 @@ endfunction()
 plinth_bench(bench_work_precision work_precision.cpp)
 plinth_bench(bench_scaling scaling.cpp)
 plinth_bench(bench_alloc_check alloc_check.cpp)
+# One simulate() of a throughput scene, for valgrind's instruction counts (bench/README).
+plinth_bench(bench_instructions instructions.cpp)
 
 # Throughput uses Google Benchmark (found in the root with find_package(benchmark QUIET)).
 if(benchmark_FOUND)
