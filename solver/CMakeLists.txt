@@ -1,7 +1,10 @@
 add_library(plinth_solver
   src/simulate.cpp
   src/dynamics.cpp
+  src/flat_modes.cpp
+  src/history_writer.cpp
   src/impact_maps.cpp
+  src/transitions.cpp
 )
 add_library(plinth::solver ALIAS plinth_solver)
 target_include_directories(plinth_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -73,6 +73,17 @@ struct Forcing {
   double g_eff(const Model& model) const { return model.g + a_v; }
 };
 
+// Coulomb's static law, the one "it sticks" test of every contact (rest, a sticking pivot, an
+// impulse): the tangential force or impulse the contact needs lies within mu_s times the normal
+// one. `margin` < 1 shrinks the cone (the double threshold, Simulation::choose_flat).
+inline bool sticks(double mu_s, double normal, double tangential, double margin = 1.0) {
+  return std::abs(tangential) <= mu_s * normal * margin;
+}
+// The same law as a guard function, positive while the contact sticks (the pivot-slip event).
+inline double friction_slack(double mu_s, double normal, double tangential) {
+  return mu_s * normal - std::abs(tangential);
+}
+
 // Kinematics and contact forces of the body at one instant, in any mode.
 struct Kinematics {
   Vec2 G_disp, G_vel, G_acc;  // CG displacement from rest, velocity, acceleration (base frame)

@@ -45,3 +45,43 @@ struct RockingImpact {
 RockingImpact rocking_impact(const Model& model, Corner old_pivot, double theta_dot_before);
 
 }  // namespace plinth::detail
+
+namespace plinth::detail {
+
+// Plastic impact at corner c at angle theta (its normal velocity vanishes, no rebound) with
+// Coulomb friction on the impulse (plastic_impulse). Updates the CG velocity and theta'; no
+// impulse when the corner does not approach the base.
+void corner_impact(const Model& model, Corner c, double theta, Vec2& G_vel, double& theta_dot);
+
+// A rocking impact from a slipping pivot (CG velocity G_vel, theta' = theta_dot_before at
+// theta = 0): the new corner's impact is the plastic, friction-limited one of a landing (the e
+// rule, derived for a sticking pivot, could add energy here). Turning back towards the old
+// corner would drive that corner into the base: it is stopped as well, and the body lands flat,
+// moving with its CG (theta_dot 0, slip_velocity the CG's).
+RockingImpact rocking_impact_from_slip(const Model& model, Corner old_pivot, Vec2 G_vel, double theta_dot_before);
+
+// The end of a rocking impact sequence (docs/physics.md "Zeno"), decided just after an impact
+// onto corner c that leaves theta' = omega and the corner slipping at slip_velocity.
+struct ZenoDecision {
+  bool ends = false;     // the sequence ends here, at its accumulation time
+  double tail_s = 0.0;   // the rest of the sequence's duration (the geometric series)
+  PivotDynamics sticking;  // rock_dynamics about c at theta = 0 with theta' = omega
+};
+ZenoDecision zeno_decision(const Model& model, Corner c, double omega, double slip_velocity, const Forcing& f,
+                           double atol, double event_tol, double zeno_tail_s);
+
+// Landing from flight on corner c (CG displaced by (X, Y), velocity G_vel, rotation theta,
+// theta_dot): a plastic impact there with Coulomb friction on the impulse (docs/physics.md
+// "Landing"). Landing flat (both corners at once) loses the vertical velocity and keeps the
+// horizontal one.
+struct LandingImpact {
+  bool flat = false;
+  Vec2 G_vel;                  // the CG's velocity after
+  double theta_dot = 0.0;      // after (flat: unchanged, the flat mode sets it to 0)
+  double x = 0.0;              // the slide of the corner it stands on
+  double slip_velocity = 0.0;  // of that corner (flat: the CG's horizontal velocity)
+};
+LandingImpact landing_impact(const Model& model, Corner c, double theta, double X, double Y, Vec2 G_vel,
+                             double theta_dot);
+
+}  // namespace plinth::detail

@@ -1,7 +1,17 @@
 // The event-driven simulator: a mode machine (rest, slide, rock, slide-rock, flight) over
-// piecewise-linear ground motion. Rest and slide are advanced in closed form sample by sample;
-// rock, slide-rock and flight with Dormand-Prince 5(4), events located on its dense output.
-// docs/physics.md holds the equations, the transition table and the event functions.
+// piecewise-linear ground motion. Rest and slide are advanced in closed form sample by sample
+// (flat_modes.cpp); rock, slide-rock and flight with Dormand-Prince 5(4), events located on its
+// dense output (event_locator.hpp). docs/physics.md holds the equations, the transition table
+// and the event functions.
+//
+// The Simulation owns the state of one run (time, contact state, the summary so far); the
+// physics it calls are free functions of (model, forcing, state): dynamics.hpp, rock_rhs.hpp,
+// transitions.hpp (mode decisions), impact_maps.hpp (impacts, landing, the Zeno end),
+// guards.hpp, flat_modes.hpp, history_writer.hpp. Everything that runs at every step of an
+// integrated mode is in this file, so that it inlines into the step loop:
+//   run():        start, then per sample interval one advance of the current mode
+//   integrate():  enter_mode, then per step: take_step, earliest_crossing, commit_to,
+//                 handle_event (which may go on rocking in place)
 
 #include <algorithm>
 #include <array>
@@ -15,7 +25,14 @@
 
 #include "dopri5.hpp"
 #include "dynamics.hpp"
+#include "event_locator.hpp"
+#include "flat_modes.hpp"
+#include "forcing.hpp"
+#include "guards.hpp"
+#include "history_writer.hpp"
 #include "impact_maps.hpp"
+#include "rock_rhs.hpp"
+#include "transitions.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -115,93 +132,21 @@ using namespace detail;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-int sign_of(double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
-
-// The forcing on one sample interval: linear in t, exact for the piecewise-linear record.
-struct Segment {
-  double t0 = 0.0, t1 = 0.0;
-  double ah0 = 0.0, sh = 0.0, av0 = 0.0, sv = 0.0;
-  Forcing at(double t) const { return {ah0 + sh * (t - t0), av0 + sv * (t - t0)}; }
-};
-
-// Rock's right-hand side on one sample interval, nonlinear model. With t_c = dRot(theta) r_c,
-// theta'' = (m / I_O) t_c . (a_h, g_eff) and the work rate m theta' t_c . (a_h, a_v) are
-//   theta'' = A c + B s,   W' = theta' (C c + D s),   c, s = cos, sin theta,
-// where A ... D are linear in t because the forcing is: set once per interval, they leave a
-// stage two products and a sum for theta'' (the integrator's inner loop).
-struct RockRhs {
-  double t0 = 0.0, A0 = 0.0, A1 = 0.0, B0 = 0.0, B1 = 0.0, C0 = 0.0, C1 = 0.0, D0 = 0.0, D1 = 0.0;
-  RockRhs(const Model& model, Corner pivot, const Segment& s) : t0(s.t0) {
-    const Vec2 r = model.corner_vector(pivot);
-    const double k = model.m_over_inertia_corner[index(pivot)], g0 = model.g + s.av0;
-    A0 = k * (r.y * s.ah0 - r.x * g0);
-    A1 = k * (r.y * s.sh - r.x * s.sv);
-    B0 = -k * (r.x * s.ah0 + r.y * g0);
-    B1 = -k * (r.x * s.sh + r.y * s.sv);
-    C0 = model.m * (r.y * s.ah0 - r.x * s.av0);
-    C1 = model.m * (r.y * s.sh - r.x * s.sv);
-    D0 = -model.m * (r.x * s.ah0 + r.y * s.av0);
-    D1 = -model.m * (r.x * s.sh + r.y * s.sv);
-  }
-  // y = [theta, theta', c, s | W]. Always true: a non-finite theta'' (an overflow) reaches
-  // dopri5_step's error norm, which rejects the step.
-  bool operator()(double t, const StateVec& y, StateVec& dy) const {
-    const double tau = t - t0;
-    dy[0] = y[1];
-    dy[1] = (A0 + A1 * tau) * y[2] + (B0 + B1 * tau) * y[3];
-    dy[2] = -y[3] * y[1];
-    dy[3] = y[2] * y[1];
-    dy[4] = y[1] * ((C0 + C1 * tau) * y[2] + (D0 + D1 * tau) * y[3]);
-    return true;
-  }
-};
-
-// Quadrature components appended to every integrated state.
-struct Quadrature {
-  double work_in = 0.0, friction = 0.0, path = 0.0;
-};
-
 // Integrated states: rock [theta, theta', cos, sin | work]; slide-rock [theta, theta', x, x',
 // cos, sin | work, friction, path]; flight [X, Y, theta, X', Y', theta' | work, 0, 0]. The
-// components after the controlled ones are quadratures.
-// Rock's error norm is over theta and theta': cos and sin follow theta, and their scaled local
-// error stayed within 1 % of theta's (at most 1.007 times it, on every rock_robust and rock step
-// with an error above 1e-3 of the tolerance); leaving them out is 3.6 % of a rocking simulation.
+// components after the controlled ones are quadratures. Rock's error norm is over theta and
+// theta' only: cos and sin follow theta, and their scaled local error stayed within 1.007 times
+// theta's on every rock and rock_robust step (bench/README).
 constexpr int kRockStates = 5, kRockControlled = 4, kRockChecked = 2;
 constexpr int kStates = 9, kControlled = 6;
 static_assert(kStates <= kMaxState);
-// Illinois iterations of one event location: it converges superlinearly, so this is a hang
-// guard (a bracket of a whole step shrinks to 1e-300 of it in far fewer).
-constexpr int kMaxLocatorIterations = 200;
 // The first step after an impact, in units of |theta' / theta''|: 1.25 lobes of 2 |theta'/theta''|.
 constexpr double kFirstLobeSteps = 2.5;
-
-// Events of the integrated modes, each a function that is positive while the mode holds.
-enum class Guard { Impact, Overturn, Lift, PivotSlip, PivotStick, LandLeft, LandRight, Turn, Count };
-constexpr int kGuards = static_cast<int>(Guard::Count);
-
-struct Flags {
-  bool uplift_right = false;  // rotation about the right corner is demanded (N_L < 0)
-  bool uplift_left = false;
-  int slip = 0;  // slip demanded in this direction (+1: +x relative to the base), 0: none
-};
 
 class Simulation {
  public:
   Simulation(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
-             const SimulationOptions& options)
-      : model_(make_model(body, surface, options)), motion_(motion), opt_(options) {
-    t_ = motion.start_time();
-    t_record_end_ = motion.end_time();
-    t_final_ = t_record_end_ + options.after_motion_s;
-    history_dt_ = options.history_dt_s > 0 ? options.history_dt_s : motion.time_s[1] - motion.time_s[0];
-    next_output_ = t_;
-    res_.tolerances = {options.rtol, atol_, event_tol_, options.zeno_tail_s,
-                       options.rocking, 0, 0, 0};
-    res_.peak_point_acceleration_mps2.assign(options.points.size(), 0.0);
-    if (!options.histories.empty()) setup_history();
-  }
-
+             const SimulationOptions& options, HistorySink* sink);
   SimulationResult run();
 
  private:
@@ -214,45 +159,27 @@ class Simulation {
 
   double t_ = 0.0, t_record_end_ = 0.0, t_final_ = 0.0;
   std::size_t k_ = 0;  // current sample interval
-  Mode mode_ = Mode::Rest;
-  Corner pivot_ = Corner::Right;
-  int sigma_ = 0;  // slip direction in slide and slide-rock
-  // Mechanical state: flat modes use x_, xd_; pivot modes theta_, thetad_, x_ (pivot slide)
-  // and xd_ (pivot slip velocity); flight uses X_, Y_, Xd_, Yd_ and theta_, thetad_.
-  double x_ = 0.0, xd_ = 0.0, theta_ = 0.0, thetad_ = 0.0;
-  double X_ = 0.0, Y_ = 0.0, Xd_ = 0.0, Yd_ = 0.0;
+  ContactState st_;
   double h_next_ = 0.0;
   bool done_ = false;
   int events_ = 0, stalled_events_ = 0;
   double last_event_time_ = -kInf;
   bool left_rest_ = false;
-  bool quiet_ = false;  // set_mode records no event (the caller records one)
+  bool quiet_ = false;       // a committed transition records no event (the caller records one)
   bool pivot_held_ = false;  // Painleve: the pivot-slip guard is suspended while negative
-  bool potential_is_linear_ = false;  // the energy report's potential is K2's (set_mode)
+  bool potential_is_linear_ = false;  // the energy report's potential is K2's (mode_changed)
   // The overturn guard's angle: +inf once it has overturned and the run goes on (reported once).
   double overturn_guard_angle_ = opt_.overturn_angle_rad;
+  HistoryCollector collector_;
+  HistoryWriter history_;
 
-  double history_dt_ = 0.0, next_output_ = 0.0;
-  std::size_t output_index_ = 0;
-
-  // --- motion --------------------------------------------------------------------------
-  Segment segment() {
-    const auto& ts = motion_.time_s;
-    if (t_ >= t_record_end_) return {t_record_end_, t_final_, 0, 0, 0, 0};
-    while (k_ + 2 < ts.size() && ts[k_ + 1] <= t_) ++k_;
-    const double dt = ts[k_ + 1] - ts[k_];
-    const auto& ah = motion_.accel_h_mps2;
-    Segment s{ts[k_], ts[k_ + 1], ah[k_], (ah[k_ + 1] - ah[k_]) / dt, 0, 0};
-    if (motion_.has_vertical()) {
-      const auto& av = motion_.accel_v_mps2;
-      s.av0 = av[k_];
-      s.sv = (av[k_ + 1] - av[k_]) / dt;
-    }
-    return s;
-  }
+  TransitionContext context() const { return {model_, atol_}; }
+  Segment segment() { return segment_at(motion_, t_, t_record_end_, t_final_, k_); }
 
   // --- bookkeeping ---------------------------------------------------------------------
-  void set_mode(Mode m, Corner pivot, int sigma, EventKind kind);
+  // Commits a mode decision: its state, its impact's energy, and the mode change's bookkeeping.
+  void commit(const Transition& t);
+  void mode_changed(Mode before, Corner pivot_before, EventKind kind);
   void switch_potential();
   void record_event(EventKind kind, Mode before, Corner pivot_before);
   // An impact's energy loss; no impact law adds energy (impact_maps.hpp), so a gain is round-off.
@@ -270,7 +197,7 @@ class Simulation {
   // The mechanical energy of the report: while rocking linearised, with K2's potential.
   double reported_energy(const Kinematics& k) const {
     if (!potential_is_linear_) return mechanical_energy(model_, k.G_disp, k.G_vel, k.theta_dot);
-    return mechanical_energy(model_, {}, k.G_vel, k.theta_dot) + linear_potential(pivot_, theta_);
+    return mechanical_energy(model_, {}, k.G_vel, k.theta_dot) + linear_potential(st_.pivot, st_.theta);
   }
   // K2's potential energy about corner c, m g R_c (s_c alpha_c theta - theta^2 / 2): the one its
   // equation of motion conserves (the true one is m g (R_c cos(alpha_c - s_c theta) - h)).
@@ -287,118 +214,136 @@ class Simulation {
     res_.max_abs_theta = std::max(res_.max_abs_theta, abs_theta);
     const Corner c = k.theta >= 0 ? Corner::Right : Corner::Left;
     res_.max_theta_over_alpha = std::max(res_.max_theta_over_alpha, abs_theta / model_.alpha[index(c)]);
-    if (mode_ != Mode::Rock) observe_slide(slide_x());  // a sticking pivot does not slide
+    if (st_.mode != Mode::Rock) observe_slide(slide_x());  // a sticking pivot does not slide
     res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, std::abs(k.G_acc.x + f.a_h));
     if (!opt_.points.empty()) observe_points(k, f);
   }
   void observe_points(const Kinematics& k, const Forcing& f);  // peak accelerations of options.points
-  void setup_history();
-  void emit_outputs_until(double t_end, bool inclusive, const auto& state_at);
-  void write_row(double t, const Kinematics& k, const Forcing& f);
+  // Writes the rows whose output times fall in [current, t_end) (or up to t_end inclusive);
+  // state_at(t) must set the simulation state to time t (it is restored by the caller).
+  void emit_outputs_until(double t_end, bool inclusive, const auto& state_at) {
+    if (!history_.active()) return;
+    while (history_.due(t_end, inclusive)) {
+      const Forcing f = state_at(history_.next_time());
+      history_.write(model_, current_state(), st_.mode, kinematics(f), f);
+    }
+  }
   double slide_x() const;
   void observe_slide(double x);
 
   // --- modes ---------------------------------------------------------------------------
   void start();
-  void choose_flat(const Forcing& f, double slip_velocity, Flags flags);
-  // `sticking`, when given, is rock_dynamics(c, theta, theta_dot, f), already computed.
-  void choose_pivot(Corner c, double theta, double theta_dot, double slip_velocity, const Forcing& f,
-                    const PivotDynamics* sticking = nullptr);
-  void advance_rest(const Segment& s);
-  void skip_resting_samples();
-  void advance_slide(const Segment& s);
+  void advance_rest(const Segment& s);    // flat_modes.cpp
+  void skip_resting_samples();            // flat_modes.cpp
+  void advance_slide(const Segment& s);   // flat_modes.cpp
   void advance_integrated(const Segment& s);
   // Integrates from t_ over `s` and the sample intervals after it until an event that changes the
   // mode (a rocking impact that keeps it rocking is handled inside), the end of the record or done_.
   void integrate(Segment s, StepperStats& stats);
   void rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f);
   void landing(Corner c, const Forcing& f);
-  void lift_off(Corner c);
-  void fly_from_flat(double slip_velocity);
-  void hold_pivot(Corner c, EventKind kind);
-  void tangential_impact(Corner c, const Forcing& f);
-  void corner_impact(Corner c, double theta, Vec2& G_vel, double& theta_dot) const;
-  int consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const;
+
+  // --- the integrated modes' stages ----------------------------------------------------
+  // What handle_event leaves: the mode ended (integrate returns to run()), or a rocking impact
+  // kept the body rocking about the other corner at the same instant (the same state layout:
+  // integrate goes on in place with the new pivot).
+  enum class AfterEvent { ModeEnded, RocksOn };
+  // The mode's start at t_: the pivot's RHS, state, derivative, guards and the first step.
+  void enter_mode(StepperStats& stats);
+  // One accepted step from t_ (false: the run failed); t_ and the state vector are its end.
+  bool take_step(StepperStats& stats);
+  // The earliest guard crossing in (t_start, t_], if the step-end pre-test finds one due.
+  Crossing earliest_crossing(double t_start);
+  // Out of line: it runs at events and turning points only, and inlined it would weigh on the
+  // inlining of the step loop.
+  [[gnu::noinline]] Crossing locate_crossing(double t_start);
+  // Moves the run to t_stop (<= t_): state, outputs, quadratures, time in mode, observation.
+  void commit_to(double t_start, double t_stop);
+  [[gnu::noinline]] AfterEvent handle_event(Guard event, const Forcing& f);
 
   // Integrated-mode state packing.
-  struct Probe {
-    std::array<double, kGuards> guard{};
-    Kinematics kin;  // theta, theta', theta'' and the CG acceleration
-  };
-  int state_size() const;
-  int controlled_size() const;  // the motion variables; the rest are quadratures
+  int state_size() const { return st_.mode == Mode::Rock ? kRockStates : kStates; }
+  int controlled_size() const { return st_.mode == Mode::Rock ? kRockControlled : kControlled; }
   void pack(StateVec& y) const;
   void unpack(const StateVec& y);
   bool derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const;
-  // The rock case of derivatives() for the linearised model (the nonlinear one is RockRhs).
-  bool linear_rock_derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const {
-    const Forcing f = s.at(t);
-    dy[0] = y[1];
-    dy[1] = rock_theta_ddot(model_, pivot_, Angle{y[0], y[2], y[3]}, Vec2{}, f);  // K2 reads no t_c
-    dy[2] = -y[3] * y[1];
-    dy[3] = y[2] * y[1];
-    // The work rate of K2's own forcing, theta' Q with Q = -m R_c (a_h + s_c a_v (alpha_c - s_c
-    // theta)): with K2's potential (linear_potential) the energy then balances exactly.
-    const int i = index(pivot_), sd = side(pivot_);
-    dy[4] = -y[1] * model_.m * model_.radius[i] * (f.a_h + sd * f.a_v * (model_.alpha[i] - sd * y[0]));
-    return std::isfinite(dy[1]);
-  }
   void probe(const Segment& s, double t, const StateVec& y, Probe& p) const;
-  // Impact, Overturn and Turn of rock and slide-rock; Impact and Turn are also evaluated alone in
-  // integrate()'s root finder.
-  void set_angle_guards(const StateVec& y, std::array<double, kGuards>& g) const {
-    const int sd = side(pivot_);
-    g[static_cast<int>(Guard::Impact)] = sd * y[0];
-    g[static_cast<int>(Guard::Overturn)] = overturn_guard_angle_ - sd * y[0];
-    g[static_cast<int>(Guard::Turn)] = sd * y[1];  // moving away from theta = 0
-  }
-  // The rock case of probe(), inline where it runs at every step end or mode start. (probe()
-  // itself inline for rock cost 3.6 % more instructions: it inlines at every probe site.)
-  void rock_probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
+  // The rock case of probe(): it runs at every rocking step end, so it is always inlined into
+  // the step loop (and probe() is not: inlined at every probe site it cost 3.6 % more).
+  [[gnu::always_inline]] void rock_probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
     auto& g = p.guard;
     const Forcing f = s.at(t);
-    set_angle_guards(y, g);
-    const PivotDynamics d = rock_dynamics(model_, pivot_, Angle{y[0], y[2], y[3]}, y[1], f);
-    g[static_cast<int>(Guard::PivotSlip)] = model_.mu_s * d.contact_force.y - std::abs(d.contact_force.x);
-    g[static_cast<int>(Guard::Lift)] = d.contact_force.y;
-    for (Guard other : {Guard::PivotStick, Guard::LandLeft, Guard::LandRight}) g[static_cast<int>(other)] = kInf;
+    set_angle_guards(st_.pivot, overturn_guard_angle_, y, g);
+    const PivotDynamics d = rock_dynamics(model_, st_.pivot, Angle{y[0], y[2], y[3]}, y[1], f);
+    g[guard_index(Guard::PivotSlip)] = friction_slack(model_.mu_s, d.contact_force.y, d.contact_force.x);
+    g[guard_index(Guard::Lift)] = d.contact_force.y;
+    for (Guard other : {Guard::PivotStick, Guard::LandLeft, Guard::LandRight}) g[guard_index(other)] = kInf;
     // p.kin's other fields are never written (a probe is all observe() needs) and stay zero.
     p.kin.theta = y[0];
     p.kin.theta_dot = y[1];
     p.kin.theta_ddot = d.theta_ddot;
     p.kin.G_acc = model_.inverse_mass * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
   }
-  double guard_floor(Guard g) const;
   // The integrator's working storage: integrate() runs a mode from its start to a mode change or
   // the record's end (across samples the state, derivative and guards carry over in it), and kept
   // here it is not re-initialised at every call.
-  struct Carry {
+  struct Stepper {
+    Segment s;                // the sample interval being integrated
+    RockRhs rock;             // rock's RHS on s about the pivot
+    bool closed_form = false; // linearised rocking without vertical motion: exact steps
+    LinearRocking exact;      // the closed form on the current step
+    double t_x = 0.0;         // K2's lever of a_h (its work rate), set with the pivot
     StateVec y{}, dy{};
-    Probe p0;
-    DenseStep step;  // scratch, kept here to avoid re-initialising it every sample
-    Probe p1, pm;
-  } carry_;
+    Probe* p0 = nullptr;      // the guards at the step start and end; swapped, not copied
+    Probe* p1 = nullptr;
+    DenseStep step;
+    Probe probe_a, probe_b, pm;
+  } run_;
+  // The state at t inside the current step (cos, sin and the work of K2's closed form are set
+  // at step ends and stops only: its event functions do not read them).
+  void interpolate(double t, StateVec& y) const {
+    if (!run_.closed_form) return run_.step.eval(t, y);
+    run_.exact.eval(t, y[0], y[1]);
+  }
 };
 
 // ------------------------------------------------------------------------------------------
 
+Simulation::Simulation(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
+                       const SimulationOptions& options, HistorySink* sink)
+    : model_(make_model(body, surface, options)),
+      motion_(motion),
+      opt_(options),
+      collector_(res_.history),
+      history_(options, motion, motion.end_time() + options.after_motion_s, sink ? sink : &collector_) {
+  t_ = motion.start_time();
+  t_record_end_ = motion.end_time();
+  t_final_ = t_record_end_ + options.after_motion_s;
+  res_.tolerances = {options.rtol, atol_, event_tol_, options.zeno_tail_s, options.rocking, 0, 0, 0};
+  res_.peak_point_acceleration_mps2.assign(options.points.size(), 0.0);
+  if (history_.active()) {
+    collector_.expect_rows(history_.expected_rows());
+    (sink ? *sink : static_cast<HistorySink&>(collector_)).columns(history_names(options));
+  }
+}
+
 State Simulation::current_state() const {
   State s;
-  if (mode_ == Mode::Flight) {
-    const Corner c = theta_ >= 0 ? Corner::Right : Corner::Left;
+  if (st_.mode == Mode::Flight) {
+    const Corner c = st_.theta >= 0 ? Corner::Right : Corner::Left;
     const Vec2 r = model_.corner_vector(c);
-    const Vec2 P = Vec2{X_, model_.h + Y_} + rotate(theta_, r);
-    const Vec2 Pd = Vec2{Xd_, Yd_} + thetad_ * rotate_derivative(theta_, r);
+    const Vec2 P = Vec2{st_.X, model_.h + st_.Y} + rotate(st_.theta, r);
+    const Vec2 Pd = Vec2{st_.X_dot, st_.Y_dot} + st_.theta_dot * rotate_derivative(st_.theta, r);
     s.x = P.x - r.x;
     s.x_dot = Pd.x;
     s.y = P.y;
     s.y_dot = Pd.y;
   } else {
-    s.x = x_;
-    s.x_dot = xd_;
+    s.x = st_.x;
+    s.x_dot = st_.x_dot;
   }
-  s.theta = theta_;
-  s.theta_dot = thetad_;
+  s.theta = st_.theta;
+  s.theta_dot = st_.theta_dot;
   return s;
 }
 
@@ -413,45 +358,45 @@ void Simulation::observe_slide(double x) {
 Kinematics Simulation::kinematics(const Forcing& f, bool forces) const {
   Kinematics k;
   const Vec2 load{f.a_h, f.g_eff(model_)};
-  switch (mode_) {
+  switch (st_.mode) {
     case Mode::Rest: {
       const FlatForces ff = rest_forces(model_, f);
-      k.G_disp = {x_, 0.0};
+      k.G_disp = {st_.x, 0.0};
       k.normal_force = ff.normal_left + ff.normal_right;
       k.friction_force = ff.friction;
       break;
     }
     case Mode::Slide: {
-      const FlatForces ff = slide_forces(model_, f, sigma_);
-      k.G_disp = {x_, 0.0};
-      k.G_vel = {xd_, 0.0};
-      k.G_acc = {slide_acceleration(model_, f, sigma_), 0.0};
+      const FlatForces ff = slide_forces(model_, f, st_.sigma);
+      k.G_disp = {st_.x, 0.0};
+      k.G_vel = {st_.x_dot, 0.0};
+      k.G_acc = {slide_acceleration(model_, f, st_.sigma), 0.0};
       k.normal_force = ff.normal_left + ff.normal_right;
       k.friction_force = ff.friction;
-      k.slip_velocity = xd_;
+      k.slip_velocity = st_.x_dot;
       break;
     }
     case Mode::Rock:
     case Mode::SlideRock: {
-      const Vec2 r = model_.corner_vector(pivot_);
-      const Vec2 P{x_ + r.x, 0.0};
-      const Angle a = Angle::of(theta_);
-      k.theta = theta_;
-      k.theta_dot = thetad_;
+      const Vec2 r = model_.corner_vector(st_.pivot);
+      const Vec2 P{st_.x + r.x, 0.0};
+      const Angle a = Angle::of(st_.theta);
+      k.theta = st_.theta;
+      k.theta_dot = st_.theta_dot;
       k.G_disp = P - rotate(a, r) - Vec2{0.0, model_.h};
       const Vec2 t = rotate_derivative(a, r);
-      if (mode_ == Mode::Rock) {
-        k.G_vel = -thetad_ * t;
+      if (st_.mode == Mode::Rock) {
+        k.G_vel = -st_.theta_dot * t;
       } else {
-        k.G_vel = Vec2{xd_, 0.0} - thetad_ * t;
-        k.slip_velocity = xd_;
+        k.G_vel = Vec2{st_.x_dot, 0.0} - st_.theta_dot * t;
+        k.slip_velocity = st_.x_dot;
       }
       if (!forces) break;
       PivotDynamics d;
-      if (mode_ == Mode::Rock) {
-        d = rock_dynamics(model_, pivot_, a, thetad_, f);
+      if (st_.mode == Mode::Rock) {
+        d = rock_dynamics(model_, st_.pivot, a, st_.theta_dot, f);
       } else {
-        slide_rock_dynamics(model_, pivot_, sigma_, a, thetad_, f, d);
+        slide_rock_dynamics(model_, st_.pivot, st_.sigma, a, st_.theta_dot, f, d);
       }
       k.theta_ddot = d.theta_ddot;
       k.G_acc = model_.inverse_mass * d.contact_force - load;
@@ -460,10 +405,10 @@ Kinematics Simulation::kinematics(const Forcing& f, bool forces) const {
       break;
     }
     case Mode::Flight:
-      k.theta = theta_;
-      k.theta_dot = thetad_;
-      k.G_disp = {X_, Y_};
-      k.G_vel = {Xd_, Yd_};
+      k.theta = st_.theta;
+      k.theta_dot = st_.theta_dot;
+      k.G_disp = {st_.X, st_.Y};
+      k.G_vel = {st_.X_dot, st_.Y_dot};
       k.G_acc = -1.0 * load;
       break;
   }
@@ -482,85 +427,6 @@ void Simulation::observe_points(const Kinematics& k, const Forcing& f) {
 }
 
 // ------------------------------------------------------------------------------------------
-// Histories: one row per output time; nothing is allocated when none is requested.
-
-void Simulation::setup_history() {
-  History& h = res_.history;
-  h.names.push_back("t");
-  for (const HistoryRequest& r : opt_.histories) {
-    switch (r.channel) {
-      case Channel::Theta: h.names.push_back("theta"); break;
-      case Channel::ThetaDot: h.names.push_back("theta_dot"); break;
-      case Channel::X: h.names.push_back("x"); break;
-      case Channel::XDot: h.names.push_back("x_dot"); break;
-      case Channel::Y: h.names.push_back("y"); break;
-      case Channel::YDot: h.names.push_back("y_dot"); break;
-      case Channel::Mode: h.names.push_back("mode"); break;
-      case Channel::NormalForce: h.names.push_back("normal_force"); break;
-      case Channel::FrictionForce: h.names.push_back("friction_force"); break;
-      case Channel::CgAcceleration: h.names.push_back("cg_acceleration"); break;
-      case Channel::GroundAcceleration: h.names.push_back("ground_acceleration"); break;
-      case Channel::PointAcceleration:
-        h.names.push_back(opt_.points[static_cast<std::size_t>(r.point)].name + "_acceleration");
-        break;
-    }
-  }
-  const double span = t_final_ - t_;
-  const auto rows = static_cast<std::size_t>(std::min(1e7, span / history_dt_ + 2));
-  h.columns.assign(h.names.size(), {});
-  for (auto& c : h.columns) c.reserve(rows);
-}
-
-void Simulation::write_row(double t, const Kinematics& k, const Forcing& f) {
-  History& h = res_.history;
-  const State s = current_state();
-  h.columns[0].push_back(t);
-  for (std::size_t i = 0; i < opt_.histories.size(); ++i) {
-    const HistoryRequest& r = opt_.histories[i];
-    double v = 0.0;
-    switch (r.channel) {
-      case Channel::Theta: v = s.theta; break;
-      case Channel::ThetaDot: v = s.theta_dot; break;
-      case Channel::X: v = s.x; break;
-      case Channel::XDot: v = s.x_dot; break;
-      case Channel::Y: v = s.y; break;
-      case Channel::YDot: v = s.y_dot; break;
-      case Channel::Mode: v = static_cast<double>(mode_); break;
-      case Channel::NormalForce: v = k.normal_force; break;
-      case Channel::FrictionForce: v = k.friction_force; break;
-      case Channel::CgAcceleration: v = k.G_acc.x + f.a_h; break;
-      case Channel::GroundAcceleration:
-        // At the record's last sample the forcing already belongs to the zero motion after
-        // it; the row shows the sample itself, so that integrating the history gives the
-        // record's final velocity.
-        v = t == t_record_end_ ? motion_.accel_h_mps2.back() : f.a_h;
-        break;
-      case Channel::PointAcceleration: {
-        const BodyPoint& p = opt_.points[static_cast<std::size_t>(r.point)];
-        const Vec2 rp{p.x_m, p.y_m - model_.h};
-        v = k.G_acc.x + k.theta_ddot * rotate_derivative(k.theta, rp).x -
-            k.theta_dot * k.theta_dot * rotate(k.theta, rp).x + f.a_h;
-        break;
-      }
-    }
-    h.columns[i + 1].push_back(v);
-  }
-}
-
-// Writes the rows whose output times fall in [current, t_end) (or up to t_end inclusive);
-// state_at(t) must set the simulation state to time t (it is restored by the caller).
-void Simulation::emit_outputs_until(double t_end, bool inclusive, const auto& state_at) {
-  if (opt_.histories.empty()) return;
-  const double t0 = motion_.start_time();
-  while (next_output_ < t_end || (inclusive && next_output_ <= t_end)) {
-    const Forcing f = state_at(next_output_);
-    write_row(next_output_, kinematics(f), f);
-    ++output_index_;
-    next_output_ = t0 + static_cast<double>(output_index_) * history_dt_;
-  }
-}
-
-// ------------------------------------------------------------------------------------------
 // Mode changes
 
 void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) {
@@ -571,7 +437,7 @@ void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) 
     stalled_events_ = 0;
   }
   last_event_time_ = t_;
-  if (opt_.record_events) res_.events.push_back({t_, kind, before, mode_, pivot_before, pivot_, current_state()});
+  if (opt_.record_events) res_.events.push_back({t_, kind, before, st_.mode, pivot_before, st_.pivot, current_state()});
   if (events_ >= opt_.max_events && !done_) {
     res_.termination = Termination::EventCapReached;
     res_.message = "stopped after max_events = " + std::to_string(opt_.max_events) + " events at t = " +
@@ -584,18 +450,25 @@ void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) 
 // Linearised rocking's potential is K2's, the other modes' the true one: where the body switches
 // between them tilted, the difference is booked as work so that the report closes.
 void Simulation::switch_potential() {
-  const double gap = model_.m * model_.g * (-rotate(theta_, model_.corner_vector(pivot_)).y - model_.h) -
-                     linear_potential(pivot_, theta_);
+  const double gap = model_.m * model_.g * (-rotate(st_.theta, model_.corner_vector(st_.pivot)).y - model_.h) -
+                     linear_potential(st_.pivot, st_.theta);
   potential_is_linear_ = !potential_is_linear_;
   res_.energy.input_j += potential_is_linear_ ? -gap : gap;
 }
 
-void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
-  const Mode before = mode_;
-  const Corner pivot_before = pivot_;
-  mode_ = m;
-  pivot_ = pivot;
-  sigma_ = sigma;
+void Simulation::commit(const Transition& t) {
+  const Mode before = st_.mode;
+  const Corner pivot_before = st_.pivot;
+  st_ = t.state;
+  if (t.impact) book_impact(t.energy_before_j, t.energy_after_j);
+  if (!t.changes_mode) return;
+  mode_changed(before, pivot_before, t.kind);
+  pivot_held_ = t.pivot_held;
+}
+
+// The bookkeeping of a mode change, the new mode, pivot and state already in st_.
+void Simulation::mode_changed(Mode before, Corner pivot_before, EventKind kind) {
+  const Mode m = st_.mode;
   const bool uplifted = m == Mode::Rock || m == Mode::SlideRock || m == Mode::Flight;
   const bool slipping = m == Mode::Slide || m == Mode::SlideRock;
   if (before == Mode::Rest && m != Mode::Rest && !left_rest_) {
@@ -616,219 +489,25 @@ void Simulation::set_mode(Mode m, Corner pivot, int sigma, EventKind kind) {
   if (!quiet_) record_event(kind, before, pivot_before);
 }
 
-// Flat contact (theta = 0, theta' = 0) with the given slip velocity: rest, slide, or the
-// start of rotation. `flags` force constraints that are exactly at their threshold now and
-// violated just after (found by the rest fast path); docs/physics.md "Leaving rest".
-void Simulation::choose_flat(const Forcing& f, double slip_velocity, Flags flags) {
-  theta_ = 0.0;
-  thetad_ = 0.0;
-  xd_ = slip_velocity;
-  if (!(f.g_eff(model_) > 0.0)) return fly_from_flat(slip_velocity);
-  if (slip_velocity != 0.0) {
-    const int sigma = sign_of(slip_velocity);
-    const FlatForces ff = slide_forces(model_, f, sigma);
-    if (ff.normal_left >= 0.0 && ff.normal_right >= 0.0) {
-      if (mode_ != Mode::Slide || sigma != sigma_) set_mode(Mode::Slide, pivot_, sigma, EventKind::Slip);
-      return;
-    }
-    // Kinetic friction tips it (mu_k > b/h). Unless the tilt it would reach before the slip
-    // stops is below atol, which no step can resolve: then it slides flat (the end of the
-    // slide / slide-rock / rock / impact cascades that follow a flat landing at speed).
-    const Corner c = ff.normal_left < 0.0 ? Corner::Right : Corner::Left;
-    PivotDynamics d;
-    if (slide_rock_dynamics(model_, c, sigma, 0.0, 0.0, f, d) && sigma * d.pivot_acc_x < 0.0) {
-      const double t_stop = slip_velocity / d.pivot_acc_x;
-      if (0.5 * std::abs(d.theta_ddot) * t_stop * t_stop < atol_) {
-        if (mode_ != Mode::Slide || sigma != sigma_) set_mode(Mode::Slide, pivot_, sigma, EventKind::Slip);
-        return;
-      }
-    }
-    choose_pivot(c, 0.0, 0.0, slip_velocity, f);
-    return;
-  }
-  const FlatForces ff = rest_forces(model_, f);
-  const double N = ff.normal_left + ff.normal_right;
-  flags.uplift_right |= ff.normal_left < 0.0;
-  flags.uplift_left |= ff.normal_right < 0.0;
-  if (flags.slip == 0 && std::abs(ff.friction) > model_.mu_s * N) flags.slip = ff.friction > 0.0 ? -1 : 1;
-  if (flags.uplift_right || flags.uplift_left) {
-    // Rotation is demanded. It starts with the pivot sticking if friction allows, else with it
-    // slipping, provided the slipping solution still turns the body that way; otherwise the
-    // friction cannot hold the moment and the body slides flat (Shenton's slide region).
-    const Corner c = flags.uplift_right ? Corner::Right : Corner::Left;
-    // At the double threshold (mu_s = b/h: slip due at the same instant, flags.slip) the pivot
-    // would stick only at equality, and just after it could not: the sticking start is taken
-    // only with the friction strictly inside the cone there.
-    const PivotDynamics d = rock_dynamics(model_, c, 0.0, 0.0, f);
-    const double cone = model_.mu_s * d.contact_force.y * (flags.slip != 0 ? 1.0 - 1e-12 : 1.0);
-    if (d.contact_force.y >= 0.0 && std::abs(d.contact_force.x) <= cone) {
-      set_mode(Mode::Rock, c, 0, EventKind::Uplift);
-      return;
-    }
-    const int sigma = d.contact_force.x > 0.0 ? -1 : 1;
-    PivotDynamics ds;
-    if (slide_rock_dynamics(model_, c, sigma, 0.0, 0.0, f, ds) && side(c) * ds.theta_ddot > 0.0) {
-      if (ds.contact_force.y < 0.0) return lift_off(c);
-      set_mode(Mode::SlideRock, c, sigma, EventKind::Uplift);
-      return;
-    }
-    if (flags.slip == 0) flags.slip = ff.friction > 0.0 ? -1 : 1;
-  }
-  if (flags.slip != 0) {
-    const int sigma = flags.slip;  // against the friction it needed
-    const FlatForces fs = slide_forces(model_, f, sigma);
-    if (fs.normal_left >= 0.0 && fs.normal_right >= 0.0) {
-      xd_ = 0.0;
-      set_mode(Mode::Slide, pivot_, sigma, mode_ == Mode::Slide ? EventKind::Reverse : EventKind::Slip);
-      return;
-    }
-    // Kinetic friction alone tips it (mu_k > b/h): slide-rock from the start.
-    const Corner c = fs.normal_left < 0.0 ? Corner::Right : Corner::Left;
-    set_mode(Mode::SlideRock, c, sigma, EventKind::Slip);
-    return;
-  }
-  if (mode_ != Mode::Rest) set_mode(Mode::Rest, pivot_, 0, EventKind::Stick);
-}
-
-// Contact at corner c only, with theta on c's side (or zero and turning towards it).
-void Simulation::choose_pivot(Corner c, double theta, double theta_dot, double slip_velocity,
-                              const Forcing& f, const PivotDynamics* sticking) {
-  theta_ = theta;
-  thetad_ = theta_dot;
-  xd_ = slip_velocity;
-  const Mode before = mode_;
-  // Leaving the base is consistent only if the free corner would then move away from it
-  // (P_c,y'' = -g_eff - theta'^2 (Rot r_c)_y >= 0 in flight). When it would not, a pivot
-  // that cannot stick must slip: a slipping pivot with N >= 0 in either direction is taken.
-  auto to_flight = [&] {
-    const double free_corner_acc = -f.g_eff(model_) - theta_dot * theta_dot * rotate(theta, model_.corner_vector(c)).y;
-    if (free_corner_acc < 0.0 && slip_velocity == 0.0) {
-      for (int sigma : {1, -1}) {
-        PivotDynamics d;
-        if (slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, d) && d.contact_force.y >= 0.0 &&
-            sigma * d.pivot_acc_x > -1e-9 * model_.g) {
-          return set_mode(Mode::SlideRock, c, sigma, EventKind::PivotSlip);
-        }
-      }
-    }
-    lift_off(c);
-  };
-  if (!(f.g_eff(model_) > 0.0)) return lift_off(c);
-  if (slip_velocity != 0.0) {
-    const int sigma = sign_of(slip_velocity);
-    PivotDynamics d;
-    // No slipping solution (Painleve: mu_k too large for this posture): the slip is stopped
-    // impulsively, the limit of a tangential impact, and the pivot starts from rest.
-    if (!slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, d)) return tangential_impact(c, f);
-    if (d.contact_force.y < 0.0) return to_flight();
-    set_mode(Mode::SlideRock, c, sigma, before == Mode::Rest || before == Mode::Slide ? EventKind::Uplift
-                                                                                       : EventKind::PivotSlip);
-    return;
-  }
-  const PivotDynamics d = sticking ? *sticking : rock_dynamics(model_, c, theta, theta_dot, f);
-  if (d.contact_force.y < 0.0) return to_flight();
-  const EventKind kind = before == Mode::Rest || before == Mode::Slide ? EventKind::Uplift : EventKind::PivotStick;
-  if (std::abs(d.contact_force.x) <= model_.mu_s * d.contact_force.y) {
-    set_mode(Mode::Rock, c, 0, kind);
-    return;
-  }
-  // The pivot slips, in the direction in which the slipping solution accelerates it.
-  const int sigma = consistent_slip_direction(c, d.contact_force.x, f);
-  if (sigma == 0) return hold_pivot(c, kind);
-  PivotDynamics ds;
-  slide_rock_dynamics(model_, c, sigma, theta, theta_dot, f, ds);
-  if (ds.contact_force.y < 0.0) return to_flight();
-  set_mode(Mode::SlideRock, c, sigma, before == Mode::Rock ? EventKind::PivotSlip : kind);
-}
-
-// The pivot corner c slips (xd_) where no slipping solution exists: an impulse at c stops it
-// (P = -K^-1 v, v = (x', 0)), dissipating -v.K^-1 v / 2; lift-off if that impulse would pull.
-void Simulation::tangential_impact(Corner c, const Forcing& f) {
-  const Angle a = Angle::of(theta_);
-  const Vec2 t = rotate_derivative(a, model_.corner_vector(c));
-  const Vec2 G_vel = Vec2{xd_, 0.0} - thetad_ * t;
-  const double E_before = mechanical_energy(model_, {}, G_vel, thetad_);
-  const ImpactMatrix K = impact_matrix(model_, t, t);
-  const double det = K.xx * K.yy - K.xy * K.yx;
-  const Vec2 P{-K.yy * xd_ / det, K.yx * xd_ / det};
-  if (!(P.y >= 0.0)) return lift_off(c);
-  const Vec2 G_after = G_vel + model_.inverse_mass * P;
-  const double w = thetad_ + dot(t, P) / model_.inertia_cg;
-  // Flat, with a lobe below atol to come (as at an impact, rocking_impact): it rests.
-  const double restoring = -side(c) * rock_dynamics(model_, c, a, w, f).theta_ddot;
-  if (theta_ == 0.0 && restoring > 0.0 && w * w < 2.0 * restoring * atol_) {
-    book_impact(E_before, 0.0);
-    return choose_flat(f, 0.0, {});
-  }
-  book_impact(E_before, mechanical_energy(model_, {}, G_after, w));
-  choose_pivot(c, theta_, w, 0.0, f);
-}
-
-// Painleve's case: the pivot can neither stick (friction limit exceeded) nor slip consistently
-// in either direction. The pivot is held — the limit of a tangential impact — and the friction
-// check is suspended until the demand is back within mu_s N (docs/physics.md).
-void Simulation::hold_pivot(Corner c, EventKind kind) {
-  set_mode(Mode::Rock, c, 0, kind);
-  pivot_held_ = true;
-}
-
-// Slip direction at a pivot that cannot stick: against the friction it needed if the slipping
-// solution then accelerates the pivot that way, else the other way; 0 when neither is consistent.
-// At the stick limit with mu_k = mu_s the slipping solution starts with zero pivot acceleration
-// (it equals the sticking one), so "that way" allows a round-off margin of 1e-9 g.
-int Simulation::consistent_slip_direction(Corner c, double needed_friction, const Forcing& f) const {
-  const int preferred = needed_friction > 0.0 ? -1 : 1;
-  const double margin = 1e-9 * model_.g;
-  for (int sigma : {preferred, -preferred}) {
-    PivotDynamics d;
-    if (slide_rock_dynamics(model_, c, sigma, theta_, thetad_, f, d) && sigma * d.pivot_acc_x > -margin)
-      return sigma;
-  }
-  return 0;
-}
-
-// Both corners leave the base at once (apparent gravity <= 0), keeping the slip velocity.
-void Simulation::fly_from_flat(double slip_velocity) {
-  theta_ = 0.0;
-  thetad_ = 0.0;
-  X_ = x_;
-  Y_ = 0.0;
-  Xd_ = slip_velocity;
-  Yd_ = 0.0;
-  set_mode(Mode::Flight, pivot_, 0, EventKind::Liftoff);
-}
-
-// The pivot corner leaves the base: flight from the current pivot state (theta_, thetad_, x_, xd_).
-void Simulation::lift_off(Corner c) {
-  const Vec2 r = model_.corner_vector(c);
-  const Vec2 G = Vec2{x_ + r.x, 0.0} - rotate(theta_, r);
-  const Vec2 Gv = Vec2{xd_, 0.0} - thetad_ * rotate_derivative(theta_, r);
-  X_ = G.x;
-  Y_ = G.y - model_.h;
-  Xd_ = Gv.x;
-  Yd_ = Gv.y;
-  set_mode(Mode::Flight, c, 0, EventKind::Liftoff);
-}
-
 void Simulation::start() {
   const InitialState& in = opt_.initial;
-  x_ = in.x;
+  st_.x = in.x;
   const Segment s = segment();
   const Forcing f = s.at(t_);
-  mode_ = Mode::Rest;
+  st_.mode = Mode::Rest;
   if (in.theta != 0.0 || in.theta_dot != 0.0) {
     const double dir = in.theta != 0.0 ? in.theta : in.theta_dot;
     left_rest_ = true;
-    mode_ = Mode::Rock;  // the initial mode is reported as first_mode
-    choose_pivot(dir > 0 ? Corner::Right : Corner::Left, in.theta, in.theta_dot, in.x_dot, f);
-    res_.first_mode = mode_;
+    st_.mode = Mode::Rock;  // the initial mode is reported as first_mode
+    commit(choose_pivot(context(), st_, dir > 0 ? Corner::Right : Corner::Left, in.theta, in.theta_dot, in.x_dot, f));
+    res_.first_mode = st_.mode;
   } else {
-    choose_flat(f, in.x_dot, {});
-    if (mode_ != Mode::Rest) left_rest_ = true;
+    commit(choose_flat(context(), st_, f, in.x_dot, {}));
+    if (st_.mode != Mode::Rest) left_rest_ = true;
   }
   // The initial energy is of the mode chosen (K2's potential if it rocks linearised): nothing
   // to book for the switch into it.
-  potential_is_linear_ = model_.linearized && mode_ == Mode::Rock;
+  potential_is_linear_ = model_.linearized && st_.mode == Mode::Rock;
   res_.energy.input_j = 0.0;
   const Kinematics k = kinematics(f);
   res_.energy.initial_j = reported_energy(k);
@@ -836,212 +515,67 @@ void Simulation::start() {
 }
 
 // ------------------------------------------------------------------------------------------
-// Rest: every constraint is linear in t on a sample interval, so checking the interval ends
-// is exact and the crossing time is a linear root. No integration (the rest fast path).
+// Rest and slide: closed forms (flat_modes.hpp), booked here.
 
-// Whether the body can rest under base acceleration (a_h, g_eff): both normal forces and the
-// friction demand within the static bound (docs/physics.md eq. R1-R3), per unit mass.
-bool rest_holds(const Model& model, double a_h, double g_eff) {
-  return model.h * a_h + model.b[1] * g_eff >= 0.0 && model.b[0] * g_eff - model.h * a_h >= 0.0 &&
-         model.mu_s * g_eff >= std::abs(a_h);
-}
-
-// The smallest rest margin over the samples [j, j + n) against bounds shrunk by 1e-12
-// relative, -k_lo g_eff < a_h < k_hi g_eff with k = min(mu_s, b/h), and g_eff > 0; a margin
-// > 0 means every one of them certainly rests. Branch-free, so that it vectorises. Also the
-// peak |a_h| over them.
-template <bool kVertical>
-double rest_margin(const Model& model, const double* ah, const double* av, std::size_t j, std::size_t n,
-                   double& peak) {
-  constexpr double kShrink = 1.0 - 1e-12;
-  const double k_hi = kShrink * std::min(model.mu_s, model.b[0] / model.h);
-  const double k_lo = kShrink * std::min(model.mu_s, model.b[1] / model.h);
-  double margin = kInf, p = peak;
-#pragma omp simd reduction(min : margin) reduction(max : p)
-  for (std::size_t i = j; i < j + n; ++i) {
-    const double g_eff = kVertical ? model.g + av[i] : model.g;
-    margin = std::min(margin, std::min(kVertical ? g_eff : kInf, std::min(k_hi * g_eff - ah[i], ah[i] + k_lo * g_eff)));
-    p = std::max(p, std::abs(ah[i]));
-  }
-  peak = p;
-  return margin;
-}
-
-// The rest fast path: from a sample where it rests, run over the following samples while the
-// body keeps resting at each of them (then it rests in between: the constraints are linear in
-// t). Costs one pass over the samples; nothing is integrated. Blocks that certainly rest
-// (rest_margin) are passed whole; the first block that may not is scanned with the exact test.
 void Simulation::skip_resting_samples() {
+  const RestingRun r = resting_samples(model_, motion_, k_);
+  if (r.last <= k_) return;  // not even the current interval: the per-interval path decides
   const auto& ts = motion_.time_s;
-  const double* ah = motion_.accel_h_mps2.data();
-  const double* av = motion_.has_vertical() ? motion_.accel_v_mps2.data() : nullptr;
-  const std::size_t n = ts.size();
-  constexpr std::size_t kBlock = 32;
-  std::size_t j = k_;
-  double peak = 0.0;
-  for (; j + kBlock <= n; j += kBlock) {
-    double block_peak = peak;
-    const double margin = av ? rest_margin<true>(model_, ah, av, j, kBlock, block_peak)
-                             : rest_margin<false>(model_, ah, av, j, kBlock, block_peak);
-    if (!(margin > 0.0)) break;
-    peak = block_peak;
-  }
-  for (; j < n; ++j) {
-    const double g_eff = model_.g + (av ? av[j] : 0.0);
-    if (!rest_holds(model_, ah[j], g_eff)) break;
-    peak = std::max(peak, std::abs(ah[j]));
-  }
-  if (j <= k_ + 1) return;  // not even the current interval: the per-interval path decides
-  const std::size_t last = j - 1;  // it rests at samples k_ .. last
-  res_.time_in_mode.rest += ts[last] - t_;
-  res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, peak);
-  for (double& p : res_.peak_point_acceleration_mps2) p = std::max(p, peak);
-  t_ = ts[last];
-  k_ = std::min(last, n - 2);
+  res_.time_in_mode.rest += ts[r.last] - t_;
+  res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, r.peak_abs_accel_mps2);
+  for (double& p : res_.peak_point_acceleration_mps2) p = std::max(p, r.peak_abs_accel_mps2);
+  t_ = ts[r.last];
+  k_ = std::min(r.last, ts.size() - 2);
 }
 
 void Simulation::advance_rest(const Segment& s) {
-  if (opt_.histories.empty() && t_ == s.t0 && t_ < t_record_end_) {
+  if (!history_.active() && t_ == s.t0 && t_ < t_record_end_) {
     const double t_before = t_;
     skip_resting_samples();
     if (t_ != t_before) return;
   }
-  const double width = model_.b[0] + model_.b[1];
-  // Constraint values per unit mass: N_L, N_R, mu_s N - F, mu_s N + F.
-  auto constraints = [&](const Forcing& f, std::array<double, 4>& c) {
-    const double g_eff = f.g_eff(model_);
-    c[0] = (model_.h * f.a_h + model_.b[1] * g_eff) / width;
-    c[1] = (model_.b[0] * g_eff - model_.h * f.a_h) / width;
-    c[2] = model_.mu_s * g_eff - f.a_h;
-    c[3] = model_.mu_s * g_eff + f.a_h;
-  };
+  const RestPiece piece = rest_piece(model_, s, t_);
   const Forcing f0 = s.at(t_);
-  const Forcing f1 = s.at(s.t1);
-  std::array<double, 4> c0{}, c1{};
-  constraints(f0, c0);
-  constraints(f1, c1);
-  // A constraint within round-off of zero at the start counts as zero: it is violated now only
-  // if it is decreasing (otherwise rest -> slip -> stick would repeat at one instant).
-  const double round_off = 1e-12 * (model_.g + std::abs(f0.a_h) + std::abs(f0.a_v));
-  double t_cross = kInf;
-  std::array<bool, 4> hit{};
-  for (int i = 0; i < 4; ++i) {
-    double tc = kInf;
-    if (c0[i] < -round_off) {
-      tc = t_;
-    } else if (c1[i] < 0.0) {
-      tc = t_ + (s.t1 - t_) * std::max(0.0, c0[i]) / (std::max(0.0, c0[i]) - c1[i]);
-    }
-    if (tc < t_cross - 1e-15) {
-      t_cross = tc;
-      hit = {};
-    }
-    if (tc != kInf && std::abs(tc - t_cross) <= 1e-15) hit[static_cast<std::size_t>(i)] = true;
-  }
-  const double t_stop = std::min(t_cross, s.t1);
+  const double t_stop = std::min(piece.t_cross, s.t1);
   emit_outputs_until(t_stop, false, [&](double t) { return s.at(t); });
   res_.time_in_mode.rest += t_stop - t_;
   res_.peak_abs_acceleration_mps2 =
       std::max({res_.peak_abs_acceleration_mps2, std::abs(f0.a_h), std::abs(s.at(t_stop).a_h)});
   for (double& p : res_.peak_point_acceleration_mps2) p = std::max({p, std::abs(f0.a_h), std::abs(s.at(t_stop).a_h)});
   t_ = t_stop;
-  if (t_cross == kInf || t_cross > s.t1) return;
-  // At the crossing the violated constraint is exactly zero: pass which one it was.
-  choose_flat(s.at(t_), 0.0, {hit[0], hit[1], hit[2] ? -1 : (hit[3] ? 1 : 0)});
+  if (piece.t_cross == kInf || piece.t_cross > s.t1) return;
+  commit(choose_flat(context(), st_, s.at(t_), 0.0, piece.violated));
 }
-
-// ------------------------------------------------------------------------------------------
-// Slide: x'' = c0 + c1 tau on the interval, so x' is quadratic and x cubic in tau = t - t_.
-// The stick time is the first root of sigma x'(tau) (closed form, the slide fast path).
-
-namespace {
-// First tau in (0, tau_max] where q(tau) = A tau^2 + B tau + C (C >= 0) reaches zero from above.
-double first_root(double A, double B, double C, double tau_max) {
-  if (C <= 0.0) {
-    if (B < 0.0 || (B == 0.0 && A < 0.0)) return 0.0;
-    if (A < 0.0) {
-      const double r = -B / A;
-      return r <= tau_max ? r : kInf;
-    }
-    return kInf;
-  }
-  if (A == 0.0) {
-    if (B >= 0.0) return kInf;
-    const double r = -C / B;
-    return r <= tau_max ? r : kInf;
-  }
-  const double disc = B * B - 4.0 * A * C;
-  if (disc < 0.0) return kInf;
-  const double sq = std::sqrt(disc);
-  const double q = -0.5 * (B + (B >= 0 ? sq : -sq));  // stable pair of roots q/A and C/q
-  double best = kInf;
-  for (double r : {q / A, q != 0.0 ? C / q : kInf})
-    if (r > 0.0 && r <= tau_max) best = std::min(best, r);
-  return best;
-}
-}  // namespace
 
 void Simulation::advance_slide(const Segment& s) {
+  if (!(s.at(t_).g_eff(model_) > 0.0)) return commit(fly_from_flat(st_, st_.x_dot));
   const Forcing f0 = s.at(t_);
-  const double mu = model_.mu_k;
-  const double sg = static_cast<double>(sigma_);
-  const double c0 = slide_acceleration(model_, f0, sigma_);
-  const double c1 = -(s.sh + sg * mu * s.sv);
-  const double tau_max = s.t1 - t_;
-  const double v0 = xd_, x0 = x_;
-  // sigma x'(tau) = sigma v0 + sigma c0 tau + sigma c1 tau^2 / 2. Starting from zero slip
-  // velocity at the friction limit (mu_k = mu_s), sigma c0 is zero up to round-off and the
-  // trend c1 decides.
-  double b = sg * c0;
-  if (v0 == 0.0 && std::abs(b) <= 1e-12 * (model_.g + std::abs(f0.a_h) + std::abs(f0.a_v))) b = 0.0;
-  double tau_stick = first_root(0.5 * sg * c1, b, std::max(0.0, sg * v0), tau_max);
-  // Apparent gravity reaching zero: liftoff into flight.
-  const double g0 = f0.g_eff(model_);
-  if (!(g0 > 0.0)) return fly_from_flat(xd_);
-  double tau_fly = kInf;
-  if (s.sv < 0.0) tau_fly = g0 / -s.sv;
-  if (tau_fly > tau_max) tau_fly = kInf;
-  const double tau = std::min({tau_stick, tau_fly, tau_max});
-  auto x_at = [&](double u) { return x0 + u * (v0 + u * (0.5 * c0 + u * c1 / 6.0)); };
-  auto v_at = [&](double u) { return v0 + u * (c0 + 0.5 * c1 * u); };
-  emit_outputs_until(t_ + tau, false, [&](double t) {
-    x_ = x_at(t - t_ + 0.0);
-    xd_ = v_at(t - t_);
+  const SlidePiece p = slide_piece(model_, s, t_, st_.x, st_.x_dot, st_.sigma, motion_.has_vertical());
+  emit_outputs_until(t_ + p.tau, false, [&](double t) {
+    st_.x = p.x_at(t - t_ + 0.0);
+    st_.x_dot = p.v_at(t - t_);
     return s.at(t);
   });
-  x_ = x0;
-  xd_ = v0;
-  // Friction dissipation mu_k m ∫ g_eff |x'| dt: v keeps its sign on the piece, so without
-  // vertical motion it is mu_k m g |dx|; with it the integrand is cubic and 2-point
-  // Gauss-Legendre is exact. The input work then closes the balance: W = dKE + D.
-  const double x1 = x_at(tau);
-  const double v1 = v_at(tau);
-  double friction = mu * model_.m * model_.g * std::abs(x1 - x0);
-  if (motion_.has_vertical()) {
-    const double gx = 0.5 / std::sqrt(3.0);
-    friction = 0.0;
-    for (double node : {0.5 - gx, 0.5 + gx}) {
-      const double u = node * tau;
-      friction += 0.5 * tau * mu * model_.m * s.at(t_ + u).g_eff(model_) * std::abs(v_at(u));
-    }
-  }
-  res_.energy.friction_j += friction;
-  res_.energy.input_j += 0.5 * model_.m * (v1 * v1 - v0 * v0) + friction;
-  res_.slide_path += std::abs(x1 - x0);
-  res_.time_in_mode.slide += tau;
-  t_ += tau;
-  x_ = x1;
-  xd_ = tau == tau_stick ? 0.0 : v1;
+  // The input work closes the balance: W = dKE + D.
+  const double x1 = p.x_at(p.tau);
+  const double v1 = p.v_at(p.tau);
+  res_.energy.friction_j += p.friction_j;
+  res_.energy.input_j += 0.5 * model_.m * (v1 * v1 - p.v0 * p.v0) + p.friction_j;
+  res_.slide_path += std::abs(x1 - p.x0);
+  res_.time_in_mode.slide += p.tau;
+  t_ += p.tau;
+  st_.x = x1;
+  st_.x_dot = p.sticks ? 0.0 : v1;
   const Forcing f1 = s.at(t_);
   // Translation only: every point of the body has the absolute acceleration -sigma mu_k g_eff.
-  observe_slide(x_);
+  observe_slide(st_.x);
   const double peak = model_.mu_k * std::max(f0.g_eff(model_), f1.g_eff(model_));
   res_.peak_abs_acceleration_mps2 = std::max(res_.peak_abs_acceleration_mps2, peak);
-  for (double& p : res_.peak_point_acceleration_mps2) p = std::max(p, peak);
-  if (tau == tau_fly) {
-    fly_from_flat(xd_);  // g_eff = 0 (not re-tested: round-off could keep it sliding forever)
-  } else if (tau == tau_stick) {
-    choose_flat(f1, 0.0, {});
+  for (double& q : res_.peak_point_acceleration_mps2) q = std::max(q, peak);
+  if (p.flies) {
+    commit(fly_from_flat(st_, st_.x_dot));  // g_eff = 0 (not re-tested: round-off could keep it sliding forever)
+  } else if (p.sticks) {
+    commit(choose_flat(context(), st_, f1, 0.0, {}));
   }
 }
 
@@ -1053,26 +587,23 @@ void Simulation::advance_slide(const Segment& s) {
 // W, D, path are quadratures (work input, friction dissipation, slid path), not error-controlled;
 // a pivot that sticks neither dissipates by friction nor slides, so rock carries W only.
 
-int Simulation::state_size() const { return mode_ == Mode::Rock ? kRockStates : kStates; }
-int Simulation::controlled_size() const { return mode_ == Mode::Rock ? kRockControlled : kControlled; }
-
 void Simulation::pack(StateVec& y) const {
   y.fill(0.0);
-  const Angle a = Angle::of(theta_);
+  const Angle a = Angle::of(st_.theta);
   const double c = a.c, sn = a.s;
-  switch (mode_) {
-    case Mode::Rock: y[0] = theta_; y[1] = thetad_; y[2] = c; y[3] = sn; break;
-    case Mode::SlideRock: y[0] = theta_; y[1] = thetad_; y[2] = x_; y[3] = xd_; y[4] = c; y[5] = sn; break;
-    case Mode::Flight: y[0] = X_; y[1] = Y_; y[2] = theta_; y[3] = Xd_; y[4] = Yd_; y[5] = thetad_; break;
+  switch (st_.mode) {
+    case Mode::Rock: y[0] = st_.theta; y[1] = st_.theta_dot; y[2] = c; y[3] = sn; break;
+    case Mode::SlideRock: y[0] = st_.theta; y[1] = st_.theta_dot; y[2] = st_.x; y[3] = st_.x_dot; y[4] = c; y[5] = sn; break;
+    case Mode::Flight: y[0] = st_.X; y[1] = st_.Y; y[2] = st_.theta; y[3] = st_.X_dot; y[4] = st_.Y_dot; y[5] = st_.theta_dot; break;
     default: break;
   }
 }
 
 void Simulation::unpack(const StateVec& y) {
-  switch (mode_) {
-    case Mode::Rock: theta_ = y[0]; thetad_ = y[1]; break;
-    case Mode::SlideRock: theta_ = y[0]; thetad_ = y[1]; x_ = y[2]; xd_ = y[3]; break;
-    case Mode::Flight: X_ = y[0]; Y_ = y[1]; theta_ = y[2]; Xd_ = y[3]; Yd_ = y[4]; thetad_ = y[5]; break;
+  switch (st_.mode) {
+    case Mode::Rock: st_.theta = y[0]; st_.theta_dot = y[1]; break;
+    case Mode::SlideRock: st_.theta = y[0]; st_.theta_dot = y[1]; st_.x = y[2]; st_.x_dot = y[3]; break;
+    case Mode::Flight: st_.X = y[0]; st_.Y = y[1]; st_.theta = y[2]; st_.X_dot = y[3]; st_.Y_dot = y[4]; st_.theta_dot = y[5]; break;
     default: break;
   }
 }
@@ -1080,14 +611,14 @@ void Simulation::unpack(const StateVec& y) {
 bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const {
   const Forcing f = s.at(t);
   const double m = model_.m;
-  switch (mode_) {
+  switch (st_.mode) {
     case Mode::Rock:
-      return model_.linearized ? linear_rock_derivatives(s, t, y, dy) : RockRhs(model_, pivot_, s)(t, y, dy);
+      return model_.linearized ? linear_rock_rhs(model_, st_.pivot, s, t, y, dy) : RockRhs(model_, st_.pivot, s)(t, y, dy);
     case Mode::SlideRock: {
       const Angle a{y[0], y[4], y[5]};
       PivotDynamics d;
-      if (!slide_rock_dynamics(model_, pivot_, sigma_, a, y[1], f, d)) return false;
-      const Vec2 Gv = Vec2{y[3], 0.0} - y[1] * rotate_derivative(a, model_.corner_vector(pivot_));
+      if (!slide_rock_dynamics(model_, st_.pivot, st_.sigma, a, y[1], f, d)) return false;
+      const Vec2 Gv = Vec2{y[3], 0.0} - y[1] * rotate_derivative(a, model_.corner_vector(st_.pivot));
       dy[0] = y[1];
       dy[1] = d.theta_ddot;
       dy[2] = y[3];
@@ -1097,8 +628,8 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
       dy[6] = -m * (f.a_h * Gv.x + f.a_v * Gv.y);
       // sigma x' rather than |x'|: equal while the mode holds, and smooth through the stick
       // event, so the dense output is exact where a step is cut there.
-      dy[7] = model_.mu_k * std::max(0.0, d.contact_force.y) * sigma_ * y[3];
-      dy[8] = sigma_ * y[3];
+      dy[7] = model_.mu_k * std::max(0.0, d.contact_force.y) * st_.sigma * y[3];
+      dy[8] = st_.sigma * y[3];
       return std::isfinite(dy[1]) && std::isfinite(dy[3]);
     }
     case Mode::Flight:
@@ -1120,19 +651,19 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
 // Guard values, positive while the mode holds (docs/physics.md "Event functions"), and what
 // observe() needs at the same instant; a guard that does not apply to the mode is +inf.
 void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
-  if (mode_ == Mode::Rock) return rock_probe(s, t, y, p);
+  if (st_.mode == Mode::Rock) return rock_probe(s, t, y, p);
   auto& g = p.guard;
   g.fill(kInf);
   const Forcing f = s.at(t);
   const double limit = overturn_guard_angle_;
   // p.kin's other fields are never written (a probe is all observe() needs) and stay zero.
-  switch (mode_) {
+  switch (st_.mode) {
     case Mode::SlideRock: {
-      set_angle_guards(y, g);
+      set_angle_guards(st_.pivot, overturn_guard_angle_, y, g);
       PivotDynamics d;
-      slide_rock_dynamics(model_, pivot_, sigma_, Angle{y[0], y[4], y[5]}, y[1], f, d);
-      g[static_cast<int>(Guard::PivotStick)] = sigma_ * y[3];
-      g[static_cast<int>(Guard::Lift)] = d.contact_force.y;
+      slide_rock_dynamics(model_, st_.pivot, st_.sigma, Angle{y[0], y[4], y[5]}, y[1], f, d);
+      g[guard_index(Guard::PivotStick)] = st_.sigma * y[3];
+      g[guard_index(Guard::Lift)] = d.contact_force.y;
       p.kin.theta_ddot = d.theta_ddot;
       p.kin.G_acc = model_.inverse_mass * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
       break;
@@ -1140,9 +671,9 @@ void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) 
     case Mode::Flight: {
       const Vec2 G{y[0], model_.h + y[1]};
       const Angle a = Angle::of(y[2]);
-      g[static_cast<int>(Guard::LandLeft)] = (G + rotate(a, model_.corner_vector(Corner::Left))).y;
-      g[static_cast<int>(Guard::LandRight)] = (G + rotate(a, model_.corner_vector(Corner::Right))).y;
-      g[static_cast<int>(Guard::Overturn)] = limit - std::abs(y[2]);
+      g[guard_index(Guard::LandLeft)] = (G + rotate(a, model_.corner_vector(Corner::Left))).y;
+      g[guard_index(Guard::LandRight)] = (G + rotate(a, model_.corner_vector(Corner::Right))).y;
+      g[guard_index(Guard::Overturn)] = limit - std::abs(y[2]);
       p.kin.theta_ddot = 0.0;
       p.kin.G_acc = -1.0 * Vec2{f.a_h, f.g_eff(model_)};
       break;
@@ -1152,18 +683,9 @@ void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) 
       p.kin.G_acc = {};
       break;
   }
-  const bool flight = mode_ == Mode::Flight;
+  const bool flight = st_.mode == Mode::Flight;
   p.kin.theta = flight ? y[2] : y[0];
   p.kin.theta_dot = flight ? y[5] : y[1];
-}
-
-// Round-off level of each guard: lengths and angles at atol, forces at 1e-9 m g.
-double Simulation::guard_floor(Guard g) const {
-  switch (g) {
-    case Guard::Lift:
-    case Guard::PivotSlip: return 1e-9 * model_.m * model_.g;
-    default: return atol_;
-  }
 }
 
 void Simulation::advance_integrated(const Segment& s) {
@@ -1174,311 +696,261 @@ void Simulation::advance_integrated(const Segment& s) {
   res_.tolerances.rhs_evaluations += stats.rhs;
 }
 
-void Simulation::integrate(Segment s, StepperStats& stats) {
-  const int n = state_size();
-  const int nc = controlled_size();
-  auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(s, t, yy, d); };
-  RockRhs rock(model_, pivot_, s);  // reset with s and the pivot
-  // K2's kinematics are those at theta = 0, and so is its work input (also in linear_rock_derivatives).
-  double t_x = 0.0;  // set with the pivot
-  auto linear_rock_rhs = [&](double t, const StateVec& yy, StateVec& d) {
-    return linear_rock_derivatives(s, t, yy, d);
-  };
-  StateVec& y = carry_.y;
-  StateVec& dy = carry_.dy;
-  // The guards at the step start and end; swapped, not copied, when a step is taken.
-  Probe* p0 = &carry_.p0;
-  // The mode's start at t_: the pivot's RHS, state, derivative, guards and (Hairer's estimate)
-  // the first step. Also run in place after an impact that keeps the body rocking, the common
-  // event.
-  auto enter_mode = [&] {
-    rock = RockRhs(model_, pivot_, s);
-    t_x = -model_.radius[index(pivot_)];  // K2's lever of a_h (its work rate: linear_rock_derivatives)
-    pack(y);
-    const bool rock_rhs = mode_ == Mode::Rock && !model_.linearized;
-    if (!(rock_rhs ? rock(t_, y, dy) : rhs(t_, y, dy))) return fail("the equations of motion have no finite solution");
-    ++stats.rhs;
-    if (mode_ == Mode::Rock) {
-      rock_probe(s, t_, y, *p0);
-    } else {
-      probe(s, t_, y, *p0);
-    }
-    if (h_next_ > 0.0) return;  // the controller's proposal
-    // Over the motion variables only (cos and sin are O(1) and would hide a small theta').
-    const int n_motion = mode_ == Mode::Rock ? 2 : (mode_ == Mode::SlideRock ? 4 : 6);
-    double d0 = 0.0, d1 = 0.0;
-    for (int i = 0; i < n_motion; ++i) {
-      const double sc = atol_ + opt_.rtol * std::abs(y[i]);
-      d0 = std::max(d0, std::abs(y[i]) / sc);
-      d1 = std::max(d1, std::abs(dy[i]) / sc);
-    }
-    h_next_ = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
-    // Leaving theta = 0 after an impact, that estimate sees a zero state and starts from 1e-6 s,
-    // and the steps take ~6 doublings to recover. The motion's own scale there is the coming
-    // lobe, 2 |theta'| / |theta''| at constant theta''. A step of 1.25 lobes usually ends just
-    // past the return, so one step covers the lobe (the event scan below brackets the return:
-    // the lobe spans most of its 16 points); error control shortens it where needed.
-    if (mode_ != Mode::Flight && y[0] == 0.0 && dy[1] * y[1] < 0.0)
-      h_next_ = std::max(h_next_, kFirstLobeSteps * std::abs(y[1] / dy[1]));
-  };
-  enter_mode();
-  if (done_) return;
+// The mode's start at t_: the pivot's RHS, state, derivative, guards and (Hairer's estimate)
+// the first step. Also run in place after an impact that keeps the body rocking, the common
+// event.
+void Simulation::enter_mode(StepperStats& stats) {
+  Stepper& r = run_;
+  StateVec& y = r.y;
+  StateVec& dy = r.dy;
+  r.rock = RockRhs(model_, st_.pivot, r.s);
+  r.t_x = -model_.radius[index(st_.pivot)];  // K2's lever of a_h (its work rate: linear_rock_rhs)
+  pack(y);
+  const bool rock_rhs = st_.mode == Mode::Rock && !model_.linearized;
+  if (!(rock_rhs ? r.rock(t_, y, dy) : derivatives(r.s, t_, y, dy)))
+    return fail("the equations of motion have no finite solution");
+  ++stats.rhs;
+  if (st_.mode == Mode::Rock) {
+    rock_probe(r.s, t_, y, *r.p0);
+  } else {
+    probe(r.s, t_, y, *r.p0);
+  }
+  if (h_next_ > 0.0) return;  // the controller's proposal
+  // Over the motion variables only (cos and sin are O(1) and would hide a small theta').
+  const int n_motion = st_.mode == Mode::Rock ? 2 : (st_.mode == Mode::SlideRock ? 4 : 6);
+  double d0 = 0.0, d1 = 0.0;
+  for (int i = 0; i < n_motion; ++i) {
+    const double sc = atol_ + opt_.rtol * std::abs(y[i]);
+    d0 = std::max(d0, std::abs(y[i]) / sc);
+    d1 = std::max(d1, std::abs(dy[i]) / sc);
+  }
+  h_next_ = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+  // Leaving theta = 0 after an impact, that estimate sees a zero state and starts from 1e-6 s,
+  // and the steps take ~6 doublings to recover. The motion's own scale there is the coming
+  // lobe, 2 |theta'| / |theta''| at constant theta''. A step of 1.25 lobes usually ends just
+  // past the return, so one step covers the lobe (the event scan brackets the return: the lobe
+  // spans most of its 16 points); error control shortens it where needed.
+  if (st_.mode != Mode::Flight && y[0] == 0.0 && dy[1] * y[1] < 0.0)
+    h_next_ = std::max(h_next_, kFirstLobeSteps * std::abs(y[1] / dy[1]));
+}
 
+// One accepted step from t_, within the sample interval; its end probed into p1.
+[[gnu::always_inline]] inline bool Simulation::take_step(StepperStats& stats) {
+  Stepper& r = run_;
+  StateVec& y = r.y;
+  StateVec& dy = r.dy;
+  const Segment& s = r.s;
+  auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(r.s, t, yy, d); };
+  if (r.closed_form) {
+    r.exact = LinearRocking(model_, st_.pivot, t_, s.at(t_).a_h, s.sh, y[0], y[1]);
+    // At most 0.2 / p long, so that no guard can cross and recross inside it.
+    double h = std::min(s.t1 - t_, 0.2 / r.exact.p);
+    // Just after an impact (theta = 0) the first step is at most 1.25 of the coming lobes,
+    // as for Dormand-Prince below, so that the return is bracketed by the event scan.
+    if (!(r.p0->guard[guard_index(Guard::Impact)] > 0.0) && dy[1] * y[1] < 0.0)
+      h = std::min(h, kFirstLobeSteps * std::abs(y[1] / dy[1]));
+    t_ = h == s.t1 - t_ ? s.t1 : t_ + h;
+    interpolate(t_, y);
+    y[2] = std::cos(y[0]);
+    y[3] = std::sin(y[0]);
+    y[4] = r.exact.work_input(model_.m, r.t_x, t_);
+    ++stats.accepted;
+    ++stats.rhs;
+    if (!rhs(t_, y, dy)) {
+      fail("the equations of motion have no finite solution");
+      return false;
+    }
+  } else {
+    double h = h_next_;
+    // One instantiation per right-hand side: no model test inside the stages.
+    auto linear_rock = [&](double t, const StateVec& yy, StateVec& d) {
+      return linear_rock_rhs(model_, st_.pivot, r.s, t, yy, d);
+    };
+    const double h_max = s.t1 - t_;
+    const bool ok =
+        st_.mode != Mode::Rock ? dopri5_step<kStates, kControlled>(rhs, opt_.rtol, atol_, t_, y, dy, h, h_max, r.step, stats)
+        : model_.linearized
+            ? dopri5_step<kRockStates, kRockControlled, kRockChecked>(linear_rock, opt_.rtol, atol_, t_, y, dy, h, h_max, r.step, stats)
+            : dopri5_step<kRockStates, kRockControlled, kRockChecked>(r.rock, opt_.rtol, atol_, t_, y, dy, h, h_max, r.step, stats);
+    if (!ok) {
+      unpack(y);  // a failed step leaves t_ and y unchanged
+      fail("step size underflow in mode " + std::string(to_string(st_.mode)));
+      return false;
+    }
+    if (s.t1 - t_ < 1e-14 * std::max(1.0, std::abs(t_))) t_ = s.t1;
+    h_next_ = h;
+  }
+  if (st_.mode == Mode::Rock) {
+    rock_probe(s, t_, y, *r.p1);
+  } else {
+    probe(s, t_, y, *r.p1);
+  }
+  if (pivot_held_ && r.p1->guard[guard_index(Guard::PivotSlip)] > 0.0) pivot_held_ = false;
+  return true;
+}
+
+// The earliest guard crossing in (t_start, t_]. Most steps end with every guard positive, or
+// theta' still turned back (a turn counts only away -> back): one test of all of them first,
+// inline; the location itself (event_locator.hpp) runs only when that finds one due.
+[[gnu::always_inline]] inline Crossing Simulation::earliest_crossing(double t_start) {
+  const Stepper& r = run_;
+  constexpr int kTurn = guard_index(Guard::Turn);
+  double lowest = r.p0->guard[kTurn] > 0.0 ? r.p1->guard[kTurn] : kInf;
+  for (int i = 0; i < kTurn; ++i) lowest = std::min(lowest, r.p1->guard[static_cast<std::size_t>(i)]);
+  if (!(lowest <= 0.0)) return {};
+  return locate_crossing(t_start);
+}
+
+// The guards due on the step, located (find_earliest_crossing) with this mode's exclusions.
+Crossing Simulation::locate_crossing(double t_start) {
+  Stepper& r = run_;
+  const bool rock_polynomials = !r.closed_form && st_.mode != Mode::Flight;
+  auto eligible = [&](int i, double ga, double g_end) {
+    const Guard g = static_cast<Guard>(i);
+    if (kGuardTable[static_cast<std::size_t>(i)].from_positive_only) {
+      if (!(ga > 0.0)) return false;  // only away -> back
+      // A turning point is located only for the largest |theta|: most lobes (a Zeno
+      // sequence's) cannot exceed the maximum so far, and locating them costs a root each.
+      const double bound = r.closed_form || st_.mode != Mode::Rock ? kInf : r.step.bound(0);
+      if (bound <= res_.max_abs_theta && bound <= res_.max_theta_over_alpha * model_.alpha[index(st_.pivot)])
+        return false;
+    }
+    if (g == Guard::PivotSlip && pivot_held_) return false;
+    // A guard that starts at zero and stays within round-off of it (a grazing start, e.g. a
+    // corner that has just lifted off with zero normal velocity and acceleration) is not an
+    // event: only a clear move out of the mode is. Just after an impact theta = 0 with theta'
+    // into the mode: that start is not grazing.
+    const bool entering = g == Guard::Impact && side(st_.pivot) * r.p0->kin.theta_dot > 0.0;
+    return ga > 0.0 || entering || !(g_end > -guard_floor(g, model_, atol_));
+  };
+  // theta and theta' of rock and slide-rock are components of the dense output: quartics in
+  // s = (t - t_start) / h, scanned and solved as such; the other guards need a probe.
+  auto polynomial = [&](int i, std::array<double, 5>& poly) {
+    const int component = kGuardTable[static_cast<std::size_t>(i)].dense_component;
+    if (component < 0 || !rock_polynomials) return false;
+    poly = r.step.component_polynomial(component, side(st_.pivot));
+    return true;
+  };
+  auto guard_at = [&](int i, double t) {
+    StateVec yy{};
+    interpolate(t, yy);
+    probe(r.s, t, yy, r.pm);
+    return r.pm.guard[static_cast<std::size_t>(i)];
+  };
+  const StepSpan span{t_start, t_, r.step.t0, r.step.h};
+  return find_earliest_crossing(r.p0->guard, r.p1->guard, span, event_tol_, eligible, polynomial, guard_at);
+}
+
+// Moves the run from the step's start to t_stop (<= t_, the step's end): the state there
+// (the dense output still holds the whole step), the outputs, quadratures and time in mode up
+// to it, and the observation at it.
+[[gnu::always_inline]] inline void Simulation::commit_to(double t_start, double t_stop) {
+  Stepper& r = run_;
+  StateVec& y_stop = r.y;
+  const int n = state_size(), nc = controlled_size();
+  if (t_stop < t_) {
+    interpolate(t_stop, y_stop);
+    if (r.closed_form) y_stop[4] = r.exact.work_input(model_.m, r.t_x, t_stop);
+    probe(r.s, t_stop, y_stop, *r.p1);
+  }
+  emit_outputs_until(t_stop, false, [&](double t) {
+    StateVec yy{};
+    interpolate(t, yy);
+    unpack(yy);
+    return r.s.at(t);
+  });
+  // Quadratures: work input, then (slide-rock, flight) friction and slid path.
+  for (int i = nc; i < n; ++i) {
+    double& total = i == nc ? res_.energy.input_j : (i == nc + 1 ? res_.energy.friction_j : res_.slide_path);
+    total += y_stop[i];
+    y_stop[i] = 0.0;
+  }
+  const double dt_mode = t_stop - t_start;
+  if (st_.mode == Mode::Rock) res_.time_in_mode.rock += dt_mode;
+  if (st_.mode == Mode::SlideRock) res_.time_in_mode.slide_rock += dt_mode;
+  if (st_.mode == Mode::Flight) res_.time_in_mode.flight += dt_mode;
+  t_ = t_stop;
+  unpack(y_stop);
+  observe(r.p1->kin, r.s.at(t_));
+}
+
+// The mode-changing events. A rocking impact that keeps the body rocking (about the other
+// corner, at the same instant, not a Zeno end) returns RocksOn: the state layout is the same,
+// so integrate() goes on with the new pivot rather than returning to run() and back.
+Simulation::AfterEvent Simulation::handle_event(Guard event, const Forcing& f) {
+  h_next_ = 0.0;  // a new mode starts with a fresh step estimate
+  switch (event) {
+    case Guard::Impact: {
+      const double t_impact = t_;
+      st_.theta = 0.0;
+      const Mode before = st_.mode;
+      rocking_impact(st_.theta_dot, st_.mode == Mode::SlideRock ? st_.x_dot : 0.0, f);
+      const bool rocks_on = !done_ && before == Mode::Rock && st_.mode == Mode::Rock && t_ == t_impact;
+      return rocks_on ? AfterEvent::RocksOn : AfterEvent::ModeEnded;
+    }
+    case Guard::Overturn: {
+      res_.overturned = true;
+      if (std::isnan(res_.overturn_time_s)) res_.overturn_time_s = t_;
+      record_event(EventKind::Overturn, st_.mode, st_.pivot);
+      overturn_guard_angle_ = kInf;
+      if (opt_.stop_on_overturn || opt_.overturn_angle_rad >= std::numbers::pi / 2 - 1e-12) {
+        res_.termination = Termination::Overturned;
+        res_.message = "overturned: |theta| reached " + shortest(opt_.overturn_angle_rad) + " rad";
+        done_ = true;
+      }
+      break;
+    }
+    case Guard::Lift: commit(lift_off(model_, st_, st_.pivot)); break;
+    case Guard::PivotSlip: commit(pivot_starts_slipping(context(), st_, f)); break;
+    case Guard::PivotStick: commit(choose_pivot(context(), st_, st_.pivot, st_.theta, st_.theta_dot, 0.0, f)); break;
+    case Guard::LandLeft:
+    case Guard::LandRight: landing(event == Guard::LandLeft ? Corner::Left : Corner::Right, f); break;
+    default: break;
+  }
+  return AfterEvent::ModeEnded;
+}
+
+void Simulation::integrate(Segment s, StepperStats& stats) {
+  Stepper& r = run_;
+  r.s = s;
+  r.p0 = &r.probe_a;
+  r.p1 = &r.probe_b;
+  enter_mode(stats);
+  if (done_) return;
   // A guard that starts at zero (e.g. theta = 0 just after an impact) is treated as positive:
   // the body is moving into the mode, and a return is found by scanning inside the step.
-  DenseStep& step = carry_.step;
-  Probe* p1 = &carry_.p1;
-  Probe& pm = carry_.pm;
   // Linearised rocking without vertical motion is advanced in closed form: one exact step per
-  // sample interval, at most 0.2 / p long so that no guard can cross and recross inside it.
-  const bool closed_form = mode_ == Mode::Rock && model_.linearized && !motion_.has_vertical();
-  LinearRocking exact;
-  // cos, sin and the work (y[2..4]) are not needed by K2's event functions: they are set at
-  // step ends and stops only.
-  auto interpolate = [&](double t, StateVec& yy) {
-    if (!closed_form) return step.eval(t, yy);
-    exact.eval(t, yy[0], yy[1]);
-  };
+  // sample interval (at most 0.2 / p long).
+  r.closed_form = st_.mode == Mode::Rock && model_.linearized && !motion_.has_vertical();
   while (!done_) {
-    if (!(t_ < s.t1)) {
+    if (!(t_ < r.s.t1)) {
       // The next sample interval, with the same state, derivative and guards; at the record's
       // end the forcing may jump, and the caller starts afresh.
-      if (s.t1 >= t_record_end_) break;
-      s = segment();
-      if (mode_ == Mode::Rock) rock = RockRhs(model_, pivot_, s);
+      if (r.s.t1 >= t_record_end_) break;
+      r.s = segment();
+      if (st_.mode == Mode::Rock) r.rock = RockRhs(model_, st_.pivot, r.s);
     }
     const double t_start = t_;
-    if (closed_form) {
-      exact = LinearRocking(model_, pivot_, t_, s.at(t_).a_h, s.sh, y[0], y[1]);
-      double h = std::min(s.t1 - t_, 0.2 / exact.p);
-      // Just after an impact (theta = 0) the first step is at most 1.25 of the coming lobes,
-      // as for Dormand-Prince below, so that the return is bracketed by the event scan.
-      if (!(p0->guard[static_cast<int>(Guard::Impact)] > 0.0) && dy[1] * y[1] < 0.0)
-        h = std::min(h, kFirstLobeSteps * std::abs(y[1] / dy[1]));
-      t_ = h == s.t1 - t_ ? s.t1 : t_ + h;
-      interpolate(t_, y);
-      y[2] = std::cos(y[0]);
-      y[3] = std::sin(y[0]);
-      y[4] = exact.work_input(model_.m, t_x, t_);
-      ++stats.accepted;
-      ++stats.rhs;
-      if (!rhs(t_, y, dy)) return fail("the equations of motion have no finite solution");
-    } else {
-      double h = h_next_;
-      // One instantiation per right-hand side: no model test inside the stages.
-      const double h_max = s.t1 - t_;
-      const bool ok =
-          mode_ != Mode::Rock ? dopri5_step<kStates, kControlled>(rhs, opt_.rtol, atol_, t_, y, dy, h, h_max, step, stats)
-          : model_.linearized
-              ? dopri5_step<kRockStates, kRockControlled, kRockChecked>(linear_rock_rhs, opt_.rtol, atol_, t_, y, dy, h, h_max, step, stats)
-              : dopri5_step<kRockStates, kRockControlled, kRockChecked>(rock, opt_.rtol, atol_, t_, y, dy, h, h_max, step, stats);
-      if (!ok) {
-        unpack(y);  // a failed step leaves t_ and y unchanged
-        return fail("step size underflow in mode " + std::string(to_string(mode_)));
-      }
-      if (s.t1 - t_ < 1e-14 * std::max(1.0, std::abs(t_))) t_ = s.t1;
-      h_next_ = h;
-    }
-    if (mode_ == Mode::Rock) {
-      rock_probe(s, t_, y, *p1);
-    } else {
-      probe(s, t_, y, *p1);
-    }
-    if (pivot_held_ && p1->guard[static_cast<int>(Guard::PivotSlip)] > 0.0) pivot_held_ = false;
-
-    // Earliest guard crossing in (t_start, t_].
-    auto guard_at = [&](int i, double t) {
-      StateVec yy{};
-      interpolate(t, yy);
-      probe(s, t, yy, pm);
-      return pm.guard[static_cast<std::size_t>(i)];
-    };
-    double t_event = kInf;
-    int which = -1;
-    // Most steps end with every guard positive, or theta' still turned back (a turn counts only
-    // away -> back, below): one test of all of them first.
-    constexpr int kTurn = static_cast<int>(Guard::Turn);
-    static_assert(kTurn == kGuards - 1);
-    double lowest = p0->guard[kTurn] > 0.0 ? p1->guard[kTurn] : kInf;
-    for (int i = 0; i < kTurn; ++i) lowest = std::min(lowest, p1->guard[static_cast<std::size_t>(i)]);
-    for (int i = 0; lowest <= 0.0 && i < kGuards; ++i) {
-      const double g_end = p1->guard[static_cast<std::size_t>(i)];
-      if (!(g_end <= 0.0)) continue;
-      double ga = p0->guard[static_cast<std::size_t>(i)];
-      if (i == static_cast<int>(Guard::Turn)) {
-        if (!(ga > 0.0)) continue;  // only away -> back
-        // A turning point is located only for the largest |theta|: most lobes (a Zeno
-        // sequence's) cannot exceed the maximum so far, and locating them costs a root each.
-        const double bound = closed_form || mode_ != Mode::Rock ? kInf : step.bound(0);
-        if (bound <= res_.max_abs_theta && bound <= res_.max_theta_over_alpha * model_.alpha[index(pivot_)]) continue;
-      }
-      if (i == static_cast<int>(Guard::PivotSlip) && pivot_held_) continue;
-      // A guard that starts at zero and stays within round-off of it (a grazing start, e.g. a
-      // corner that has just lifted off with zero normal velocity and acceleration) is not an
-      // event: only a clear move out of the mode is.
-      // Just after an impact theta = 0 with theta' into the mode: that start is not grazing.
-      const bool entering = i == static_cast<int>(Guard::Impact) && side(pivot_) * p0->kin.theta_dot > 0.0;
-      if (!(ga > 0.0) && !entering && g_end > -guard_floor(static_cast<Guard>(i))) continue;
-      // theta and theta' of rock and slide-rock are components of the dense output: quartics
-      // in s = (t - t_start) / h, scanned and solved as such; the other guards need a probe.
-      const int component = i == static_cast<int>(Guard::Impact) ? 0 : (i == static_cast<int>(Guard::Turn) ? 1 : -1);
-      const bool polynomial = component >= 0 && !closed_form && mode_ != Mode::Flight;
-      const std::array<double, 5> poly = polynomial ? step.component_polynomial(component, side(pivot_)) : std::array<double, 5>{};
-      auto guard_on_grid = [&](int j) {
-        return polynomial ? quartic(poly, j / 16.0) : guard_at(i, t_start + (t_ - t_start) * j / 16.0);
-      };
-      int j_start = 0;  // the step is bracketed from its 16th j_start on
-      if (!(ga > 0.0)) {
-        // Started at (or numerically just below) zero: the last of the first run of positive
-        // points of 16 brackets the return.
-        j_start = -1;
-        for (int j = 1; j < 16; ++j) {
-          const double gj = guard_on_grid(j);
-          if (gj > 0.0) {
-            j_start = j;
-            ga = gj;
-          } else if (j_start > 0) {
-            break;
-          }
-        }
-      }
-      double b = t_;  // where the guard is first <= 0
-      if (j_start < 0) {
-        b = t_start;  // it never entered the mode: the event is immediate
-      } else if (polynomial) {
-        double sa = j_start / 16.0, sb = 1.0;
-        bracket_crossing(poly, sa, sb, ga, g_end, event_tol_ / step.h);
-        if (sb < 1.0) b = step.t0 + sb * step.h;
-      } else {
-        // Illinois false position on the dense output, to event_tol_s, and to no less than 8 ulp
-        // of t (an event_tol below the spacing of doubles at t could not shrink the bracket).
-        double a = t_start + (t_ - t_start) * j_start / 16.0, gb = g_end;
-        const double tol = std::max(event_tol_, 8.0 * (std::nextafter(b, kInf) - b));
-        int last = 0;
-        for (int iteration = 0; b - a > tol && iteration < kMaxLocatorIterations; ++iteration) {
-          const double tm = (a * gb - b * ga) / (gb - ga);
-          const double tc = std::clamp(tm, a + 0.1 * tol, b - 0.1 * tol);
-          const double gm = guard_at(i, tc);
-          if (gm > 0.0) {
-            a = tc;
-            ga = gm;
-            if (last == 1) gb *= 0.5;
-            last = 1;
-          } else {
-            b = tc;
-            gb = gm;
-            if (last == -1) ga *= 0.5;
-            last = -1;
-          }
-        }
-      }
-      if (b < t_event) {
-        t_event = b;
-        which = i;
-      }
-    }
-
-    const double t_stop = std::min(t_event, t_);
-    // y becomes the state at the stop (the dense output still holds the whole step).
-    StateVec& y_stop = y;
-    if (t_stop < t_) {
-      interpolate(t_stop, y_stop);
-      if (closed_form) y_stop[4] = exact.work_input(model_.m, t_x, t_stop);
-      probe(s, t_stop, y_stop, *p1);
-    }
-
-    // Outputs and observation up to the stop.
-    emit_outputs_until(t_stop, false, [&](double t) {
-      StateVec yy{};
-      interpolate(t, yy);
-      unpack(yy);
-      return s.at(t);
-    });
-    // Quadratures: work input, then (slide-rock, flight) friction and slid path.
-    for (int i = nc; i < n; ++i) {
-      double& total = i == nc ? res_.energy.input_j : (i == nc + 1 ? res_.energy.friction_j : res_.slide_path);
-      total += y_stop[i];
-      y_stop[i] = 0.0;
-    }
-    const double dt_mode = t_stop - t_start;
-    if (mode_ == Mode::Rock) res_.time_in_mode.rock += dt_mode;
-    if (mode_ == Mode::SlideRock) res_.time_in_mode.slide_rock += dt_mode;
-    if (mode_ == Mode::Flight) res_.time_in_mode.flight += dt_mode;
-    t_ = t_stop;
-    unpack(y_stop);
-    const Forcing f = s.at(t_);
-    observe(p1->kin, f);
-
-    if (which == static_cast<int>(Guard::Turn)) {
+    if (!take_step(stats)) return;
+    const Crossing event = earliest_crossing(t_start);
+    commit_to(t_start, std::min(event.t, t_));
+    if (event.guard == guard_index(Guard::Turn)) {
       // A turning point of theta (max |theta|), not a mode change: resume from there.
-      rhs(t_, y, dy);
-      std::swap(p0, p1);
-      p0->guard[static_cast<int>(Guard::Turn)] = 0.0;
+      derivatives(r.s, t_, r.y, r.dy);
+      std::swap(r.p0, r.p1);
+      r.p0->guard[guard_index(Guard::Turn)] = 0.0;
       continue;
     }
-    if (which < 0) {
-      std::swap(p0, p1);
+    if (event.guard < 0) {
+      std::swap(r.p0, r.p1);
       continue;
     }
-
-    h_next_ = 0.0;  // a new mode starts with a fresh step estimate
-    const Guard ev = static_cast<Guard>(which);
-    switch (ev) {
-      case Guard::Impact: {
-        theta_ = 0.0;
-        const Mode before = mode_;
-        rocking_impact(thetad_, mode_ == Mode::SlideRock ? xd_ : 0.0, f);
-        // Rock to rock at the same instant (not a Zeno end): the same state layout, so the
-        // loop goes on with the new pivot rather than returning to run() and back.
-        if (done_ || before != Mode::Rock || mode_ != Mode::Rock || t_ != t_stop) return;
-        if (!(t_ < s.t1)) {
-          if (s.t1 >= t_record_end_) return;
-          s = segment();
-        }
-        enter_mode();
-        continue;
-      }
-      case Guard::Overturn: {
-        res_.overturned = true;
-        if (std::isnan(res_.overturn_time_s)) res_.overturn_time_s = t_;
-        record_event(EventKind::Overturn, mode_, pivot_);
-        overturn_guard_angle_ = kInf;
-        if (opt_.stop_on_overturn || opt_.overturn_angle_rad >= std::numbers::pi / 2 - 1e-12) {
-          res_.termination = Termination::Overturned;
-          res_.message = "overturned: |theta| reached " + shortest(opt_.overturn_angle_rad) + " rad";
-          done_ = true;
-        }
-        return;
-      }
-      case Guard::Lift: {
-        lift_off(pivot_);
-        return;
-      }
-      case Guard::PivotSlip: {
-        const PivotDynamics d = rock_dynamics(model_, pivot_, theta_, thetad_, f);
-        xd_ = 0.0;
-        const int sigma = consistent_slip_direction(pivot_, d.contact_force.x, f);
-        if (sigma == 0) return hold_pivot(pivot_, EventKind::PivotStick);
-        // Still flat (the slip is due at the instant of uplift): if slipping would turn the body
-        // back into the base rather than lift it, it slides flat.
-        PivotDynamics ds;
-        if (theta_ == 0.0 && thetad_ == 0.0 && slide_rock_dynamics(model_, pivot_, sigma, 0.0, 0.0, f, ds) &&
-            !(side(pivot_) * ds.theta_ddot > 0.0))
-          return choose_flat(f, 0.0, {false, false, sigma});
-        set_mode(Mode::SlideRock, pivot_, sigma, EventKind::PivotSlip);
-        return;
-      }
-      case Guard::PivotStick: {
-        choose_pivot(pivot_, theta_, thetad_, 0.0, f);
-        return;
-      }
-      case Guard::LandLeft:
-      case Guard::LandRight: {
-        landing(ev == Guard::LandLeft ? Corner::Left : Corner::Right, f);
-        return;
-      }
-      default: return;
+    if (handle_event(static_cast<Guard>(event.guard), r.s.at(t_)) == AfterEvent::ModeEnded) return;
+    if (!(t_ < r.s.t1)) {
+      if (r.s.t1 >= t_record_end_) return;
+      r.s = segment();
     }
+    enter_mode(stats);
   }
 }
 
@@ -1486,74 +958,35 @@ void Simulation::integrate(Segment s, StepperStats& stats) {
 // sticking pivot the angular velocity scales by e while the impulse stays in the friction cone,
 // else the new pivot slips (impact_maps.hpp); from a slipping one the new corner's impact is
 // plastic with friction. A sequence that would end within zeno_tail_s is summed analytically and
-// ends at its accumulation point.
+// ends at its accumulation point (zeno_decision).
 void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, const Forcing& f) {
-  const Corner old_pivot = pivot_;
+  const Corner old_pivot = st_.pivot;
   const Corner c = other(old_pivot);
   // theta = 0 before and after: the CG is at the same height, so the impact takes kinetic energy
   // only; about a sticking pivot that is I_O theta'^2 / 2.
   double E_before = 0.5 * model_.inertia_corner[index(old_pivot)] * theta_dot_before * theta_dot_before;
   ++res_.impacts;
-  double omega = 0.0;
+  RockingImpact after;
   if (slip_velocity == 0.0) {
-    const RockingImpact jump = detail::rocking_impact(model_, old_pivot, theta_dot_before);
-    omega = jump.theta_dot;
-    slip_velocity = std::abs(jump.slip_velocity) < 1e-12 ? 0.0 : jump.slip_velocity;
+    after = detail::rocking_impact(model_, old_pivot, theta_dot_before);
+    if (std::abs(after.slip_velocity) < 1e-12) after.slip_velocity = 0.0;
   } else {
-    // The pivot was slipping: the impact at the new corner is the plastic, friction-limited
-    // one of a landing (the e rule, derived for a sticking pivot, could add energy here).
-    Vec2 Gv = kinematics(f, false).G_vel;
+    const Vec2 Gv = kinematics(f, false).G_vel;
     E_before = mechanical_energy(model_, {}, Gv, theta_dot_before);
-    double w = theta_dot_before;
-    corner_impact(c, 0.0, Gv, w);
-    omega = w;
-    slip_velocity = (Gv + w * rotate_derivative(0.0, model_.corner_vector(c))).x;
-    // Turning back towards the old corner would drive that corner into the base: it is stopped
-    // as well, and the body lands flat, moving with its CG.
-    if (side(c) * omega < 0.0) {
-      omega = 0.0;
-      slip_velocity = Gv.x;
-    }
-    if (std::abs(slip_velocity) < 1e-12) slip_velocity = 0.0;
+    after = rocking_impact_from_slip(model_, old_pivot, Gv, theta_dot_before);
   }
-  pivot_ = c;
-  // CG velocity after the impact about the new pivot.
+  const double omega = after.theta_dot;
+  slip_velocity = after.slip_velocity;
+  st_.pivot = c;
+  // The kinetic energy after the impact about the new pivot.
   auto energy_after = [&](double w) {
     if (slip_velocity == 0.0) return 0.5 * model_.inertia_corner[index(c)] * w * w;
     const Vec2 Gv = Vec2{slip_velocity, 0.0} - w * rotate_derivative(0.0, model_.corner_vector(c));
     return mechanical_energy(model_, {}, Gv, w);
   };
-  // Zeno: the half-cycle of the next rocking lobe is T0 = 2 |omega / theta''(0)| while gravity
-  // pulls back; the lobes shrink by e each impact, so the rest of the sequence lasts T0 / (1 - e).
-  // Below a tail of 20 event_tol / (1 - e)^2 the impact sequence is no longer resolvable: the
-  // velocity error of locating an impact to event_tol (theta'' event_tol) would exceed a tenth
-  // of what the impact removes ((1 - e) omega), so the tail is summed analytically from there.
-  // Impacts alternate between the corners, so the lobes shrink by the geometric mean of the two
-  // ratios per impact (they differ on an off-centre body, where a given e is capped).
-  const double e_mean = model_.e_mean;
-  // theta'' of the coming lobe, about a slipping new pivot that of slide-rock.
-  const PivotDynamics about_c = rock_dynamics(model_, c, 0.0, omega, f);
-  const double restoring_sticking = -side(c) * about_c.theta_ddot;
-  double restoring = restoring_sticking, peak_rate = std::abs(omega);
-  if (slip_velocity != 0.0) {
-    PivotDynamics slipping;
-    restoring = 0.0;
-    if (slide_rock_dynamics(model_, c, sign_of(slip_velocity), 0.0, omega, f, slipping)) {
-      restoring = -side(c) * slipping.theta_ddot;
-      // While the pivot slips theta' may grow (friction tipping it), until the slip stops.
-      const double slip_time = slip_velocity * slipping.pivot_acc_x < 0.0 ? -slip_velocity / slipping.pivot_acc_x : kInf;
-      peak_rate += std::abs(slipping.theta_ddot) * slip_time;
-    }
-  }
-  // A coming lobe whose amplitude theta'^2 / (2 theta''), with the pivot sticking, is below atol
-  // cannot be resolved by any step: the sequence ends there (Zeno on alternating pivots, where a
-  // slipping phase can feed the rotation what the impact takes, would otherwise go on forever).
-  const bool lobe_unresolvable = omega != 0.0 && restoring_sticking > 0.0 &&
-                                 peak_rate * peak_rate < 2.0 * restoring_sticking * atol_;
-  const bool geometric_tail = omega != 0.0 && restoring > 0.0 && e_mean < 1.0;
-  const double tail = geometric_tail ? 2.0 * std::abs(omega) / restoring / (1.0 - e_mean) : 0.0;
-  const double resolvable = geometric_tail ? 20.0 * event_tol_ / ((1.0 - e_mean) * (1.0 - e_mean)) : 0.0;
-  if ((geometric_tail && tail < std::max(opt_.zeno_tail_s, resolvable)) || lobe_unresolvable) {
+  const ZenoDecision zeno =
+      zeno_decision(model_, c, omega, slip_velocity, f, atol_, event_tol_, opt_.zeno_tail_s);
+  if (zeno.ends) {
     // About a slipping pivot it ends flat moving with the CG: the corner's slip velocity less
     // the rotation's part (keeping the corner's would add energy).
     if (slip_velocity != 0.0) {
@@ -1561,83 +994,64 @@ void Simulation::rocking_impact(double theta_dot_before, double slip_velocity, c
       if (std::abs(slip_velocity) < 1e-12) slip_velocity = 0.0;
     }
     book_impact(E_before, energy_after(0.0));
-    const double t_end = std::min(t_ + tail, t_final_);
+    const double t_end = std::min(t_ + zeno.tail_s, t_final_);
     res_.time_in_mode.rock += t_end - t_;
     t_ = t_end;
-    thetad_ = 0.0;
-    xd_ = slip_velocity;
-    mode_ = Mode::Rock;
+    st_.theta_dot = 0.0;
+    st_.x_dot = slip_velocity;
+    st_.mode = Mode::Rock;
     record_event(EventKind::ZenoRest, Mode::Rock, old_pivot);
     const Segment s = segment();
-    choose_flat(s.at(t_), slip_velocity, {});
+    commit(choose_flat(context(), st_, s.at(t_), slip_velocity, {}));
     return;
   }
   book_impact(E_before, energy_after(omega));
-  thetad_ = omega;
-  const Mode before_mode = mode_;
+  st_.theta_dot = omega;
+  const Mode before_mode = st_.mode;
   quiet_ = true;  // one event for the impact, with the mode it leads to
   if (omega == 0.0) {
-    choose_flat(f, slip_velocity, {});
+    commit(choose_flat(context(), st_, f, slip_velocity, {}));
   } else {
-    choose_pivot(c, 0.0, omega, slip_velocity, f, &about_c);
+    commit(choose_pivot(context(), st_, c, 0.0, omega, slip_velocity, f, &zeno.sticking));
   }
   quiet_ = false;
   record_event(EventKind::Impact, before_mode, old_pivot);
 }
 
-// Plastic impact at corner c (its normal velocity vanishes, no rebound) with Coulomb friction on
-// the impulse (plastic_impulse: Routh's two phases). Updates the CG velocity and theta'; no
-// impulse when the corner does not approach the base.
-void Simulation::corner_impact(Corner c, double theta, Vec2& G_vel, double& theta_dot) const {
-  const Vec2 t = rotate_derivative(theta, model_.corner_vector(c));
-  const Vec2 P = plastic_impulse(impact_matrix(model_, t, t), G_vel + theta_dot * t, model_.mu_s, model_.mu_k);
-  G_vel = G_vel + model_.inverse_mass * P;
-  theta_dot += dot(t, P) / model_.inertia_cg;
-}
-
-// Landing from flight on corner c: a plastic impact there (the corner's normal velocity
-// vanishes, no rebound) with Coulomb friction on the impulse: the corner sticks if the
-// tangential impulse that stops it is within mu_s times the normal one, else it slips with a
-// tangential impulse mu_k P_n (docs/physics.md "Landing"). A corner that arrives with no
-// normal velocity receives no impulse.
+// Landing from flight on corner c (landing_impact), then the contact mode it lands in.
 void Simulation::landing(Corner c, const Forcing& f) {
   const Kinematics before = kinematics(f);
   const double E_before = mechanical_energy(model_, before.G_disp, before.G_vel, before.theta_dot);
   ++res_.impacts;
-  // Landing flat (both corners at once): the vertical velocity is lost, the horizontal kept.
-  const bool flat = std::abs(theta_) < 1e-12 || side(c) * theta_ < 0.0;
-  if (flat) {
-    book_impact(E_before, mechanical_energy(model_, before.G_disp, {Xd_, 0.0}, 0.0));
-    x_ = X_;
-    pivot_ = c;
-    mode_ = Mode::Rock;
+  const LandingImpact after =
+      landing_impact(model_, c, st_.theta, st_.X, st_.Y, {st_.X_dot, st_.Y_dot}, st_.theta_dot);
+  if (after.flat) {
+    book_impact(E_before, mechanical_energy(model_, before.G_disp, after.G_vel, 0.0));
+    st_.x = after.x;
+    st_.pivot = c;
+    st_.mode = Mode::Rock;
     record_event(EventKind::Landing, Mode::Flight, c);
-    if (!done_) choose_flat(f, Xd_, {});
+    if (!done_) commit(choose_flat(context(), st_, f, after.slip_velocity, {}));
     return;
   }
-  const Vec2 r = model_.corner_vector(c);
-  const Vec2 d = rotate(theta_, r);  // corner from the CG
-  Vec2 Gv{Xd_, Yd_};
-  corner_impact(c, theta_, Gv, thetad_);
-  Xd_ = Gv.x;
-  Yd_ = Gv.y;
-  const Vec2 v_after = Gv + thetad_ * rotate_derivative(theta_, r);
-  book_impact(E_before, mechanical_energy(model_, before.G_disp, Gv, thetad_));
-  const Vec2 corner = Vec2{X_, model_.h + Y_} + d;
-  x_ = corner.x - r.x;
-  pivot_ = c;
-  mode_ = Mode::Rock;
+  st_.theta_dot = after.theta_dot;
+  st_.X_dot = after.G_vel.x;
+  st_.Y_dot = after.G_vel.y;
+  book_impact(E_before, mechanical_energy(model_, before.G_disp, after.G_vel, after.theta_dot));
+  st_.x = after.x;
+  st_.pivot = c;
+  st_.mode = Mode::Rock;
   record_event(EventKind::Landing, Mode::Flight, c);
   if (done_) return;
-  choose_pivot(c, theta_, thetad_, std::abs(v_after.x) > 1e-12 ? v_after.x : 0.0, f);
+  commit(choose_pivot(context(), st_, c, st_.theta, st_.theta_dot, after.slip_velocity, f));
 }
 
 SimulationResult Simulation::run() {
   start();
   while (!done_ && t_ < t_final_) {
-    if (t_ >= t_record_end_ && mode_ == Mode::Rest) break;  // nothing moves it any more
+    if (t_ >= t_record_end_ && st_.mode == Mode::Rest) break;  // nothing moves it any more
     const Segment s = segment();
-    switch (mode_) {
+    switch (st_.mode) {
       case Mode::Rest: advance_rest(s); break;
       case Mode::Slide: advance_slide(s); break;
       default: advance_integrated(s); break;
@@ -1649,7 +1063,7 @@ SimulationResult Simulation::run() {
   emit_outputs_until(t_, true, [&](double) { return f; });
   res_.end_time_s = t_;
   res_.final_state = current_state();
-  res_.final_mode = mode_;
+  res_.final_mode = st_.mode;
   res_.residual_slide = res_.final_state.x;
   res_.energy.final_j = reported_energy(k);
   const EnergyReport& e = res_.energy;
@@ -1666,7 +1080,17 @@ SimulationResult simulate(const RigidBody& body, const Surface& surface, const G
   validate(surface);
   validate(motion);
   validate(options);
-  Simulation sim(body, surface, motion, options);
+  Simulation sim(body, surface, motion, options, nullptr);
+  return sim.run();
+}
+
+SimulationResult simulate(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
+                          const SimulationOptions& options, HistorySink& sink) {
+  validate(body);
+  validate(surface);
+  validate(motion);
+  validate(options);
+  Simulation sim(body, surface, motion, options, &sink);
   return sim.run();
 }
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -175,6 +176,23 @@ struct SimulationResult {
 // Throws std::invalid_argument for invalid inputs (body, surface, motion, options).
 SimulationResult simulate(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
                           const SimulationOptions& options = {});
+
+// Receives the requested histories row by row as the simulation produces them, instead of the
+// whole History in memory (10^7 rows of a few channels would take about a gigabyte): first
+// the column names ("t" first, as History::names), then one row of values per output time,
+// in time order and in the order of the names. Rows go out as they are written; nothing is
+// buffered between calls.
+class HistorySink {
+ public:
+  virtual ~HistorySink() = default;
+  virtual void columns(const std::vector<std::string>& names) = 0;
+  virtual void row(std::span<const double> values) = 0;
+};
+
+// As simulate() above, with the histories sent to `sink` (SimulationResult::history stays
+// empty). The rows are the ones the in-memory History would hold, bit for bit.
+SimulationResult simulate(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
+                          const SimulationOptions& options, HistorySink& sink);
 
 // Throws std::invalid_argument naming the option when options are out of range.
 void validate(const SimulationOptions& options);
