@@ -86,8 +86,8 @@ inline void bracket_crossing(const std::array<double, 5>& c, double& sa, double&
 }
 
 // x^(-1/5) for finite x > 0, to 1e-3 relative: the bits' exponent divided by -5 as the first
-// guess (within 7 %), then two Newton steps on y^-5 = x. Ample for a step-size factor, and a
-// fraction of pow's cost (which was 4 % of a rocking simulation).
+// guess (relative error below 0.07), then two Newton steps on y^-5 = x. Ample for a step-size
+// factor, and a fraction of pow's cost (bench/README, "why the rocking hot path looks as it does").
 inline double inverse_fifth_root(double x) {
   constexpr std::int64_t kOne = 0x3FF0000000000000;  // the bits of 1.0
   double y = std::bit_cast<double>(kOne - (std::bit_cast<std::int64_t>(x) - kOne) / 5);
@@ -173,8 +173,7 @@ bool dopri5_step(Rhs& rhs, double rtol, double atol, double& t, StateVec& y, Sta
     // The stages are a chain: each state waits for the previous stage's derivative. With h
     // folded into the coefficients and the newest derivative added last, a state is a multiply
     // and an add away from it (h (a1 k1 + ...) put four operations there); the older terms are
-    // summed while the previous stage still computes (with rock's regrouped right-hand side,
-    // 2.6 % faster on rock_robust in pairs run concurrently on the two cores).
+    // summed while the previous stage still computes (its figure: bench/README).
     const double h21 = h * T::a21, h31 = h * T::a31, h32 = h * T::a32, h41 = h * T::a41, h42 = h * T::a42,
                  h43 = h * T::a43, h51 = h * T::a51, h52 = h * T::a52, h53 = h * T::a53, h54 = h * T::a54,
                  h61 = h * T::a61, h62 = h * T::a62, h63 = h * T::a63, h64 = h * T::a64, h65 = h * T::a65,

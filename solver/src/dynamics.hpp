@@ -26,7 +26,7 @@ inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 // theta with its cosine and sine. The integrator carries c and s as states (c' = -s theta',
 // s' = c theta') so that the right-hand sides need no trigonometry. They are set from theta
 // when a mode starts and are then error-controlled like theta itself (setting them again at
-// every sample cost 3 % of a rocking run and changed no result beyond the tolerance).
+// every sample cost time and changed no result beyond the tolerance: bench/README).
 struct Angle {
   double theta = 0.0, c = 1.0, s = 0.0;
   // theta = 0 exactly is every impact's angle: no libm call there.

@@ -51,8 +51,8 @@ struct SlidePiece {
 };
 
 // rest_piece and slide_piece run at every sample interval of their modes: inline, so that they
-// compile into the Simulation's per-sample loop (out of line they cost the slide scene 5 % of
-// its instructions, bench/README).
+// compile into the Simulation's per-sample loop (out of line they cost the slide scene
+// instructions, bench/README).
 inline RestPiece rest_piece(const Model& model, const Segment& s, double t) {
   const double width = model.b[0] + model.b[1];
   // Constraint values per unit mass: N_L, N_R, mu_s N - F, mu_s N + F.

@@ -269,7 +269,7 @@ class Simulation {
   bool derivatives(const Segment& s, double t, const StateVec& y, StateVec& dy) const;
   void probe(const Segment& s, double t, const StateVec& y, Probe& p) const;
   // The rock case of probe(): it runs at every rocking step end, so it is always inlined into
-  // the step loop (and probe() is not: inlined at every probe site it cost 3.6 % more).
+  // the step loop; probe() itself is not inlined (at every probe site it cost more, bench/README).
   [[gnu::always_inline]] void rock_probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
     auto& g = p.guard;
     const Forcing f = s.at(t);

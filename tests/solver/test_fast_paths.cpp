@@ -1,5 +1,5 @@
-// The fast paths against the general path they replace (issue: "each must match the general
-// path to its stated tolerance"): the rest scan against the per-interval rest check, and the
+// The fast paths against the general path they replace (each must match the general path to
+// its stated tolerance): the rest scan against the per-interval rest check, and the
 // closed-form linearised rocking against Dormand-Prince on the same linearised equation.
 #include <gtest/gtest.h>
 

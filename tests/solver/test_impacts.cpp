@@ -178,7 +178,7 @@ TEST(ZenoOnAlternatingPivots, EndsAtRestAtEveryRtol) {
     const SimulationResult r = simulate(off_centre_body(), {0.28, 0.28, std::nullopt}, still(1.0), o);
     EXPECT_EQ(r.termination, Termination::EndOfMotion) << "rtol " << rtol << ": " << r.message;
     EXPECT_LT(r.impacts, 300) << "rtol " << rtol;
-    // The energy scale is 0.02 J; 1e-8 J is the bar (the peer engine's is coarser).
+    // The energy scale is 0.02 J; 1e-8 J is the bar set for the impact laws (the peer engine's is coarser).
     EXPECT_LT(std::abs(r.energy.balance_error_j), 1e-8) << "rtol " << rtol;
     EXPECT_EQ(r.final_mode, Mode::Rest);
   }

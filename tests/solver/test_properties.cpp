@@ -1,4 +1,4 @@
-// Randomised property tests (issues 3 and 4) over thousands of scenes from a fixed seed
+// Randomised property tests over thousands of scenes from a fixed seed
 // (random_scenes.hpp): every run ends cleanly with finite results, its energy report closes,
 // mirroring the ground motion mirrors the response, and the mass does not change the motion.
 // A failure tallies the kinds of failure and prints the first scenes as the code that rebuilds

@@ -65,7 +65,7 @@ TEST(Pulses, OneSinePulseOverturningWithoutImpactMatchesClosedForm) {
     const double exact = testing::one_sine_no_impact_threshold(alpha, p, w);
     const double A = bisect_amplitude(0.8 * exact, 1.25 * exact, overturns_without_impact);
     // The pulse is sampled at T/4000; its piecewise-linear interpolation lowers the sine by
-    // ~(w dt)^2 / 8 ~ 3e-7 relative; the bar is 1 %, this holds to 1e-4.
+    // ~(w dt)^2 / 8 ~ 3e-7 relative; the bar set is 1 %, this holds to 1e-4.
     EXPECT_NEAR(A, exact, 1e-4 * exact) << "omega_p/p = " << ratio;
   }
 }

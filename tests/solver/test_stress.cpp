@@ -1,4 +1,4 @@
-// Stress tests (issue 4): the extremes of every input, each with the result it must give.
+// Stress tests: the extremes of every input, each with the result it must give.
 // Restitution 0 and 1, aspect ratios from alpha = 0.01 to 1.5 rad, sizes from 1 cm to 50 m,
 // PGA from 0 to 5 g, sample steps from 1e-4 to 0.05 s, friction from 0 to 2 and exactly at the
 // rocking threshold b/h, a record of 1e6 samples, and degenerate inputs that must be refused.
