@@ -6,6 +6,7 @@
 // Usage: bench_instructions rest|slide|rock|rock_robust
 #include <cstdio>
 #include <string>
+#include <tuple>
 
 #include "plinth/objects/generators.hpp"
 #include "plinth/solver/simulate.hpp"
@@ -15,11 +16,8 @@ int main(int argc, char** argv) {
   const std::string scene = argc > 1 ? argv[1] : "rock_robust";
   // As bench/throughput.cpp: Kanai-Tajimi firm soil, 40 s at 200 Hz, PGA 0.3 g, seed 7.
   KanaiTajimiSpec spec;
-  spec.duration_s = 40.0;
-  spec.dt_s = 0.005;
+  std::tie(spec.duration_s, spec.dt_s, spec.plateau_end_s, spec.decay_per_s) = std::tuple(40.0, 0.005, 20.0, 0.2);
   spec.seed = 7;
-  spec.plateau_end_s = 20.0;
-  spec.decay_per_s = 0.2;
   spec.target_pga_mps2 = 0.3 * kStandardGravity;
   const GroundMotion motion = make_kanai_tajimi(spec);
   const RigidBody squat = make_body({1.0, 1.0, 100.0});
