@@ -251,14 +251,14 @@ class Simulation {
   // The mode's start at t_: the pivot's RHS, state, derivative, guards and the first step.
   void enter_mode(StepperStats& stats);
   // One accepted step from t_ (false: the run failed); t_ and the state vector are its end.
-  bool take_step(StepperStats& stats);
+  [[gnu::always_inline]] inline bool take_step(StepperStats& stats);
   // The earliest guard crossing in (t_start, t_], if the step-end pre-test finds one due.
-  Crossing earliest_crossing(double t_start);
+  [[gnu::always_inline]] inline Crossing earliest_crossing(double t_start);
   // Out of line: it runs at events and turning points only, and inlined it would weigh on the
   // inlining of the step loop.
   [[gnu::noinline]] Crossing locate_crossing(double t_start);
   // Moves the run to t_stop (<= t_): state, outputs, quadratures, time in mode, observation.
-  void commit_to(double t_start, double t_stop);
+  [[gnu::always_inline]] inline void commit_to(double t_start, double t_stop);
   [[gnu::noinline]] AfterEvent handle_event(Guard event, const Forcing& f);
 
   // Integrated-mode state packing.
@@ -735,7 +735,7 @@ void Simulation::enter_mode(StepperStats& stats) {
 }
 
 // One accepted step from t_, within the sample interval; its end probed into p1.
-[[gnu::always_inline]] inline bool Simulation::take_step(StepperStats& stats) {
+inline bool Simulation::take_step(StepperStats& stats) {
   Stepper& r = run_;
   StateVec& y = r.y;
   StateVec& dy = r.dy;
@@ -792,7 +792,7 @@ void Simulation::enter_mode(StepperStats& stats) {
 // The earliest guard crossing in (t_start, t_]. Most steps end with every guard positive, or
 // theta' still turned back (a turn counts only away -> back): one test of all of them first,
 // inline; the location itself (event_locator.hpp) runs only when that finds one due.
-[[gnu::always_inline]] inline Crossing Simulation::earliest_crossing(double t_start) {
+inline Crossing Simulation::earliest_crossing(double t_start) {
   const Stepper& r = run_;
   constexpr int kTurn = guard_index(Guard::Turn);
   double lowest = r.p0->guard[kTurn] > 0.0 ? r.p1->guard[kTurn] : kInf;
@@ -844,7 +844,7 @@ Crossing Simulation::locate_crossing(double t_start) {
 // Moves the run from the step's start to t_stop (<= t_, the step's end): the state there
 // (the dense output still holds the whole step), the outputs, quadratures and time in mode up
 // to it, and the observation at it.
-[[gnu::always_inline]] inline void Simulation::commit_to(double t_start, double t_stop) {
+inline void Simulation::commit_to(double t_start, double t_stop) {
   Stepper& r = run_;
   StateVec& y_stop = r.y;
   const int n = state_size(), nc = controlled_size();
