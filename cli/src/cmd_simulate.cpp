@@ -1,11 +1,15 @@
 #include "cmd_simulate.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "output.hpp"
 #include "plinth/optimizer/batch.hpp"
@@ -51,6 +55,19 @@ class HistoryFile {
     file_ = nullptr;
     if (std::fclose(f) != 0) fail(why());
   }
+  // Appends the whole of another (closed) file, in chunks.
+  void append_file(const fs::path& part) {
+    std::FILE* in = std::fopen(part.c_str(), "rb");
+    if (!in) fail(why());
+    std::string chunk(1 << 20, '\0');
+    for (std::size_t n; (n = std::fread(chunk.data(), 1, chunk.size(), in)) > 0;) write(chunk.substr(0, n));
+    const bool read_error = std::ferror(in) != 0;
+    std::fclose(in);
+    if (read_error) fail("cannot read " + part.string());
+  }
+  bool is_regular() const { return temporary_ != nullptr; }
+  const fs::path& path() const { return path_; }
+  const fs::path& written_path() const { return temporary_ ? temporary_->path() : path_; }
   // After every other output is written: the temporary takes the file's name.
   void commit() {
     if (!temporary_) return;
@@ -113,6 +130,65 @@ class CsvHistorySink final : public HistorySink {
   History chunk_;
 };
 
+// The motions on `threads` threads (0: all cores), each streaming its rows as it runs. One
+// thread, one motion, or a device or FIFO as the file: straight into the file, motion after
+// motion. Otherwise each motion streams to a part file next to it ("<file>.part<i>.tmp"),
+// and the parts are appended to the file in motion order as soon as the ones before them are
+// complete, so that the file is the one a single thread writes, byte for byte.
+std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, int threads, HistoryFile& file) {
+  const std::size_t n = spec.motions.size();
+  auto motion_column = [&](std::size_t i) {
+    return spec.motion_list ? std::optional(spec.motions[i].name) : std::nullopt;
+  };
+  std::vector<SimulationResult> results(n);
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = std::clamp(threads > 0 ? threads : hw, 1, static_cast<int>(std::max<std::size_t>(1, n)));
+  if (workers == 1 || !file.is_regular()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      CsvHistorySink sink(file, motion_column(i), i == 0);
+      results[i] = simulate(spec.body, spec.surface, spec.motions[i], spec.options, sink);
+      sink.flush();
+    }
+    return results;
+  }
+  std::vector<std::unique_ptr<HistoryFile>> parts(n);
+  std::vector<char> complete(n, 0);
+  std::size_t head = 0;  // the parts before it are in the file
+  std::mutex order;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  auto worker = [&] {
+    try {
+      for (std::size_t i = next++; i < n; i = next++) {
+        fs::path part_path = file.path();
+        part_path += ".part" + std::to_string(i);
+        auto part = std::make_unique<HistoryFile>(part_path);
+        CsvHistorySink sink(*part, motion_column(i), i == 0);
+        results[i] = simulate(spec.body, spec.surface, spec.motions[i], spec.options, sink);
+        sink.flush();
+        part->close();
+        std::lock_guard lock(order);
+        parts[i] = std::move(part);
+        complete[i] = 1;
+        for (; head < n && complete[head]; ++head) {
+          file.append_file(parts[head]->written_path());
+          parts[head].reset();  // removes the part
+        }
+      }
+    } catch (...) {
+      std::lock_guard lock(order);
+      if (!failure) failure = std::current_exception();
+      next = n;  // the others stop after their current motion
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int k = 0; k < workers; ++k) pool.emplace_back(worker);
+  }
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
 }  // namespace
 
 int run_simulate(const SimulateCommand& cmd) {
@@ -121,18 +197,14 @@ int run_simulate(const SimulateCommand& cmd) {
   if (cmd.histories) outputs.push_back({"--histories", *cmd.histories});
   check_outputs(outputs, spec_inputs(cmd.spec));
   const SimulateSpec spec = load_simulate_spec(cmd.spec);
-  // Requested histories stream to their file as each simulation runs, motion after motion (the
-  // rows must come out in motion order); without them the motions run on --threads threads.
+  // Requested histories stream to their file as each simulation runs (simulate_streaming);
+  // without them the motions run on --threads threads and only the summaries are kept.
   const bool stream = cmd.histories && !spec.options.histories.empty();
   std::unique_ptr<HistoryFile> history_file;
   std::vector<SimulationResult> results;
   if (stream) {
     history_file = std::make_unique<HistoryFile>(*cmd.histories);
-    for (std::size_t i = 0; i < spec.motions.size(); ++i) {
-      CsvHistorySink sink(*history_file, spec.motion_list ? std::optional(spec.motions[i].name) : std::nullopt, i == 0);
-      results.push_back(simulate(spec.body, spec.surface, spec.motions[i], spec.options, sink));
-      sink.flush();
-    }
+    results = simulate_streaming(spec, cmd.threads, *history_file);
     history_file->close();
   } else {
     BatchOptions batch;
