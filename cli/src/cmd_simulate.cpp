@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 // The --histories file, written as the simulations run: a regular file goes to "<file>.tmp"
 // (renamed into place by commit(), removed if the command fails or is interrupted); an existing
-// device or FIFO is written in place, as write_files_atomically does.
+// device or FIFO is written in place, as write_files_atomically does, and so is a symbolic link.
 class HistoryFile {
  public:
   explicit HistoryFile(const fs::path& path) : path_(path) {
@@ -33,7 +33,10 @@ class HistoryFile {
     const fs::file_status st = fs::status(path, ec);
     if (fs::is_directory(st)) throw std::runtime_error(path.string() + ": is a folder; give a file name");
     fs::path target = path;
-    if (!(fs::exists(st) && !fs::is_regular_file(st))) {
+    // A symbolic link is written through, not replaced by the renamed temporary (/dev/stdout
+    // is one: renaming over it would replace the system's link with a regular file).
+    const bool link = fs::is_symlink(fs::symlink_status(path, ec));
+    if (!link && !(fs::exists(st) && !fs::is_regular_file(st))) {
       target += ".tmp";
       temporary_ = std::make_unique<TemporaryFile>(target);
     }
