@@ -1,6 +1,15 @@
 #include "cmd_simulate.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
 
 #include "output.hpp"
 #include "plinth/optimizer/batch.hpp"
@@ -10,17 +19,202 @@
 
 namespace plinth::cli {
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// The --histories file, written as the simulations run: a regular file goes to "<file>.tmp"
+// (renamed into place by commit(), removed if the command fails or is interrupted); an existing
+// device or FIFO is written in place, as write_files_atomically does, and so is a symbolic link.
+class HistoryFile {
+ public:
+  explicit HistoryFile(const fs::path& path) : path_(path) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (fs::is_directory(st)) throw std::runtime_error(path.string() + ": is a folder; give a file name");
+    fs::path target = path;
+    // A symbolic link is written through, not replaced by the renamed temporary (/dev/stdout
+    // is one: renaming over it would replace the system's link with a regular file).
+    const bool link = fs::is_symlink(fs::symlink_status(path, ec));
+    if (!link && !(fs::exists(st) && !fs::is_regular_file(st))) {
+      target += ".tmp";
+      temporary_ = std::make_unique<TemporaryFile>(target);
+    }
+    errno = 0;
+    file_ = std::fopen(target.c_str(), "wb");
+    if (!file_) fail(why());
+  }
+  ~HistoryFile() {
+    if (file_) std::fclose(file_);
+  }
+  HistoryFile(const HistoryFile&) = delete;
+  HistoryFile& operator=(const HistoryFile&) = delete;
+
+  void write(const std::string& text) {
+    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail(why());
+  }
+  void close() {
+    std::FILE* f = file_;
+    file_ = nullptr;
+    if (std::fclose(f) != 0) fail(why());
+  }
+  // Appends the whole of another (closed) file, in chunks.
+  void append_file(const fs::path& part) {
+    std::FILE* in = std::fopen(part.c_str(), "rb");
+    if (!in) fail(why());
+    std::string chunk(1 << 20, '\0');
+    for (std::size_t n; (n = std::fread(chunk.data(), 1, chunk.size(), in)) > 0;) write(chunk.substr(0, n));
+    const bool read_error = std::ferror(in) != 0;
+    std::fclose(in);
+    if (read_error) fail("cannot read " + part.string());
+  }
+  bool is_regular() const { return temporary_ != nullptr; }
+  const fs::path& path() const { return path_; }
+  const fs::path& written_path() const { return temporary_ ? temporary_->path() : path_; }
+  // After every other output is written: the temporary takes the file's name.
+  void commit() {
+    if (!temporary_) return;
+    std::error_code ec;
+    fs::rename(temporary_->path(), path_, ec);
+    if (ec) {
+      throw std::runtime_error(path_.string() + ": cannot rename from " + temporary_->path().string() + ": " +
+                               ec.message());
+    }
+    temporary_->release();
+  }
+
+ private:
+  static std::string why() { return errno != 0 ? std::strerror(errno) : "write error"; }
+  [[noreturn]] void fail(const std::string& why) const {
+    if (temporary_) throw std::runtime_error(path_.string() + ": cannot write " + temporary_->path().string() + ": " + why);
+    throw std::runtime_error(path_.string() + ": cannot write: " + why);
+  }
+  fs::path path_;
+  std::unique_ptr<TemporaryFile> temporary_;
+  std::FILE* file_ = nullptr;
+};
+
+// One motion's history rows, streamed to the file in chunks of kRows as the solver produces them:
+// 10^7 rows no longer sit in memory. The text of a chunk is history_csv's (or histories_csv's,
+// with the motion column) less its header line, so the file is byte for byte the one the whole
+// History gave.
+class CsvHistorySink final : public HistorySink {
+ public:
+  // `motion`: the motion column's value (a spec with a list of motions); `header`: this is the
+  // file's first motion.
+  CsvHistorySink(HistoryFile& file, std::optional<std::string> motion, bool header)
+      : file_(file), motion_(std::move(motion)), header_(header) {}
+  void columns(const std::vector<std::string>& names) override {
+    chunk_.names = names;
+    chunk_.columns.assign(names.size(), {});
+    for (auto& c : chunk_.columns) c.reserve(kRows);
+    if (header_) file_.write(first_line(csv(chunk_)));
+  }
+  void row(std::span<const double> values) override {
+    for (std::size_t i = 0; i < values.size(); ++i) chunk_.columns[i].push_back(values[i]);
+    if (chunk_.columns.front().size() >= kRows) flush();
+  }
+  void flush() {
+    if (chunk_.columns.empty() || chunk_.columns.front().empty()) return;
+    const std::string text = csv(chunk_);
+    file_.write(text.substr(first_line(text).size()));
+    for (auto& c : chunk_.columns) c.clear();
+  }
+
+ private:
+  static constexpr std::size_t kRows = 4096;
+  std::string csv(const History& h) const {
+    return motion_ ? histories_csv({*motion_}, {h}) : history_csv(h);
+  }
+  static std::string first_line(const std::string& text) { return text.substr(0, text.find('\n') + 1); }
+  HistoryFile& file_;
+  std::optional<std::string> motion_;
+  bool header_ = false;
+  History chunk_;
+};
+
+// The motions on `threads` threads (0: all cores), each streaming its rows as it runs. One
+// thread, one motion, or a device or FIFO as the file: straight into the file, motion after
+// motion. Otherwise each motion streams to a part file next to it ("<file>.part<i>.tmp"),
+// and the parts are appended to the file in motion order as soon as the ones before them are
+// complete, so that the file is the one a single thread writes, byte for byte.
+std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, int threads, HistoryFile& file) {
+  const std::size_t n = spec.motions.size();
+  auto motion_column = [&](std::size_t i) {
+    return spec.motion_list ? std::optional(spec.motions[i].name) : std::nullopt;
+  };
+  std::vector<SimulationResult> results(n);
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = std::clamp(threads > 0 ? threads : hw, 1, static_cast<int>(std::max<std::size_t>(1, n)));
+  if (workers == 1 || !file.is_regular()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      CsvHistorySink sink(file, motion_column(i), i == 0);
+      results[i] = simulate(spec.body, spec.surface, spec.motions[i], spec.options, sink);
+      sink.flush();
+    }
+    return results;
+  }
+  std::vector<std::unique_ptr<HistoryFile>> parts(n);
+  std::vector<char> complete(n, 0);
+  std::size_t head = 0;  // the parts before it are in the file
+  std::mutex order;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  auto worker = [&] {
+    try {
+      for (std::size_t i = next++; i < n; i = next++) {
+        fs::path part_path = file.path();
+        part_path += ".part" + std::to_string(i);
+        auto part = std::make_unique<HistoryFile>(part_path);
+        CsvHistorySink sink(*part, motion_column(i), i == 0);
+        results[i] = simulate(spec.body, spec.surface, spec.motions[i], spec.options, sink);
+        sink.flush();
+        part->close();
+        std::lock_guard lock(order);
+        parts[i] = std::move(part);
+        complete[i] = 1;
+        for (; head < n && complete[head]; ++head) {
+          file.append_file(parts[head]->written_path());
+          parts[head].reset();  // removes the part
+        }
+      }
+    } catch (...) {
+      std::lock_guard lock(order);
+      if (!failure) failure = std::current_exception();
+      next = n;  // the others stop after their current motion
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int k = 0; k < workers; ++k) pool.emplace_back(worker);
+  }
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+}  // namespace
+
 int run_simulate(const SimulateCommand& cmd) {
   std::vector<OutputFile> outputs;
   if (cmd.out) outputs.push_back({"--out", *cmd.out});
   if (cmd.histories) outputs.push_back({"--histories", *cmd.histories});
   check_outputs(outputs, spec_inputs(cmd.spec));
   const SimulateSpec spec = load_simulate_spec(cmd.spec);
-  BatchOptions batch;
-  batch.threads = cmd.threads;
-  // Numerical failures come back as a termination status inside each result, not as throws.
-  const std::vector<SimulationResult> results =
-      simulate_each(spec.body, spec.surface, spec.motions, spec.options, batch);
+  // Requested histories stream to their file as each simulation runs (simulate_streaming);
+  // without them the motions run on --threads threads and only the summaries are kept.
+  const bool stream = cmd.histories && !spec.options.histories.empty();
+  std::unique_ptr<HistoryFile> history_file;
+  std::vector<SimulationResult> results;
+  if (stream) {
+    history_file = std::make_unique<HistoryFile>(*cmd.histories);
+    results = simulate_streaming(spec, cmd.threads, *history_file);
+    history_file->close();
+  } else {
+    BatchOptions batch;
+    batch.threads = cmd.threads;
+    // Numerical failures come back as a termination status inside each result, not as throws.
+    results = simulate_each(spec.body, spec.surface, spec.motions, spec.options, batch);
+  }
 
   nlohmann::ordered_json summary;
   if (spec.motion_list) {
@@ -36,7 +230,8 @@ int run_simulate(const SimulateCommand& cmd) {
   const std::string text = with_provenance(std::move(summary)).dump(2) + "\n";
 
   std::vector<std::pair<std::filesystem::path, std::string>> files;
-  if (cmd.histories) {
+  if (cmd.histories && !stream) {
+    // No channel requested: the file holds the header alone, as the empty histories give it.
     std::string csv;
     if (spec.motion_list) {
       std::vector<std::string> names;
@@ -53,6 +248,7 @@ int run_simulate(const SimulateCommand& cmd) {
   }
   if (cmd.out) files.emplace_back(*cmd.out, text);
   write_files_atomically(files);
+  if (history_file) history_file->commit();
   if (!cmd.out) std::cout << text << std::flush;
   return 0;
 }

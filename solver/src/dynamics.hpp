@@ -26,7 +26,7 @@ inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 // theta with its cosine and sine. The integrator carries c and s as states (c' = -s theta',
 // s' = c theta') so that the right-hand sides need no trigonometry. They are set from theta
 // when a mode starts and are then error-controlled like theta itself (setting them again at
-// every sample cost 3 % of a rocking run and changed no result beyond the tolerance).
+// every sample cost time and changed no result beyond the tolerance: bench/README).
 struct Angle {
   double theta = 0.0, c = 1.0, s = 0.0;
   // theta = 0 exactly is every impact's angle: no libm call there.
@@ -72,6 +72,17 @@ struct Forcing {
   double a_h = 0.0, a_v = 0.0;
   double g_eff(const Model& model) const { return model.g + a_v; }
 };
+
+// Coulomb's static law, the one "it sticks" test of every contact (rest, a sticking pivot, an
+// impulse): the tangential force or impulse the contact needs lies within mu_s times the normal
+// one. `margin` < 1 shrinks the cone (the double threshold, Simulation::choose_flat).
+inline bool sticks(double mu_s, double normal, double tangential, double margin = 1.0) {
+  return std::abs(tangential) <= mu_s * normal * margin;
+}
+// The same law as a guard function, positive while the contact sticks (the pivot-slip event).
+inline double friction_slack(double mu_s, double normal, double tangential) {
+  return mu_s * normal - std::abs(tangential);
+}
 
 // Kinematics and contact forces of the body at one instant, in any mode.
 struct Kinematics {
