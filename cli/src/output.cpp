@@ -173,7 +173,9 @@ void write_files_atomically(const std::vector<std::pair<std::filesystem::path, s
   namespace fs = std::filesystem;
   // Regular files go to "<file>.tmp" and are renamed once every one is written; an existing
   // device or FIFO is written in place (renaming over /dev/null would replace the system's
-  // /dev/null with a regular file) before the renames, so that its failure leaves none.
+  // /dev/null with a regular file) before the renames, so that its failure leaves none. So is a
+  // symbolic link: renaming over /dev/stdout (-> /proc/self/fd/1) would replace the system's
+  // link with a regular file and leave the file the shell redirected to empty.
   std::vector<std::unique_ptr<TemporaryFile>> temps(files.size());
   std::vector<std::size_t> in_place;
   auto write_to = [](const fs::path& target, const std::string& text) {
@@ -189,7 +191,7 @@ void write_files_atomically(const std::vector<std::pair<std::filesystem::path, s
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
     if (fs::is_directory(st)) throw std::runtime_error(path.string() + ": is a folder; give a file name");
-    if (fs::exists(st) && !fs::is_regular_file(st)) {
+    if ((fs::exists(st) && !fs::is_regular_file(st)) || fs::is_symlink(fs::symlink_status(path, ec))) {
       in_place.push_back(i);
       continue;
     }

@@ -176,6 +176,26 @@ TEST(HostileFiles, AFifoOutputIsWrittenThroughNotReplaced) {
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
+TEST(HostileFiles, ASymbolicLinkOutputIsWrittenThroughNotReplaced) {
+  TempDir dir;
+  const fs::path spec = dir.write("s.json", kSmallSpec);
+  const fs::path real = dir.write("real.json", "old");
+  const fs::path link = dir.path / "link.json";
+  fs::create_symlink(real, link);
+  const RunResult r = run_limited("simulate " + quote(spec.string()) + " --out " + quote(link.string()));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_TRUE(json::parse(read_file(real)).contains("max_theta_over_alpha"));
+  // /dev/stdout redirected to a file: the output lands in that file and /dev/stdout stays a link.
+  const fs::path redirected = dir.path / "stdout.json";
+  const bool stdout_was_a_link = fs::is_symlink("/dev/stdout");
+  const RunResult s = run_shell("timeout -s KILL 30 " + quote(PLINTH_BINARY) + " simulate " + quote(spec.string()) +
+                                " --out /dev/stdout > " + quote(redirected.string()));
+  EXPECT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(fs::is_symlink("/dev/stdout"), stdout_was_a_link);
+  EXPECT_TRUE(json::parse(read_file(redirected)).contains("max_theta_over_alpha"));
+}
+
 TEST(HostileFiles, TemporariesAreRemovedOnSigtermAndTheSignalStillEndsTheProcess) {
   // In a child: register a temporary as write_files_atomically does, then receive SIGTERM.
   TempDir dir;
