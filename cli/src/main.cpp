@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
   swp->add_option("--out-json", sweep.out_json, "JSON of the rows (stdout when neither output is given)");
   swp->add_option("--plots", sweep.plots, "Folder for the spec's SVG maps and plots");
   swp->add_flag("--resume", sweep.resume, "Keep the rows already in --out-csv and run only the missing ones");
+  swp->add_flag("--progress", sweep.progress, "Progress on stderr even when it is not a terminal");
   swp->add_option("--threads", sweep.threads, "Threads (0 = all cores; at most the core count)")->check(kThreads);
   swp->add_option("--shard", sweep.shard, "Run shard i of N (points with index % N == i), e.g. 0/4");
 
@@ -119,6 +120,7 @@ int main(int argc, char** argv) {
   frg->add_option("--threads", fragility.threads, "Threads (0 = all cores; at most the core count)")->check(kThreads);
   frg->add_option("--runs-csv", fragility.runs_csv, "CSV of every record x level run, flushed as they finish (resumable)");
   frg->add_flag("--resume", fragility.resume, "Keep the runs already in --runs-csv and simulate only the missing ones");
+  frg->add_flag("--progress", fragility.progress, "Progress on stderr even when it is not a terminal");
   frg->add_option("--shard", fragility.shard, "Run shard i of N (records with index % N == i), e.g. 0/4; needs --runs-csv");
 
   plinth::cli::MotionInfoCommand info;

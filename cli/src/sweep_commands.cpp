@@ -72,7 +72,8 @@ int run_sweep_command(const SweepCommand& cmd) {
   check_outputs(outputs, spec_inputs(cmd.spec));
   if (cmd.plots) check_output_folder("--plots", *cmd.plots);
   const SweepSpec sweep = load_sweep_spec(cmd.spec);
-  const SweepRunOptions options = table_run_options(cmd.threads, cmd.shard, cmd.out_csv, cmd.resume, mpi);
+  SweepRunOptions options = table_run_options(cmd.threads, cmd.shard, cmd.out_csv, cmd.resume, mpi);
+  options.progress_always = cmd.progress;
   const SweepTable table = run_table_on_ranks(sweep_job(sweep), options);
   if (mpi.rank() != 0) return 0;
 

@@ -19,6 +19,7 @@ struct SweepCommand {
   std::filesystem::path spec;
   std::optional<std::filesystem::path> out_csv, out_json, plots;
   bool resume = false;
+  bool progress = false;  // progress on stderr even when it is not a terminal
   int threads = 0;
   std::string shard;  // "i/N", "" = whole grid
 };
@@ -38,6 +39,7 @@ struct FragilityCommand {
   // writes only it, and `plinth merge` joins the shards' (docs/sweep.md).
   std::optional<std::filesystem::path> runs_csv;
   bool resume = false;
+  bool progress = false;  // progress on stderr even when it is not a terminal
   int threads = 0;
   std::string shard;  // "i/N", "" = every record
 };

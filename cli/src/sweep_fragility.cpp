@@ -400,7 +400,8 @@ int run_fragility_command(const FragilityCommand& cmd) {
   if (cmd.plots) check_output_folder("--plots", *cmd.plots);
   const FragilitySpec spec =
       parse_fragility_spec(read_json_file(cmd.spec), cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path());
-  const SweepRunOptions run = table_run_options(cmd.threads, cmd.shard, cmd.runs_csv, cmd.resume, mpi);
+  SweepRunOptions run = table_run_options(cmd.threads, cmd.shard, cmd.runs_csv, cmd.resume, mpi);
+  run.progress_always = cmd.progress;
   if (run.shard.count > 1 && (!cmd.runs_csv || cmd.out_csv || cmd.out_json || cmd.plots)) {
     throw std::invalid_argument("--shard: a shard writes only its runs (--runs-csv FILE); merge the shards' runs with "
                                 "`plinth merge`, then `plinth fragility SPEC --runs-csv merged.csv --resume` fits the curves");

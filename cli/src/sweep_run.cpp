@@ -544,7 +544,7 @@ SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
   // Worker threads compute rows and queue their ids; this thread writes them to the CSV (rank
   // 0) or sends them to rank 0, at least every kFlushInterval, and on rank 0 receives the
   // other ranks' rows. Only this thread calls MPI (MPI_THREAD_FUNNELED).
-  ProgressBar bar(rank == 0 ? missing : 0, job.kind, options.progress && rank == 0 && isatty(STDERR_FILENO));
+  ProgressBar bar(rank == 0 ? missing : 0, job.kind, options.progress && rank == 0 && (options.progress_always || isatty(STDERR_FILENO)));
   std::mutex mutex;  // guards queued, finished, failure and the progress bar
   std::condition_variable wake;
   std::vector<std::size_t> queued;

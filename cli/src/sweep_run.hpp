@@ -40,6 +40,7 @@ struct SweepRunOptions {
   std::optional<std::filesystem::path> csv;
   bool resume = false;       // keep the rows already in `csv` (same spec and shard) and skip them
   bool progress = true;      // progress bar on stderr (only drawn when it is a terminal)
+  bool progress_always = false;  // --progress: drawn even when stderr is not a terminal
   const MpiContext* mpi = nullptr;  // null = one process
 };
 

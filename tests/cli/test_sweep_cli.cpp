@@ -425,6 +425,11 @@ TEST(SweepBinary, SweepShardMergeResumeAndJson) {
                      d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
+  // On request it is drawn anyway, and the output does not change.
+  r = run_plinth("sweep " + spec + " --progress --out-csv " + (d / "q.csv").string() + " --threads 2", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("sweep: rows 24/24"));
+  EXPECT_EQ(read_file(d / "q.csv"), read_file(d / "s.csv"));
   EXPECT_TRUE(fs::exists(d / "plots" / "rocking_vs_mu.svg"));
   const json j = json::parse(read_file(d / "s.json"));
   ASSERT_EQ(j["rows"].size(), 24u);
