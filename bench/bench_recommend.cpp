@@ -3,6 +3,10 @@
 // clearance. Prints the window, the number of simulations and the wall time, with and without
 // the sensitivity table, on 1 thread and on all cores, then once more (all cores, no table) with
 // the base plate as a design variable; writes recommend.csv to the results folder.
+// Then two horizontal components (issue 18): 7 real AT2 pairs (first component scaled to
+// 0.3 g) under a 0.6 x 1.0 m block, swept over 36 orientations (square footprint, then with a
+// 0.8 m depth), against the same 7 first components along one axis: simulations and wall
+// time, with the default orientation screen and with every orientation simulated.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +16,8 @@
 
 #include "bench_common.hpp"
 #include "plinth/objects/generators.hpp"
+#include "plinth/objects/motion_pair.hpp"
+#include "plinth/objects/motion_readers.hpp"
 #include "plinth/optimizer/recommend.hpp"
 
 int main(int argc, char** argv) {
@@ -61,5 +67,62 @@ int main(int argc, char** argv) {
               r.mu_lo, r.mu_hi, r.simulations, wall);
   csv << hw << ",0,1," << r.feasible << "," << r.mu_lo << "," << r.mu_hi << "," << plate << "," << r.simulations << ","
       << wall << "\n";
+
+  // Two components: 7 pairs, 36 orientations, against one axis (the first components alone).
+  const auto records = bench::records_dir();
+  if (!records) {
+    std::printf("pairs: skipped, no records folder (set PLINTH_RECORDS_DIR)\n");
+    return 0;
+  }
+  const std::pair<const char*, const char*> files[] = {
+      {"RSN763_LOMAP_GIL067", "RSN763_LOMAP_GIL337"}, {"RSN753_LOMAP_CLS000", "RSN753_LOMAP_CLS090"},
+      {"RSN786_LOMAP_PAE055", "RSN786_LOMAP_PAE325"}, {"RSN808_LOMAP_TRI000", "RSN808_LOMAP_TRI090"},
+      {"RSN813_LOMAP_YBI000", "RSN813_LOMAP_YBI090"}, {"RSN164_IMPVALL.H_H-CPE147", "RSN164_IMPVALL.H_H-CPE237"},
+      {"RSN1616_DUZCE_362-E", "RSN1616_DUZCE_362-N"}};
+  RecommendProblem one_axis;
+  one_axis.body = make_body({0.60, 1.00, 150.0});
+  one_axis.clearance_left_m = one_axis.clearance_right_m = 0.10;
+  RecommendProblem pairs = one_axis;
+  for (const auto& [a, b] : files) {
+    const GroundMotion x = read_peer_at2(*records / "at2" / (std::string(a) + ".AT2"));
+    const GroundMotion y = read_peer_at2(*records / "at2" / (std::string(b) + ".AT2"));
+    double pga = 0.0;
+    for (double v : x.accel_h_mps2) pga = std::max(pga, std::abs(v));
+    const double k = 0.3 * kStandardGravity / pga;
+    one_axis.motions.push_back(scaled(x, k));
+    pairs.motions.push_back(scaled(make_motion_pair(x, y), k));
+    pairs.motions.back().name = a;
+  }
+  auto run = [&](const RecommendProblem& prob) {
+    RecommendOptions o;
+    o.threads = hw;
+    const auto t0 = std::chrono::steady_clock::now();
+    Recommendation res = recommend(prob, o);
+    return std::pair{std::move(res), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  };
+  const auto [base, base_wall] = run(one_axis);
+  std::printf("one axis, 7 records: window [%.4f, %.4f], %ld simulations, %.3f s\n", base.mu_lo, base.mu_hi,
+              base.simulations, base_wall);
+  csv << "\ncase,feasible,mu_lo,mu_hi,simulations,wall_s,simulations_ratio,wall_ratio\n";
+  csv << "one_axis," << base.feasible << "," << base.mu_lo << "," << base.mu_hi << "," << base.simulations << ","
+      << base_wall << ",1,1\n";
+  for (bool depth : {false, true}) {
+    for (int per_axis : {2, 0}) {
+      RecommendProblem prob = pairs;
+      if (depth) prob.depth_body = make_body({0.80, 1.00, 150.0});
+      prob.orientations.simulated_per_axis = per_axis;
+      const auto [rp, wall_p] = run(prob);
+      const double ratio = double(rp.simulations) / double(base.simulations);
+      std::printf("pairs, 36 orientations, %s, %s: %s window [%.4f, %.4f], %ld simulations (%.2fx), %.3f s (%.2fx); "
+                  "%d cases, %d at rest, %d by rank, %d simulated\n",
+                  depth ? "depth 0.8 m" : "square", per_axis ? "screened" : "all orientations",
+                  rp.feasible ? "feasible" : "infeasible", rp.mu_lo, rp.mu_hi, rp.simulations, ratio, wall_p, wall_p / base_wall,
+                  rp.orientations->cases, rp.orientations->screened_at_rest, rp.orientations->screened_by_rank,
+                  rp.orientations->simulated);
+      csv << (depth ? "pairs_depth" : "pairs_square") << (per_axis ? "_screened" : "_all") << "," << rp.feasible << ","
+          << rp.mu_lo << "," << rp.mu_hi << "," << rp.simulations << "," << wall_p << "," << ratio << ","
+          << wall_p / base_wall << "\n";
+    }
+  }
   return 0;
 }

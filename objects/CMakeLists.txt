@@ -7,6 +7,7 @@ add_library(plinth_objects
   src/default_set.cpp
   src/spec.cpp
   src/spectra.cpp
+  src/motion_pair.cpp
   src/design_spectrum.cpp
   src/floor.cpp
   src/site.cpp

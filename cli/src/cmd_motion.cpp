@@ -6,6 +6,7 @@
 
 #include "output.hpp"
 #include "plinth/objects/intensity.hpp"
+#include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/spec.hpp"
 #include "plinth/objects/spectra.hpp"
 #include "svg_plot.hpp"
@@ -79,6 +80,15 @@ void add_set_reports(const MotionSet& set, nlohmann::ordered_json& out) {
   }
 }
 
+// A pair's measures are those of its first component, plus the direction-independent peak.
+nlohmann::ordered_json pair_info(const GroundMotion& m, nlohmann::ordered_json j) {
+  if (!m.is_pair()) return j;
+  j["components"] = 2;
+  j["rotd100_pga_g"] = rotd100_pga(m) / kStandardGravity;
+  j["rotd100_demand_ratio"] = rotd100_demand_ratio(m);
+  return j;
+}
+
 std::string number(double x) {
   std::ostringstream os;
   os.precision(10);
@@ -100,10 +110,10 @@ int run_motion_info(const MotionInfoCommand& cmd) {
   nlohmann::ordered_json out;
   if (listed) {
     out["motions"] = nlohmann::ordered_json::array();
-    for (const auto& m : set.motions) out["motions"].push_back(intensity_json(m, intensity_measures(m)));
+    for (const auto& m : set.motions) out["motions"].push_back(pair_info(m, intensity_json(m, intensity_measures(m))));
     add_set_reports(set, out);
   } else {
-    out = intensity_json(set.motions.front(), intensity_measures(set.motions.front()));
+    out = pair_info(set.motions.front(), intensity_json(set.motions.front(), intensity_measures(set.motions.front())));
     if (!set.floors.empty()) out["floor"] = floor_json(set.floors.front());
   }
   std::cout << with_provenance(std::move(out)).dump(2) << "\n" << std::flush;
@@ -127,7 +137,8 @@ int run_motion_spectrum(const MotionSpectrumCommand& cmd) {
   std::vector<std::vector<double>> sa;
   std::vector<double> mean(periods.size(), 0.0);
   for (const auto& m : set.motions) {
-    sa.push_back(response_spectrum(m, periods, damping));
+    // A pair: the RotD100 spectrum, the peak over every direction (docs/spec.md "pair").
+    sa.push_back(m.is_pair() ? rotd100_spectrum(m, periods, damping) : response_spectrum(m, periods, damping));
     for (std::size_t j = 0; j < periods.size(); ++j) mean[j] += sa.back()[j] / static_cast<double>(set.motions.size());
   }
   // The target is the site's, at the ground: beside floor spectra it is a reference, not a check.
@@ -142,7 +153,7 @@ int run_motion_spectrum(const MotionSpectrumCommand& cmd) {
 
   std::ostringstream csv;
   csv << "period_s";
-  for (const auto& m : set.motions) csv << "," << csv_field(m.name + "_g");
+  for (const auto& m : set.motions) csv << "," << csv_field(m.name + (m.is_pair() ? "_rotd100_g" : "_g"));
   csv << ",mean_g";
   if (set.site) csv << ",target_g,target_90_g";
   csv << "\n";

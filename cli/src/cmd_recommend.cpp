@@ -169,6 +169,11 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
     e["slide_bound"] = bound_json(m.slide_bound);
     e["harmonic"] = m.harmonic;
     e["enlarged_uplift"] = optional_json(m.enlarged_uplift);
+    if (m.orientation_deg) {  // orientation runs: the worst orientation and axis (docs/recommend.md)
+      e["orientation_deg"] = *m.orientation_deg;
+      e["axis"] = m.axis;
+      e["axis_demand_ratio"] = number_or_null(m.axis_demand_ratio);
+    }
     {
       e["rigid_uplift_at_reference"] = m.rigid_uplift_at_reference;
       e["criteria_agree"] = optional_json(m.criteria_agree);
@@ -182,6 +187,14 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
                              {"passes", c.passes}};
     }
     j["per_motion"].push_back(std::move(e));
+  }
+  if (r.orientations) {
+    const OrientationSummary& o = *r.orientations;
+    j["orientations"] = {{"psi_deg", o.psi_deg},          {"swept", o.swept},
+                         {"two_profiles", o.two_profiles}, {"cases", o.cases},
+                         {"screened_at_rest", o.screened_at_rest}, {"screened_by_rank", o.screened_by_rank},
+                         {"probed", o.probed},               {"added_by_probe", o.added_by_probe},
+                         {"simulated", o.simulated}};
   }
   j["sensitivity"] = ordered_json::array();
   for (const auto& s : r.sensitivity) {

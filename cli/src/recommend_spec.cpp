@@ -238,14 +238,18 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
   if (spec.contains("motion") && spec.contains("motions")) {
     throw SpecError("motion", "give either \"motion\" (one motion object) or \"motions\" (a list, or \"default\"), not both");
   }
+  // Eq. 3.2 is for harmonic base motion: a harmonic filtered by a building ("floor") is not one
+  // (the floor adds its own transient and modes), so it is checked as any other motion.
   auto is_harmonic_entry = [](const json& e) {
-    return e.is_object() && e.contains("type") && e.at("type").is_string() && e.at("type").get<std::string>() == "harmonic";
+    return e.is_object() && e.contains("type") && e.at("type").is_string() && e.at("type").get<std::string>() == "harmonic" &&
+           !e.contains("floor");
   };
+  auto has_floor = [](const json& e) { return e.is_object() && e.contains("floor"); };
   if (spec.contains("motion")) {
     const json& m = spec.at("motion");
     if (m.is_array()) throw SpecError("motion", "must be one motion object; use \"motions\" for a list");
     for (auto& g : parse_motion(m, base_dir, "motion", nullptr, gravity_mps2)) {
-      p.harmonic.push_back(is_harmonic_entry(m) || default_member_is_harmonic(g));
+      p.harmonic.push_back(is_harmonic_entry(m) || (!has_floor(m) && default_member_is_harmonic(g)));
       p.motions.push_back(std::move(g));
     }
     return;
@@ -257,7 +261,7 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
   if (ms.is_string() || ms.is_object()) {
     // "default" (and its error for other strings), or a site / floor set (docs/motions.md).
     p.motions = parse_motions(spec, base_dir, gravity_mps2);
-    for (const auto& g : p.motions) p.harmonic.push_back(default_member_is_harmonic(g));
+    for (const auto& g : p.motions) p.harmonic.push_back(!has_floor(ms) && default_member_is_harmonic(g));
     return;
   }
   if (!ms.is_array()) throw SpecError("motions", "must be a list of motion objects or the string \"default\"");
@@ -267,7 +271,7 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
     const bool default_set = ms[i].is_object() && ms[i].contains("type") && ms[i].at("type").is_string() &&
                              ms[i].at("type").get<std::string>() == "default_set";
     for (auto& g : parse_motion(ms[i], base_dir, index_path("motions", i), nullptr, gravity_mps2)) {
-      p.harmonic.push_back(is_harmonic_entry(ms[i]) || (default_set && default_member_is_harmonic(g)));
+      p.harmonic.push_back(is_harmonic_entry(ms[i]) || (default_set && !has_floor(ms[i]) && default_member_is_harmonic(g)));
       p.motions.push_back(std::move(g));
       origin.push_back(i);
     }
@@ -276,6 +280,29 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
   for (const auto& m : p.motions) names.push_back(m.name);
   for (std::size_t a = 0; a < p.motions.size(); ++a) {
     if (std::count(names.begin(), names.end(), names[a]) > 1) p.motions[a].name = names[a] + "_" + std::to_string(origin[a]);
+  }
+}
+
+// "orientation": psi in degrees (the placement is known), or "orientations": {"step",
+// "simulated_per_axis"} for the sweep over [0, 180) (docs/spec.md "Orientations" under recommend).
+void parse_orientations(const json& spec, RecommendProblem& p) {
+  if (spec.contains("orientation") && spec.contains("orientations")) {
+    throw SpecError("orientation", "give \"orientation\" (the known angle) or \"orientations\" (the sweep), not both");
+  }
+  if (spec.contains("orientation")) {
+    const double psi = get_number(spec, "orientation", "");
+    if (!(std::abs(psi) <= 360.0)) throw SpecError("orientation", num(psi) + " is outside [-360, 360] degrees");
+    p.orientations.fixed_deg = psi;
+  }
+  if (spec.contains("orientations")) {
+    const std::string path = "orientations";
+    const json& j = spec.at(path);
+    require_object(j, path);
+    reject_unknown_keys(j, path, {"step", "simulated_per_axis"});
+    const double step = get_number_or(j, "step", path, p.orientations.step_deg);
+    if (!(step >= 0.5 && step <= 90.0)) throw SpecError(join(path, "step"), num(step) + " is outside [0.5, 90] degrees");
+    p.orientations.step_deg = step;
+    p.orientations.simulated_per_axis = whole_or(j, "simulated_per_axis", path, 0, 360, p.orientations.simulated_per_axis);
   }
 }
 
@@ -332,14 +359,19 @@ RecommendSpec parse_recommend_spec(const json& spec, const std::filesystem::path
   if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
   reject_unknown_keys(spec, "",
                       {"description", "object", "clearance", "limits", "motion", "motions", "scale_to", "pad",
-                       "catalogue", "base_plate", "options", "criterion"});
+                       "catalogue", "base_plate", "options", "criterion", "orientation", "orientations"});
   if (spec.contains("description") && !spec.at("description").is_string()) {
     throw SpecError("description", "must be a string (free text)");
   }
   if (!spec.contains("object")) throw SpecError("object", "is required: {\"shape\": \"block\" | \"body\", ...}");
   RecommendSpec s;
   RecommendProblem& p = s.problem;
-  p.body = parse_body(spec.at("object"), "object");
+  {
+    BodyAxes axes = parse_body_axes(spec.at("object"), "object");
+    p.body = axes.width;
+    p.depth_body = axes.depth;
+  }
+  parse_orientations(spec, p);
   parse_clearance(spec, p);
   // One g per run: options.gravity converts every value in g, read before the motions.
   const double gravity = parse_run_gravity(spec);

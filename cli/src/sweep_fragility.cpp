@@ -76,7 +76,18 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
   if (measure == "pga") o.measure.kind = IntensityKind::Pga;
   else if (measure == "pgv") o.measure.kind = IntensityKind::Pgv;
   else if (measure == "sa") o.measure.kind = IntensityKind::Sa;
-  else throw SpecError(join(path, "measure"), "unknown value \"" + measure + "\"; accepted: \"pga\", \"pgv\", \"sa\"");
+  else if (measure == "ag") o.measure.kind = IntensityKind::SiteAg;
+  else throw SpecError(join(path, "measure"), "unknown value \"" + measure + "\"; accepted: \"pga\", \"pgv\", \"sa\", \"ag\"");
+  if (o.measure.kind == IntensityKind::SiteAg) {
+    // The site's own a_g: every record of a site set (and its floor motion) is linear in it.
+    const bool site = base.contains("motions") && base.at("motions").is_object() && base.at("motions").contains("site") &&
+                      base.at("motions").at("site").is_object() && base.at("motions").at("site").contains("ag_g");
+    if (!site) {
+      throw SpecError(join(path, "measure"), "\"ag\" needs a site-defined set with an a_g: \"motions\": {\"site\": "
+                                             "{\"code\": \"EC8\", \"ag_g\": ...}}");
+    }
+    o.measure.site_ag_mps2 = base.at("motions").at("site").at("ag_g").get<double>() * kStandardGravity;
+  }
   if (o.measure.kind == IntensityKind::Sa) {
     o.measure.period_s = get_positive(f, "period", path);
     o.measure.damping = get_number_or(f, "damping", path, 0.05);

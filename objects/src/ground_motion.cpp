@@ -73,6 +73,11 @@ void validate(const GroundMotion& m) {
     throw std::invalid_argument(prefix(m) + "accel_v_mps2 has " + std::to_string(m.accel_v_mps2.size()) +
                                 " samples but time_s has " + std::to_string(n) +
                                 "; give the same number, or none for no vertical motion");
+  if (!m.accel_h2_mps2.empty() && m.accel_h2_mps2.size() != n)
+    throw std::invalid_argument(prefix(m) + "accel_h2_mps2 has " + std::to_string(m.accel_h2_mps2.size()) +
+                                " samples but time_s has " + std::to_string(n) +
+                                "; the second horizontal component needs the same number");
+  check_finite(m, m.accel_h2_mps2, "accel_h2_mps2");
   if (samples_valid(m)) return;
   check_finite(m, m.time_s, "time_s");
   check_finite(m, m.accel_h_mps2, "accel_h_mps2");
@@ -110,6 +115,7 @@ double accel_v_at(const GroundMotion& motion, double t_s) { return interpolate(m
 GroundMotion scaled(GroundMotion motion, double factor) {
   for (double& a : motion.accel_h_mps2) a *= factor;
   for (double& a : motion.accel_v_mps2) a *= factor;
+  for (double& a : motion.accel_h2_mps2) a *= factor;
   return motion;
 }
 

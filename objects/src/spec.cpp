@@ -15,6 +15,7 @@
 
 #include "plinth/objects/default_set.hpp"
 #include "plinth/objects/generators.hpp"
+#include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/motion_readers.hpp"
 
 namespace plinth {
@@ -374,6 +375,44 @@ RigidBody parse_body(const json& j, const std::string& path) {
   throw SpecError(join(path, "shape"), "unknown shape \"" + shape + "\"; accepted: \"block\", \"body\"");
 }
 
+BodyAxes parse_body_axes(const json& j, const std::string& path) {
+  require_object(j, path);
+  json width = j;
+  width.erase("depth");
+  width.erase("depth_profile");
+  BodyAxes axes;
+  axes.width = parse_body(width, path);
+  const std::string shape = get_string(j, "shape", path);
+  if (j.contains("depth_profile") && shape != "body") {
+    throw SpecError(join(path, "depth_profile"), "belongs to \"shape\": \"body\"; a block takes \"depth\" (m)");
+  }
+  if (j.contains("depth") && shape != "block") {
+    throw SpecError(join(path, "depth"), "belongs to \"shape\": \"block\"; a body takes \"depth_profile\"");
+  }
+  try {
+    if (j.contains("depth")) {
+      // The block seen along its depth axis: full width `depth`, same height and mass.
+      axes.depth = make_body(BlockGeometry{get_length(j, "depth", path), axes.width.cg_height_m * 2, axes.width.mass_kg});
+    }
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(join(path, "depth"), in_spec_words(e.what()));
+  }
+  if (j.contains("depth_profile")) {
+    const std::string pp = join(path, "depth_profile");
+    const json& d = j.at("depth_profile");
+    require_object(d, pp);
+    reject_unknown_keys(d, pp, {"half_width_left", "half_width_right", "inertia", "radius_of_gyration"});
+    // The same CG height, mass and top; the half-widths and the inertia about the other axis.
+    json profile = d;
+    profile["shape"] = "body";
+    profile["cg_height"] = axes.width.cg_height_m;
+    profile["mass"] = axes.width.mass_kg;
+    profile["top_height"] = axes.width.top_height_m;
+    axes.depth = parse_body(profile, pp);
+  }
+  return axes;
+}
+
 // --- surface --------------------------------------------------------------------------
 
 Surface parse_surface(const json& j, const std::string& path) {
@@ -508,6 +547,7 @@ void scale_in_place(GroundMotion& motion, double factor) {
   if (factor == 1.0) return;
   for (double& a : motion.accel_h_mps2) a *= factor;
   for (double& a : motion.accel_v_mps2) a *= factor;
+  for (double& a : motion.accel_h2_mps2) a *= factor;
 }
 
 std::vector<std::string> with_common(std::vector<std::string> keys, bool allow_vertical) {
@@ -749,8 +789,8 @@ GroundMotion parse_kanai_tajimi(const json& j, const std::string& path, bool all
 std::string motion_types_text(bool with_default_set) {
   std::string out;
   for (const char* t : {"record", "inline", "harmonic", "one_sine", "one_cosine", "half_sine", "rectangular", "ricker",
-                        "kanai_tajimi", "default_set"}) {
-    if (std::string(t) == "default_set" && !with_default_set) continue;
+                        "kanai_tajimi", "pair", "default_set"}) {
+    if ((std::string(t) == "default_set" || std::string(t) == "pair") && !with_default_set) continue;
     out += (out.empty() ? "\"" : ", \"") + std::string(t) + "\"";
   }
   return out;
@@ -819,6 +859,37 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
   return m;
 }
 
+// {"type": "pair", "components": [first, second], "correlation", "name", "scale"}: two horizontal
+// components (motion_pair.hpp); each component is a motion object, the vertical on the first.
+GroundMotion parse_pair(const json& j, const std::filesystem::path& base_dir, const std::string& path,
+                        double gravity_mps2) {
+  reject_unknown_keys(j, path, {"type", "name", "components", "correlation", "scale"});
+  const std::string cp = join(path, "components");
+  if (!j.contains("components") || !j.at("components").is_array() || j.at("components").size() != 2) {
+    throw SpecError(cp, "is required: a list of the two horizontal components [first, second], each a motion object "
+                        "(two record files, two columns of one file, two generators)");
+  }
+  const GroundMotion first = parse_single(j.at("components")[0], base_dir, index_path(cp, 0), true, gravity_mps2);
+  const GroundMotion second = parse_single(j.at("components")[1], base_dir, index_path(cp, 1), true, gravity_mps2);
+  if (second.has_vertical()) {
+    throw SpecError(index_path(cp, 1), "has a vertical channel; give the vertical with the first component");
+  }
+  std::optional<double> rho;
+  if (j.contains("correlation")) {
+    rho = get_number(j, "correlation", path);
+    if (!(std::abs(*rho) <= 1.0)) throw SpecError(join(path, "correlation"), num(*rho) + " is outside [-1, 1]");
+  }
+  GroundMotion m;
+  try {
+    m = make_motion_pair(first, second, rho);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(path, in_spec_words(e.what()));
+  }
+  m.name = j.contains("name") ? get_string(j, "name", path) : first.name + "+" + second.name;
+  scale_in_place(m, get_number_or(j, "scale", path, 1.0));
+  return m;
+}
+
 std::vector<GroundMotion> default_set_or_error(double pga_g, const std::string& path, double gravity_mps2) {
   try {
     return default_seismic_set(pga_g, gravity_mps2);
@@ -833,7 +904,16 @@ std::vector<GroundMotion> apply_floor(std::vector<GroundMotion> motions, const j
   for (auto& m : motions) {
     GroundMotion f;
     try {
-      f = floor_motion(m, floor);
+      // A pair: the building filters each component (it is linear); the check is the first's.
+      GroundMotion first = m;
+      first.accel_h2_mps2.clear();
+      f = floor_motion(first, floor);
+      if (m.is_pair()) {
+        GroundMotion second = first;
+        second.accel_h_mps2 = m.accel_h2_mps2;
+        second.accel_v_mps2.clear();
+        f = make_motion_pair(std::move(f), floor_motion(second, floor));
+      }
     } catch (const std::invalid_argument& e) {
       throw SpecError(path, e.what());
     }
@@ -854,6 +934,9 @@ std::vector<GroundMotion> parse_motion(const json& j, const std::filesystem::pat
     ground.erase("floor");
     return apply_floor(parse_motion(ground, base_dir, path, nullptr, gravity_mps2), j.at("floor"), join(path, "floor"),
                        floors);
+  }
+  if (j.contains("type") && j.at("type").is_string() && j.at("type").get<std::string>() == "pair") {
+    return {parse_pair(j, base_dir, path, gravity_mps2)};
   }
   if (j.contains("type") && j.at("type").is_string() && j.at("type").get<std::string>() == "default_set") {
     reject_unknown_keys(j, path, {"type", "pga", "units", "scale", "floor"});

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "recommend_orient.hpp"
 #include "recommend_search.hpp"
 
 namespace plinth {
@@ -889,6 +890,8 @@ std::size_t governing_by_demand(const std::vector<double>& demand, int allowed_f
 
 Recommendation recommend(const RecommendProblem& problem, const RecommendOptions& options) {
   validate(problem, options);
+  // Two horizontal components or two footprint axes: planar problems per axis (recommend_orient.cpp).
+  if (detail::needs_orientations(problem)) return detail::recommend_oriented(problem, options);
   const auto t0 = std::chrono::steady_clock::now();
   Recommender rc(problem, options);
   Scene scene = scene_of(problem);

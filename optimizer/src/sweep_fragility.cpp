@@ -234,6 +234,7 @@ std::string intensity_name(const IntensityMeasureSpec& im) {
     case IntensityKind::Pga: return "pga";
     case IntensityKind::Pgv: return "pgv";
     case IntensityKind::Sa: return "sa(" + num(im.period_s) + "s," + num(100 * im.damping) + "%)";
+    case IntensityKind::SiteAg: return "ag";
   }
   return "unknown";
 }
@@ -243,6 +244,7 @@ double intensity_of(const GroundMotion& motion, const IntensityMeasureSpec& im) 
     case IntensityKind::Pga: return intensity_measures(motion).pga_mps2;
     case IntensityKind::Pgv: return intensity_measures(motion).pgv_mps;
     case IntensityKind::Sa: return spectral_acceleration(motion, im.period_s, im.damping);
+    case IntensityKind::SiteAg: return im.site_ag_mps2;
   }
   return 0.0;
 }

@@ -105,5 +105,23 @@ TEST(SpecSite, ErrorsNameTheJsonPath) {
             "motions.site.records: must be a whole number in [1, 100]");
 }
 
+// Fragility levels in a_g (docs/sweep.md "measure": "ag") scale the set by level / a_g: exact
+// only if the set made at another a_g is this one scaled. The spectral matching and the
+// baseline correction are homogeneous in the target, so the two agree to rounding (1e-9 of the PGA).
+TEST(SpecSite, HazardSetScalesExactlyWithAg) {
+  const auto a = parse_motions(json::parse(R"({"motions": {"site": {"code": "EC8", "ag_g": 0.25, "ground_type": "C", "records": 2}}})"), ".");
+  const auto b = parse_motions(json::parse(R"({"motions": {"site": {"code": "EC8", "ag_g": 0.1, "ground_type": "C", "records": 2}}})"), ".");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size());
+    double pga = 0.0, diff = 0.0;
+    for (std::size_t k = 0; k < a[i].size(); ++k) {
+      pga = std::max(pga, std::abs(a[i].accel_h_mps2[k]));
+      diff = std::max(diff, std::abs(a[i].accel_h_mps2[k] * 0.4 - b[i].accel_h_mps2[k]));
+    }
+    EXPECT_LT(diff, 1e-9 * pga) << i;
+  }
+}
+
 }  // namespace
 }  // namespace plinth

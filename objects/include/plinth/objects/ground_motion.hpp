@@ -12,8 +12,13 @@ struct GroundMotion {
   std::vector<double> time_s;          // strictly increasing, at least 2 samples
   std::vector<double> accel_h_mps2;    // horizontal base acceleration, m/s^2, same length
   std::vector<double> accel_v_mps2;    // vertical base acceleration (up positive), empty = none
+  // Second horizontal component, orthogonal to the first (a motion pair, motion_pair.hpp), same
+  // length; empty = one component. The planar solver reads accel_h_mps2 only: a pair is turned
+  // onto an axis of the object with project() first.
+  std::vector<double> accel_h2_mps2{};  // {}: aggregate initialisers that stop before it stay warning-free
 
   bool has_vertical() const { return !accel_v_mps2.empty(); }
+  bool is_pair() const { return !accel_h2_mps2.empty(); }
   double start_time() const { return time_s.front(); }
   double end_time() const { return time_s.back(); }
   std::size_t size() const { return time_s.size(); }
@@ -33,7 +38,7 @@ GroundMotion make_uniform_motion(std::string name, double dt_s, std::vector<doub
 double accel_h_at(const GroundMotion& motion, double t_s);
 double accel_v_at(const GroundMotion& motion, double t_s);
 
-// Multiplies both channels by factor (used by "scale" in specs and by scale_to).
+// Multiplies every channel by factor (used by "scale" in specs and by scale_to).
 GroundMotion scaled(GroundMotion motion, double factor);
 
 }  // namespace plinth

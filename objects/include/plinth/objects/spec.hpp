@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "plinth/objects/body.hpp"
@@ -43,9 +45,18 @@ std::string read_input_file(const std::filesystem::path& path, std::uintmax_t ma
 //           {"shape": "body", "half_width_left", "half_width_right", "cg_height", "mass",
 //            "inertia" | "radius_of_gyration", "top_height"}.
 RigidBody parse_body(const nlohmann::json& j, const std::string& path = "object");
+// The object's two footprint axes (docs/spec.md "object"): the width profile (parse_body) and,
+// when given, the depth profile: a block's "depth" (m, full size along the depth axis) or a body's
+// "depth_profile" {"half_width_left", "half_width_right", "inertia" | "radius_of_gyration"} (the
+// same CG height, mass and top). No depth: a square (or round) footprint, depth = width.
+struct BodyAxes {
+  RigidBody width;
+  std::optional<RigidBody> depth;
+};
+BodyAxes parse_body_axes(const nlohmann::json& j, const std::string& path = "object");
 // "surface": {"mu_s", "mu_k" (default 0.88 mu_s), "restitution": number | "housner"}.
 Surface parse_surface(const nlohmann::json& j, const std::string& path = "surface");
-// One motion (record, inline, harmonic, pulse types, kanai_tajimi, default_set member).
+// One motion (record, inline, harmonic, pulse types, kanai_tajimi, pair, default_set member).
 // base_dir resolves relative record paths. A "default_set" entry expands to several motions,
 // hence the vector. A "floor" key filters the motion(s) through the building (floor.hpp); the
 // code check of each is appended to `floors` when given. Values in g convert with gravity_mps2,

@@ -109,8 +109,39 @@ struct BasePlate {
   bool operator==(const BasePlate&) const = default;
 };
 
+// How the motion pairs (GroundMotion::accel_h2_mps2) are turned relative to the object
+// (docs/physics.md "Two horizontal components"). psi is the angle from a pair's first component to the
+// object's width axis; the depth axis is at psi + 90 degrees.
+struct OrientationSweep {
+  std::optional<double> fixed_deg;  // the placement when known; nullopt: psi swept over [0, 180)
+  double step_deg = 5.0;            // the sweep's step (36 orientations)
+  // Orientations simulated per motion and axis (0 = every one that can leave rest): the direction
+  // of the largest directional energy (sliding grows with it) first, then by descending demand
+  // ratio D (uplift and the safeguard criterion grow with it); the largest-D one always.
+  int simulated_per_axis = 2;
+  bool operator==(const OrientationSweep&) const = default;
+};
+
+// What the orientation sweep did (Recommendation::orientations).
+struct OrientationSummary {
+  std::vector<double> psi_deg;   // the orientations considered
+  bool swept = true;             // false: a given orientation
+  bool two_profiles = false;     // the depth axis has its own profile (two planar problems)
+  int cases = 0;                 // motion x orientation x axis directions considered
+  int screened_at_rest = 0;      // cases that cannot leave rest at any friction in range: not simulated
+  int screened_by_rank = 0;      // cases left out by simulated_per_axis (and passing at the window's edges)
+  int probed = 0;                // edge checks of ranked-out cases (two simulations each)
+  int added_by_probe = 0;        // ranked-out cases that failed an edge check and joined the search
+  int simulated = 0;             // planar cases passed to the friction search
+};
+
 struct RecommendProblem {
   RigidBody body;
+  // The body seen along the footprint's depth axis (nullopt: the same as `body`). With it, or
+  // with a motion pair, or with orientations.fixed_deg, recommend() runs the planar model along
+  // each axis under the pair projected onto it (docs/physics.md "Two horizontal components").
+  std::optional<RigidBody> depth_body;
+  OrientationSweep orientations;
   double clearance_left_m = 0.0;   // slide allowed to the left (x < 0) before it falls / hits
   double clearance_right_m = 0.0;  // and to the right; equal values use max |x|
   std::vector<GroundMotion> motions;
@@ -199,6 +230,12 @@ struct MotionOutcome {
   bool rigid_uplift_at_reference = false;  // the simulator's answer (high corner)
   std::optional<bool> criteria_agree;      // harmonic only: rigid model vs eq. 3.2
   MotionCheck at_reference;
+  // Orientation runs: the worst orientation and axis, whose planar outcome this is; pga_mps2 and
+  // demand_ratio are then the direction-independent peaks (RotD100), axis_demand_ratio the
+  // worst case's own D along its axis.
+  std::optional<double> orientation_deg;
+  std::string axis;  // "width" or "depth"; "" for a planar run
+  double axis_demand_ratio = NAN;
 };
 
 struct SensitivityRow {
@@ -343,6 +380,7 @@ struct Recommendation {
   std::vector<MotionOutcome> per_motion;
   std::vector<SensitivityRow> sensitivity;
   std::optional<FrictionCurve> curves;
+  std::optional<OrientationSummary> orientations;  // when the orientation runs were used
 
   // When infeasible: why (which motion, which limit) and what would open the window.
   std::string reason;

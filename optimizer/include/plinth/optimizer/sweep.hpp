@@ -108,11 +108,14 @@ FragilityFit fit_lognormal_fragility(const std::vector<double>& levels, const st
 
 // ---- fragility analysis by incremental scaling ---------------------------------------------
 
-enum class IntensityKind { Pga, Pgv, Sa };
+// SiteAg: the site parameter a_g of a hazard-defined set (EN 1998-1 a_gR, "ag_g" of the site),
+// the same for every record of the set, which scales exactly with it (docs/sweep.md).
+enum class IntensityKind { Pga, Pgv, Sa, SiteAg };
 struct IntensityMeasureSpec {
   IntensityKind kind = IntensityKind::Pga;
   double period_s = 0.0;  // Sa only
   double damping = 0.05;  // Sa only
+  double site_ag_mps2 = 0.0;  // SiteAg only: the a_g the set was made for
 };
 std::string intensity_name(const IntensityMeasureSpec& im);  // "pga", "pgv", "sa(0.5s,5%)"
 // The measure of the horizontal channel in SI (m/s^2, m/s).

@@ -1,0 +1,478 @@
+#include "recommend_orient.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "plinth/objects/motion_pair.hpp"
+#include "plinth/solver/simulate.hpp"
+#include "recommend_search.hpp"
+
+namespace plinth::detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string fmt(double x, int digits = 3) {
+  std::ostringstream os;
+  os.precision(digits);
+  os << x;
+  return os.str();
+}
+
+// One planar run: motion `motion` turned so that axis `axis` (0 width, 1 depth) lies at psi.
+struct Case {
+  std::size_t motion = 0;
+  double psi_deg = 0.0;
+  int axis = 0;
+  GroundMotion planar;
+  double demand = 0.0;  // peak demand ratio along the axis
+  double energy = 0.0;  // directional energy, integral of a^2 dt
+};
+
+const char* axis_name(int axis) { return axis == 0 ? "width" : "depth"; }
+
+bool symmetric(const RigidBody& b) { return b.half_width_left_m == b.half_width_right_m; }
+
+// Keeps, of one motion's cases along one axis, those that go to the friction search.
+// A case whose demand ratio D stays below mu_s_min (1 - scatter), the narrower b/h and (safeguard)
+// b_eff / (FS h) cannot leave rest at any friction in the search range: it slides only when
+// |a_h| > mu_s (g + a_v) and lifts only when D > b/h, so it passes every limit and needs no
+// simulation (not with an acceleration limit: that is checked on the simulated peak).
+// The sensitivity rows scale the motions by 1 + step and b/h by 1 - step: the threshold is lowered
+// by (1 + step)^2 so that a case screened out stays at rest in every row too.
+std::vector<std::size_t> screen(const std::vector<Case>& cases, const std::vector<std::size_t>& group,
+                                const RecommendProblem& p, const RecommendOptions& o, const RigidBody& body, int* at_rest,
+                                int* by_rank, std::vector<std::size_t>* others) {
+  const double b_min = std::min(body.half_width_left_m, body.half_width_right_m);
+  double rest = std::min(p.mu_s_min * (1 - p.pad.mu_s_scatter), b_min / body.cg_height_m);
+  if (p.criterion == UpliftCriterion::Safeguard) rest = std::min(rest, safeguard_limit_ratio(body, p.safeguard));
+  if (o.sensitivity) rest /= (1 + o.sensitivity_step) * (1 + o.sensitivity_step);
+  if (p.limits.max_abs_acceleration_mps2) rest = -kInf;
+  std::vector<std::size_t> by_demand = group;
+  std::stable_sort(by_demand.begin(), by_demand.end(),
+                   [&](std::size_t a, std::size_t b) { return cases[a].demand > cases[b].demand; });
+  std::vector<std::size_t> keep{by_demand.front()};  // the largest D always (the safeguard closure is exact then)
+  std::vector<std::size_t> movable;
+  for (std::size_t c : by_demand) {
+    if (cases[c].demand >= rest) movable.push_back(c);
+  }
+  const int limit = p.orientations.simulated_per_axis;
+  if (limit == 0) {
+    for (std::size_t c : movable) {
+      if (c != keep.front()) keep.push_back(c);
+    }
+  } else {
+    auto most_energy = std::max_element(movable.begin(), movable.end(),
+                                        [&](std::size_t a, std::size_t b) { return cases[a].energy < cases[b].energy; });
+    if (most_energy != movable.end() && *most_energy != keep.front() && static_cast<int>(keep.size()) < limit) {
+      keep.push_back(*most_energy);
+    }
+    for (std::size_t c : movable) {
+      if (static_cast<int>(keep.size()) >= limit) break;
+      if (std::find(keep.begin(), keep.end(), c) == keep.end()) keep.push_back(c);
+    }
+  }
+  int moving = static_cast<int>(movable.size());
+  if (std::find(movable.begin(), movable.end(), keep.front()) == movable.end()) ++moving;  // kept although at rest
+  *at_rest += static_cast<int>(group.size()) - moving;
+  *by_rank += moving - static_cast<int>(keep.size());
+  for (std::size_t c : movable) {
+    if (std::find(keep.begin(), keep.end(), c) == keep.end()) others->push_back(c);
+  }
+  return keep;
+}
+
+// The worse of two planar outcomes of one motion: the lower rocking bound, then the higher
+// sliding bound, then failing at the reference, then the larger demand.
+bool worse(const MotionOutcome& a, const MotionOutcome& b) {
+  if (a.rock_bound != b.rock_bound) return a.rock_bound < b.rock_bound;
+  if (a.slide_bound != b.slide_bound) return a.slide_bound > b.slide_bound;
+  if (a.at_reference.passes != b.at_reference.passes) return !a.at_reference.passes;
+  return a.demand_ratio > b.demand_ratio;
+}
+
+// A planar sub-problem and the cases it holds (its motion k is cases[index[k]]).
+struct Sub {
+  RecommendProblem problem;
+  std::vector<std::size_t> index;
+  std::vector<std::size_t> others;  // cases that can leave rest but were ranked out (probed)
+  Recommendation result;
+};
+
+constexpr double kMaxKineticRatio = 0.9999;  // as recommend.cpp: mu_k = mu_s stalls the stick-slip decision
+
+// How far case c breaks a limit at the window's edge, by direct simulation at the worst corner of
+// the pad box (as recommend.cpp's bounds): the slide beyond the clearance at the window's lower end
+// (low corner), and the upper limits at its top (high corner; 1 when broken). <= 0: it passes.
+double probe_excess(const RecommendProblem& p, const RecommendOptions& o, const RigidBody& body, const Case& c,
+                    double lo, double hi) {
+  auto failed = [](const SimulationResult& r) {
+    return r.termination == Termination::NumericalFailure || r.termination == Termination::EventCapReached;
+  };
+  SimulationOptions so = o.simulation;
+  so.histories.clear();
+  so.record_events = false;
+  so.stop_on_overturn = true;
+  so.stop_at_first_uplift = false;
+  double excess = -kInf;
+  if (lo > p.mu_s_min) {
+    const double mu_s = lo * (1 - p.pad.mu_s_scatter);
+    const SimulationResult r = simulate(body, Surface{mu_s, std::min(kMaxKineticRatio, p.pad.mu_k_ratio_min) * mu_s,
+                                                      p.pad.restitution_max}, c.planar, so);
+    if (failed(r)) return kInf;
+    excess = std::max(r.max_slide_right - p.clearance_right_m, r.max_slide_left - p.clearance_left_m);
+  }
+  const double b_min = std::min(body.half_width_left_m, body.half_width_right_m);
+  if (c.demand >= b_min / body.cg_height_m || p.limits.max_abs_acceleration_mps2) {  // else it cannot lift
+    so.stop_at_first_uplift = !p.limits.max_theta_over_alpha.has_value();
+    const double mu_s = hi * (1 + p.pad.mu_s_scatter);
+    const SimulationResult r = simulate(body, Surface{mu_s, std::min(kMaxKineticRatio, p.pad.mu_k_ratio_max) * mu_s,
+                                                      p.pad.restitution_max}, c.planar, so);
+    if (failed(r)) return kInf;
+    bool broken = p.limits.max_theta_over_alpha
+                      ? (r.overturned || r.max_theta_over_alpha > *p.limits.max_theta_over_alpha)
+                      : (!std::isnan(r.first_uplift_time_s) || r.overturned);
+    if (p.limits.max_abs_acceleration_mps2 && r.peak_abs_acceleration_mps2 > *p.limits.max_abs_acceleration_mps2) broken = true;
+    if (broken) excess = std::max(excess, 1.0);
+  }
+  return excess;
+}
+
+// Intersects two windows given as (feasible, lo, hi).
+struct Range {
+  bool feasible = false;
+  double lo = NAN, hi = NAN;
+};
+Range intersect(Range a, Range b, double tol) {
+  Range r;
+  if (!a.feasible || !b.feasible) return r;
+  r.lo = std::max(a.lo, b.lo);
+  r.hi = std::min(a.hi, b.hi);
+  r.feasible = r.hi - r.lo >= tol;
+  return r;
+}
+
+// Where the recommendation sits (as recommend.cpp's rule, docs/recommend.md "Recommendation").
+std::pair<double, std::string> place(double lo, double hi, bool capped, double lower_margin) {
+  if (capped) return {std::sqrt(lo * hi), "geometric_mean"};
+  const double mu = lo / (1 - lower_margin);
+  if (mu <= hi) return {mu, "lowest_with_margin"};
+  return {std::sqrt(lo * hi), "search_bound_mean"};
+}
+
+// The two axes' answers combined: the window is the intersection (every axis must pass), the rest
+// comes from the axis that closes it (its upper bound, or the infeasible one).
+// Motion indices come out as the problem's (motion_of(sub, index in the sub)).
+Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, const Recommendation& w,
+                       const Recommendation& d, const std::function<int(int, int)>& motion_of) {
+  int gov_lower = 0;
+  const Range rw{w.feasible, w.mu_lo, w.mu_hi}, rd{d.feasible, d.mu_lo, d.mu_hi};
+  const Range both = intersect(rw, rd, o.mu_tol);
+  const int gov = !w.feasible ? 0 : !d.feasible ? 1 : (w.mu_hi <= d.mu_hi ? 0 : 1);
+  Recommendation out = gov == 0 ? w : d;
+  gov_lower = gov;
+  auto window_text = [](const Recommendation& r) {
+    return r.feasible ? fmt(r.mu_lo) + " to " + fmt(r.mu_hi) : std::string("nothing (") + r.reason + ")";
+  };
+  const std::string axes_text =
+      "the width axis allows mu_s " + window_text(w) + " and the depth axis " + window_text(d);
+  if (both.feasible) {
+    gov_lower = w.mu_lo >= d.mu_lo ? 0 : 1;
+    out.mu_lo = both.lo;
+    out.mu_hi = both.hi;
+    out.lower = gov_lower == 0 ? w.lower : d.lower;
+    out.upper = gov == 0 ? w.upper : d.upper;
+    std::tie(out.recommended_mu_s, out.placement) = place(both.lo, both.hi, out.upper.motion >= 0, o.uncapped_lower_margin);
+    out.margin_upper = both.hi / out.recommended_mu_s - 1;
+    out.margin_lower = 1 - both.lo / out.recommended_mu_s;
+    out.pads.clear();
+    for (const auto& pad : p.catalogue) {
+      if (pad.mu_s_min >= both.lo && pad.mu_s_max <= both.hi) out.pads.push_back(pad);
+    }
+    out.robust = true;
+    out.failing_rows.clear();
+    if (w.sensitivity.size() == d.sensitivity.size()) {
+      for (std::size_t k = 0; k < out.sensitivity.size(); ++k) {
+        SensitivityRow& row = out.sensitivity[k];
+        const SensitivityRow& a = w.sensitivity[k];
+        const SensitivityRow& b = d.sensitivity[k];
+        const Range r = intersect({a.feasible, a.mu_lo, a.mu_hi}, {b.feasible, b.mu_lo, b.mu_hi}, o.mu_tol);
+        row.feasible = r.feasible;
+        row.mu_lo = r.lo;
+        row.mu_hi = r.hi;
+        row.upper_limit = (a.mu_hi <= b.mu_hi ? a : b).upper_limit;
+        row.contains_recommendation = r.feasible && r.lo <= out.recommended_mu_s && out.recommended_mu_s <= r.hi;
+        if (!row.contains_recommendation) {
+          out.robust = false;
+          std::ostringstream name;
+          name << row.input << (row.change >= 0 ? "+" : "") << row.change;
+          out.failing_rows.push_back(name.str());
+        }
+      }
+    }
+    out.message = "Use a pad with static friction mu_s = " + fmt(out.recommended_mu_s, 2) + " (acceptable " +
+                  fmt(both.lo, 2) + " to " + fmt(both.hi, 2) + ": " + axes_text + ", over every orientation swept)." +
+                  (out.robust ? std::string() : std::string(" Not robust over the sensitivity rows."));
+  } else {
+    out.feasible = false;
+    out.termination = RecommendTermination::Infeasible;
+    out.recommended_mu_s = out.mu_lo = out.mu_hi = NAN;
+    out.margin_upper = out.margin_lower = NAN;
+    out.pads.clear();
+    if (w.feasible && d.feasible) {
+      out.reason = axes_text + ": no friction serves both axes";
+      out.remedies = {"a wider footprint along the axis that rocks first (a base plate), a restraint or an isolator"};
+      out.message = "No pad friction works: " + out.reason + ".";
+    }
+  }
+  const Range rigid = intersect({w.rigid_window.feasible, w.rigid_window.mu_lo, w.rigid_window.mu_hi},
+                                {d.rigid_window.feasible, d.rigid_window.mu_lo, d.rigid_window.mu_hi}, o.mu_tol);
+  out.upper.motion = motion_of(gov, out.upper.motion);
+  out.lower.motion = motion_of(gov_lower, out.lower.motion);
+  if (out.safeguard_plate) {
+    out.safeguard_plate->motion = motion_of(gov, out.safeguard_plate->motion);
+    out.safeguard_plate->window.upper_motion = motion_of(gov, out.safeguard_plate->window.upper_motion);
+    out.safeguard_plate->window.lower_motion = motion_of(gov, out.safeguard_plate->window.lower_motion);
+  }
+  const int rigid_hi = w.rigid_window.mu_hi <= d.rigid_window.mu_hi ? 0 : 1;
+  const int rigid_lo = w.rigid_window.mu_lo >= d.rigid_window.mu_lo ? 0 : 1;
+  out.rigid_window.feasible = rigid.feasible;
+  out.rigid_window.mu_lo = rigid.lo;
+  out.rigid_window.mu_hi = rigid.hi;
+  out.rigid_window.upper_motion = motion_of(rigid_hi, (rigid_hi == 0 ? w : d).rigid_window.upper_motion);
+  out.rigid_window.lower_motion = motion_of(rigid_lo, (rigid_lo == 0 ? w : d).rigid_window.lower_motion);
+  out.rigid_window.upper_limit = (rigid_hi == 0 ? w : d).rigid_window.upper_limit;
+  out.rigid_window.lower_limit = (rigid_lo == 0 ? w : d).rigid_window.lower_limit;
+  out.safeguard_limit_ratio = std::min(w.safeguard_limit_ratio, d.safeguard_limit_ratio);
+  out.simulations = w.simulations + d.simulations;
+  out.numerical_failures = w.numerical_failures + d.numerical_failures;
+  out.wall_time_s = w.wall_time_s + d.wall_time_s;
+  return out;
+}
+
+}  // namespace
+
+bool needs_orientations(const RecommendProblem& p) {
+  if (p.depth_body || p.orientations.fixed_deg) return true;
+  return std::any_of(p.motions.begin(), p.motions.end(), [](const GroundMotion& m) { return m.is_pair(); });
+}
+
+Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOptions& o) {
+  auto bad = [](const std::string& field, const std::string& what) { throw std::invalid_argument(field + ": " + what); };
+  const OrientationSweep& os = p.orientations;
+  if (os.fixed_deg && !std::isfinite(*os.fixed_deg)) bad("orientation", "must be a finite angle in degrees");
+  if (!(os.step_deg > 0 && os.step_deg <= 90)) bad("orientations.step", "must be in (0, 90] degrees");
+  if (os.simulated_per_axis < 0) bad("orientations.simulated_per_axis", "must be >= 0 (0 = all)");
+  if (p.required_fraction < 1) {
+    bad("pad.requirement", "a fraction below 1 is not supported with motion pairs or a depth axis yet (the "
+                           "orientations of one pair would have to pass or fail together); give 1");
+  }
+  const bool two_profiles = p.depth_body && !(*p.depth_body == p.body);
+  if (two_profiles) validate(*p.depth_body);
+  if (two_profiles && p.base_plate) bad("base_plate", "is not supported with a depth profile yet");
+
+  OrientationSummary summary;
+  summary.swept = !os.fixed_deg;
+  summary.two_profiles = two_profiles;
+  if (os.fixed_deg) {
+    summary.psi_deg = {*os.fixed_deg};
+  } else {
+    for (int k = 0; k * os.step_deg < 180.0 - 1e-9; ++k) summary.psi_deg.push_back(k * os.step_deg);
+  }
+  // With one symmetric profile and equal clearances, the depth axis at psi is the width axis at
+  // psi + 90 mirrored (a -> -a), which the sweep over [0, 180) already holds: it is not run twice.
+  const bool mirror = !two_profiles && symmetric(p.body) && p.clearance_left_m == p.clearance_right_m;
+  const bool depth_runs = !(mirror && summary.swept);
+
+  std::vector<Case> cases;
+  for (std::size_t i = 0; i < p.motions.size(); ++i) {
+    for (double psi : summary.psi_deg) {
+      for (int axis = 0; axis < (depth_runs ? 2 : 1); ++axis) {
+        Case c;
+        c.motion = i;
+        c.psi_deg = psi;
+        c.axis = axis;
+        const double dir = (psi + 90.0 * axis) * std::numbers::pi / 180.0;
+        c.planar = project(p.motions[i], dir);
+        std::ostringstream name;
+        name << p.motions[i].name << "@" << psi << "deg_" << axis_name(axis);
+        c.planar.name = name.str();
+        c.demand = peak_demand_ratio(c.planar, o.simulation.gravity_mps2);
+        c.energy = directional_energy(p.motions[i], dir);
+        cases.push_back(std::move(c));
+      }
+    }
+  }
+  summary.cases = static_cast<int>(cases.size());
+
+  std::vector<Sub> subs(two_profiles ? 2 : 1);
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    RecommendProblem& sp = subs[s].problem;
+    sp = p;
+    sp.body = s == 0 ? p.body : *p.depth_body;
+    sp.depth_body.reset();
+    sp.orientations = OrientationSweep{};
+    sp.motions.clear();
+    sp.harmonic.clear();
+  }
+  for (std::size_t i = 0; i < p.motions.size(); ++i) {
+    for (int axis = 0; axis < (depth_runs ? 2 : 1); ++axis) {
+      std::vector<std::size_t> group;
+      for (std::size_t c = 0; c < cases.size(); ++c) {
+        if (cases[c].motion == i && cases[c].axis == axis) group.push_back(c);
+      }
+      Sub& sub = subs[two_profiles ? static_cast<std::size_t>(axis) : 0];
+      for (std::size_t c : screen(cases, group, p, o, sub.problem.body, &summary.screened_at_rest, &summary.screened_by_rank,
+                                  &sub.others)) {
+        sub.index.push_back(c);
+        sub.problem.motions.push_back(cases[c].planar);
+        // A projected harmonic is a harmonic of the projected amplitude: eq. 3.2 still applies.
+        sub.problem.harmonic.push_back(i < p.harmonic.size() && p.harmonic[i]);
+      }
+    }
+  }
+  // The ranked-out orientations are checked at the edges of the window found without them: one
+  // simulation per edge each, not a bound search. Those that fail join the search (for each motion
+  // and axis the one that fails by most) and the window is found again, until every orientation
+  // passes at both edges (so each one's own bounds lie outside the window, as the search assumes:
+  // sliding decreases and uplift increases with friction) or kMaxRounds.
+  constexpr int kMaxRounds = 4;
+  long probe_simulations = 0;
+  bool verified = true;
+  for (auto& sub : subs) {
+    if (p.harmonic.empty()) sub.problem.harmonic.clear();
+    for (int round = 0;; ++round) {
+      sub.result = recommend(sub.problem, o);
+      if (!sub.result.feasible || sub.others.empty()) break;
+      std::vector<double> excess(sub.others.size());
+      detail::parallel_for(sub.others.size(), o.threads, [&](std::size_t k) {
+        excess[k] = probe_excess(p, o, sub.problem.body, cases[sub.others[k]], sub.result.mu_lo, sub.result.mu_hi);
+      });
+      probe_simulations += 2 * static_cast<long>(sub.others.size());
+      summary.probed += static_cast<int>(sub.others.size());
+      // The worst failing case of each motion and axis joins the search.
+      std::vector<std::size_t> add;
+      for (std::size_t k = 0; k < sub.others.size(); ++k) {
+        if (!(excess[k] > 0)) continue;
+        const Case& ck = cases[sub.others[k]];
+        bool worst = true;
+        for (std::size_t j = 0; j < sub.others.size(); ++j) {
+          const Case& cj = cases[sub.others[j]];
+          if (j != k && cj.motion == ck.motion && cj.axis == ck.axis && excess[j] > 0 &&
+              (excess[j] > excess[k] || (excess[j] == excess[k] && j < k))) {
+            worst = false;
+          }
+        }
+        if (worst) add.push_back(sub.others[k]);
+      }
+      if (add.empty()) break;
+      if (round + 1 >= kMaxRounds) {
+        verified = false;
+        break;
+      }
+      for (std::size_t c : add) {
+        sub.index.push_back(c);
+        sub.problem.motions.push_back(cases[c].planar);
+        if (!p.harmonic.empty()) sub.problem.harmonic.push_back(p.harmonic[cases[c].motion]);
+        sub.others.erase(std::find(sub.others.begin(), sub.others.end(), c));
+      }
+      summary.added_by_probe += static_cast<int>(add.size());
+      summary.screened_by_rank -= static_cast<int>(add.size());
+    }
+    summary.simulated += static_cast<int>(sub.index.size());
+  }
+
+  // Case index of sub s's motion k -> the problem's motion.
+  const std::function<int(int, int)> motion_of = [&](int s, int k) {
+    return k < 0 ? -1 : static_cast<int>(cases[subs[static_cast<std::size_t>(s)].index[static_cast<std::size_t>(k)]].motion);
+  };
+  Recommendation out;
+  if (subs.size() == 2) {
+    out = combine(p, o, subs[0].result, subs[1].result, motion_of);
+  } else {
+    out = subs[0].result;
+    out.upper.motion = motion_of(0, out.upper.motion);
+    out.lower.motion = motion_of(0, out.lower.motion);
+    out.rigid_window.upper_motion = motion_of(0, out.rigid_window.upper_motion);
+    out.rigid_window.lower_motion = motion_of(0, out.rigid_window.lower_motion);
+    if (out.safeguard_plate) {
+      out.safeguard_plate->motion = motion_of(0, out.safeguard_plate->motion);
+      out.safeguard_plate->window.upper_motion = motion_of(0, out.safeguard_plate->window.upper_motion);
+      out.safeguard_plate->window.lower_motion = motion_of(0, out.safeguard_plate->window.lower_motion);
+    }
+  }
+  out.simulations += probe_simulations;
+  out.message += " (Each motion named above is one orientation case <motion>@<psi>deg_<axis> of the " +
+                 std::to_string(p.motions.size()) + " motion(s); the worst orientation of each governs.)";
+
+  // Per motion: the worst orientation and axis.
+  out.per_motion.assign(p.motions.size(), MotionOutcome{});
+  std::vector<bool> seen(p.motions.size(), false);
+  std::vector<std::pair<int, int>> from(p.motions.size(), {-1, -1});  // (sub, k) of the worst case
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    const Recommendation& r = subs[s].result;
+    for (std::size_t k = 0; k < r.per_motion.size(); ++k) {
+      const Case& c = cases[subs[s].index[k]];
+      MotionOutcome mo = r.per_motion[k];
+      if (seen[c.motion] && !worse(mo, out.per_motion[c.motion])) continue;
+      mo.orientation_deg = c.psi_deg;
+      mo.axis = axis_name(c.axis);
+      mo.axis_demand_ratio = mo.demand_ratio;
+      out.per_motion[c.motion] = std::move(mo);
+      seen[c.motion] = true;
+      from[c.motion] = {static_cast<int>(s), static_cast<int>(k)};
+    }
+  }
+  for (std::size_t i = 0; i < p.motions.size(); ++i) {
+    MotionOutcome& mo = out.per_motion[i];
+    mo.name = p.motions[i].name;
+    mo.pga_mps2 = rotd100_pga(p.motions[i]);
+    mo.demand_ratio = rotd100_demand_ratio(p.motions[i], o.simulation.gravity_mps2);
+  }
+  if (out.curves) {
+    FrictionCurve fc;
+    fc.mu_s = out.curves->mu_s;
+    for (std::size_t i = 0; i < p.motions.size(); ++i) {
+      const auto [s, k] = from[i];
+      const FrictionCurve& src = *subs[static_cast<std::size_t>(s)].result.curves;
+      fc.max_theta_over_alpha.push_back(src.max_theta_over_alpha[static_cast<std::size_t>(k)]);
+      fc.max_slide_m.push_back(src.max_slide_m[static_cast<std::size_t>(k)]);
+    }
+    out.curves = std::move(fc);
+  }
+
+  // Warnings of every axis, each once, on the problem's motions.
+  std::vector<RecommendWarning> warnings;
+  std::set<std::pair<std::string, std::string>> have;
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    for (RecommendWarning wn : subs[s].result.warnings) {
+      wn.motion = motion_of(static_cast<int>(s), wn.motion);
+      if (have.insert({wn.code, wn.message}).second) warnings.push_back(std::move(wn));
+    }
+  }
+  warnings.push_back(RecommendWarning{
+      "planar_axes",
+      "each footprint axis is a planar model under the pair projected onto it, at every orientation; coupling "
+      "between the axes, wobbling and twist (3D rocking) are not modelled (docs/physics.md \"Two horizontal "
+      "components\")",
+      -1, "motions"});
+  if (!verified) {
+    warnings.push_back(RecommendWarning{"orientation_screen_unverified",
+                                        "some ranked-out orientations still break a limit at the window's edges after " +
+                                            std::to_string(kMaxRounds) +
+                                            " rounds; give \"orientations\": {\"simulated_per_axis\": 0} to search them all",
+                                        -1, "orientations"});
+  }
+  out.warnings = std::move(warnings);
+  out.required_motions = static_cast<int>(p.motions.size());  // every pair, at its worst orientation
+  out.orientations = std::move(summary);
+  return out;
+}
+
+}  // namespace plinth::detail

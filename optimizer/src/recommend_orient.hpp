@@ -1,0 +1,18 @@
+#pragma once
+// Internal: the orientation expansion of recommend() (docs/physics.md "Two horizontal components"). A
+// problem with motion pairs, a depth profile or a given orientation becomes one planar problem
+// per footprint axis, whose motions are the pairs projected onto that axis at each kept
+// orientation; the planar answers are then combined (the worst orientation governs).
+
+#include "plinth/optimizer/recommend.hpp"
+
+namespace plinth::detail {
+
+// True when recommend() must expand the problem: a pair, a depth_body or a fixed orientation.
+bool needs_orientations(const RecommendProblem& problem);
+
+// recommend() over the orientations; throws std::invalid_argument for what the expansion does
+// not support (a required fraction below 1, a base plate with two profiles).
+Recommendation recommend_oriented(const RecommendProblem& problem, const RecommendOptions& options);
+
+}  // namespace plinth::detail
