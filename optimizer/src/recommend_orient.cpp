@@ -193,8 +193,11 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
     out.margin_lower = 1 - both.lo / out.recommended_mu_s;
     out.pads.clear();
     for (const auto& pad : p.catalogue) {
-      if (pad.mu_s_min >= both.lo && pad.mu_s_max <= both.hi) out.pads.push_back(pad);
+      if (pad.purchasable && pad.mu_s_min >= both.lo && pad.mu_s_max <= both.hi) out.pads.push_back(pad);
     }
+    // What to buy and how to check it, against the combined window (as recommend.cpp does).
+    out.pads_ranked = rank_pads(p.catalogue, both.lo, both.hi, out.recommended_mu_s);
+    out.acceptance_test = acceptance_test(both.lo, both.hi, p.pad.mu_s_scatter);
     out.robust = true;
     out.failing_rows.clear();
     if (w.sensitivity.size() == d.sensitivity.size()) {
@@ -226,6 +229,8 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
     out.margin_upper = out.margin_lower = NAN;
     out.pads.clear();
     if (w.feasible && d.feasible) {
+      out.pads_ranked = rank_pads(p.catalogue, NAN, NAN, out.reference_mu_s);
+      out.acceptance_test.reset();
       out.reason = axes_text + ": no friction serves both axes";
       out.remedies = {"a wider footprint along the axis that rocks first (a base plate), a restraint or an isolator"};
       out.message = "No pad friction works: " + out.reason + ".";
