@@ -189,8 +189,8 @@ TEST(HostileFiles, ASymbolicLinkOutputIsWrittenThroughNotReplaced) {
   // /dev/stdout redirected to a file: the output lands in that file and /dev/stdout stays a link.
   const fs::path redirected = dir.path / "stdout.json";
   const bool stdout_was_a_link = fs::is_symlink("/dev/stdout");
-  const RunResult s = run_shell("timeout -s KILL 30 " + quote(PLINTH_BINARY) + " simulate " + quote(spec.string()) +
-                                " --out /dev/stdout > " + quote(redirected.string()));
+  const RunResult s = run_shell("(timeout -s KILL 30 " + quote(PLINTH_BINARY) + " simulate " + quote(spec.string()) +
+                                " --out /dev/stdout > " + quote(redirected.string()) + ")");
   EXPECT_EQ(s.code, 0) << s.err;
   EXPECT_EQ(fs::is_symlink("/dev/stdout"), stdout_was_a_link);
   EXPECT_TRUE(json::parse(read_file(redirected)).contains("max_theta_over_alpha"));

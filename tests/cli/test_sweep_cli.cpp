@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -416,6 +417,28 @@ TEST(FragilityRuns, SlideClearanceByDirection) {
 
 // ---- the binary ----------------------------------------------------------------------------
 
+// --progress draws on stderr although it is not a terminal (a log gets a line a second after
+// the reporter's 1 s delay), and changes no output byte. 750 rows of a 40 s harmonic take 1.4 s
+// in Release on one thread here; the line is only required when the run outlasted the delay.
+TEST(SweepBinary, ProgressOnRequestWhenStderrIsNotATerminal) {
+  TempDir dir;
+  const fs::path spec = dir.write("long.json", R"({"object": {"shape": "block", "width": 0.1, "height": 0.2, "mass": 5.0},
+ "surface": {"mu_s": 0.3},
+ "motion": {"type": "harmonic", "displacement_amplitude": 0.0015, "frequency": 9.2, "duration": 40.0, "ramp": 0.2},
+ "sweep": {"grid": {"surface.mu_s": {"from": 0.1, "to": 0.8, "steps": 250}, "object.width": {"values": [0.05, 0.1, 0.2]}}}})");
+  const auto t0 = std::chrono::steady_clock::now();
+  RunResult r = run_plinth("sweep " + spec.string() + " --threads 1 --progress --out-csv " + (dir.path / "p.csv").string(), dir.path);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.code, 0) << r.err;
+  if (seconds > 1.2) {
+    EXPECT_THAT(r.err, HasSubstr("sweep: rows ")) << seconds << " s";
+  }
+  r = run_plinth("sweep " + spec.string() + " --threads 1 --out-csv " + (dir.path / "q.csv").string(), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(read_file(dir.path / "p.csv"), read_file(dir.path / "q.csv"));
+}
+
 TEST(SweepBinary, SweepShardMergeResumeAndJson) {
   TempDir dir;
   const std::string spec = "'" + (kSource / "examples" / "sweep_mu_gamma.json").string() + "'";
@@ -425,11 +448,6 @@ TEST(SweepBinary, SweepShardMergeResumeAndJson) {
                      d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
-  // On request it is drawn anyway, and the output does not change.
-  r = run_plinth("sweep " + spec + " --progress --out-csv " + (d / "q.csv").string() + " --threads 2", d);
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("sweep: rows 24/24"));
-  EXPECT_EQ(read_file(d / "q.csv"), read_file(d / "s.csv"));
   EXPECT_TRUE(fs::exists(d / "plots" / "rocking_vs_mu.svg"));
   const json j = json::parse(read_file(d / "s.json"));
   ASSERT_EQ(j["rows"].size(), 24u);

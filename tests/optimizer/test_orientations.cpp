@@ -12,6 +12,7 @@
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/optimizer/recommend.hpp"
+#include "recommend_cases.hpp"
 #include "test_support.hpp"
 
 namespace plinth {
@@ -20,15 +21,7 @@ namespace {
 constexpr double kG = kStandardGravity;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-GroundMotion harmonic(double accel_g, double f_hz, double duration_s) {
-  HarmonicSpec h;
-  h.frequency_hz = f_hz;
-  h.acceleration_amplitude_mps2 = accel_g * kG;
-  h.duration_s = duration_s;
-  GroundMotion m = make_harmonic(h);
-  m.name = "harmonic";
-  return m;
-}
+GroundMotion harmonic(double accel_g, double f_hz, double duration_s) { return testing::harmonic_g(accel_g, f_hz, duration_s); }
 
 GroundMotion pair_of(const GroundMotion& a, const GroundMotion& b) { return make_motion_pair(a, b); }
 

@@ -8,6 +8,7 @@
 
 #include "plinth/objects/generators.hpp"
 #include "plinth/optimizer/recommend.hpp"
+#include "recommend_cases.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -17,15 +18,7 @@ constexpr double kG = kStandardGravity;
 
 RigidBody block(double width, double height) { return make_body({width, height, 10.0}); }
 
-GroundMotion harmonic(double accel_g, double f_hz, double duration_s) {
-  HarmonicSpec h;
-  h.frequency_hz = f_hz;
-  h.acceleration_amplitude_mps2 = accel_g * kG;
-  h.duration_s = duration_s;
-  GroundMotion m = make_harmonic(h);
-  m.name = "harmonic";
-  return m;
-}
+GroundMotion harmonic(double accel_g, double f_hz, double duration_s) { return testing::harmonic_g(accel_g, f_hz, duration_s); }
 
 // A rectangular acceleration pulse A for td seconds (zero outside the record).
 GroundMotion rectangle(double accel_g, double td_s) {

@@ -11,6 +11,7 @@
 #include "plinth/objects/generators.hpp"
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/optimizer/recommend.hpp"
+#include "recommend_cases.hpp"
 #include "plinth/solver/simulate.hpp"
 #include "test_support.hpp"
 
@@ -23,15 +24,7 @@ constexpr double kG = kStandardGravity;
 RigidBody block() { return make_body({0.2, 0.5, 10.0}); }
 constexpr double kLimit = 0.4 / 1.3;
 
-GroundMotion harmonic(double accel_g, double duration_s = 3.0) {
-  HarmonicSpec h;
-  h.frequency_hz = 2.0;
-  h.acceleration_amplitude_mps2 = accel_g * kG;
-  h.duration_s = duration_s;
-  GroundMotion m = make_harmonic(h);
-  m.name = "harmonic";
-  return m;
-}
+GroundMotion harmonic(double accel_g, double duration_s = 3.0) { return testing::harmonic_g(accel_g, 2.0, duration_s); }
 
 // Scaled so that its demand ratio is exactly d (no vertical channel: D = PGA / g).
 GroundMotion with_demand(GroundMotion m, double d) {
