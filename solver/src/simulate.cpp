@@ -19,6 +19,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -145,8 +146,9 @@ constexpr double kFirstLobeSteps = 2.5;
 
 class Simulation {
  public:
+  // `clock_origin_s`: where the caller's clock starts (messages give times on it).
   Simulation(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
-             const SimulationOptions& options, HistorySink* sink);
+             const SimulationOptions& options, HistorySink* sink, double clock_origin_s);
   SimulationResult run();
 
  private:
@@ -155,6 +157,7 @@ class Simulation {
   const GroundMotion& motion_;
   const SimulationOptions& opt_;
   const double atol_ = effective_atol(opt_), event_tol_ = effective_event_tol(opt_);
+  const double clock_origin_s_;
   SimulationResult res_;
 
   double t_ = 0.0, t_record_end_ = 0.0, t_final_ = 0.0;
@@ -190,7 +193,7 @@ class Simulation {
   }
   void fail(const std::string& why) {
     res_.termination = Termination::NumericalFailure;
-    res_.message = why + " at t = " + shortest(t_) + " s";
+    res_.message = why + " at t = " + shortest(clock_origin_s_ + t_) + " s";
     done_ = true;
   }
   State current_state() const;
@@ -310,10 +313,11 @@ class Simulation {
 // ------------------------------------------------------------------------------------------
 
 Simulation::Simulation(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
-                       const SimulationOptions& options, HistorySink* sink)
+                       const SimulationOptions& options, HistorySink* sink, double clock_origin_s)
     : model_(make_model(body, surface, options)),
       motion_(motion),
       opt_(options),
+      clock_origin_s_(clock_origin_s),
       collector_(res_.history),
       history_(options, motion, motion.end_time() + options.after_motion_s, sink ? sink : &collector_) {
   t_ = motion.start_time();
@@ -441,7 +445,7 @@ void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) 
   if (events_ >= opt_.max_events && !done_) {
     res_.termination = Termination::EventCapReached;
     res_.message = "stopped after max_events = " + std::to_string(opt_.max_events) + " events at t = " +
-                   shortest(t_) + " s; the result covers the motion up to then";
+                   shortest(clock_origin_s_ + t_) + " s; the result covers the motion up to then";
     done_ = true;
   }
   if (stalled_events_ > 1000 && !done_) fail("no progress: more than 1000 mode changes at one instant");
@@ -1074,24 +1078,59 @@ SimulationResult Simulation::run() {
 
 }  // namespace
 
-SimulationResult simulate(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
-                          const SimulationOptions& options) {
+namespace {
+
+// The history rows of a run from 0, put back on the record's clock on their way to `to`.
+class ClockShiftSink final : public HistorySink {
+ public:
+  ClockShiftSink(HistorySink& to, double t0) : to_(to), t0_(t0) {}
+  void columns(const std::vector<std::string>& names) override { to_.columns(names); }
+  void row(std::span<const double> values) override {
+    row_.assign(values.begin(), values.end());
+    row_[0] += t0_;  // "t" is the first column
+    to_.row(row_);
+  }
+
+ private:
+  HistorySink& to_;
+  double t0_;
+  std::vector<double> row_;
+};
+
+// A record on a late clock (a data logger's Unix time, t0 = 1.7e9 s) is run from 0: absolute
+// times there keep only ~1e-7 s, which step control and event location cannot live with, and
+// the result would depend on where the clock started. Its times go back on the record's clock.
+SimulationResult run_from_zero(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
+                               const SimulationOptions& options, HistorySink* sink) {
   validate(body);
   validate(surface);
   validate(motion);
   validate(options);
-  Simulation sim(body, surface, motion, options, nullptr);
-  return sim.run();
+  const double t0 = motion.start_time();
+  if (t0 == 0.0) return Simulation(body, surface, motion, options, sink, 0.0).run();
+  GroundMotion shifted = motion;
+  for (double& t : shifted.time_s) t -= t0;
+  std::optional<ClockShiftSink> shifted_sink;
+  if (sink) shifted_sink.emplace(*sink, t0);
+  SimulationResult r = Simulation(body, surface, shifted, options, sink ? &*shifted_sink : nullptr, t0).run();
+  for (double* t : {&r.overturn_time_s, &r.first_slip_time_s, &r.first_uplift_time_s, &r.end_time_s}) *t += t0;
+  for (Event& e : r.events) e.time_s += t0;
+  if (!r.history.columns.empty()) {
+    for (double& t : r.history.columns[0]) t += t0;
+  }
+  return r;
+}
+
+}  // namespace
+
+SimulationResult simulate(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
+                          const SimulationOptions& options) {
+  return run_from_zero(body, surface, motion, options, nullptr);
 }
 
 SimulationResult simulate(const RigidBody& body, const Surface& surface, const GroundMotion& motion,
                           const SimulationOptions& options, HistorySink& sink) {
-  validate(body);
-  validate(surface);
-  validate(motion);
-  validate(options);
-  Simulation sim(body, surface, motion, options, &sink);
-  return sim.run();
+  return run_from_zero(body, surface, motion, options, &sink);
 }
 
 }  // namespace plinth

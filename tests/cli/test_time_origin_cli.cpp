@@ -1,4 +1,4 @@
-// Property test over the time origin and the sample interval (issue 20), through the binary:
+// Property test over the time origin and the sample interval, through the binary:
 // a record shifted to a late clock (data-logger Unix time, up to t0 = 1e9 s) or sampled at
 // anything from 1e-4 s to 1 s gives the result it gives at t0 = 0, and no run hangs (each has
 // a wall-clock limit; a hang is a failed test, not a stalled CI job).
@@ -78,13 +78,10 @@ void expect_same(const json& spec0, const json& spec1, double t0, double rel, do
   }
 }
 
-// The tolerance on the peaks at clock t0 and sample interval dt. The solver carries absolute
-// time through its steps and events, so every one rounds at ulp(t0) (1.2e-7 s at 1e9): relative
-// to the sample interval that is ulp(t0) / dt per sample (a slide under noise: measured 0.13
-// ulp(t0) / dt), and accumulated over a rocking history about 200 ulp(t0) per second of record
-// (64 impacts of the pulse case: 1.5e-5 at t0 = 1e9, 2e-8 at 1e6, 7e-12 at 1e3). Twice and five
-// times those are stated, plus 1e-9 for the integrator's own rounding paths.
-double peak_tolerance(double t0, double dt) { return 1e-9 + ulp(t0) * (2 / dt + 1000); }
+// The solver runs a record from its own start (simulate() shifts a late clock to 0), so an
+// exactly shifted record gives bit-identical peaks; only the reported times, put back on the
+// record's clock, round at ulp(t0) (1.2e-7 s at 1e9). Before that shift the solver carried
+// absolute time and the peaks moved: 1.5e-5 relative at t0 = 1e9, 2e-8 at 1e6, 7e-12 at 1e3.
 
 TEST(TimeOrigin, ExactlyShiftedRecordsGiveTheSameResultAtAnyClockWithinItsRounding) {
   // dt = 2^-m (1 s .. 1.2e-4 s) and a whole-second t0 <= 1e9 < 2^30: every sample time
@@ -97,7 +94,7 @@ TEST(TimeOrigin, ExactlyShiftedRecordsGiveTheSameResultAtAnyClockWithinItsRoundi
     const double dt = std::ldexp(1.0, -power(rng));
     const double t0 = draw == 0 ? 1e9 : draw == 1 ? 1e3 : draw == 2 ? 1e6 : static_cast<double>(clock(rng));
     const std::string at = " dt " + std::to_string(dt) + " t0 " + std::to_string(t0);
-    const double rel = peak_tolerance(t0, dt), time_tol = 1e-9 + 8 * ulp(t0);
+    const double rel = 0.0, time_tol = ulp(t0);
     // Rocking (64 impacts, no overturning) under a 0.36 g sine cycle on b/h = 1/3.
     expect_same(record_spec(0.2, 0.6, 0.8, 0.36, dt, 0, 0, false), record_spec(0.2, 0.6, 0.8, 0.36, dt, t0, 0, false), t0,
                 rel, time_tol, "rocking pulse" + at);
@@ -109,26 +106,25 @@ TEST(TimeOrigin, ExactlyShiftedRecordsGiveTheSameResultAtAnyClockWithinItsRoundi
 
 TEST(TimeOrigin, AnySampleIntervalOnALateClockMovesTheSlideOnlyByTheClocksRounding) {
   // dt log-uniform in [1e-4, 1] s, t0 = 1e9 s (a data logger's Unix time). The sample times
-  // t0 + k dt are now rounded too, to ulp(1e9)/2 = 6e-8 s: the forcing moves by at most its
-  // slope x 6e-8 s, a relative ulp(t0) / (2 dt) of the noise, which adds to the solver's share
-  // above. The slide is Lipschitz in the forcing; rocking under noise is chaotic (the impacts
-  // amplify any change) and is left to the exact-shift test's pulse.
+  // t0 + k dt are now rounded, to ulp(1e9)/2 = 6e-8 s: the forcing moves by at most its
+  // slope x 6e-8 s, a relative ulp(t0) / (2 dt) of the noise per sample. The slide is
+  // Lipschitz in the forcing: 2 ulp(t0) / dt, plus 1e-9 for the integrator's rounding paths, is
+  // stated. Rocking under noise is chaotic (the impacts amplify any change) and is left to the
+  // exact-shift test's pulse.
   std::mt19937 rng(1633);
   std::uniform_real_distribution<double> decade(-4, 0);
   const double t0 = 1e9;
   for (int draw = 0; draw < 6; ++draw) {
     const double dt = std::pow(10.0, decade(rng));
     expect_same(record_spec(0.6, 0.3, 0.2, 0.4, dt, 0, draw, true), record_spec(0.6, 0.3, 0.2, 0.4, dt, t0, draw, true), t0,
-                peak_tolerance(t0, dt) + 2 * ulp(t0) / dt, 1e-6 + 8 * ulp(t0), "sliding noise dt " + std::to_string(dt));
+                1e-9 + 2 * ulp(t0) / dt, 1e-6 + 8 * ulp(t0), "sliding noise dt " + std::to_string(dt));
   }
 }
 
-// Known defect, for the solver's owners (issue 17): small rocking chatter under noise on a
-// Unix-epoch clock ends in "step size underflow in mode rock at t = 1000000000.0004 s"
-// (termination numerical_failure, exit 0), where the same record at t0 = 0 (and at 1e3, 1e6)
-// ends normally after ~3800 impacts. Enabled once the solver steps in time since the record's
-// start.
-TEST(TimeOrigin, DISABLED_RockingChatterUnderNoiseOnAUnixEpochClockEndsNormally) {
+// Small rocking chatter under noise on a Unix-epoch clock: while the solver carried absolute
+// time this ended in "step size underflow in mode rock at t = 1000000000.0004 s" (termination
+// numerical_failure, exit 0), where the same record at t0 = 0 ends normally after ~3800 impacts.
+TEST(TimeOrigin, RockingChatterUnderNoiseOnAUnixEpochClockEndsNormally) {
   for (double dt : {std::ldexp(1.0, -13), std::ldexp(1.0, -8)}) {
     const RunResult r = simulate_limited(record_spec(0.2, 0.6, 0.8, 0.45, dt, 1e9, 5, true));
     ASSERT_EQ(r.code, 0) << r.err;

@@ -92,6 +92,38 @@ TEST(HistorySink, RowsAreTheInMemoryHistoryBitForBit) {
   EXPECT_GT(flight.time_in_mode.flight, 0.0);
 }
 
+// A record on a late clock (t0 = 2^30 s, so that t0 + k dt is exact for dt = 2^-7) runs from
+// its own start: the same result bit for bit as at t0 = 0, with every reported time (history
+// rows streamed and in memory, events, first slip and uplift, end) on the record's clock, i.e.
+// the t0 = 0 time plus t0 as one rounded addition.
+TEST(HistorySink, ALateClockGivesTheSameRunWithTimesOnTheRecordsClock) {
+  const double t0 = std::ldexp(1.0, 30), dt = std::ldexp(1.0, -7);
+  const GroundMotion at0 =
+      sampled([](double t) { return 0.4 * kG * std::sin(2 * std::numbers::pi * 2.0 * t); }, 2.0, dt);
+  GroundMotion late = at0;
+  for (double& t : late.time_s) t += t0;
+  SimulationOptions o = every_channel();
+  o.record_events = true;
+  const RigidBody body = block(0.1, 0.5);
+  const Surface s = surface(0.8, 0.8);
+  const SimulationResult a = simulate(body, s, at0, o), b = simulate(body, s, late, o);
+  ASSERT_GT(a.impacts, 0);
+  EXPECT_TRUE(same_bits(b.max_abs_theta, a.max_abs_theta));
+  EXPECT_TRUE(same_bits(b.energy.balance_error_j, a.energy.balance_error_j));
+  EXPECT_EQ(b.impacts, a.impacts);
+  EXPECT_TRUE(same_bits(b.first_uplift_time_s, a.first_uplift_time_s + t0));
+  EXPECT_TRUE(same_bits(b.end_time_s, a.end_time_s + t0));
+  ASSERT_EQ(b.events.size(), a.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_TRUE(same_bits(b.events[i].time_s, a.events[i].time_s + t0)) << i;
+  ASSERT_EQ(b.history.columns.size(), a.history.columns.size());
+  for (std::size_t k = 0; k < a.history.columns[0].size(); ++k) {
+    EXPECT_TRUE(same_bits(b.history.columns[0][k], a.history.columns[0][k] + t0)) << k;
+    for (std::size_t c = 1; c < a.history.columns.size(); ++c)
+      EXPECT_TRUE(same_bits(b.history.columns[c][k], a.history.columns[c][k])) << "row " << k << " column " << c;
+  }
+  expect_streamed_equals_collected(body, s, late, o);  // the sink gets the same times
+}
+
 TEST(HistorySink, NothingRequestedNothingSent) {
   Recorder sink;
   const SimulationResult r = simulate(block(0.1, 0.5), surface(0.8, 0.8), still(1.0), {}, sink);
