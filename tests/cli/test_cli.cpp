@@ -62,12 +62,17 @@ TEST(CliBinary, UsageErrorsExitTwo) {
   EXPECT_EQ(r.code, 2);
 }
 
+// Examples that read real records reach them through ../../shared/records relative to
+// examples/; in a checkout without that sibling folder they cannot run.
+bool records_reachable(const fs::path& example) {
+  return read_file(example).find("shared/records") == std::string::npos ||
+         fs::exists(kSource / ".." / "shared" / "records" / "MANIFEST.csv");
+}
+
 TEST(CliBinary, SimulateEveryExample) {
   for (const auto& entry : fs::directory_iterator(kSource / "examples")) {
     if (entry.path().extension() != ".json") continue;
     SCOPED_TRACE(entry.path().string());
-    // Examples that read real records reach them through ../../shared/records relative to
-    // examples/; in a checkout without that sibling folder they cannot run.
     // Only simulate specs: the other commands' examples have keys simulate rejects and are
     // run by their own tests.
     bool simulate_spec = true;
@@ -76,8 +81,7 @@ TEST(CliBinary, SimulateEveryExample) {
       simulate_spec &= key == "object" || key == "surface" || key == "motion" || key == "motions" ||
                        key == "options" || key == "initial" || key == "description";
     if (!simulate_spec) continue;
-    const bool reads_records = read_file(entry.path()).find("shared/records") != std::string::npos;
-    if (reads_records && !fs::exists(kSource / ".." / "shared" / "records" / "MANIFEST.csv")) continue;
+    if (!records_reachable(entry.path())) continue;
     const RunResult r = run_plinth("simulate " + quote(entry.path().string()));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
@@ -112,6 +116,7 @@ TEST(CliBinary, EveryOtherExampleRunsWithItsCommand) {
     if (example.contains("sweep")) command = "sweep";
     if (example.contains("fragility")) command = "fragility";
     if (command.empty()) continue;
+    if (!records_reachable(entry.path())) continue;
     const RunResult r = run_plinth(command + " " + quote(entry.path().string()) + (command == "calibrate" ? "" : " --threads 2"));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(json::accept(r.out)) << command;
