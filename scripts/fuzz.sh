@@ -26,7 +26,8 @@ artifacts="$root/$build_dir/fuzz-artifacts"
 mkdir -p "$artifacts"
 export ASAN_OPTIONS=abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-for target in fuzz_records fuzz_spec fuzz_resume; do
+targets=(fuzz_records fuzz_spec fuzz_resume)
+for target in "${targets[@]}"; do
   corpus="$work/$target"
   cp -r "tests/fuzz/corpus/$target" "$corpus"
   if [ "$target" = fuzz_spec ]; then
@@ -48,4 +49,4 @@ for target in fuzz_records fuzz_spec fuzz_resume; do
   fi
   grep -E "^stat::number_of_executed_units|^stat::new_units_added|^stat::peak_rss_mb" "$work/$target.log" || true
 done
-echo "fuzz.sh: no crash in $((2 * seconds)) s of fuzzing"
+echo "fuzz.sh: no crash in $((${#targets[@]} * seconds)) s of fuzzing"
