@@ -6,6 +6,7 @@ add_library(plinth_objects
   src/intensity.cpp
   src/default_set.cpp
   src/spec.cpp
+  src/spec_keys.cpp
   src/spectra.cpp
   src/motion_pair.cpp
   src/design_spectrum.cpp

@@ -10,11 +10,119 @@
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/objects/spec.hpp"
 #include "spec_options.hpp"
+#include "spec_tables.hpp"
+#include "spec_version.hpp"
 
 namespace plinth::cli {
 
 using nlohmann::json;
 using namespace plinth::json_fields;
+using namespace plinth::spec_keys;
+
+namespace {
+
+// The calibration's own options; the others go to the simulate parser.
+const Keys& calibration_own_options() {
+  static const Keys keys{
+      {.name = "multi_starts", .type = kInteger, .min = 1, .max = 1000},
+      {.name = "prescan_points", .type = kInteger, .min = 0, .max = 100000},
+      {.name = "max_iterations", .type = kInteger, .min = 1, .max = 100000},
+      {.name = "tolerance", .type = kNumber, .min = 0, .min_exclusive = true, .about = "Ipopt's tol"},
+      {.name = "fd_relative_step", .type = kNumber, .min = 0, .min_exclusive = true},
+      {.name = "oversample", .type = kInteger, .min = 1, .max = 64},
+      {.name = "identifiability_tol", .type = kNumber},
+  };
+  return keys;
+}
+
+// Simulation options the calibration sets itself from the measured channels.
+bool set_by_calibration(std::string_view key) {
+  return key == "histories" || key == "points" || key == "history_dt" || key == "events";
+}
+
+}  // namespace
+
+namespace spec_tables {
+
+const Keys& calibrate_keys() {
+  static const Keys keys{
+      {.name = "description", .type = kString, .about = "free text, ignored"},
+      {.name = "object", .type = kObject, .required = true},
+      {.name = "surface", .type = kObject, .required = true},
+      {.name = "motion", .type = kObject, .required = true, .about = "the test's base motion"},
+      {.name = "measured", .type = kArray, .required = true, .about = "the measured channels"},
+      {.name = "free", .type = kObject, .required = true, .about = "the parameters to fit"},
+      {.name = "window", .type = kObject},
+      {.name = "filter", .type = kObject},
+      {.name = "options", .type = kObject},
+      spec_meta_keys()[0], spec_meta_keys()[1],  // "$schema", "plinth_version"
+  };
+  return keys;
+}
+
+const Keys& calibrate_options_keys() {
+  static const Keys keys = [] {
+    Keys k = calibration_own_options();
+    for (const Key& sim : options_keys()) {
+      if (!set_by_calibration(sim.name)) k.push_back(sim);
+    }
+    return k;
+  }();
+  return keys;
+}
+
+const Keys& measured_keys() {
+  static const Keys keys{
+      {.name = "channel", .type = kString, .required = true, .values = {"point_acceleration", "x", "theta"}},
+      {.name = "name", .type = kString},
+      {.name = "point", .type = kString | kObject, .values = {"top"}, .about = "{\"x\", \"y\"} in body coordinates (m) or \"top\""},
+      {.name = "path", .type = kString, .about = "a CSV of t, value"},
+      {.name = "column", .type = kInteger, .min = 1, .max = 1000},
+      {.name = "time", .type = kArray},
+      {.name = "values", .type = kArray},
+      {.name = "units", .type = kString},
+      {.name = "weight", .type = kNumber, .min = 0, .min_exclusive = true},
+      {.name = "sampling", .type = kString, .values = {"average", "point"}},
+  };
+  return keys;
+}
+
+const Keys& measured_point_keys() {
+  static const Keys keys{
+      {.name = "x", .type = kNumber, .required = true, .unit = "m"},
+      {.name = "y", .type = kNumber, .required = true, .unit = "m"},
+  };
+  return keys;
+}
+
+const Keys& free_keys() {
+  static const Keys keys{
+      {.name = "mu_k", .type = kObject}, {.name = "e", .type = kObject},
+      {.name = "mu_s", .type = kObject}, {.name = "time_shift", .type = kObject},
+  };
+  return keys;
+}
+
+const Keys& free_parameter_keys() {
+  static const Keys keys{
+      {.name = "min", .type = kNumber, .required = true},
+      {.name = "max", .type = kNumber, .required = true},
+      {.name = "start", .type = kNumber, .about = "default: the middle"},
+  };
+  return keys;
+}
+
+const Keys& window_keys() {
+  static const Keys keys{{.name = "start", .type = kNumber, .unit = "s"}, {.name = "end", .type = kNumber, .unit = "s"}};
+  return keys;
+}
+
+const Keys& filter_keys() {
+  static const Keys keys{{.name = "lowpass_hz", .type = kNumber, .required = true, .min = 0, .min_exclusive = true, .unit = "Hz"}};
+  return keys;
+}
+
+}  // namespace spec_tables
 
 namespace {
 
@@ -73,7 +181,7 @@ std::vector<double> number_list(const json& j, const std::string& key, const std
 MeasuredChannel parse_measured(const json& j, const std::string& path, const RigidBody& body,
                                const std::filesystem::path& base_dir, double gravity_mps2, std::string& si_units) {
   require_object(j, path);
-  reject_unknown_keys(j, path, {"channel", "name", "point", "path", "column", "time", "values", "units", "weight", "sampling"});
+  reject_unknown_keys(j, path, spec_tables::measured_keys());
   MeasuredChannel m;
   const std::string ch = get_string(j, "channel", path);
   if (ch == "point_acceleration") m.channel = Channel::PointAcceleration;
@@ -89,7 +197,7 @@ MeasuredChannel parse_measured(const json& j, const std::string& path, const Rig
       m.point = {"top", 0.0, body.top_height_m};  // the seed's top-face accelerometer
     } else {
       if (!pj.is_object()) throw SpecError(pp, "must be {\"x\", \"y\"} (m, body coordinates) or \"top\"");
-      reject_unknown_keys(pj, pp, {"x", "y"});
+      reject_unknown_keys(pj, pp, spec_tables::measured_point_keys());
       m.point = {m.name, get_number(pj, "x", pp), get_number(pj, "y", pp)};
     }
   } else if (j.contains("point")) {
@@ -137,7 +245,7 @@ MeasuredChannel parse_measured(const json& j, const std::string& path, const Rig
 
 FreeParameter parse_free(const json& j, const std::string& path, CalibrationParameter p) {
   require_object(j, path);
-  reject_unknown_keys(j, path, {"min", "max", "start"});
+  reject_unknown_keys(j, path, spec_tables::free_parameter_keys());
   FreeParameter f;
   f.parameter = p;
   f.lower = get_number(j, "min", path);
@@ -162,7 +270,8 @@ FreeParameter parse_free(const json& j, const std::string& path, CalibrationPara
 
 CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path& base_dir) {
   if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
-  reject_unknown_keys(spec, "", {"description", "object", "surface", "motion", "measured", "free", "window", "filter", "options"});
+  reject_unknown_keys(spec, "", spec_tables::calibrate_keys());
+  check_plinth_version(spec);
   if (spec.contains("description") && !spec.at("description").is_string()) throw SpecError("description", "must be a string");
   for (const char* key : {"object", "surface", "motion", "measured", "free"}) {
     if (!spec.contains(key)) throw SpecError(key, "is required");
@@ -177,12 +286,11 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
 
   if (spec.contains("options")) {
     const json& o = require_object(spec.at("options"), "options");
-    const std::vector<std::string> own{"multi_starts", "prescan_points", "max_iterations", "tolerance",
-                                       "fd_relative_step", "oversample", "identifiability_tol"};
+    const std::vector<std::string> own = names(calibration_own_options());
     json sim = json::object();
     for (const auto& [key, value] : o.items()) {
       if (std::find(own.begin(), own.end(), key) != own.end()) continue;
-      if (key == "histories" || key == "points" || key == "history_dt" || key == "events") {
+      if (set_by_calibration(key)) {
         throw SpecError(join("options", key), "is set by the calibration from the measured channels; remove it");
       }
       sim[key] = value;
@@ -219,7 +327,7 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
   }
 
   const json& free = require_object(spec.at("free"), "free");
-  reject_unknown_keys(free, "free", {"mu_k", "e", "mu_s", "time_shift"});
+  reject_unknown_keys(free, "free", spec_tables::free_keys());
   const std::vector<std::pair<std::string, CalibrationParameter>> kinds{{"mu_k", CalibrationParameter::MuK},
                                                                         {"e", CalibrationParameter::Restitution},
                                                                         {"mu_s", CalibrationParameter::MuS},
@@ -231,14 +339,14 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
 
   if (spec.contains("window")) {
     const json& w = require_object(spec.at("window"), "window");
-    reject_unknown_keys(w, "window", {"start", "end"});
+    reject_unknown_keys(w, "window", spec_tables::window_keys());
     pr.window_start_s = get_number_or(w, "start", "window", pr.window_start_s);
     pr.window_end_s = get_number_or(w, "end", "window", pr.window_end_s);
     if (!(pr.window_start_s < pr.window_end_s)) throw SpecError("window", "end must be after start");
   }
   if (spec.contains("filter")) {
     const json& f = require_object(spec.at("filter"), "filter");
-    reject_unknown_keys(f, "filter", {"lowpass_hz"});
+    reject_unknown_keys(f, "filter", spec_tables::filter_keys());
     pr.lowpass_hz = get_positive(f, "lowpass_hz", "filter");
   }
   try {

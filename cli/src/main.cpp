@@ -19,6 +19,7 @@
 #include "cmd_recommend.hpp"
 #include "cmd_simulate.hpp"
 #include "run_files.hpp"
+#include "schema.hpp"
 #include "sweep_commands.hpp"
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/objects/spec.hpp"
@@ -123,6 +124,10 @@ int main(int argc, char** argv) {
   frg->add_flag("--progress", fragility.progress, "Progress on stderr even when it is not a terminal");
   frg->add_option("--shard", fragility.shard, "Run shard i of N (records with index % N == i), e.g. 0/4; needs --runs-csv");
 
+  plinth::cli::SchemaCommand schema;
+  CLI::App* sch = app.add_subcommand("schema", "Print the JSON Schema (draft 2020-12) of a spec kind, for editors");
+  sch->add_option("kind", schema.kind, "Spec kind (default simulate)")->check(CLI::IsMember(plinth::cli::schema_kinds()));
+
   plinth::cli::MotionInfoCommand info;
   CLI::App* motion = app.add_subcommand("motion", "Inspect ground motions");
   motion->require_subcommand(1);
@@ -178,6 +183,7 @@ int main(int argc, char** argv) {
     if (swp->parsed()) return plinth::cli::run_sweep_command(sweep);
     if (mrg->parsed()) return plinth::cli::run_merge_command(merge);
     if (frg->parsed()) return plinth::cli::run_fragility_command(fragility);
+    if (sch->parsed()) return plinth::cli::run_schema(schema);
     return fail(2, "no command given (see plinth --help)");
 #endif
   } catch (const plinth::SpecError& e) {

@@ -11,11 +11,163 @@
 #include "plinth/optimizer/memory.hpp"
 #include "run_files.hpp"
 #include "spec_options.hpp"
+#include "spec_tables.hpp"
+#include "spec_version.hpp"
 
 namespace plinth::cli {
 
 using nlohmann::json;
 using namespace plinth::json_fields;
+using namespace plinth::spec_keys;
+
+namespace spec_tables {
+
+const Keys& recommend_keys() {
+  static const Keys keys{
+      {.name = "description", .type = kString, .about = "free text, ignored"},
+      {.name = "object", .type = kObject, .required = true, .about = "the body"},
+      {.name = "clearance", .type = kNumber | kObject, .required = true, .min = 0, .min_exclusive = true, .unit = "m",
+       .about = "how far the object may slide, or {\"left\", \"right\"}"},
+      {.name = "limits", .type = kObject},
+      {.name = "motion", .type = kObject, .about = "one ground motion; exactly one of motion and motions"},
+      {.name = "motions", .type = kArray | kString | kObject, .about = "several motions, \"default\", or {\"site\" | \"list\", \"floor\"}"},
+      {.name = "scale_to", .type = kObject, .about = "scale every motion to this PGA"},
+      {.name = "pad", .type = kObject, .about = "the pad's uncertainty and the search range"},
+      {.name = "catalogue", .type = kObject, .about = "replace or extend the built-in pad catalogue"},
+      {.name = "base_plate", .type = kObject, .about = "search a wider base plate when no pad works"},
+      {.name = "options", .type = kObject},
+      {.name = "criterion", .type = kString | kObject, .values = {"safeguard", "rigid"}, .about = "uplift criterion (docs/recommend.md)"},
+      {.name = "orientation", .type = kNumber, .min = -360, .max = 360, .unit = "degrees",
+       .about = "the object's known angle to a motion pair's first component"},
+      {.name = "orientations", .type = kObject, .about = "the sweep over [0, 180) degrees for motion pairs"},
+      spec_meta_keys()[0], spec_meta_keys()[1],  // "$schema", "plinth_version"
+  };
+  return keys;
+}
+
+const Keys& recommend_options_keys() {
+  static const Keys keys = [] {
+    // The simulator's own keys are read by the simulate parser (same rules, same messages).
+    Keys k;
+    for (const char* name : {"rtol", "atol", "event_tol", "max_events", "after_motion", "gravity"}) {
+      k.push_back(key(options_keys(), name));
+    }
+    k.insert(k.end(), {
+        {.name = "scan_points", .type = kInteger, .min = 2, .max = 200},
+        {.name = "mu_tol", .type = kNumber, .min = 0, .max = 0.05, .min_exclusive = true},
+        {.name = "polish", .type = kString, .values = {"nlopt_direct", "bisection"}},
+        {.name = "polish_max_evaluations", .type = kInteger, .min = 0, .max = 10000},
+        {.name = "sensitivity", .type = kBoolean},
+        {.name = "sensitivity_step", .type = kNumber, .min = 0, .max = 0.45, .min_exclusive = true},
+        {.name = "sensitivity_band", .type = kNumber, .min = 1, .max = 100},
+        {.name = "curve_points", .type = kInteger, .min = 0, .max = 400},
+        {.name = "base_plate_tol", .type = kNumber, .min = 0, .max = 1, .min_exclusive = true, .unit = "m"},
+        {.name = "base_plate_points", .type = kInteger, .min = 2, .max = 100},
+        {.name = "uncapped_lower_margin", .type = kNumber, .min = 0, .max = 0.5},
+    });
+    return k;
+  }();
+  return keys;
+}
+
+const Keys& clearance_keys() {
+  static const Keys keys{
+      {.name = "left", .type = kNumber, .required = true, .min = 0, .min_exclusive = true, .unit = "m"},
+      {.name = "right", .type = kNumber, .required = true, .min = 0, .min_exclusive = true, .unit = "m"},
+  };
+  return keys;
+}
+
+const Keys& limits_keys() {
+  static const Keys keys{
+      {.name = "rocking", .type = kString, .values = {"no_uplift", "theta_limit"}},
+      {.name = "max_theta_over_alpha", .type = kNumber, .min = 0, .max = 1, .min_exclusive = true},
+      {.name = "max_acceleration", .type = kNumber, .min = 0, .min_exclusive = true, .about = "in units"},
+      {.name = "units", .type = kString, .values = {"g", "m/s2", "cm/s2"}},
+      {.name = "enlarged_slide_rock", .type = kBoolean},
+  };
+  return keys;
+}
+
+const Keys& pad_keys() {
+  static const Keys keys{
+      {.name = "mu_s", .type = kObject, .about = "search range {\"min\", \"max\"} in (0, 5]"},
+      {.name = "scatter", .type = kNumber, .min = 0, .max = 0.5, .about = "+- fraction of mu_s"},
+      {.name = "mu_k_ratio", .type = kObject, .about = "{\"min\", \"max\"} in (0, 1]"},
+      {.name = "restitution", .type = kObject, .about = "{\"min\", \"max\"} in [0, 1]"},
+      {.name = "requirement", .type = kNumber | kString, .min = 0, .max = 1, .min_exclusive = true, .values = {"all"},
+       .about = "fraction of the motions that must pass"},
+  };
+  return keys;
+}
+
+const Keys& search_range_keys() {
+  static const Keys keys{
+      {.name = "min", .type = kNumber, .required = true},
+      {.name = "max", .type = kNumber, .required = true},
+  };
+  return keys;
+}
+
+const Keys& base_plate_keys() {
+  static const Keys keys{
+      {.name = "min_half_width", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "m"},
+      {.name = "max_half_width", .type = kNumber, .required = true, .min = 0, .min_exclusive = true, .unit = "m"},
+      {.name = "cost_weight", .type = kNumber, .min = 0},
+  };
+  return keys;
+}
+
+const Keys& criterion_keys() {
+  static const Keys keys{
+      {.name = "name", .type = kString, .values = {"safeguard", "rigid"}},
+      {.name = "safety_factor", .type = kNumber, .min = 1, .max = 10},
+      {.name = "footprint_loss", .type = kNumber | kObject, .min = 0, .unit = "m", .about = "or {\"fraction\"}"},
+  };
+  return keys;
+}
+
+const Keys& footprint_loss_keys() {
+  static const Keys keys{{.name = "fraction", .type = kNumber, .min = 0, .max = 0.9}};
+  return keys;
+}
+
+const Keys& scale_to_keys() {
+  static const Keys keys{
+      {.name = "pga", .type = kNumber, .required = true, .min = 0, .min_exclusive = true, .about = "in units"},
+      {.name = "units", .type = kString, .required = true, .values = {"g", "m/s2", "cm/s2"}},
+  };
+  return keys;
+}
+
+const Keys& orientations_keys() {
+  static const Keys keys{
+      {.name = "step", .type = kNumber, .min = 0.5, .max = 90, .unit = "degrees"},
+      {.name = "simulated_per_axis", .type = kInteger, .min = 0, .max = 360},
+  };
+  return keys;
+}
+
+const Keys& catalogue_keys() {
+  static const Keys keys{
+      {.name = "replace", .type = kArray, .about = "use only these pads"},
+      {.name = "add", .type = kArray, .about = "extend the built-in list"},
+  };
+  return keys;
+}
+
+const Keys& pad_material_keys() {
+  static const Keys keys{
+      {.name = "name", .type = kString, .required = true},
+      {.name = "mu_s_min", .type = kNumber, .required = true, .min = 0, .min_exclusive = true},
+      {.name = "mu_s_max", .type = kNumber, .required = true, .min = 0, .min_exclusive = true},
+      {.name = "source", .type = kString},
+      {.name = "purchasable", .type = kBoolean, .about = "false: a test support, never recommended"},
+  };
+  return keys;
+}
+
+}  // namespace spec_tables
 
 namespace {
 
@@ -33,7 +185,7 @@ double fraction_in(const json& j, const std::string& key, const std::string& pat
 // {"min": a, "max": b} with lo <= a <= b <= hi.
 std::pair<double, double> range(const json& j, const std::string& path, double lo, double hi, bool lo_open) {
   require_object(j, path);
-  reject_unknown_keys(j, path, {"min", "max"});
+  reject_unknown_keys(j, path, spec_tables::search_range_keys());
   const double a = get_number(j, "min", path), b = get_number(j, "max", path);
   auto check = [&](double x, const std::string& key) {
     if (x < lo || x > hi || (lo_open && x == lo)) {
@@ -57,6 +209,14 @@ int whole_or(const json& j, const std::string& key, const std::string& path, int
   return static_cast<int>(x);
 }
 
+// The same, with the range of the key's table entry (spec_tables.hpp).
+double fraction_in(const json& j, const Key& k, const std::string& path, double fallback) {
+  return fraction_in(j, std::string(k.name), path, k.min, k.max, k.min_exclusive, fallback);
+}
+int whole_or(const json& j, const Key& k, const std::string& path, int fallback) {
+  return whole_or(j, std::string(k.name), path, static_cast<int>(k.min), static_cast<int>(k.max), fallback);
+}
+
 void parse_clearance(const json& spec, RecommendProblem& p) {
   if (!spec.contains("clearance")) {
     throw SpecError("clearance", "is required: how far the object may slide (m), a number or {\"left\", \"right\"}");
@@ -69,7 +229,7 @@ void parse_clearance(const json& spec, RecommendProblem& p) {
     return;
   }
   if (!c.is_object()) throw SpecError("clearance", "must be a number (m) or {\"left\": m, \"right\": m}");
-  reject_unknown_keys(c, "clearance", {"left", "right"});
+  reject_unknown_keys(c, "clearance", spec_tables::clearance_keys());
   p.clearance_left_m = get_positive(c, "left", "clearance");
   p.clearance_right_m = get_positive(c, "right", "clearance");
 }
@@ -77,7 +237,7 @@ void parse_clearance(const json& spec, RecommendProblem& p) {
 void parse_limits(const json& j, double gravity_mps2, RecommendProblem& p) {
   const std::string path = "limits";
   require_object(j, path);
-  reject_unknown_keys(j, path, {"rocking", "max_theta_over_alpha", "max_acceleration", "units", "enlarged_slide_rock"});
+  reject_unknown_keys(j, path, spec_tables::limits_keys());
   if (j.contains("rocking")) {
     const std::string r = get_string(j, "rocking", path);
     if (r == "no_uplift") {
@@ -93,7 +253,7 @@ void parse_limits(const json& j, double gravity_mps2, RecommendProblem& p) {
     }
   }
   if (j.contains("max_theta_over_alpha")) {
-    p.limits.max_theta_over_alpha = fraction_in(j, "max_theta_over_alpha", path, 0.0, 1.0, true, 0.0);
+    p.limits.max_theta_over_alpha = fraction_in(j, key(spec_tables::limits_keys(), "max_theta_over_alpha"), path, 0.0);
   }
   if (j.contains("max_acceleration")) {
     p.limits.max_abs_acceleration_mps2 = get_positive(j, "max_acceleration", path) *
@@ -107,14 +267,14 @@ void parse_limits(const json& j, double gravity_mps2, RecommendProblem& p) {
 void parse_pad(const json& j, RecommendProblem& p) {
   const std::string path = "pad";
   require_object(j, path);
-  reject_unknown_keys(j, path, {"mu_s", "scatter", "mu_k_ratio", "restitution", "requirement"});
+  reject_unknown_keys(j, path, spec_tables::pad_keys());
   if (j.contains("mu_s")) {
     const auto [a, b] = range(j.at("mu_s"), join(path, "mu_s"), 0.0, 5.0, true);
     if (a == b) throw SpecError(join(path, "mu_s.max"), "must be larger than min to give a search range");
     p.mu_s_min = a;
     p.mu_s_max = b;
   }
-  p.pad.mu_s_scatter = fraction_in(j, "scatter", path, 0.0, 0.5, false, p.pad.mu_s_scatter);
+  p.pad.mu_s_scatter = fraction_in(j, key(spec_tables::pad_keys(), "scatter"), path, p.pad.mu_s_scatter);
   if (j.contains("mu_k_ratio")) {
     const auto [a, b] = range(j.at("mu_k_ratio"), join(path, "mu_k_ratio"), 0.0, 1.0, true);
     p.pad.mu_k_ratio_min = a;
@@ -142,7 +302,7 @@ void parse_pad(const json& j, RecommendProblem& p) {
 void parse_base_plate(const json& j, RecommendProblem& p) {
   const std::string path = "base_plate";
   require_object(j, path);
-  reject_unknown_keys(j, path, {"min_half_width", "max_half_width", "cost_weight"});
+  reject_unknown_keys(j, path, spec_tables::base_plate_keys());
   BasePlate bp;
   const double b0 = std::max(p.body.half_width_left_m, p.body.half_width_right_m);
   bp.min_half_width_m = j.contains("min_half_width") ? get_positive(j, "min_half_width", path) : b0;
@@ -172,7 +332,7 @@ void parse_criterion(const json& j, RecommendProblem& p) {
   if (!j.is_object()) {
     throw SpecError(path, "must be \"safeguard\", \"rigid\" or {\"name\", \"safety_factor\", \"footprint_loss\"}");
   }
-  reject_unknown_keys(j, path, {"name", "safety_factor", "footprint_loss"});
+  reject_unknown_keys(j, path, spec_tables::criterion_keys());
   p.criterion = j.contains("name") ? named(get_string(j, "name", path), join(path, "name")) : UpliftCriterion::Safeguard;
   if (p.criterion == UpliftCriterion::Rigid && (j.contains("safety_factor") || j.contains("footprint_loss"))) {
     throw SpecError(join(path, j.contains("safety_factor") ? "safety_factor" : "footprint_loss"),
@@ -187,7 +347,7 @@ void parse_criterion(const json& j, RecommendProblem& p) {
     const json& l = j.at("footprint_loss");
     const std::string lp = join(path, "footprint_loss");
     if (l.is_object()) {
-      reject_unknown_keys(l, lp, {"fraction"});
+      reject_unknown_keys(l, lp, spec_tables::footprint_loss_keys());
       p.safeguard.footprint_loss_fraction = fraction_in(l, "fraction", lp, 0.0, 0.9, false, 0.0);
     } else {
       const double x = get_number(j, "footprint_loss", path);
@@ -200,10 +360,8 @@ void parse_criterion(const json& j, RecommendProblem& p) {
 void parse_options(const json& j, RecommendSpec& s) {
   const std::string path = "options";
   require_object(j, path);
-  reject_unknown_keys(j, path,
-                      {"rtol", "atol", "event_tol", "max_events", "after_motion", "gravity", "scan_points", "mu_tol", "polish",
-                       "polish_max_evaluations", "sensitivity", "sensitivity_step", "sensitivity_band", "curve_points",
-                       "base_plate_tol", "base_plate_points", "uncapped_lower_margin"});
+  const Keys& keys = spec_tables::recommend_options_keys();
+  reject_unknown_keys(j, path, keys);
   // The simulator's own keys go through the simulate parser (same rules, same messages).
   json sim = json::object();
   for (const char* k : {"rtol", "atol", "event_tol", "max_events", "after_motion", "gravity"}) {
@@ -211,22 +369,22 @@ void parse_options(const json& j, RecommendSpec& s) {
   }
   s.options.simulation = parse_simulation_options(sim, s.problem.body, path);
   RecommendOptions& o = s.options;
-  o.scan_points = whole_or(j, "scan_points", path, 2, 200, o.scan_points);
-  o.mu_tol = fraction_in(j, "mu_tol", path, 0.0, 0.05, true, o.mu_tol);
+  o.scan_points = whole_or(j, key(keys, "scan_points"), path, o.scan_points);
+  o.mu_tol = fraction_in(j, key(keys, "mu_tol"), path, o.mu_tol);
   if (j.contains("polish")) {
     const std::string v = get_string(j, "polish", path);
     if (v == "nlopt_direct") o.polish = BoundPolish::NloptDirect;
     else if (v == "bisection") o.polish = BoundPolish::Bisection;
     else throw SpecError(join(path, "polish"), "unknown value \"" + v + "\"; accepted: \"nlopt_direct\", \"bisection\"");
   }
-  o.polish_max_evaluations = whole_or(j, "polish_max_evaluations", path, 0, 10000, o.polish_max_evaluations);
+  o.polish_max_evaluations = whole_or(j, key(keys, "polish_max_evaluations"), path, o.polish_max_evaluations);
   o.sensitivity = get_bool_or(j, "sensitivity", path, o.sensitivity);
-  o.sensitivity_step = fraction_in(j, "sensitivity_step", path, 0.0, 0.45, true, o.sensitivity_step);
-  o.sensitivity_band = fraction_in(j, "sensitivity_band", path, 1.0, 100.0, false, o.sensitivity_band);
-  o.curve_points = whole_or(j, "curve_points", path, 0, 400, o.curve_points);
-  o.base_plate_tol_m = fraction_in(j, "base_plate_tol", path, 0.0, 1.0, true, o.base_plate_tol_m);
-  o.base_plate_points = whole_or(j, "base_plate_points", path, 2, 100, o.base_plate_points);
-  o.uncapped_lower_margin = fraction_in(j, "uncapped_lower_margin", path, 0.0, 0.5, false, o.uncapped_lower_margin);
+  o.sensitivity_step = fraction_in(j, key(keys, "sensitivity_step"), path, o.sensitivity_step);
+  o.sensitivity_band = fraction_in(j, key(keys, "sensitivity_band"), path, o.sensitivity_band);
+  o.curve_points = whole_or(j, key(keys, "curve_points"), path, o.curve_points);
+  o.base_plate_tol_m = fraction_in(j, key(keys, "base_plate_tol"), path, o.base_plate_tol_m);
+  o.base_plate_points = whole_or(j, key(keys, "base_plate_points"), path, o.base_plate_points);
+  o.uncapped_lower_margin = fraction_in(j, key(keys, "uncapped_lower_margin"), path, o.uncapped_lower_margin);
 }
 
 bool default_member_is_harmonic(const GroundMotion& m) { return m.name.rfind("harmonic_", 0) == 0; }
@@ -298,7 +456,7 @@ void parse_orientations(const json& spec, RecommendProblem& p) {
     const std::string path = "orientations";
     const json& j = spec.at(path);
     require_object(j, path);
-    reject_unknown_keys(j, path, {"step", "simulated_per_axis"});
+    reject_unknown_keys(j, path, spec_tables::orientations_keys());
     const double step = get_number_or(j, "step", path, p.orientations.step_deg);
     if (!(step >= 0.5 && step <= 90.0)) throw SpecError(join(path, "step"), num(step) + " is outside [0.5, 90] degrees");
     p.orientations.step_deg = step;
@@ -309,7 +467,7 @@ void parse_orientations(const json& spec, RecommendProblem& p) {
 void apply_scale_to(const json& j, double gravity_mps2, RecommendProblem& p) {
   const std::string path = "scale_to";
   require_object(j, path);
-  reject_unknown_keys(j, path, {"pga", "units"});
+  reject_unknown_keys(j, path, spec_tables::scale_to_keys());
   const double target = get_positive(j, "pga", path) * acceleration_units(j, path, "pga", gravity_mps2);
   for (std::size_t i = 0; i < p.motions.size(); ++i) {
     double pga = 0.0;
@@ -329,7 +487,7 @@ std::vector<PadMaterial> parse_pad_list(const json& j, const std::string& path) 
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string p = index_path(path, i);
     require_object(j[i], p);
-    reject_unknown_keys(j[i], p, {"name", "mu_s_min", "mu_s_max", "source", "purchasable"});
+    reject_unknown_keys(j[i], p, spec_tables::pad_material_keys());
     PadMaterial m;
     m.name = get_string(j[i], "name", p);
     if (m.name.empty()) throw SpecError(join(p, "name"), "must not be empty");
@@ -357,9 +515,8 @@ std::vector<PadMaterial> builtin_pad_catalogue() {
 
 RecommendSpec parse_recommend_spec(const json& spec, const std::filesystem::path& base_dir) {
   if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
-  reject_unknown_keys(spec, "",
-                      {"description", "object", "clearance", "limits", "motion", "motions", "scale_to", "pad",
-                       "catalogue", "base_plate", "options", "criterion", "orientation", "orientations"});
+  reject_unknown_keys(spec, "", spec_tables::recommend_keys());
+  check_plinth_version(spec);
   if (spec.contains("description") && !spec.at("description").is_string()) {
     throw SpecError("description", "must be a string (free text)");
   }
@@ -384,7 +541,7 @@ RecommendSpec parse_recommend_spec(const json& spec, const std::filesystem::path
   if (spec.contains("catalogue")) {
     const json& c = spec.at("catalogue");
     require_object(c, "catalogue");
-    reject_unknown_keys(c, "catalogue", {"replace", "add"});
+    reject_unknown_keys(c, "catalogue", spec_tables::catalogue_keys());
     if (c.contains("replace") && c.contains("add")) {
       throw SpecError("catalogue", "give \"replace\" (use only these pads) or \"add\" (extend the built-in list), not both");
     }

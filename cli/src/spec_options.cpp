@@ -9,11 +9,73 @@
 #include <stdexcept>
 
 #include "plinth/objects/spec.hpp"
+#include "spec_tables.hpp"
+#include "spec_version.hpp"
 
 namespace plinth::cli {
 
 using nlohmann::json;
 using namespace plinth::json_fields;
+using namespace plinth::spec_keys;
+
+namespace spec_tables {
+
+const Keys& simulate_keys() {
+  static const Keys keys{
+      {.name = "description", .type = kString, .about = "free text, ignored"},
+      {.name = "object", .type = kObject, .required = true, .about = "the body"},
+      {.name = "surface", .type = kObject, .required = true, .about = "the pad / base surface"},
+      {.name = "motion", .type = kObject, .about = "one ground motion; exactly one of motion and motions"},
+      {.name = "motions", .type = kArray | kString | kObject, .about = "several motions, \"default\", or {\"site\" | \"list\", \"floor\"}"},
+      {.name = "options", .type = kObject, .about = "simulation options"},
+      {.name = "initial", .type = kObject, .about = "initial state"},
+      spec_meta_keys()[0], spec_meta_keys()[1],  // "$schema", "plinth_version"
+  };
+  return keys;
+}
+
+const Keys& options_keys() {
+  static const Keys keys{
+      {.name = "rtol", .type = kNumber, .min = 0, .max = 1, .min_exclusive = true, .max_exclusive = true, .about = "integrator relative tolerance"},
+      {.name = "atol", .type = kNumber, .min = 0, .min_exclusive = true, .about = "absolute tolerance (rad, m and their rates)"},
+      {.name = "event_tol", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s", .about = "event times located to within this"},
+      {.name = "max_events", .type = kInteger, .min = 1, .max = 2147483647, .about = "the run stops with event_cap_reached after this many events"},
+      {.name = "rocking", .type = kString, .values = {"nonlinear", "linearized"}, .about = "rocking equations"},
+      {.name = "gravity", .type = kNumber, .min = 0.1, .max = 100, .unit = "m/s^2", .about = "g for the whole run (every value given in g)"},
+      {.name = "overturn_angle", .type = kNumber, .min = 0, .max = std::numbers::pi / 2, .min_exclusive = true, .unit = "rad", .about = "|theta| at which the body counts as overturned"},
+      {.name = "stop_on_overturn", .type = kBoolean},
+      {.name = "stop_at_first_uplift", .type = kBoolean},
+      {.name = "after_motion", .type = kNumber, .min = 0, .unit = "s", .about = "zero base motion after the record until rest, at most this long"},
+      {.name = "zeno_tail", .type = kNumber, .min = 0, .unit = "s"},
+      {.name = "events", .type = kBoolean, .about = "report the events list"},
+      {.name = "points", .type = kArray, .about = "body points {\"name\", \"x\", \"y\"} whose acceleration is tracked"},
+      {.name = "histories", .type = kArray, .about = "time-history channel names"},
+      {.name = "history_dt", .type = kNumber, .min = 0, .unit = "s", .about = "output grid step; 0 = the motion's first sample step"},
+  };
+  return keys;
+}
+
+// Physical ranges (docs/spec.md, Ranges): theta_dot 1e300 reported theta/alpha = 4e286.
+const Keys& initial_keys() {
+  static const Keys keys{
+      {.name = "theta", .type = kNumber, .unit = "rad", .about = "|theta| below overturn_angle"},
+      {.name = "theta_dot", .type = kNumber, .min = -1e3, .max = 1e3, .unit = "rad/s"},
+      {.name = "x", .type = kNumber, .min = -1e3, .max = 1e3, .unit = "m"},
+      {.name = "x_dot", .type = kNumber, .min = -1e2, .max = 1e2, .unit = "m/s", .about = "relative to the base"},
+  };
+  return keys;
+}
+
+const Keys& point_keys() {
+  static const Keys keys{
+      {.name = "name", .type = kString, .required = true, .about = "unique; not cg or ground"},
+      {.name = "x", .type = kNumber, .required = true, .unit = "m", .about = "body frame, from the base below the CG"},
+      {.name = "y", .type = kNumber, .required = true, .unit = "m"},
+  };
+  return keys;
+}
+
+}  // namespace spec_tables
 
 namespace {
 
@@ -71,7 +133,7 @@ std::vector<BodyPoint> parse_points(const json& j, const std::string& path) {
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string p = path + "[" + std::to_string(i) + "]";
     require_object(j[i], p);
-    reject_unknown_keys(j[i], p, {"name", "x", "y"});
+    reject_unknown_keys(j[i], p, spec_tables::point_keys());
     BodyPoint bp;
     bp.name = get_string(j[i], "name", p);
     if (bp.name.empty()) throw SpecError(join(p, "name"), "must not be empty");
@@ -140,10 +202,7 @@ void check_across_sections(const SimulateSpec& spec) {
 
 SimulationOptions parse_simulation_options(const json& j, const RigidBody& body, const std::string& path) {
   require_object(j, path);
-  reject_unknown_keys(j, path,
-                      {"rtol", "atol", "event_tol", "max_events", "rocking", "gravity", "overturn_angle",
-                       "stop_on_overturn", "stop_at_first_uplift", "after_motion", "zeno_tail", "events", "points",
-                       "histories", "history_dt"});
+  reject_unknown_keys(j, path, spec_tables::options_keys());
   SimulationOptions o;
   o.rtol = positive_or(j, "rtol", path, o.rtol);
   // The ranges of docs/spec.md, checked here so that the message names the key.
@@ -221,33 +280,35 @@ double parse_run_gravity(const json& spec) {
 
 InitialState parse_initial_state(const json& j, const std::string& path) {
   require_object(j, path);
-  reject_unknown_keys(j, path, {"theta", "theta_dot", "x", "x_dot"});
-  // Physical ranges (docs/spec.md, Ranges): theta_dot 1e300 reported theta/alpha = 4e286.
-  const auto bounded = [&](const std::string& key, double limit, const std::string& unit) {
-    const double x = get_number_or(j, key, path, 0.0);
-    if (!(std::abs(x) <= limit)) {
-      throw SpecError(join(path, key), num(x) + " " + unit + " is outside the accepted range [-" + num(limit) + ", " +
-                                           num(limit) + "] " + unit + " (docs/spec.md, Ranges)");
+  const Keys& keys = spec_tables::initial_keys();
+  reject_unknown_keys(j, path, keys);
+  const auto bounded = [&](const char* name) {
+    const Key& k = key(keys, name);
+    const double x = get_number_or(j, name, path, 0.0);
+    if (!(x >= k.min && x <= k.max)) {
+      const std::string unit(k.unit);
+      throw SpecError(join(path, name), num(x) + " " + unit + " is outside the accepted range [" + num(k.min) + ", " +
+                                            num(k.max) + "] " + unit + " (docs/spec.md, Ranges)");
     }
     return x;
   };
   InitialState s;
   s.theta = get_number_or(j, "theta", path, 0.0);  // bounded by overturn_angle (check_across_sections)
-  s.theta_dot = bounded("theta_dot", 1e3, "rad/s");
-  s.x = bounded("x", 1e3, "m");
-  s.x_dot = bounded("x_dot", 1e2, "m/s");
+  s.theta_dot = bounded("theta_dot");
+  s.x = bounded("x");
+  s.x_dot = bounded("x_dot");
   return s;
 }
 
 const std::vector<std::string>& simulate_spec_keys() {
-  static const std::vector<std::string> keys{"description", "object", "surface", "motion",
-                                             "motions",     "options", "initial"};
+  static const std::vector<std::string> keys = names(spec_tables::simulate_keys());
   return keys;
 }
 
 SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& base_dir) {
   if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
   reject_unknown_keys(spec, "", simulate_spec_keys());
+  check_plinth_version(spec);
   if (spec.contains("description") && !spec.at("description").is_string()) {
     throw SpecError("description", "must be a string (free text)");
   }

@@ -15,6 +15,7 @@
 #include "sweep_commands.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
+#include "spec_tables.hpp"
 #include "sweep_spec.hpp"
 #include "provenance.hpp"
 
@@ -23,6 +24,43 @@ namespace plinth::cli {
 using nlohmann::json;
 using nlohmann::ordered_json;
 using namespace plinth::json_fields;
+using namespace plinth::spec_keys;
+
+namespace spec_tables {
+
+const Keys& fragility_keys() {
+  static const Keys keys{
+      {.name = "measure", .type = kString, .values = {"pga", "pgv", "sa"}, .about = "intensity measure; default pga"},
+      {.name = "period", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s", .about = "for sa"},
+      {.name = "damping", .type = kNumber, .min = 0, .max = 1, .max_exclusive = true, .about = "for sa; default 0.05"},
+      {.name = "levels", .type = kArray | kObject, .required = true, .about = "intensity levels, a list or {\"from\", \"to\", \"steps\"}"},
+      {.name = "units", .type = kString, .required = true, .values = {"g", "m/s2", "cm/s2", "m/s", "cm/s"}},
+      {.name = "limit_states", .type = kArray},
+      {.name = "confidence", .type = kNumber, .min = 0, .max = 1, .min_exclusive = true, .max_exclusive = true},
+      {.name = "bootstrap", .type = kObject},
+  };
+  return keys;
+}
+
+const Keys& limit_state_keys() {
+  static const Keys keys{
+      {.name = "name", .type = kString},
+      {.name = "kind", .type = kString, .required = true, .values = {"uplift", "theta_over_alpha", "overturn", "slide"}},
+      {.name = "threshold", .type = kNumber, .min = 0, .min_exclusive = true, .about = "theta/alpha, for theta_over_alpha"},
+      {.name = "clearance", .type = kNumber | kObject, .min = 0, .min_exclusive = true, .unit = "m", .about = "for slide; or {\"left\", \"right\"}"},
+  };
+  return keys;
+}
+
+const Keys& bootstrap_keys() {
+  static const Keys keys{
+      {.name = "samples", .type = kInteger, .required = true, .min = 1, .max = 1e6},
+      {.name = "seed", .type = kInteger, .min = 0, .max = 9.007199254740992e15},
+  };
+  return keys;
+}
+
+}  // namespace spec_tables
 
 namespace {
 
@@ -70,7 +108,7 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
   out.sim = parse_simulate_spec(base, base_dir);
   const std::string path = "fragility";
   const json& f = require_object(spec.at("fragility"), path);
-  reject_unknown_keys(f, path, {"measure", "period", "damping", "levels", "units", "limit_states", "confidence", "bootstrap"});
+  reject_unknown_keys(f, path, spec_tables::fragility_keys());
   FragilityOptions& o = out.options;
   const std::string measure = f.contains("measure") ? get_string(f, "measure", path) : "pga";
   if (measure == "pga") o.measure.kind = IntensityKind::Pga;
@@ -125,7 +163,7 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
     for (std::size_t i = 0; i < ls.size(); ++i) {
       const std::string p = lp + "[" + std::to_string(i) + "]";
       require_object(ls[i], p);
-      reject_unknown_keys(ls[i], p, {"name", "kind", "threshold", "clearance"});
+      reject_unknown_keys(ls[i], p, spec_tables::limit_state_keys());
       LimitState s;
       const std::string kind = get_string(ls[i], "kind", p);
       if (kind == "uplift") s.kind = LimitKind::Uplift;
@@ -140,7 +178,7 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
         const json* c = ls[i].contains("clearance") ? &ls[i].at("clearance") : nullptr;
         if (c && c->is_object()) {
           const std::string cp = join(p, "clearance");
-          reject_unknown_keys(*c, cp, {"left", "right"});
+          reject_unknown_keys(*c, cp, spec_tables::clearance_keys());
           s.threshold = get_positive(*c, "right", cp);
           s.threshold_left = get_positive(*c, "left", cp);
         } else {
@@ -165,7 +203,7 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
   if (f.contains("bootstrap")) {
     const std::string bp = join(path, "bootstrap");
     const json& b = require_object(f.at("bootstrap"), bp);
-    reject_unknown_keys(b, bp, {"samples", "seed"});
+    reject_unknown_keys(b, bp, spec_tables::bootstrap_keys());
     const double n = get_number(b, "samples", bp), seed = get_number_or(b, "seed", bp, 1);
     if (n != std::floor(n) || n < 1 || n > 1e6) throw SpecError(join(bp, "samples"), "must be a whole number in [1, 1e6]");
     if (seed != std::floor(seed) || seed < 0 || seed > 9.007199254740992e15) throw SpecError(join(bp, "seed"), "must be a whole number >= 0");

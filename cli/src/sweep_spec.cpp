@@ -18,12 +18,52 @@
 #include "plinth/objects/body.hpp"
 #include "plinth/objects/spec.hpp"
 #include "plinth/optimizer/sweep.hpp"
+#include "spec_tables.hpp"
 #include "sweep_run.hpp"
 
 namespace plinth::cli {
 
 using nlohmann::json;
 using namespace plinth::json_fields;
+using namespace plinth::spec_keys;
+
+namespace spec_tables {
+
+const Keys& sweep_keys() {
+  static const Keys keys{
+      {.name = "grid", .type = kObject | kArray, .required = true, .about = "{\"<field path>\": range} or a list of {\"path\", range...}"},
+      {.name = "outputs", .type = kArray, .about = "summary keys, one CSV column each"},
+      {.name = "map", .type = kString, .values = {"shenton"}},
+      {.name = "plots", .type = kArray},
+  };
+  return keys;
+}
+
+const Keys& sweep_plot_keys() {
+  static const Keys keys{
+      {.name = "name", .type = kString}, {.name = "x", .type = kString, .required = true},
+      {.name = "y", .type = kString, .required = true}, {.name = "series", .type = kString},
+      {.name = "log_x", .type = kBoolean}, {.name = "log_y", .type = kBoolean},
+  };
+  return keys;
+}
+
+const Keys& value_list_keys() {
+  static const Keys keys{{.name = "values", .type = kArray, .required = true}};
+  return keys;
+}
+
+const Keys& value_steps_keys() {
+  static const Keys keys{
+      {.name = "from", .type = kNumber, .required = true},
+      {.name = "to", .type = kNumber, .required = true},
+      {.name = "steps", .type = kInteger, .required = true, .min = 1, .max = 1e7, .about = "number of values, ends included"},
+      {.name = "spacing", .type = kString, .values = {"linear", "log"}},
+  };
+  return keys;
+}
+
+}  // namespace spec_tables
 
 namespace {
 
@@ -252,11 +292,11 @@ std::vector<json> parse_range(const json& j, const std::string& path) {
   if (j.is_array()) {
     values.assign(j.begin(), j.end());
   } else if (j.is_object() && j.contains("values")) {
-    reject_unknown_keys(j, path, {"values"});
+    reject_unknown_keys(j, path, spec_tables::value_list_keys());
     if (!j.at("values").is_array()) throw SpecError(join(path, "values"), "must be a list");
     values.assign(j.at("values").begin(), j.at("values").end());
   } else if (j.is_object()) {
-    reject_unknown_keys(j, path, {"from", "to", "steps", "spacing"});
+    reject_unknown_keys(j, path, spec_tables::value_steps_keys());
     const double from = get_number(j, "from", path), to = get_number(j, "to", path);
     const double steps = get_number(j, "steps", path);
     if (steps != std::floor(steps) || steps < 1 || steps > 1e7) {
@@ -308,7 +348,7 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
   out.base_dir = base_dir;
   out.hash = spec_hash(spec);
   const json& s = require_object(spec.at("sweep"), "sweep");
-  reject_unknown_keys(s, "sweep", {"grid", "outputs", "map", "plots"});
+  reject_unknown_keys(s, "sweep", spec_tables::sweep_keys());
   if (!s.contains("grid")) throw SpecError("sweep.grid", "is required: {\"<field path>\": {\"from\", \"to\", \"steps\"}}");
 
   // The base must be a valid spec on its own (it gives the shared motions).
@@ -459,7 +499,7 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
     for (std::size_t i = 0; i < pl.size(); ++i) {
       const std::string p = "sweep.plots[" + std::to_string(i) + "]";
       require_object(pl[i], p);
-      reject_unknown_keys(pl[i], p, {"name", "x", "y", "series", "log_x", "log_y"});
+      reject_unknown_keys(pl[i], p, spec_tables::sweep_plot_keys());
       SweepPlot plot;
       plot.x = get_string(pl[i], "x", p);
       plot.y = get_string(pl[i], "y", p);

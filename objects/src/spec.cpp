@@ -17,6 +17,7 @@
 #include "plinth/objects/generators.hpp"
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/motion_readers.hpp"
+#include "plinth/objects/spec_keys.hpp"
 
 namespace plinth {
 
@@ -305,42 +306,98 @@ namespace {
 constexpr double kMinLength = 1e-3, kMaxLength = 1e3;  // m
 constexpr double kMinMass = 1e-6, kMaxMass = 1e9;       // kg
 
-double get_in_range(const json& j, const std::string& key, const std::string& path, double lo, double hi,
-                    const std::string& unit) {
-  const double x = get_positive(j, key, path);
-  if (!(x >= lo && x <= hi)) {
-    throw SpecError(join(path, key), num(x) + " " + unit + " is outside the accepted range [" + num(lo) + ", " +
-                                         num(hi) + "] " + unit + " (docs/spec.md, Ranges); check the units");
-  }
-  return x;
-}
-
-double get_length(const json& j, const std::string& key, const std::string& path) {
-  return get_in_range(j, key, path, kMinLength, kMaxLength, "m");
-}
-
 }  // namespace
+
+namespace spec_keys {
+
+const Keys& block_keys() {
+  static const Keys keys{
+      {.name = "shape", .type = kString, .required = true, .values = {"block"}, .about = "a uniform rectangular block"},
+      {.name = "width", .type = kNumber, .required = true, .min = kMinLength, .max = kMaxLength, .unit = "m", .about = "full width 2b"},
+      {.name = "height", .type = kNumber, .required = true, .min = kMinLength, .max = kMaxLength, .unit = "m", .about = "full height 2h"},
+      {.name = "mass", .type = kNumber, .required = true, .min = kMinMass, .max = kMaxMass, .unit = "kg", .about = "mass"},
+  };
+  return keys;
+}
+
+const Keys& body_keys() {
+  static const Keys keys{
+      {.name = "shape", .type = kString, .required = true, .values = {"body"}, .about = "a general planar rigid body"},
+      {.name = "half_width_left", .type = kNumber, .required = true, .min = kMinLength, .max = kMaxLength, .unit = "m", .about = "CG to the left base corner"},
+      {.name = "half_width_right", .type = kNumber, .required = true, .min = kMinLength, .max = kMaxLength, .unit = "m", .about = "CG to the right base corner"},
+      {.name = "cg_height", .type = kNumber, .required = true, .min = kMinLength, .max = kMaxLength, .unit = "m", .about = "height of the CG above the base"},
+      {.name = "mass", .type = kNumber, .required = true, .min = kMinMass, .max = kMaxMass, .unit = "kg", .about = "mass"},
+      {.name = "inertia", .type = kNumber, .min = 0.0, .min_exclusive = true, .unit = "kg m^2", .about = "moment of inertia about the CG; exactly one of this and radius_of_gyration"},
+      {.name = "radius_of_gyration", .type = kNumber, .min = kMinLength, .max = kMaxLength, .unit = "m", .about = "about the CG"},
+      {.name = "top_height", .type = kNumber, .min = kMinLength, .max = 2 * kMaxLength, .unit = "m", .about = "height of the top face; default 2 cg_height"},
+  };
+  return keys;
+}
+
+const Keys& depth_profile_keys() {
+  static const Keys keys = [] {
+    Keys k;
+    for (const char* name : {"half_width_left", "half_width_right", "inertia", "radius_of_gyration"}) {
+      k.push_back(key(body_keys(), name));
+    }
+    k[0].required = k[1].required = true;
+    return k;
+  }();
+  return keys;
+}
+
+const Keys& block_axes_keys() {
+  static const Keys keys = [] {
+    Keys k = block_keys();
+    k.push_back({.name = "depth", .type = kNumber, .min = kMinLength, .max = kMaxLength, .unit = "m",
+                 .about = "full depth: the block seen along its second footprint axis"});
+    return k;
+  }();
+  return keys;
+}
+
+const Keys& body_axes_keys() {
+  static const Keys keys = [] {
+    Keys k = body_keys();
+    k.push_back({.name = "depth_profile", .type = kObject, .about = "the body seen along its second footprint axis"});
+    return k;
+  }();
+  return keys;
+}
+
+const Keys& surface_keys() {
+  static const Keys keys{
+      {.name = "mu_s", .type = kNumber, .required = true, .min = 0.0, .about = "static friction coefficient"},
+      {.name = "mu_k", .type = kNumber, .min = 0.0, .about = "kinetic friction coefficient, <= mu_s; default 0.88 mu_s"},
+      {.name = "restitution", .type = kNumber | kString, .min = 0.0, .max = 1.0, .values = {"housner"},
+       .about = "angular-velocity ratio at impacts, or \"housner\" (the default)"},
+  };
+  return keys;
+}
+
+}  // namespace spec_keys
 
 RigidBody parse_body(const json& j, const std::string& path) {
   require_object(j, path);
   const std::string shape = get_string(j, "shape", path);
   try {
     if (shape == "block") {
-      reject_unknown_keys(j, path, {"shape", "width", "height", "mass"});
+      const spec_keys::Keys& keys = spec_keys::block_keys();
+      reject_unknown_keys(j, path, keys);
       BlockGeometry block;
-      block.width_m = get_length(j, "width", path);
-      block.height_m = get_length(j, "height", path);
-      block.mass_kg = get_in_range(j, "mass", path, kMinMass, kMaxMass, "kg");
+      block.width_m = get_ranged(j, spec_keys::key(keys, "width"), path);
+      block.height_m = get_ranged(j, spec_keys::key(keys, "height"), path);
+      block.mass_kg = get_ranged(j, spec_keys::key(keys, "mass"), path);
       return make_body(block);
     }
     if (shape == "body") {
-      reject_unknown_keys(j, path, {"shape", "half_width_left", "half_width_right", "cg_height", "mass",
-                                    "inertia", "radius_of_gyration", "top_height"});
+      const spec_keys::Keys& keys = spec_keys::body_keys();
+      reject_unknown_keys(j, path, keys);
       RigidBody body;
-      body.half_width_left_m = get_length(j, "half_width_left", path);
-      body.half_width_right_m = get_length(j, "half_width_right", path);
-      body.cg_height_m = get_length(j, "cg_height", path);
-      body.mass_kg = get_in_range(j, "mass", path, kMinMass, kMaxMass, "kg");
+      body.half_width_left_m = get_ranged(j, spec_keys::key(keys, "half_width_left"), path);
+      body.half_width_right_m = get_ranged(j, spec_keys::key(keys, "half_width_right"), path);
+      body.cg_height_m = get_ranged(j, spec_keys::key(keys, "cg_height"), path);
+      body.mass_kg = get_ranged(j, spec_keys::key(keys, "mass"), path);
       const bool has_i = j.contains("inertia"), has_r = j.contains("radius_of_gyration");
       if (has_i == has_r) {
         throw SpecError(path, std::string(has_i ? "both" : "neither") +
@@ -348,7 +405,7 @@ RigidBody parse_body(const json& j, const std::string& path) {
                                   "the CG) given; give exactly one");
       }
       if (has_i) {
-        body.inertia_cg_kgm2 = get_positive(j, "inertia", path);
+        body.inertia_cg_kgm2 = get_ranged(j, spec_keys::key(keys, "inertia"), path);
         // The same range as radius_of_gyration, as sqrt(I / m).
         const double r = std::sqrt(body.inertia_cg_kgm2 / body.mass_kg);
         if (!(r >= kMinLength && r <= kMaxLength)) {
@@ -357,11 +414,10 @@ RigidBody parse_body(const json& j, const std::string& path) {
                                                      num(kMinLength) + ", " + num(kMaxLength) + "] m (docs/spec.md, Ranges)");
         }
       } else {
-        const double r = get_length(j, "radius_of_gyration", path);
+        const double r = get_ranged(j, spec_keys::key(keys, "radius_of_gyration"), path);
         body.inertia_cg_kgm2 = body.mass_kg * r * r;
       }
-      body.top_height_m = j.contains("top_height") ? get_in_range(j, "top_height", path, kMinLength, 2 * kMaxLength, "m")
-                                                   : 2.0 * body.cg_height_m;
+      body.top_height_m = get_ranged(j, spec_keys::key(keys, "top_height"), path, 2.0 * body.cg_height_m);
       if (body.top_height_m < body.cg_height_m) {
         throw SpecError(join(path, "top_height"), num(body.top_height_m) + " is below cg_height " +
                                                       num(body.cg_height_m) + "; the top must be above the CG");
@@ -401,7 +457,7 @@ BodyAxes parse_body_axes(const json& j, const std::string& path) {
     const std::string pp = join(path, "depth_profile");
     const json& d = j.at("depth_profile");
     require_object(d, pp);
-    reject_unknown_keys(d, pp, {"half_width_left", "half_width_right", "inertia", "radius_of_gyration"});
+    reject_unknown_keys(d, pp, spec_keys::depth_profile_keys());
     // The same CG height, mass and top; the half-widths and the inertia about the other axis.
     json profile = d;
     profile["shape"] = "body";
@@ -417,13 +473,12 @@ BodyAxes parse_body_axes(const json& j, const std::string& path) {
 
 Surface parse_surface(const json& j, const std::string& path) {
   require_object(j, path);
-  reject_unknown_keys(j, path, {"mu_s", "mu_k", "restitution"});
+  const spec_keys::Keys& keys = spec_keys::surface_keys();
+  reject_unknown_keys(j, path, keys);
   Surface s;
-  s.mu_s = get_number(j, "mu_s", path);
-  if (s.mu_s < 0.0) throw SpecError(join(path, "mu_s"), "must be zero or positive, got " + num(s.mu_s));
+  s.mu_s = get_ranged(j, spec_keys::key(keys, "mu_s"), path);
   if (j.contains("mu_k")) {
-    const double mu_k = get_number(j, "mu_k", path);
-    if (mu_k < 0.0) throw SpecError(join(path, "mu_k"), "must be zero or positive, got " + num(mu_k));
+    const double mu_k = get_ranged(j, spec_keys::key(keys, "mu_k"), path);
     if (mu_k > s.mu_s) {
       throw SpecError(join(path, "mu_k"), num(mu_k) + " is larger than mu_s " + num(s.mu_s) +
                                               "; kinetic friction must not exceed static friction");
@@ -439,7 +494,8 @@ Surface parse_surface(const json& j, const std::string& path) {
       }
     } else if (r.is_number()) {
       const double e = get_number(j, "restitution", path);
-      if (e < 0.0 || e > 1.0) throw SpecError(rp, "must be in [0, 1] or \"housner\", got " + num(e));
+      const spec_keys::Key& k = spec_keys::key(keys, "restitution");
+      if (e < k.min || e > k.max) throw SpecError(rp, "must be in [0, 1] or \"housner\", got " + num(e));
       s.restitution = e;
     } else {
       throw SpecError(rp, "must be a number in [0, 1] or \"housner\", got " + type_name(r));
@@ -550,15 +606,148 @@ void scale_in_place(GroundMotion& motion, double factor) {
   for (double& a : motion.accel_h2_mps2) a *= factor;
 }
 
-std::vector<std::string> with_common(std::vector<std::string> keys, bool allow_vertical) {
-  keys.insert(keys.begin(), {"type", "name", "scale"});
-  if (allow_vertical) keys.insert(keys.end(), {"vertical", "floor"});  // "floor" is taken off by parse_motion
+}  // namespace
+
+namespace spec_keys {
+
+namespace {
+
+const Key kUnits{.name = "units", .type = kString, .values = {"g", "m/s2", "cm/s2"}, .about = "units of the accelerations"};
+Key required(Key k) {
+  k.required = true;
+  return k;
+}
+
+// Each type's own keys; motion_keys() adds "type", "name", "scale" (and "vertical", "floor").
+const Keys& own_keys(std::string_view type) {
+  static const Keys record{
+      {.name = "path", .type = kString, .required = true, .about = "record file, relative to the spec's folder"},
+      {.name = "format", .type = kString, .values = {"auto", "at2", "two_column", "csmip_v2", "geonet_v2a", "itaca"}},
+      kUnits,
+      {.name = "column", .type = kInteger, .min = 1, .max = 1000, .about = "value column of a two-column file (1 = first after time)"},
+      {.name = "component", .type = kInteger, .min = 1, .max = 1000, .about = "component of a CSMIP V2 or GeoNet V2A file"},
+  };
+  static const Keys inline_samples{
+      {.name = "dt", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s", .about = "uniform step; exactly one of dt and time"},
+      {.name = "time", .type = kArray, .about = "sample times, strictly increasing (s)"},
+      {.name = "start", .type = kNumber, .unit = "s", .about = "time of the first sample with dt"},
+      {.name = "accel", .type = kArray, .required = true, .about = "horizontal acceleration samples"},
+      {.name = "accel_v", .type = kArray, .about = "vertical acceleration samples"},
+      required(kUnits),
+  };
+  static const Keys harmonic{
+      {.name = "frequency", .type = kNumber, .required = true, .min = 0, .min_exclusive = true, .unit = "Hz"},
+      {.name = "displacement_amplitude", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "m", .about = "table displacement amplitude"},
+      {.name = "acceleration_amplitude", .type = kNumber, .min = 0, .min_exclusive = true, .about = "acceleration amplitude, in units"},
+      kUnits,
+      {.name = "duration", .type = kNumber, .required = true, .min = 0, .min_exclusive = true, .unit = "s"},
+      {.name = "phase", .type = kNumber, .unit = "rad"},
+      {.name = "ramp", .type = kNumber, .min = 0, .unit = "s", .about = "cosine ramp up and down"},
+      {.name = "start", .type = kNumber, .min = 0, .unit = "s"},
+      {.name = "dt", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s"},
+  };
+  // one_sine and one_cosine also take "phase" (the others have a fixed shape).
+  static const Keys pulse{
+      {.name = "amplitude", .type = kNumber, .required = true, .about = "peak acceleration, in units"},
+      required(kUnits),
+      {.name = "frequency", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "Hz", .about = "exactly one of frequency and duration"},
+      {.name = "duration", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s", .about = "the pulse length"},
+      {.name = "start", .type = kNumber, .min = 0, .unit = "s"},
+      {.name = "total", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s", .about = "record length"},
+      {.name = "dt", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s"},
+  };
+  static const Keys pulse_with_phase = [] {
+    Keys k = pulse;
+    k.push_back({.name = "phase", .type = kNumber, .unit = "rad"});
+    return k;
+  }();
+  static const Keys kanai_tajimi{
+      {.name = "omega_g", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "rad/s", .about = "ground filter frequency"},
+      {.name = "zeta_g", .type = kNumber, .min = 0, .min_exclusive = true, .about = "ground filter damping ratio"},
+      {.name = "s0", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "m^2/s^3", .about = "white-noise intensity; exactly one of s0 and pga"},
+      {.name = "pga", .type = kNumber, .min = 0, .min_exclusive = true, .about = "target peak ground acceleration, in units"},
+      kUnits,
+      {.name = "duration", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s"},
+      {.name = "dt", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s"},
+      {.name = "seed", .type = kInteger, .min = 0},
+      {.name = "enveloped", .type = kBoolean},
+      {.name = "rise", .type = kNumber, .min = 0, .unit = "s"},
+      {.name = "plateau_end", .type = kNumber, .min = 0, .unit = "s"},
+      {.name = "decay", .type = kNumber, .min = 0, .unit = "1/s"},
+  };
+  static const Keys default_set{
+      {.name = "pga", .type = kNumber, .min = 0, .min_exclusive = true, .about = "peak ground acceleration of the set, in units; default 0.3 g"},
+      kUnits,
+  };
+  if (type == "record") return record;
+  if (type == "inline") return inline_samples;
+  if (type == "harmonic") return harmonic;
+  if (type == "one_sine" || type == "one_cosine") return pulse_with_phase;
+  if (type == "half_sine" || type == "rectangular" || type == "ricker") return pulse;
+  if (type == "kanai_tajimi") return kanai_tajimi;
+  if (type == "default_set") return default_set;
+  throw std::logic_error("motion_keys: no motion type \"" + std::string(type) + "\"");
+}
+
+}  // namespace
+
+const std::vector<std::string_view>& motion_types() {
+  static const std::vector<std::string_view> types{"record", "inline", "harmonic", "one_sine", "one_cosine", "half_sine",
+                                                   "rectangular", "ricker", "kanai_tajimi", "pair", "default_set"};
+  return types;
+}
+
+const Keys& motion_keys(std::string_view type, bool vertical) {
+  // Built once per (type, vertical): the common keys first, as the error messages list them.
+  static const auto tables = [] {
+    std::vector<std::pair<std::pair<std::string_view, bool>, Keys>> out;
+    for (std::string_view t : motion_types()) {
+      for (bool v : {false, true}) {
+        const Key scale{.name = "scale", .type = kNumber, .about = "multiplies the motion; negative flips it"};
+        const Key floor{.name = "floor", .type = kObject, .about = "the building the motion is filtered through"};
+        Keys k{{.name = "type", .type = kString, .required = true, .values = {t}}};
+        if (t == "default_set") {  // a set: no name of its own, no vertical
+          k.insert(k.end(), own_keys(t).begin(), own_keys(t).end());
+          k.insert(k.end(), {scale, floor});
+        } else if (t == "pair") {  // two horizontal components; the vertical goes with the first
+          k.insert(k.end(), {{.name = "name", .type = kString, .about = "labels the result"}, scale,
+                             {.name = "components", .type = kArray, .required = true,
+                              .about = "the two horizontal components [first, second], each a motion object"},
+                             {.name = "correlation", .type = kNumber, .min = -1, .max = 1,
+                              .about = "the stated correlation between the components"},
+                             floor});
+        } else {
+          k.insert(k.end(), {{.name = "name", .type = kString, .about = "labels the result"}, scale});
+          k.insert(k.end(), own_keys(t).begin(), own_keys(t).end());
+          if (!v) k.insert(k.end(), {{.name = "vertical", .type = kObject, .about = "the vertical component (a motion object)"}, floor});
+        }
+        out.push_back({{t, v}, std::move(k)});
+      }
+    }
+    return out;
+  }();
+  for (const auto& [id, keys] : tables) {
+    if (id.first == type && id.second == vertical) return keys;
+  }
+  throw std::logic_error("motion_keys: no motion type \"" + std::string(type) + "\"");
+}
+
+const Keys& motion_set_keys() {
+  static const Keys keys{
+      {.name = "site", .type = kObject, .about = "a set defined by the site hazard (docs/spec.md)"},
+      {.name = "list", .type = kArray | kString, .values = {"default"}, .about = "motion objects, or \"default\""},
+      {.name = "floor", .type = kObject, .about = "the building the whole set is filtered through"},
+  };
   return keys;
 }
 
+}  // namespace spec_keys
+
+namespace {
+
 GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, const std::string& path,
                           bool allow_vertical, double gravity_mps2) {
-  reject_unknown_keys(j, path, with_common({"path", "format", "units", "column", "component"}, allow_vertical));
+  reject_unknown_keys(j, path, spec_keys::motion_keys("record", !allow_vertical));
   const std::string file = get_string(j, "path", path);
   const std::string pp = join(path, "path");
   if (file.empty()) throw SpecError(pp, "must not be empty");
@@ -616,7 +805,7 @@ GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, 
 }
 
 GroundMotion parse_inline(const json& j, const std::string& path, bool allow_vertical, double gravity_mps2) {
-  reject_unknown_keys(j, path, with_common({"dt", "time", "start", "accel", "accel_v", "units"}, allow_vertical));
+  reject_unknown_keys(j, path, spec_keys::motion_keys("inline", !allow_vertical));
   const double factor = required_units_factor(j, path, "accel", gravity_mps2);
   std::vector<double> accel = number_list(j, "accel", path);
   if (accel.size() < 2) {
@@ -672,10 +861,7 @@ GroundMotion parse_inline(const json& j, const std::string& path, bool allow_ver
 }
 
 GroundMotion parse_harmonic(const json& j, const std::string& path, bool allow_vertical, double gravity_mps2) {
-  reject_unknown_keys(j, path,
-                      with_common({"frequency", "displacement_amplitude", "acceleration_amplitude", "units",
-                                   "duration", "phase", "ramp", "start", "dt"},
-                                  allow_vertical));
+  reject_unknown_keys(j, path, spec_keys::motion_keys("harmonic", !allow_vertical));
   HarmonicSpec h;
   h.frequency_hz = get_positive(j, "frequency", path);
   const bool has_d = j.contains("displacement_amplitude"), has_a = j.contains("acceleration_amplitude");
@@ -718,9 +904,7 @@ GroundMotion parse_pulse(const json& j, const std::string& type, const std::stri
   else if (type == "half_sine") p.shape = PulseShape::HalfSine;
   else if (type == "rectangular") p.shape = PulseShape::Rectangular;
   else p.shape = PulseShape::Ricker;
-  std::vector<std::string> keys{"amplitude", "units", "frequency", "duration", "start", "total", "dt"};
-  if (has_phase) keys.push_back("phase");
-  reject_unknown_keys(j, path, with_common(keys, allow_vertical));
+  reject_unknown_keys(j, path, spec_keys::motion_keys(type, !allow_vertical));
   p.amplitude_mps2 = get_number(j, "amplitude", path) * required_units_factor(j, path, "amplitude", gravity_mps2);
   const bool has_f = j.contains("frequency"), has_d = j.contains("duration");
   if (has_f == has_d) {
@@ -743,10 +927,7 @@ GroundMotion parse_pulse(const json& j, const std::string& type, const std::stri
 }
 
 GroundMotion parse_kanai_tajimi(const json& j, const std::string& path, bool allow_vertical, double gravity_mps2) {
-  reject_unknown_keys(j, path,
-                      with_common({"omega_g", "zeta_g", "s0", "pga", "units", "duration", "dt", "seed", "enveloped",
-                                   "rise", "plateau_end", "decay"},
-                                  allow_vertical));
+  reject_unknown_keys(j, path, spec_keys::motion_keys("kanai_tajimi", !allow_vertical));
   KanaiTajimiSpec k;
   if (j.contains("omega_g")) k.omega_g_rad_s = get_positive(j, "omega_g", path);
   if (j.contains("zeta_g")) k.zeta_g = get_positive(j, "zeta_g", path);
@@ -788,9 +969,8 @@ GroundMotion parse_kanai_tajimi(const json& j, const std::string& path, bool all
 
 std::string motion_types_text(bool with_default_set) {
   std::string out;
-  for (const char* t : {"record", "inline", "harmonic", "one_sine", "one_cosine", "half_sine", "rectangular", "ricker",
-                        "kanai_tajimi", "pair", "default_set"}) {
-    if ((std::string(t) == "default_set" || std::string(t) == "pair") && !with_default_set) continue;
+  for (std::string_view t : spec_keys::motion_types()) {
+    if ((t == "default_set" || t == "pair") && !with_default_set) continue;
     out += (out.empty() ? "\"" : ", \"") + std::string(t) + "\"";
   }
   return out;
@@ -863,7 +1043,7 @@ GroundMotion parse_single(const json& j, const std::filesystem::path& base_dir, 
 // components (motion_pair.hpp); each component is a motion object, the vertical on the first.
 GroundMotion parse_pair(const json& j, const std::filesystem::path& base_dir, const std::string& path,
                         double gravity_mps2) {
-  reject_unknown_keys(j, path, {"type", "name", "components", "correlation", "scale"});
+  reject_unknown_keys(j, path, spec_keys::motion_keys("pair", false));
   const std::string cp = join(path, "components");
   if (!j.contains("components") || !j.at("components").is_array() || j.at("components").size() != 2) {
     throw SpecError(cp, "is required: a list of the two horizontal components [first, second], each a motion object "
@@ -939,7 +1119,7 @@ std::vector<GroundMotion> parse_motion(const json& j, const std::filesystem::pat
     return {parse_pair(j, base_dir, path, gravity_mps2)};
   }
   if (j.contains("type") && j.at("type").is_string() && j.at("type").get<std::string>() == "default_set") {
-    reject_unknown_keys(j, path, {"type", "pga", "units", "scale", "floor"});
+    reject_unknown_keys(j, path, spec_keys::motion_keys("default_set", false));
     double pga_g = 0.3;
     if (j.contains("pga")) {
       pga_g = get_positive(j, "pga", path) * required_units_factor(j, path, "pga", gravity_mps2) / gravity_mps2;
@@ -1018,7 +1198,7 @@ MotionSet parse_motion_set(const json& spec, const std::filesystem::path& base_d
     return set;
   }
   // {"site": {...}} or {"list": [...] | "default"}, with an optional "floor" for the whole set.
-  reject_unknown_keys(ms, "motions", {"site", "list", "floor"});
+  reject_unknown_keys(ms, "motions", spec_keys::motion_set_keys());
   const bool has_site = ms.contains("site"), has_list = ms.contains("list");
   if (has_site == has_list) {
     throw SpecError("motions", std::string(has_site ? "both" : "neither") +
