@@ -75,3 +75,6 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/plinth_pads_json.hpp
      CONTENT "#pragma once\n// Generated from objects/data/pads.json by cli/CMakeLists.txt; do not edit.\nnamespace plinth::cli {\ninline constexpr const char* kBuiltinPadsJson = R\"plinthpads(@PLINTH_PADS_JSON_TEXT@)plinthpads\";\n}\n"
      @ONLY)
 target_include_directories(plinth_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# `import plinth` (cli/python, docs/python.md)
+add_subdirectory(python)

@@ -10,6 +10,9 @@ export PLINTH_EXTRA_PACKAGES="${PLINTH_EXTRA_PACKAGES:-} chromium"
 export PLINTH_EXTRA_PACKAGES="$PLINTH_EXTRA_PACKAGES clang libclang-rt-14-dev"
 # OpenMPI for the optional MPI build of plinth sweep (scripts/test-mpi.sh).
 export PLINTH_EXTRA_PACKAGES="$PLINTH_EXTRA_PACKAGES libopenmpi-dev openmpi-bin"
+# The Python module (cli/python, pybind11) and the pytest suites: the module's, and the schema
+# checked against the parsers by an independent validator (python3-jsonschema).
+export PLINTH_EXTRA_PACKAGES="$PLINTH_EXTRA_PACKAGES pybind11-dev python3-dev python3-numpy python3-pytest python3-jsonschema"
 
 # The date in JSON results comes from SOURCE_DATE_EPOCH when set: the commit's, so that runs
 # compared byte for byte agree even across midnight.

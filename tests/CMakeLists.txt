@@ -38,6 +38,27 @@ if(cli_tests)
   add_dependencies(test_cli plinth)
 endif()
 
+# Python tests (pytest, Debian's /usr/bin/python3): the schema against the parsers with
+# python3-jsonschema (skipped without it), and the `import plinth` module when it is built.
+find_program(PLINTH_PYTEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(PLINTH_PYTEST_PYTHON AND cli_tests)
+  execute_process(COMMAND ${PLINTH_PYTEST_PYTHON} -c "import pytest" RESULT_VARIABLE plinth_no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(plinth_no_pytest EQUAL 0)
+    add_test(NAME cli.schema_jsonschema
+             COMMAND ${PLINTH_PYTEST_PYTHON} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_schema.py)
+    set_tests_properties(cli.schema_jsonschema PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "PLINTH_SKIP"
+      ENVIRONMENT "PLINTH_BINARY=$<TARGET_FILE:plinth>;PLINTH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    if(TARGET plinth_python)
+      add_test(NAME python.module
+               COMMAND ${PLINTH_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/cli/python/tests)
+      set_tests_properties(python.module PROPERTIES TIMEOUT 600
+        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:plinth_python>;PLINTH_BINARY=$<TARGET_FILE:plinth>;PLINTH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    endif()
+  else()
+    message(STATUS "plinth: python3-pytest not found; the schema and Python module tests are not registered")
+  endif()
+endif()
+
 # An outside project built against an installed prefix (tests/consumer/run.sh), through
 # find_package and through pkg-config. The sanitizer build is left out: a consumer of
 # instrumented archives would need the sanitizer flags too.

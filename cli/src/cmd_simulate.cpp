@@ -194,6 +194,21 @@ std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, int t
 
 }  // namespace
 
+nlohmann::ordered_json simulation_summary_json(const SimulateSpec& spec, const std::vector<SimulationResult>& results) {
+  nlohmann::ordered_json summary;
+  if (spec.motion_list) {
+    summary["motions"] = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      nlohmann::ordered_json entry = {{"name", spec.motions[i].name}};
+      entry.update(summary_json(results[i], spec.options.points, spec.options.record_events));
+      summary["motions"].push_back(std::move(entry));
+    }
+  } else {
+    summary = summary_json(results.front(), spec.options.points, spec.options.record_events);
+  }
+  return summary;
+}
+
 int run_simulate(const SimulateCommand& cmd) {
   std::vector<OutputFile> outputs;
   if (cmd.out) outputs.push_back({"--out", *cmd.out});
@@ -216,18 +231,7 @@ int run_simulate(const SimulateCommand& cmd) {
     results = simulate_each(spec.body, spec.surface, spec.motions, spec.options, batch);
   }
 
-  nlohmann::ordered_json summary;
-  if (spec.motion_list) {
-    summary["motions"] = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < results.size(); ++i) {
-      nlohmann::ordered_json entry = {{"name", spec.motions[i].name}};
-      entry.update(summary_json(results[i], spec.options.points, spec.options.record_events));
-      summary["motions"].push_back(std::move(entry));
-    }
-  } else {
-    summary = summary_json(results.front(), spec.options.points, spec.options.record_events);
-  }
-  const std::string text = with_provenance(std::move(summary)).dump(2) + "\n";
+  const std::string text = with_provenance(simulation_summary_json(spec, results)).dump(2) + "\n";
 
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.histories && !stream) {
