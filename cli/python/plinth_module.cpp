@@ -144,7 +144,9 @@ py::dict recommend(const py::dict& spec_dict, const std::string& base_dir, int t
     plinth::cli::RecommendSpec spec = plinth::cli::parse_recommend_spec(j, folder(base_dir));
     spec.options.threads = threads;
     const plinth::Recommendation r = plinth::recommend(spec.problem, spec.options);
-    result = plinth::cli::recommendation_json(spec, r);
+    const auto run = plinth::cli::recommend_run_record("", ordered_json(j), folder(base_dir),
+                                                       plinth::cli::hash_spec_inputs(j, folder(base_dir)));
+    result = plinth::cli::recommend_result_json(spec, r, run);
   }
   return to_python(plinth::cli::with_provenance(std::move(result)));
 }

@@ -291,6 +291,27 @@ std::vector<ProgressStage> recommend_progress_plan(const RecommendSpec& spec) {
   return plan;
 }
 
+RunRecord recommend_run_record(std::string spec_file, ordered_json typed, const std::filesystem::path& base_dir,
+                               std::vector<InputFileRecord> files) {
+  RunRecord run{std::move(spec_file), std::move(typed), std::move(files), {}, {}};
+  // A site-defined set or a floor filter: what they computed, for the checks beside the answer
+  // (the motions are made again from the spec; cheap next to the search).
+  if (run.typed.dump().find("\"floor\"") != std::string::npos ||
+      (run.typed.contains("motions") && run.typed["motions"].is_object())) {
+    MotionSet set = parse_motion_set(nlohmann::json(run.typed), base_dir);
+    run.site = std::move(set.site);
+    run.floors = std::move(set.floors);
+  }
+  return run;
+}
+
+ordered_json recommend_result_json(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run) {
+  ordered_json result = recommendation_json(spec, r);
+  result["site_checks"] = site_checks_json(r, run);
+  result["conservation_record"] = conservation_record_json(spec, r, run);
+  return result;
+}
+
 int run_recommend(const RecommendCommand& cmd) {
   std::vector<OutputFile> outputs;  // checked before the search (run_files.hpp)
   if (cmd.out) outputs.push_back({"--out", *cmd.out});
@@ -299,15 +320,9 @@ int run_recommend(const RecommendCommand& cmd) {
   check_outputs(outputs, spec_inputs(cmd.spec));
   RecommendSpec spec = load_recommend_spec(cmd.spec);
   // The conservation-file record: the spec as typed and every file it reads, hashed before the run.
-  RunRecord run{cmd.spec.string(), ordered_json::parse(read_input_file(cmd.spec)), hash_spec_inputs(cmd.spec), {}, {}};
-  // A site-defined set or a floor filter: what they computed, for the checks beside the answer
-  // (the motions are made again from the spec; cheap next to the search).
-  if (run.typed.dump().find("\"floor\"") != std::string::npos ||
-      (run.typed.contains("motions") && run.typed["motions"].is_object())) {
-    MotionSet set = parse_motion_set(read_json_file(cmd.spec), cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path());
-    run.site = std::move(set.site);
-    run.floors = std::move(set.floors);
-  }
+  const RunRecord run = recommend_run_record(cmd.spec.string(), ordered_json::parse(read_input_file(cmd.spec)),
+                                             cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path(),
+                                             hash_spec_inputs(cmd.spec));
   spec.options.threads = cmd.threads;
   // The report's friction plots need the curves; a spec may ask for its own number of points.
   if (cmd.report && spec.options.curve_points == 0) spec.options.curve_points = 25;
@@ -319,10 +334,7 @@ int run_recommend(const RecommendCommand& cmd) {
   spec.options.progress = nullptr;
   progress.finish();
 
-  ordered_json result = recommendation_json(spec, r);
-  result["site_checks"] = site_checks_json(r, run);
-  result["conservation_record"] = conservation_record_json(spec, r, run);
-  const std::string text = with_provenance(std::move(result)).dump(2) + "\n";
+  const std::string text = with_provenance(recommend_result_json(spec, r, run)).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.report) files.emplace_back(*cmd.report, recommend_report_html(spec, r, run));
   if (cmd.out) files.emplace_back(*cmd.out, text);

@@ -9,6 +9,7 @@
 #include "plinth/optimizer/recommend.hpp"
 #include "progress.hpp"
 #include "recommend_spec.hpp"
+#include "report_recommend.hpp"
 
 namespace plinth::cli {
 
@@ -24,6 +25,15 @@ struct RecommendCommand {
 
 // The result as JSON (docs/recommend.md "Output").
 nlohmann::ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r);
+
+// What the run read, for the conservation-file record: the spec as typed (`typed`, keys in the
+// file's order), `files` hashed, and what a site-defined set or floor filter computed.
+RunRecord recommend_run_record(std::string spec_file, nlohmann::ordered_json typed,
+                               const std::filesystem::path& base_dir, std::vector<InputFileRecord> files);
+
+// The whole `plinth recommend` JSON: the recommendation, its site checks and the conservation
+// record (the CLI and the Python module give the same).
+nlohmann::ordered_json recommend_result_json(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run);
 
 // The per_motion table as a header-first CSV (one row per motion; bounds outside the search
 // range as inf / -inf; numbers as the shortest decimal that reads back to the same double).

@@ -106,17 +106,28 @@ std::string sha256_hex(std::string_view bytes) {
   return out;
 }
 
-std::vector<InputFileRecord> hash_spec_inputs(const std::filesystem::path& spec) {
-  std::vector<std::filesystem::path> files = spec_inputs(spec);
-  // The spec first, then its records in name order, each once (a record used twice is one file).
-  std::sort(files.begin() + 1, files.end());
-  files.erase(std::unique(files.begin() + 1, files.end()), files.end());
+namespace {
+
+// The records in name order, each once (a record used twice is one file), after `first`.
+std::vector<InputFileRecord> hash_files(std::vector<std::filesystem::path> files, std::size_t first) {
+  std::sort(files.begin() + static_cast<std::ptrdiff_t>(first), files.end());
+  files.erase(std::unique(files.begin() + static_cast<std::ptrdiff_t>(first), files.end()), files.end());
   std::vector<InputFileRecord> out;
   for (const auto& f : files) {
     const std::string bytes = read_input_file(f);
     out.push_back({f.string(), bytes.size(), sha256_hex(bytes)});
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<InputFileRecord> hash_spec_inputs(const std::filesystem::path& spec) {
+  return hash_files(spec_inputs(spec), 1);  // the spec first
+}
+
+std::vector<InputFileRecord> hash_spec_inputs(const nlohmann::json& spec, const std::filesystem::path& base_dir) {
+  return hash_files(spec_inputs(spec, base_dir), 0);
 }
 
 nlohmann::ordered_json input_files_json(const std::vector<InputFileRecord>& files) {

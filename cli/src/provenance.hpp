@@ -39,6 +39,8 @@ struct InputFileRecord {
 // The spec and every record file it reads (run_files.hpp spec_inputs), hashed; the spec first.
 // A file that cannot be read throws (SpecError naming it).
 std::vector<InputFileRecord> hash_spec_inputs(const std::filesystem::path& spec);
+// The same for a spec given as JSON (the Python module): the record files it reads, no spec file.
+std::vector<InputFileRecord> hash_spec_inputs(const nlohmann::json& spec, const std::filesystem::path& base_dir);
 
 // [{"path", "bytes", "sha256"}, ...].
 nlohmann::ordered_json input_files_json(const std::vector<InputFileRecord>& files);

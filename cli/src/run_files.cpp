@@ -123,7 +123,12 @@ std::vector<fs::path> spec_inputs(const fs::path& spec) {
   } catch (const std::exception&) {
     return out;
   }
-  const fs::path base = spec.parent_path().empty() ? fs::path(".") : spec.parent_path();
+  for (auto& f : spec_inputs(j, spec.parent_path().empty() ? fs::path(".") : spec.parent_path())) out.push_back(std::move(f));
+  return out;
+}
+
+std::vector<fs::path> spec_inputs(const nlohmann::json& j, const fs::path& base) {
+  std::vector<fs::path> out;
   // Depth-first over everything but the sweep and fragility sections, whose "path" keys are
   // field paths, not files.
   std::vector<const nlohmann::json*> todo;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace plinth {
 struct MemoryEstimate;  // plinth/optimizer/memory.hpp
 }  // namespace plinth
@@ -29,6 +31,8 @@ void check_outputs(const std::vector<OutputFile>& outputs, const std::vector<std
 // against the spec's folder), for check_outputs: --out naming the record is refused too. A
 // spec that cannot be read gives just itself (loading it reports the error).
 std::vector<std::filesystem::path> spec_inputs(const std::filesystem::path& spec);
+// The files a parsed spec reads (without the spec itself), resolved against `base_dir`.
+std::vector<std::filesystem::path> spec_inputs(const nlohmann::json& spec, const std::filesystem::path& base_dir);
 
 // A folder the command will create if needed (--plots): it must be a directory if it exists,
 // and its nearest existing ancestor must be a writable directory.

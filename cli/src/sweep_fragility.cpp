@@ -30,7 +30,7 @@ namespace spec_tables {
 
 const Keys& fragility_keys() {
   static const Keys keys{
-      {.name = "measure", .type = kString, .values = {"pga", "pgv", "sa"}, .about = "intensity measure; default pga"},
+      {.name = "measure", .type = kString, .values = {"pga", "pgv", "sa", "ag"}, .about = "intensity measure; default pga"},
       {.name = "period", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s", .about = "for sa"},
       {.name = "damping", .type = kNumber, .min = 0, .max = 1, .max_exclusive = true, .about = "for sa; default 0.05"},
       {.name = "levels", .type = kArray | kObject, .required = true, .about = "intensity levels, a list or {\"from\", \"to\", \"steps\"}"},

@@ -358,19 +358,20 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
   struct Entry {
     std::vector<std::string> paths;
     const json* range;
+    std::string where;  // the JSON path of the range, for messages
   };
   std::vector<Entry> entries;
   if (grid.is_object()) {
-    for (const auto& item : grid.items()) entries.push_back({{item.key()}, &item.value()});
+    for (const auto& item : grid.items()) entries.push_back({{item.key()}, &item.value(), "sweep.grid." + item.key()});
   } else if (grid.is_array()) {
     for (std::size_t i = 0; i < grid.size(); ++i) {
       const std::string p = "sweep.grid[" + std::to_string(i) + "]";
       require_object(grid[i], p);
       const json* path = grid[i].contains("path") ? &grid[i].at("path") : nullptr;
       if (path && path->is_string()) {
-        entries.push_back({{path->get<std::string>()}, &grid[i]});
+        entries.push_back({{path->get<std::string>()}, &grid[i], p});
       } else if (path && path->is_array() && !path->empty()) {
-        entries.push_back({string_list(*path, join(p, "path")), &grid[i]});
+        entries.push_back({string_list(*path, join(p, "path")), &grid[i], p});
       } else {
         throw SpecError(join(p, "path"), "is required: a field path string, or a list of paths that take the same value");
       }
@@ -384,7 +385,7 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
   std::vector<json::json_pointer> all_pointers;
   std::vector<std::string> all_paths;
   for (const auto& entry : entries) {
-    const std::string where = "sweep.grid." + entry.paths.front();
+    const std::string& where = entry.where;
     SweepAxis axis;
     axis.path = entry.paths.front();
     for (std::size_t n = 0; n < entry.paths.size(); ++n) {

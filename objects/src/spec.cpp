@@ -448,7 +448,8 @@ BodyAxes parse_body_axes(const json& j, const std::string& path) {
   try {
     if (j.contains("depth")) {
       // The block seen along its depth axis: full width `depth`, same height and mass.
-      axes.depth = make_body(BlockGeometry{get_length(j, "depth", path), axes.width.cg_height_m * 2, axes.width.mass_kg});
+      axes.depth = make_body(BlockGeometry{get_ranged(j, spec_keys::key(spec_keys::block_axes_keys(), "depth"), path),
+                                          axes.width.cg_height_m * 2, axes.width.mass_kg});
     }
   } catch (const std::invalid_argument& e) {
     throw SpecError(join(path, "depth"), in_spec_words(e.what()));

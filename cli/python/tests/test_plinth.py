@@ -118,7 +118,13 @@ def test_recommend_calibrate_sweep_give_the_cli_answers():
         spec_path = EXAMPLES / name
         r = getattr(plinth, command)(json.loads(spec_path.read_text()), base_dir=str(EXAMPLES))
         expected = cli(command, spec_path)
-        assert without(r, "date", "wall_time") == without(expected, "date", "wall_time"), command
+        assert without(r, "date", "wall_time", "conservation_record") == \
+            without(expected, "date", "wall_time", "conservation_record"), command
+        if command == "recommend":
+            # The same record, but a dict has no spec file: only the record files it reads.
+            mine, theirs = r["conservation_record"], expected["conservation_record"]
+            assert mine["spec_file"] is None and mine["files"] == theirs["files"][1:]
+            assert without(mine, "spec_file", "files", "date") == without(theirs, "spec_file", "files", "date")
     spec = json.loads((EXAMPLES / "sweep_mu_gamma.json").read_text())
     expected = cli("sweep", EXAMPLES / "sweep_mu_gamma.json")
     assert without(plinth.sweep(spec, base_dir=str(EXAMPLES)), "date") == without(expected, "date")
