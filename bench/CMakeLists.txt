@@ -36,6 +36,10 @@ if(PLINTH_BUILD_TESTS)
   add_test(NAME bench.alloc_check COMMAND bench_alloc_check)
 endif()
 
+# Process start-up of the plinth front against /bin/true.
+plinth_bench(bench_startup startup.cpp)
+add_dependencies(bench_startup plinth)
+
 # plinth recommend over 50 records (issue 5): simulations needed and wall time.
 plinth_bench(bench_recommend bench_recommend.cpp plinth::optimizer)
 

@@ -56,10 +56,28 @@ add_executable(plinth-full src/main.cpp)
 target_link_libraries(plinth-full PRIVATE plinth::cli plinth_warnings)
 target_compile_definitions(plinth-full PRIVATE PLINTH_VERSION="${PROJECT_VERSION}")
 add_executable(plinth src/main.cpp)
-target_link_libraries(plinth PRIVATE plinth::cli plinth_warnings)
 target_compile_definitions(plinth PRIVATE PLINTH_VERSION="${PROJECT_VERSION}" PLINTH_FRONT=1)
-target_link_options(plinth PRIVATE -Wl,--as-needed)
 add_dependencies(plinth plinth-full)
+# Where it can be, the front is a static executable: no dynamic loader, no symbol lookups, half
+# the page faults; a small simulate then starts within about 1.5 ms of /bin/true instead of
+# 4.3 ms (bench_startup). It is linked from plinth's own archives by file, with their headers,
+# so that the optimisation stack's shared libraries (which the front never calls) are not on
+# its link line. Not with the sanitizers (they need the shared runtime), MPI or shared plinth
+# libraries: then the libraries as usual, with --as-needed.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -static PLINTH_CAN_LINK_STATIC)
+if(PLINTH_CAN_LINK_STATIC AND NOT PLINTH_SANITIZE AND NOT PLINTH_MPI AND NOT BUILD_SHARED_LIBS)
+  foreach(lib plinth_cli plinth_optimizer plinth_solver plinth_objects)
+    target_include_directories(plinth PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
+    target_link_libraries(plinth PRIVATE $<TARGET_FILE:${lib}>)
+    add_dependencies(plinth ${lib})
+  endforeach()
+  target_link_libraries(plinth PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 plinth_warnings)
+  target_link_options(plinth PRIVATE -static)
+else()
+  target_link_libraries(plinth PRIVATE plinth::cli plinth_warnings)
+  target_link_options(plinth PRIVATE -Wl,--as-needed)
+endif()
 if(PLINTH_MPI)
   # Sequential MUMPS (through Ipopt) exports dummy MPI_* symbols; libmpi must come first in the
   # binary's NEEDED list or MPI_Finalize resolves to the dummy and mpirun reports an abort.

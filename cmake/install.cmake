@@ -23,7 +23,11 @@ endforeach()
 # The installed executables find the installed shared libraries, and those find each other
 # (RUNPATH does not carry over to a library's own dependencies), wherever the prefix is.
 file(RELATIVE_PATH plinth_bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
-set_target_properties(plinth plinth-full PROPERTIES INSTALL_RPATH "$ORIGIN/${plinth_bin_to_lib}")
+set_target_properties(plinth-full PROPERTIES INSTALL_RPATH "$ORIGIN/${plinth_bin_to_lib}")
+get_target_property(plinth_front_link_options plinth LINK_OPTIONS)
+if(NOT "-static" IN_LIST plinth_front_link_options)  # a static front has no libraries to find
+  set_target_properties(plinth PROPERTIES INSTALL_RPATH "$ORIGIN/${plinth_bin_to_lib}")
+endif()
 set_target_properties(${plinth_exported_libraries} plinth_cli PROPERTIES INSTALL_RPATH "$ORIGIN")
 
 install(TARGETS ${plinth_exported_libraries} plinth

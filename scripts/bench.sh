@@ -13,7 +13,7 @@ build=${PLINTH_BENCH_BUILD_DIR:-build-bench}
 jobs=$(nproc)
 
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLINTH_BUILD_BENCH=ON -DPLINTH_BUILD_TESTS=OFF >/dev/null
-targets=(bench_work_precision bench_scaling bench_alloc_check bench_recommend bench_sweep)
+targets=(bench_work_precision bench_scaling bench_alloc_check bench_recommend bench_sweep bench_startup plinth)
 if grep -q '^benchmark_DIR:PATH=/' "$build/CMakeCache.txt"; then
   targets+=(bench_throughput)
 else
@@ -42,4 +42,5 @@ run bench_work_precision "$out"
 run bench_scaling "$out"
 run bench_recommend "$out"
 run bench_sweep "$out"
+run bench_startup "$out"
 echo "bench.sh: results in $out"

@@ -26,7 +26,15 @@ TEST(CliStartup, TheFrontLinksNoOptimisationLibraries) {
   const std::string front = needed(kFront), full = needed(kFull);
   if (front.find("libplinth_cli") != std::string::npos)
     GTEST_SKIP() << "shared plinth libraries (BUILD_SHARED_LIBS): the front loads them all";
-  ASSERT_THAT(front, HasSubstr("libstdc++")) << "readelf missing?";
+  ASSERT_THAT(full, HasSubstr("libstdc++")) << "readelf missing?";
+  if (front.empty()) {
+    // The static front (cli/CMakeLists.txt): no program interpreter, so no library at all.
+    const RunResult headers = run_shell("readelf -l " + quote(kFront.string()));
+    ASSERT_EQ(headers.code, 0);
+    EXPECT_THAT(headers.out, Not(HasSubstr("program interpreter")));
+    return;
+  }
+  EXPECT_THAT(front, HasSubstr("libstdc++"));
   // plinth-full needs them (so this test can tell the two apart) and the front none of them.
   for (const char* lib : {"libipopt", "libnlopt"}) {
     EXPECT_THAT(full, HasSubstr(lib));
