@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
 #include "calibrate_internal.hpp"
 
 namespace plinth {
@@ -71,46 +73,6 @@ double integral_to(const std::vector<double>& t, const std::vector<double>& v, c
   const std::size_t k = static_cast<std::size_t>(it - t.begin()) - 1;
   const double vx = v[k] + (x - t[k]) / (t[k + 1] - t[k]) * (v[k + 1] - v[k]);
   return cum[k] + 0.5 * (x - t[k]) * (v[k] + vx);
-}
-
-// Eigen-decomposition of a small symmetric matrix by cyclic Jacobi rotations (p <= 4 here, so
-// a dependency on a linear-algebra library is not worth it). a is overwritten.
-void symmetric_eigen(std::vector<std::vector<double>>& a, std::vector<double>& values,
-                     std::vector<std::vector<double>>& vectors) {
-  const std::size_t n = a.size();
-  vectors.assign(n, std::vector<double>(n, 0.0));
-  for (std::size_t i = 0; i < n; ++i) vectors[i][i] = 1.0;
-  for (int sweep = 0; sweep < 100; ++sweep) {
-    double off = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) off += a[i][j] * a[i][j];
-    if (off < 1e-300) break;
-    for (std::size_t p = 0; p < n; ++p) {
-      for (std::size_t q = p + 1; q < n; ++q) {
-        if (a[p][q] == 0.0) continue;
-        const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
-        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
-        for (std::size_t k = 0; k < n; ++k) {
-          const double akp = a[k][p], akq = a[k][q];
-          a[k][p] = c * akp - s * akq;
-          a[k][q] = s * akp + c * akq;
-        }
-        for (std::size_t k = 0; k < n; ++k) {
-          const double apk = a[p][k], aqk = a[q][k];
-          a[p][k] = c * apk - s * aqk;
-          a[q][k] = s * apk + c * aqk;
-        }
-        for (std::size_t k = 0; k < n; ++k) {
-          const double vkp = vectors[k][p], vkq = vectors[k][q];
-          vectors[k][p] = c * vkp - s * vkq;
-          vectors[k][q] = s * vkp + c * vkq;
-        }
-      }
-    }
-  }
-  values.resize(n);
-  for (std::size_t i = 0; i < n; ++i) values[i] = a[i][i];
 }
 
 // Halton radical inverse: deterministic, well-spread multi-start points.
@@ -540,22 +502,22 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
   out.residual_variance = N > static_cast<double>(na) ? cost / (N - static_cast<double>(na)) : NAN;
   std::vector<std::vector<double>> cov(n, std::vector<double>(n, NAN));
   if (na > 0) {
-    std::vector<std::vector<double>> jtj(na, std::vector<double>(na, 0.0));
+    Eigen::MatrixXd j_active(r->size(), na);
     for (std::size_t a = 0; a < na; ++a)
-      for (std::size_t b = 0; b < na; ++b)
-        for (std::size_t i = 0; i < r->size(); ++i) jtj[a][b] += (*jac)[active[a]][i] * (*jac)[active[b]][i];
-    std::vector<double> lambda;
-    std::vector<std::vector<double>> v;
-    symmetric_eigen(jtj, lambda, v);
-    const double lmax = *std::max_element(lambda.begin(), lambda.end());
+      for (std::size_t i = 0; i < r->size(); ++i) j_active(Eigen::Index(i), Eigen::Index(a)) = (*jac)[active[a]][i];
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(j_active.transpose() * j_active);
+    const Eigen::VectorXd& lambda = eigen.eigenvalues();
+    const Eigen::MatrixXd& v = eigen.eigenvectors();
+    const double lmax = lambda.maxCoeff();
     std::vector<bool> degenerate(na, false);
     for (std::size_t a = 0; a < na; ++a)
       for (std::size_t b = 0; b < na; ++b) {
         double c = 0.0;
         for (std::size_t k = 0; k < na; ++k) {
-          if (lambda[k] > 1e-12 * lmax) {
-            c += v[a][k] * v[b][k] / lambda[k];
-          } else if (std::abs(v[a][k]) > 1e-3) {
+          const auto ia = Eigen::Index(a), ib = Eigen::Index(b), ik = Eigen::Index(k);
+          if (lambda[ik] > 1e-12 * lmax) {
+            c += v(ia, ik) * v(ib, ik) / lambda[ik];
+          } else if (std::abs(v(ia, ik)) > 1e-3) {
             degenerate[a] = true;  // part of a combination the data cannot resolve
           }
         }
