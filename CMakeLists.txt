@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(plinth VERSION 0.1.0 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# C++20 is a usage requirement of plinth::objects (target_compile_features), so it reaches every
+# target that links plinth and an installed package's consumers; -std=c++20, not gnu++20.
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -10,8 +10,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PLINTH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(PLINTH_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(PLINTH_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# Tests and benchmarks by default only when plinth is the top-level project (not inside another
+# project's add_subdirectory or FetchContent).
+option(PLINTH_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(PLINTH_BUILD_BENCH "Build the benchmarks in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(PLINTH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 option(PLINTH_INSTALL "Generate the install rules, the CMake package and plinth.pc (cmake/install.cmake)"
        ${PROJECT_IS_TOP_LEVEL})

@@ -73,6 +73,7 @@ if(PLINTH_CAN_LINK_STATIC AND NOT PLINTH_SANITIZE AND NOT PLINTH_MPI AND NOT BUI
     add_dependencies(plinth ${lib})
   endforeach()
   target_link_libraries(plinth PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 plinth_warnings)
+  target_compile_features(plinth PRIVATE cxx_std_20)  # not inherited: no plinth target is linked
   target_link_options(plinth PRIVATE -static)
 else()
   target_link_libraries(plinth PRIVATE plinth::cli plinth_warnings)

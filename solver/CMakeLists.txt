@@ -1,11 +1,5 @@
-add_library(plinth_solver
-  src/simulate.cpp
-  src/dynamics.cpp
-  src/flat_modes.cpp
-  src/history_writer.cpp
-  src/impact_maps.cpp
-  src/transitions.cpp
-)
+file(GLOB plinth_solver_sources CONFIGURE_DEPENDS src/*.cpp)
+add_library(plinth_solver ${plinth_solver_sources})
 add_library(plinth::solver ALIAS plinth_solver)
 target_include_directories(plinth_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -3,8 +3,7 @@
 # tests/consumer/run.sh builds it this way and once more through pkg-config.
 cmake_minimum_required(VERSION 3.25)
 project(plinth_consumer LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# No CMAKE_CXX_STANDARD: C++20 comes with plinth's targets (a usage requirement).
 
 find_package(plinth 0.1 REQUIRED)
 

@@ -135,18 +135,26 @@ def test_the_gil_is_released_during_a_run():
     spec = {
         "object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 10.0},
         "surface": {"mu_s": 0.7},
-        "motions": [{"type": "kanai_tajimi", "pga": 0.4, "units": "g", "duration": 40, "seed": s} for s in range(40)],
+        "motions": [{"type": "kanai_tajimi", "pga": 0.4, "units": "g", "duration": 40, "seed": s} for s in range(400)],
     }
-    done = []
-    worker = threading.Thread(target=lambda: done.append(plinth.simulate(spec, threads=1)))
-    start = time.perf_counter()
+    span = {}
+
+    def work():
+        span["start"] = time.perf_counter()
+        span["result"] = plinth.simulate(spec, threads=1)
+        span["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=work)
+    stamps = []
     worker.start()
-    ticks = 0
     while worker.is_alive():
-        ticks += 1
-        time.sleep(0.001)
-    elapsed = time.perf_counter() - start
-    assert done and len(done[0]["motions"]) == 40
-    # With the GIL held the loop could not run until the end: at most a tick or two.
-    assert elapsed > 0.05, "the run is too short to tell"
-    assert ticks > 10
+        stamps.append(time.perf_counter())  # pure Python: it runs only while this thread has the GIL
+    worker.join()
+    assert len(span["result"]["motions"]) == 400
+    call = span["end"] - span["start"]
+    inside = [span["start"]] + [t for t in stamps if span["start"] < t < span["end"]] + [span["end"]]
+    largest_gap = max(b - a for a, b in zip(inside, inside[1:]))
+    # With the GIL held through the call this loop would stop for all of it (one gap as long as
+    # the call); released, it runs throughout, paused only by the scheduler (a few ms, more on a
+    # loaded machine: hence half the call, which is 0.1-0.5 s here).
+    assert largest_gap < 0.5 * call, f"the loop stopped for {largest_gap:.3f} s of a {call:.3f} s call"
