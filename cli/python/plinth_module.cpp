@@ -117,14 +117,21 @@ py::dict simulate(const py::dict& spec_dict, const std::string& base_dir, int th
   const json j = spec_json(spec_dict);
   plinth::cli::SimulateSpec spec;
   std::vector<plinth::SimulationResult> results;
+  std::vector<plinth::OrientedResult> orientations;  // a pair, a depth or a placement: as `plinth simulate`
   {
     py::gil_scoped_release release;  // parsing reads record files; the runs take the time
     spec = plinth::cli::parse_simulate_spec(j, folder(base_dir));
-    plinth::BatchOptions batch;
-    batch.threads = threads;
-    results = plinth::simulate_each(spec.body, spec.surface, spec.motions, spec.options, batch);
+    if (plinth::cli::is_oriented(spec)) {
+      orientations = plinth::cli::simulate_orientations(spec, spec.options, threads);
+      for (const auto& o : orientations) results.push_back(o.governing());
+    } else {
+      plinth::BatchOptions batch;
+      batch.threads = threads;
+      results = plinth::simulate_each(spec.body, spec.surface, spec.motions, spec.options, batch);
+    }
   }
-  py::dict out = to_python(plinth::cli::with_provenance(plinth::cli::simulation_summary_json(spec, results)));
+  py::dict out = to_python(plinth::cli::with_provenance(
+      plinth::cli::simulation_summary_json(spec, results, orientations.empty() ? nullptr : &orientations)));
   if (!spec.options.histories.empty()) {
     if (spec.motion_list) {
       py::list motions = out["motions"];

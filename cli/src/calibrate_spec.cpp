@@ -282,6 +282,12 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
   pr.surface = parse_surface(spec.at("surface"), "surface");
   const std::vector<GroundMotion> motions = parse_motions(spec, base_dir, parse_run_gravity(spec));  // one g per run
   if (motions.size() != 1) throw SpecError("motion", "a calibration needs exactly one base motion (the test's), got " + std::to_string(motions.size()));
+  // A shaking-table test drives one axis and measures the response along it: a pair's second
+  // component has no measured counterpart to fit, so it is refused rather than projected.
+  if (motions.front().is_pair()) {
+    throw SpecError("motion", "a \"pair\" (two horizontal components) cannot be calibrated: a shaking-table test is "
+                              "one axis; give the table's motion along the measured axis (one component)");
+  }
   pr.motion = motions.front();
 
   if (spec.contains("options")) {

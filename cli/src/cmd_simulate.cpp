@@ -13,6 +13,8 @@
 
 #include "output.hpp"
 #include "plinth/optimizer/batch.hpp"
+#include "plinth/optimizer/orientation.hpp"
+#include "plinth/optimizer/sweep.hpp"
 #include "run_files.hpp"
 #include "spec_options.hpp"
 #include "provenance.hpp"
@@ -133,12 +135,20 @@ class CsvHistorySink final : public HistorySink {
   History chunk_;
 };
 
+// What each motion's run is: the object's profile and the planar motion it feels (the spec's
+// body and motions, or the governing axis and orientation of a pair), under the spec's name.
+struct PlanarRuns {
+  std::vector<const RigidBody*> bodies;
+  const std::vector<GroundMotion>& motions;
+};
+
 // The motions on `threads` threads (0: all cores), each streaming its rows as it runs. One
 // thread, one motion, or a device or FIFO as the file: straight into the file, motion after
 // motion. Otherwise each motion streams to a part file next to it ("<file>.part<i>.tmp"),
 // and the parts are appended to the file in motion order as soon as the ones before them are
 // complete, so that the file is the one a single thread writes, byte for byte.
-std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, int threads, HistoryFile& file) {
+std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, const PlanarRuns& runs, int threads,
+                                                 HistoryFile& file) {
   const std::size_t n = spec.motions.size();
   auto motion_column = [&](std::size_t i) {
     return spec.motion_list ? std::optional(spec.motions[i].name) : std::nullopt;
@@ -149,7 +159,7 @@ std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, int t
   if (workers == 1 || !file.is_regular()) {
     for (std::size_t i = 0; i < n; ++i) {
       CsvHistorySink sink(file, motion_column(i), i == 0);
-      results[i] = simulate(spec.body, spec.surface, spec.motions[i], spec.options, sink);
+      results[i] = simulate(*runs.bodies[i], spec.surface, runs.motions[i], spec.options, sink);
       sink.flush();
     }
     return results;
@@ -167,7 +177,7 @@ std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, int t
         part_path += ".part" + std::to_string(i);
         auto part = std::make_unique<HistoryFile>(part_path);
         CsvHistorySink sink(*part, motion_column(i), i == 0);
-        results[i] = simulate(spec.body, spec.surface, spec.motions[i], spec.options, sink);
+        results[i] = simulate(*runs.bodies[i], spec.surface, runs.motions[i], spec.options, sink);
         sink.flush();
         part->close();
         std::lock_guard lock(order);
@@ -192,19 +202,45 @@ std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, int t
   return results;
 }
 
+// The "orientation" block of a motion's summary: the governing orientation and axis, and both
+// axes' summaries at that orientation (docs/spec.md "Two horizontal components").
+nlohmann::ordered_json orientation_json(const OrientedResult& o, const SimulateSpec& spec) {
+  nlohmann::ordered_json j;
+  j["orientation_deg"] = o.orientation_deg;
+  j["axis"] = axis_name(o.axis);
+  j["swept"] = !spec.placement.fixed_deg.has_value();
+  j["orientations"] = o.orientations;
+  j["width"] = summary_json(o.width, spec.options.points, o.axis == FootprintAxis::Width && spec.options.record_events);
+  j["depth"] = summary_json(o.depth, spec.options.points, o.axis == FootprintAxis::Depth && spec.options.record_events);
+  return j;
+}
+
 }  // namespace
 
-nlohmann::ordered_json simulation_summary_json(const SimulateSpec& spec, const std::vector<SimulationResult>& results) {
+std::vector<OrientedResult> simulate_orientations(const SimulateSpec& spec, const SimulationOptions& options,
+                                                  int threads) {
+  std::vector<OrientedResult> out(spec.motions.size());
+  const RigidBody& depth = spec.depth_body ? *spec.depth_body : spec.body;
+  parallel_for(spec.motions.size(), ParallelOptions{threads}, [&](std::size_t i) {
+    out[i] = simulate_oriented(spec.body, depth, spec.surface, spec.motions[i], options, spec.placement);
+  });
+  return out;
+}
+
+nlohmann::ordered_json simulation_summary_json(const SimulateSpec& spec, const std::vector<SimulationResult>& results,
+                                               const std::vector<OrientedResult>* orientations) {
   nlohmann::ordered_json summary;
   if (spec.motion_list) {
     summary["motions"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < results.size(); ++i) {
       nlohmann::ordered_json entry = {{"name", spec.motions[i].name}};
       entry.update(summary_json(results[i], spec.options.points, spec.options.record_events));
+      if (orientations) entry["orientation"] = orientation_json((*orientations)[i], spec);
       summary["motions"].push_back(std::move(entry));
     }
   } else {
     summary = summary_json(results.front(), spec.options.points, spec.options.record_events);
+    if (orientations) summary["orientation"] = orientation_json(orientations->front(), spec);
   }
   return summary;
 }
@@ -220,18 +256,41 @@ int run_simulate(const SimulateCommand& cmd) {
   const bool stream = cmd.histories && !spec.options.histories.empty();
   std::unique_ptr<HistoryFile> history_file;
   std::vector<SimulationResult> results;
+  // A pair, a depth or a placement: the worst orientation and axis of each motion governs; its
+  // planar run is the one reported (and streamed).
+  const bool oriented = is_oriented(spec);
+  std::vector<OrientedResult> orientations;
+  std::vector<GroundMotion> planar;  // oriented: what the governing axis of each motion feels
+  PlanarRuns runs{std::vector<const RigidBody*>(spec.motions.size(), &spec.body), oriented ? planar : spec.motions};
+  if (oriented) {
+    SimulationOptions quiet = spec.options;
+    if (stream) quiet.histories.clear();
+    orientations = simulate_orientations(spec, quiet, cmd.threads);
+    for (std::size_t i = 0; i < spec.motions.size(); ++i) {
+      const OrientedResult& o = orientations[i];
+      if (o.axis == FootprintAxis::Depth && spec.depth_body) runs.bodies[i] = &*spec.depth_body;
+      planar.push_back(axis_motion(spec.motions[i], o.orientation_deg, o.axis));
+      planar.back().name = spec.motions[i].name;
+      if (!stream) results.push_back(o.governing());
+    }
+  }
   if (stream) {
     history_file = std::make_unique<HistoryFile>(*cmd.histories);
-    results = simulate_streaming(spec, cmd.threads, *history_file);
+    results = simulate_streaming(spec, runs, cmd.threads, *history_file);
     history_file->close();
-  } else {
+    for (std::size_t i = 0; i < orientations.size(); ++i) {
+      SimulationResult& r = orientations[i].axis == FootprintAxis::Width ? orientations[i].width : orientations[i].depth;
+      r = results[i];
+    }
+  } else if (!oriented) {
     BatchOptions batch;
     batch.threads = cmd.threads;
     // Numerical failures come back as a termination status inside each result, not as throws.
     results = simulate_each(spec.body, spec.surface, spec.motions, spec.options, batch);
   }
 
-  const std::string text = with_provenance(simulation_summary_json(spec, results)).dump(2) + "\n";
+  const std::string text =
+      with_provenance(simulation_summary_json(spec, results, oriented ? &orientations : nullptr)).dump(2) + "\n";
 
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.histories && !stream) {

@@ -444,23 +444,10 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
 // "orientation": psi in degrees (the placement is known), or "orientations": {"step",
 // "simulated_per_axis"} for the sweep over [0, 180) (docs/spec.md "Orientations" under recommend).
 void parse_orientations(const json& spec, RecommendProblem& p) {
-  if (spec.contains("orientation") && spec.contains("orientations")) {
-    throw SpecError("orientation", "give \"orientation\" (the known angle) or \"orientations\" (the sweep), not both");
-  }
-  if (spec.contains("orientation")) {
-    const double psi = get_number(spec, "orientation", "");
-    if (!(std::abs(psi) <= 360.0)) throw SpecError("orientation", num(psi) + " is outside [-360, 360] degrees");
-    p.orientations.fixed_deg = psi;
-  }
+  parse_placement(spec, p.orientations, spec_tables::orientations_keys());
   if (spec.contains("orientations")) {
-    const std::string path = "orientations";
-    const json& j = spec.at(path);
-    require_object(j, path);
-    reject_unknown_keys(j, path, spec_tables::orientations_keys());
-    const double step = get_number_or(j, "step", path, p.orientations.step_deg);
-    if (!(step >= 0.5 && step <= 90.0)) throw SpecError(join(path, "step"), num(step) + " is outside [0.5, 90] degrees");
-    p.orientations.step_deg = step;
-    p.orientations.simulated_per_axis = whole_or(j, "simulated_per_axis", path, 0, 360, p.orientations.simulated_per_axis);
+    p.orientations.simulated_per_axis =
+        whole_or(spec.at("orientations"), "simulated_per_axis", "orientations", 0, 360, p.orientations.simulated_per_axis);
   }
 }
 

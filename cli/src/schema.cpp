@@ -84,12 +84,27 @@ void add_common_defs(json& defs) {
   defs["initial"] = object_schema(initial_keys(), "initial state");
 }
 
+// The object with both footprint axes (a block's depth, a body's depth_profile), as simulate,
+// sweep, fragility and recommend read it (motion pairs, orientations).
+json object_axes(json& defs) {
+  json block = object_schema(block_axes_keys(), "a uniform rectangular block, optionally with its depth");
+  json body = object_schema(body_axes_keys(), "a general planar rigid body, optionally with its depth profile");
+  defs["depth_profile"] = object_schema(depth_profile_keys(), "the body's second footprint axis");
+  set_property(body, "depth_profile", def_ref("depth_profile"));
+  defs["block_axes"] = block;
+  defs["body_axes"] = body;
+  return {{"oneOf", json::array({def_ref("block_axes"), def_ref("body_axes")})}};
+}
+
 // The top level of simulate (and the base of sweep and fragility).
-json simulate_top(const Keys& keys) {
+json simulate_top(const Keys& keys, json& defs) {
   json top = object_schema(keys);
-  for (const char* k : {"object", "surface", "motion", "motions", "options", "initial"}) {
+  for (const char* k : {"surface", "motion", "motions", "options", "initial"}) {
     if (top["properties"].contains(k)) set_property(top, k, def_ref(k));
   }
+  set_property(top, "object", object_axes(defs));
+  defs["simulate_orientations"] = object_schema(simulate_orientations_keys(), "the orientations swept");
+  set_property(top, "orientations", def_ref("simulate_orientations"));
   // Exactly one of motion and motions.
   top["oneOf"] = json::array({{{"required", {"motion"}}}, {{"required", {"motions"}}}});
   return top;
@@ -98,14 +113,7 @@ json simulate_top(const Keys& keys) {
 json recommend_schema(json& defs) {
   json top = object_schema(recommend_keys(), "a `plinth recommend` spec (docs/recommend.md)");
   for (const char* k : {"motion", "motions"}) set_property(top, k, def_ref(k));
-  // recommend reads both footprint axes (motion pairs, orientations).
-  json block = object_schema(block_axes_keys(), "a uniform rectangular block, optionally with its depth");
-  json body = object_schema(body_axes_keys(), "a general planar rigid body, optionally with its depth profile");
-  defs["depth_profile"] = object_schema(depth_profile_keys(), "the body's second footprint axis");
-  set_property(body, "depth_profile", def_ref("depth_profile"));
-  defs["block_axes"] = block;
-  defs["body_axes"] = body;
-  set_property(top, "object", {{"oneOf", json::array({def_ref("block_axes"), def_ref("body_axes")})}});
+  set_property(top, "object", object_axes(defs));
   top["oneOf"] = json::array({{{"required", {"motion"}}}, {{"required", {"motions"}}}});
   set_property(top, "clearance", number_or(top["properties"]["clearance"], def_ref("clearance")));
   defs["clearance"] = object_schema(clearance_keys(), "{\"left\", \"right\"} clearances, m");
@@ -165,7 +173,7 @@ json value_range(json values) {
 }
 
 json sweep_schema(json& defs) {
-  json top = simulate_top(simulate_keys());
+  json top = simulate_top(simulate_keys(), defs);
   top["description"] = "a `plinth sweep` spec: a simulate spec and a \"sweep\" section (docs/sweep.md)";
   json sweep = object_schema(sweep_keys());
   const json scalar{{"type", json::array({"number", "string", "boolean"})}};
@@ -187,7 +195,7 @@ json sweep_schema(json& defs) {
 }
 
 json fragility_schema(json& defs) {
-  json top = simulate_top(simulate_keys());
+  json top = simulate_top(simulate_keys(), defs);
   top["description"] = "a `plinth fragility` spec: a simulate spec and a \"fragility\" section (docs/sweep.md)";
   json f = object_schema(fragility_keys());
   set_property(f, "levels", value_range({{"type", "number"}, {"exclusiveMinimum", 0}}));
@@ -209,7 +217,7 @@ json spec_schema(std::string_view kind) {
   add_common_defs(defs);
   json top;
   if (kind == "simulate") {
-    top = simulate_top(simulate_keys());
+    top = simulate_top(simulate_keys(), defs);
     top["description"] = "a `plinth simulate` spec (docs/spec.md)";
   } else if (kind == "recommend") {
     top = recommend_schema(defs);

@@ -29,7 +29,17 @@ const Keys& simulate_keys() {
       {.name = "motions", .type = kArray | kString | kObject, .about = "several motions, \"default\", or {\"site\" | \"list\", \"floor\"}"},
       {.name = "options", .type = kObject, .about = "simulation options"},
       {.name = "initial", .type = kObject, .about = "initial state"},
+      {.name = "orientation", .type = kNumber, .min = -360, .max = 360, .unit = "degrees",
+       .about = "the object's known angle to a motion pair's first component"},
+      {.name = "orientations", .type = kObject, .about = "the sweep over [0, 180) degrees: both footprint axes at each"},
       spec_meta_keys()[0], spec_meta_keys()[1],  // "$schema", "plinth_version"
+  };
+  return keys;
+}
+
+const Keys& simulate_orientations_keys() {
+  static const Keys keys{
+      {.name = "step", .type = kNumber, .min = 0.5, .max = 90, .unit = "degrees"},
   };
   return keys;
 }
@@ -305,6 +315,32 @@ const std::vector<std::string>& simulate_spec_keys() {
   return keys;
 }
 
+bool parse_placement(const json& spec, OrientationSweep& sweep, const spec_keys::Keys& orientations_keys) {
+  if (spec.contains("orientation") && spec.contains("orientations")) {
+    throw SpecError("orientation", "give \"orientation\" (the known angle) or \"orientations\" (the sweep), not both");
+  }
+  if (spec.contains("orientation")) {
+    const double psi = get_number(spec, "orientation", "");
+    if (!(std::abs(psi) <= 360.0)) throw SpecError("orientation", num(psi) + " is outside [-360, 360] degrees");
+    sweep.fixed_deg = psi;
+  }
+  if (spec.contains("orientations")) {
+    const std::string path = "orientations";
+    const json& j = spec.at(path);
+    require_object(j, path);
+    reject_unknown_keys(j, path, orientations_keys);
+    const double step = get_number_or(j, "step", path, sweep.step_deg);
+    if (!(step >= 0.5 && step <= 90.0)) throw SpecError(join(path, "step"), num(step) + " is outside [0.5, 90] degrees");
+    sweep.step_deg = step;
+  }
+  return spec.contains("orientation") || spec.contains("orientations");
+}
+
+bool is_oriented(const SimulateSpec& spec) {
+  if (spec.depth_body || spec.placement_given) return true;
+  return std::any_of(spec.motions.begin(), spec.motions.end(), [](const GroundMotion& m) { return m.is_pair(); });
+}
+
 SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& base_dir) {
   if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
   reject_unknown_keys(spec, "", simulate_spec_keys());
@@ -315,7 +351,10 @@ SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& 
   if (!spec.contains("object")) throw SpecError("object", "is required: {\"shape\": \"block\" | \"body\", ...}");
   if (!spec.contains("surface")) throw SpecError("surface", "is required: {\"mu_s\": ..., ...}");
   SimulateSpec out;
-  out.body = parse_body(spec.at("object"), "object");
+  BodyAxes axes = parse_body_axes(spec.at("object"), "object");
+  out.body = axes.width;
+  out.depth_body = axes.depth;
+  out.placement_given = parse_placement(spec, out.placement, spec_tables::simulate_orientations_keys());
   out.surface = parse_surface(spec.at("surface"), "surface");
   out.motions = parse_motions(spec, base_dir, parse_run_gravity(spec));
   out.motion_list = spec.contains("motions");
@@ -331,7 +370,9 @@ void reparse_sections(SimulateSpec& spec, const json& sections) {
   // before the options that depend on it, and a re-read of the options keeps the start state.
   for (const auto& [key, value] : sections.items()) {
     if (key == "object") {
-      spec.body = parse_body(value, "object");
+      BodyAxes axes = parse_body_axes(value, "object");
+      spec.body = axes.width;
+      spec.depth_body = axes.depth;
     } else if (key == "surface") {
       spec.surface = parse_surface(value, "surface");
     } else if (key == "options") {
@@ -340,6 +381,9 @@ void reparse_sections(SimulateSpec& spec, const json& sections) {
       spec.options.initial = initial;
     } else if (key == "initial") {
       spec.options.initial = parse_initial_state(value, "initial");
+    } else if (key == "orientation" || key == "orientations") {  // a sweep over the placement
+      spec.placement = OrientationSweep{};
+      spec.placement_given = parse_placement(json{{key, value}}, spec.placement, spec_tables::simulate_orientations_keys());
     } else {
       throw std::logic_error("reparse_sections: \"" + key + "\" is not a section it re-reads");
     }

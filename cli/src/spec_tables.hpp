@@ -14,6 +14,7 @@ const Keys& simulate_keys();  // the top level
 const Keys& options_keys();   // "options"
 const Keys& initial_keys();   // "initial"
 const Keys& point_keys();     // "options.points[i]"
+const Keys& simulate_orientations_keys();  // "orientations" (simulate, sweep, fragility: {"step"})
 
 // recommend_spec.cpp: `plinth recommend`.
 const Keys& recommend_keys();            // the top level

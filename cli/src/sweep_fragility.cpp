@@ -388,12 +388,18 @@ RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& recor
   for (std::size_t l = 0; l <= L; ++l) job.row_offset.push_back(l * R);
   job.header = "point,level,motion_index,motion,scale,max_theta_over_alpha,max_abs_slide,max_slide_right,max_slide_left,"
                "uplift,overturned";
+  // A pair, two profiles or a placement: each run is the worst orientation and axis, named.
+  const bool oriented = is_oriented(spec.sim);
+  if (oriented) job.header += ",orientation_deg,axis";
   job.parameter_columns = 1;
   job.split_by_motion = true;  // records are the many: shards and ranks split them
-  job.row = [&spec, &record_intensity](std::size_t l, std::size_t r, std::string& out) {
+  job.row = [&spec, &record_intensity, oriented](std::size_t l, std::size_t r, std::string& out) {
     const double scale = spec.options.levels[l] / record_intensity[r];
+    const SimulateSpec& s = spec.sim;
     const FragilityRun run =
-        fragility_run(spec.sim.body, spec.sim.surface, spec.sim.motions[r], scale, spec.sim.options, {});
+        oriented ? fragility_run(s.body, s.depth_body ? *s.depth_body : s.body, s.surface, s.motions[r], scale, s.options,
+                                 s.placement, {})
+                 : fragility_run(s.body, s.surface, s.motions[r], scale, s.options, {});
     out += std::to_string(l);
     out += ',';
     out += number_cell(spec.levels[l]);
@@ -407,6 +413,12 @@ RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& recor
     }
     out += run.uplift ? ",true" : ",false";
     out += run.overturned ? ",true" : ",false";
+    if (oriented) {
+      out += ',';
+      out += number_cell(run.orientation_deg);
+      out += ',';
+      out += run.axis;
+    }
   };
   return job;
 }

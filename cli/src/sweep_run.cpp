@@ -159,7 +159,7 @@ std::string bad_output_cell(const std::string& column, const std::string& cell) 
     return std::isfinite(x) ? "" : "\"" + cell + "\" is not finite (plinth writes an empty cell)";
   }
   static const std::set<std::string> words = [] {
-    std::set<std::string> w{"left", "right", "nonlinear", "linearized"};
+    std::set<std::string> w{"left", "right", "nonlinear", "linearized", "width", "depth"};
     for (Mode m : {Mode::Rest, Mode::Slide, Mode::Rock, Mode::SlideRock, Mode::Flight}) w.insert(mode_name(m));
     for (Termination t : {Termination::EndOfMotion, Termination::Overturned, Termination::FirstUplift,
                           Termination::EventCapReached, Termination::NumericalFailure}) {
@@ -245,7 +245,13 @@ class SweepRows {
     std::vector<GroundMotion> own;
     if (sweep_.motions_vary) own = parse_simulate_spec(point_json(sweep_, point), sweep_.base_dir).motions;
     const GroundMotion& motion = sweep_.motions_vary ? own.at(motion_index) : sweep_.motions.at(motion_index);
-    const SimulationResult r = simulate(ps.body, ps.surface, motion, ps.options);
+    // Oriented sweeps: the worst orientation and axis of the pair governs the row.
+    std::optional<OrientedResult> oriented;
+    if (sweep_.oriented) {
+      oriented = simulate_oriented(ps.body, ps.depth_body ? *ps.depth_body : ps.body, ps.surface, motion, ps.options,
+                                   ps.placement);
+    }
+    const SimulationResult r = oriented ? oriented->governing() : simulate(ps.body, ps.surface, motion, ps.options);
     const Prepared prepared = sweep_.motions_vary ? prepare(motion, ps.options.gravity_mps2) : Prepared{};
     const Prepared& m = sweep_.motions_vary ? prepared : shared_.at(motion_index);
 
@@ -274,7 +280,9 @@ class SweepRows {
         continue;
       }
       row += ',';
-      if (c.fast) c.fast(r, row);
+      if (c.key == "orientation_deg") append_number(row, oriented->orientation_deg);
+      else if (c.key == "axis") row += axis_name(oriented->axis);
+      else if (c.fast) c.fast(r, row);
       else row += output_cell(c.key, r, ps.options.points);
     }
   }

@@ -282,6 +282,11 @@ const std::vector<std::string>& default_sweep_outputs() {
   return keys;
 }
 
+const std::vector<std::string>& orientation_output_keys() {
+  static const std::vector<std::string> keys{"orientation_deg", "axis"};
+  return keys;
+}
+
 const std::vector<std::string>& motion_output_keys() {
   static const std::vector<std::string> keys{"motion.pga", "motion.pga_g", "motion.pgv", "motion.duration"};
   return keys;
@@ -480,6 +485,8 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
     if (!seen.insert(k).second) throw SpecError(p, "\"" + k + "\" is listed twice");
     const auto& mk = motion_output_keys();
     if (std::find(mk.begin(), mk.end(), k) != mk.end()) continue;
+    const auto& ok = orientation_output_keys();
+    if (std::find(ok.begin(), ok.end(), k) != ok.end()) continue;  // oriented sweeps only (checked below)
     const auto* v = find_key(probe, k);
     if (!v) {
       std::string accepted;
@@ -523,6 +530,7 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
   // motion axes a point re-reads only the sections whose axes changed since the previous point
   // (the options also when the body did: they depend on it) into that point's parsed spec.
   if (!out.motions_vary) out.motions = base.motions;
+  out.oriented = is_oriented(base);
   json sections = json::object();           // the base's sections that some axis sets
   std::map<std::string, std::vector<std::size_t>> section_axes;  // the axes that set each
   if (!out.motions_vary) {
@@ -578,6 +586,7 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
       throw SpecError("sweep.grid", "point " + std::to_string(p) + " (" + describe_point(out, p) + "): " + e.what());
     }
     previous = index;
+    out.oriented = out.oriented || is_oriented(ps);
     ps.motion_list = current.motion_list;
     out.row_offset.push_back(out.rows);
     out.rows += out.motions_vary ? ps.motions.size() : out.motions.size();
@@ -586,6 +595,14 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
     out.point_specs.push_back(std::move(ps));
   }
   out.row_offset.push_back(out.rows);
+  for (const std::string& k : orientation_output_keys()) {
+    const bool listed = std::find(out.outputs.begin(), out.outputs.end(), k) != out.outputs.end();
+    if (listed && !out.oriented) {
+      throw SpecError("sweep.outputs", "\"" + k + "\" needs an oriented run: a \"pair\" motion, an object \"depth\" / "
+                                       "\"depth_profile\" or an \"orientation\"");
+    }
+    if (!listed && out.oriented) out.outputs.push_back(k);
+  }
   return out;
 }
 

@@ -53,6 +53,9 @@ struct SweepSpec {
   std::size_t rows = 0;
   std::string hash;  // FNV-1a of the whole spec: resume and merge refuse a different spec
   bool motions_vary = false;
+  // A pair, a depth profile or a placement at any point: every row is the worst orientation and
+  // axis (simulate_oriented), and the outputs end with "orientation_deg" and "axis".
+  bool oriented = false;
   // Parsed specs of every point (object, surface, options); their motions are empty unless
   // motions_vary (then they are parsed again per task), and `motions` holds the shared set.
   std::vector<SimulateSpec> point_specs;
@@ -61,6 +64,8 @@ struct SweepSpec {
 
 // The outputs when "outputs" is absent.
 const std::vector<std::string>& default_sweep_outputs();
+// Output keys of oriented sweeps: the governing orientation (degrees) and axis.
+const std::vector<std::string>& orientation_output_keys();
 // Output keys computed from the row's motion rather than the summary.
 const std::vector<std::string>& motion_output_keys();
 

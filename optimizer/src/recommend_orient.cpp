@@ -35,7 +35,7 @@ struct Case {
   double energy = 0.0;  // directional energy, integral of a^2 dt
 };
 
-const char* axis_name(int axis) { return axis == 0 ? "width" : "depth"; }
+FootprintAxis axis_of(int axis) { return axis == 0 ? FootprintAxis::Width : FootprintAxis::Depth; }
 
 bool symmetric(const RigidBody& b) { return b.half_width_left_m == b.half_width_right_m; }
 
@@ -271,8 +271,6 @@ bool needs_orientations(const RecommendProblem& p) {
 Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOptions& o) {
   auto bad = [](const std::string& field, const std::string& what) { throw std::invalid_argument(field + ": " + what); };
   const OrientationSweep& os = p.orientations;
-  if (os.fixed_deg && !std::isfinite(*os.fixed_deg)) bad("orientation", "must be a finite angle in degrees");
-  if (!(os.step_deg > 0 && os.step_deg <= 90)) bad("orientations.step", "must be in (0, 90] degrees");
   if (os.simulated_per_axis < 0) bad("orientations.simulated_per_axis", "must be >= 0 (0 = all)");
   if (p.required_fraction < 1) {
     bad("pad.requirement", "a fraction below 1 is not supported with motion pairs or a depth axis yet (the "
@@ -285,11 +283,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
   OrientationSummary summary;
   summary.swept = !os.fixed_deg;
   summary.two_profiles = two_profiles;
-  if (os.fixed_deg) {
-    summary.psi_deg = {*os.fixed_deg};
-  } else {
-    for (int k = 0; k * os.step_deg < 180.0 - 1e-9; ++k) summary.psi_deg.push_back(k * os.step_deg);
-  }
+  summary.psi_deg = orientation_angles(os);
   // With one symmetric profile and equal clearances, the depth axis at psi is the width axis at
   // psi + 90 mirrored (a -> -a), which the sweep over [0, 180) already holds: it is not run twice.
   const bool mirror = !two_profiles && symmetric(p.body) && p.clearance_left_m == p.clearance_right_m;
@@ -304,10 +298,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
         c.psi_deg = psi;
         c.axis = axis;
         const double dir = (psi + 90.0 * axis) * std::numbers::pi / 180.0;
-        c.planar = project(p.motions[i], dir);
-        std::ostringstream name;
-        name << p.motions[i].name << "@" << psi << "deg_" << axis_name(axis);
-        c.planar.name = name.str();
+        c.planar = axis_motion(p.motions[i], psi, axis_of(axis));
         c.demand = peak_demand_ratio(c.planar, o.simulation.gravity_mps2);
         c.energy = directional_energy(p.motions[i], dir);
         cases.push_back(std::move(c));
@@ -427,7 +418,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
       MotionOutcome mo = r.per_motion[k];
       if (seen[c.motion] && !worse(mo, out.per_motion[c.motion])) continue;
       mo.orientation_deg = c.psi_deg;
-      mo.axis = axis_name(c.axis);
+      mo.axis = axis_name(axis_of(c.axis));
       mo.axis_demand_ratio = mo.demand_ratio;
       out.per_motion[c.motion] = std::move(mo);
       seen[c.motion] = true;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "plinth/objects/intensity.hpp"
+#include "plinth/objects/motion_pair.hpp"
 #include "plinth/optimizer/sweep.hpp"
 
 namespace plinth {
@@ -241,9 +242,13 @@ std::string intensity_name(const IntensityMeasureSpec& im) {
 
 double intensity_of(const GroundMotion& motion, const IntensityMeasureSpec& im) {
   switch (im.kind) {
-    case IntensityKind::Pga: return intensity_measures(motion).pga_mps2;
+    // A pair's PGA and Sa are its RotD100 values, the peak over every direction (the demand the
+    // worst orientation feels); its PGV is the first component's.
+    case IntensityKind::Pga: return motion.is_pair() ? rotd100_pga(motion) : intensity_measures(motion).pga_mps2;
     case IntensityKind::Pgv: return intensity_measures(motion).pgv_mps;
-    case IntensityKind::Sa: return spectral_acceleration(motion, im.period_s, im.damping);
+    case IntensityKind::Sa:
+      return motion.is_pair() ? rotd100_spectrum(motion, {im.period_s}, im.damping).front()
+                              : spectral_acceleration(motion, im.period_s, im.damping);
     case IntensityKind::SiteAg: return im.site_ag_mps2;
   }
   return 0.0;
@@ -293,6 +298,17 @@ std::vector<double> record_intensities(const std::vector<GroundMotion>& records,
 FragilityRun fragility_run(const RigidBody& body, const Surface& surface, const GroundMotion& record, double scale,
                            const SimulationOptions& sim, const std::vector<LimitState>& limit_states) {
   FragilityRun run = run_of(simulate(body, surface, scaled(record, scale), sim), scale);
+  for (const LimitState& ls : limit_states) run.exceeded.push_back(exceeds(run, ls) ? 1 : 0);
+  return run;
+}
+
+FragilityRun fragility_run(const RigidBody& width, const RigidBody& depth, const Surface& surface,
+                           const GroundMotion& record, double scale, const SimulationOptions& sim,
+                           const OrientationSweep& placement, const std::vector<LimitState>& limit_states) {
+  const OrientedResult o = simulate_oriented(width, depth, surface, scaled(record, scale), sim, placement);
+  FragilityRun run = run_of(o.governing(), scale);
+  run.orientation_deg = o.orientation_deg;
+  run.axis = axis_name(o.axis);
   for (const LimitState& ls : limit_states) run.exceeded.push_back(exceeds(run, ls) ? 1 : 0);
   return run;
 }

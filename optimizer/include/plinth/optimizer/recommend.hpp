@@ -23,6 +23,7 @@
 
 #include "plinth/objects/body.hpp"
 #include "plinth/objects/ground_motion.hpp"
+#include "plinth/optimizer/orientation.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -109,18 +110,7 @@ struct BasePlate {
   bool operator==(const BasePlate&) const = default;
 };
 
-// How the motion pairs (GroundMotion::accel_h2_mps2) are turned relative to the object
-// (docs/physics.md "Two horizontal components"). psi is the angle from a pair's first component to the
-// object's width axis; the depth axis is at psi + 90 degrees.
-struct OrientationSweep {
-  std::optional<double> fixed_deg;  // the placement when known; nullopt: psi swept over [0, 180)
-  double step_deg = 5.0;            // the sweep's step (36 orientations)
-  // Orientations simulated per motion and axis (0 = every one that can leave rest): the direction
-  // of the largest directional energy (sliding grows with it) first, then by descending demand
-  // ratio D (uplift and the safeguard criterion grow with it); the largest-D one always.
-  int simulated_per_axis = 2;
-  bool operator==(const OrientationSweep&) const = default;
-};
+// OrientationSweep (how the motion pairs are turned relative to the object): orientation.hpp.
 
 // What the orientation sweep did (Recommendation::orientations).
 struct OrientationSummary {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "plinth/objects/spectra.hpp"
+#include "plinth/optimizer/orientation.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -143,6 +144,10 @@ struct FragilityRun {  // one record scaled to one level
   bool overturned = false;
   bool uplift = false;
   std::vector<char> exceeded;  // per limit state
+  // Oriented runs (a pair, two profiles or a placement): the governing orientation (degrees) and
+  // axis ("width" | "depth"), whose planar outcome the fields above are; NaN and "" otherwise.
+  double orientation_deg = NAN;
+  std::string axis;
 };
 bool exceeds(const FragilityRun& run, const LimitState& limit);
 
@@ -172,6 +177,11 @@ std::vector<double> record_intensities(const std::vector<GroundMotion>& records,
 // One record scaled by `scale` and simulated; `exceeded` filled for each limit state.
 FragilityRun fragility_run(const RigidBody& body, const Surface& surface, const GroundMotion& record, double scale,
                            const SimulationOptions& sim, const std::vector<LimitState>& limit_states);
+// The same along both footprint axes at every orientation of `placement` (simulate_oriented):
+// the worst (orientation, axis) governs, and the run carries it.
+FragilityRun fragility_run(const RigidBody& width, const RigidBody& depth, const Surface& surface,
+                           const GroundMotion& record, double scale, const SimulationOptions& sim,
+                           const OrientationSweep& placement, const std::vector<LimitState>& limit_states);
 // Exceedance counts, fits (and bootstrap intervals) from finished runs ([level][record]); the
 // second half of fragility_analysis, for runs computed elsewhere (streamed, resumed, merged).
 FragilityResult fragility_from_runs(const FragilityOptions& options, std::vector<double> record_intensity,

@@ -1,0 +1,175 @@
+// Motion pairs and the object's two footprint axes in `plinth simulate`, `sweep`, `fragility`
+// and `calibrate` through the built binary (docs/spec.md "Two horizontal components"): the
+// governing orientation and axis with both axes' results, the planar run recovered at orientation
+// 0, the orientation columns of sweep and fragility tables, and calibrate's refusal of a pair.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+namespace plinth {
+namespace {
+
+using nlohmann::json;
+using namespace plinth::testing;
+namespace fs = std::filesystem;
+
+// A rocking block (b/h 0.4, mu_s 0.6) and a pair of harmonics: 0.5 g along X, 0.45 g along Y.
+const std::string kObject = R"("object": {"shape": "block", "width": 0.4, "height": 1.0, "mass": 50}, "surface": {"mu_s": 0.6})";
+const std::string kFirst = R"({"type": "harmonic", "frequency": 2, "acceleration_amplitude": 0.5, "units": "g", "duration": 3})";
+const std::string kSecond = R"({"type": "harmonic", "frequency": 1.5, "acceleration_amplitude": 0.45, "units": "g", "duration": 3})";
+const std::string kPair = R"({"type": "pair", "name": "p", "components": [)" + kFirst + ", " + kSecond + "]}";
+
+json simulate_json(const TempDir& dir, const std::string& body) {
+  const auto spec = dir.write("s.json", "{" + body + "}");
+  const RunResult r = run_plinth("simulate " + quote(spec.string()), dir.path);
+  EXPECT_EQ(r.code, 0) << r.err;
+  return r.code == 0 ? json::parse(r.out) : json::object();
+}
+
+std::vector<std::string> csv_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(OrientedCli, SimulateReportsTheGoverningOrientationAndBothAxes) {
+  TempDir dir;
+  const json j = simulate_json(dir, kObject + R"(, "motion": )" + kPair + R"(, "options": {"after_motion": 1})");
+  ASSERT_TRUE(j.contains("orientation"));
+  const json& o = j["orientation"];
+  EXPECT_EQ(o["orientations"], 36);
+  EXPECT_TRUE(o["swept"].get<bool>());
+  const std::string axis = o["axis"];
+  ASSERT_TRUE(axis == "width" || axis == "depth");
+  const double psi = o["orientation_deg"];
+  EXPECT_TRUE(psi >= 0 && psi < 180);
+  // The summary is the governing axis's, and no other axis result is worse.
+  EXPECT_EQ(j["max_theta_over_alpha"], o[axis]["max_theta_over_alpha"]);
+  const std::string other = axis == "width" ? "depth" : "width";
+  EXPECT_LE(o[other]["max_theta_over_alpha"].get<double>(), j["max_theta_over_alpha"].get<double>());
+}
+
+// At orientation 0 the width axis feels the first component exactly: its summary is the planar
+// run of that component, value for value; at 90 the width axis feels the second one.
+TEST(OrientedCli, SimulateAtAGivenOrientationIsThePlanarRunOfTheComponent) {
+  TempDir dir;
+  const json planar1 = simulate_json(dir, kObject + R"(, "motion": )" + kFirst + R"(, "options": {"after_motion": 1})");
+  const json planar2 = simulate_json(dir, kObject + R"(, "motion": )" + kSecond + R"(, "options": {"after_motion": 1})");
+  const json at0 = simulate_json(dir, kObject + R"(, "orientation": 0, "motion": )" + kPair + R"(, "options": {"after_motion": 1})");
+  ASSERT_TRUE(at0.contains("orientation"));
+  EXPECT_EQ(at0["orientation"]["orientations"], 1);
+  EXPECT_FALSE(at0["orientation"]["swept"].get<bool>());
+  for (const char* key : {"max_theta_over_alpha", "max_abs_slide", "impacts", "first_uplift_time"}) {
+    EXPECT_EQ(at0["orientation"]["width"][key], planar1[key]) << key;
+  }
+  // The depth axis at 0 feels a_1 cos 90 + a_2 sin 90 = a_2 to ~6e-17 a_1: the same to 1e-6.
+  const double d = at0["orientation"]["depth"]["max_theta_over_alpha"], p2 = planar2["max_theta_over_alpha"];
+  EXPECT_NEAR(d, p2, 1e-6 * p2);
+}
+
+// A block's depth gives the depth axis its own b/h: a one-component motion at orientation 90
+// lies along the depth axis (mirrored), so the run is the planar run of the deeper block.
+TEST(OrientedCli, SimulateWithADepthRunsTheDepthProfile) {
+  TempDir dir;
+  const std::string deep = R"("object": {"shape": "block", "width": 0.4, "depth": 0.7, "height": 1.0, "mass": 50}, "surface": {"mu_s": 1.0})";
+  const std::string wide = R"("object": {"shape": "block", "width": 0.7, "height": 1.0, "mass": 50}, "surface": {"mu_s": 1.0})";
+  const std::string motion = R"(, "motion": {"type": "harmonic", "frequency": 2, "acceleration_amplitude": 0.8, "units": "g", "duration": 3}, "options": {"after_motion": 1})";
+  const json planar = simulate_json(dir, wide + motion);
+  const json at90 = simulate_json(dir, deep + R"(, "orientation": 90)" + motion);
+  ASSERT_GT(planar["max_theta_over_alpha"].get<double>(), 1e-3);  // it rocks
+  EXPECT_EQ(at90["orientation"]["axis"], "depth");
+  // Mirror symmetry of the uniform block: equal to rounding (1e-9, as the solver's mirror test).
+  const double a = at90["max_theta_over_alpha"], b = planar["max_theta_over_alpha"];
+  EXPECT_NEAR(a, b, 1e-9 * b);
+  // Without a pair, a depth or a placement the output has no orientation block.
+  EXPECT_FALSE(planar.contains("orientation"));
+}
+
+TEST(OrientedCli, SimulateStreamsTheGoverningCasesHistory) {
+  TempDir dir;
+  const auto spec = dir.write("h.json", "{" + kObject + R"(, "motion": )" + kPair +
+                                            R"(, "orientations": {"step": 30}, "options": {"after_motion": 1, "histories": ["theta"]}})");
+  const fs::path csv = dir.path / "h.csv";
+  const RunResult r = run_plinth("simulate " + quote(spec.string()) + " --histories " + quote(csv.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["orientation"]["orientations"], 6);
+  const auto lines = csv_lines(read_file(csv));
+  ASSERT_GT(lines.size(), 100u);
+  EXPECT_EQ(lines[0], "t,theta");
+  // The streamed theta reaches the reported peak (histories at the output grid: not above it).
+  double peak = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) peak = std::max(peak, std::abs(std::stod(lines[i].substr(lines[i].find(',') + 1))));
+  EXPECT_LE(peak, j["max_abs_theta"].get<double>() * (1 + 1e-12));
+  EXPECT_GT(peak, 0.5 * j["max_abs_theta"].get<double>());
+}
+
+TEST(OrientedCli, SweepOfAPairHasTheOrientationColumnsAndSweepsThePlacement) {
+  TempDir dir;
+  const auto spec = dir.write("sw.json", "{" + kObject + R"(, "motion": )" + kPair + R"(, "options": {"after_motion": 1},
+      "sweep": {"grid": {"surface.mu_s": [0.3, 0.6], "orientation": [0, 90]}, "outputs": ["max_theta_over_alpha"]}})");
+  const fs::path csv = dir.path / "sw.csv";
+  const RunResult r = run_plinth("sweep " + quote(spec.string()) + " --out-csv " + quote(csv.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = csv_lines(read_file(csv));
+  ASSERT_EQ(lines.size(), 1u + 4u);  // header, 4 rows (axes in key order)
+  EXPECT_EQ(lines[0], "point,orientation,surface.mu_s,motion_index,motion,max_theta_over_alpha,orientation_deg,axis");
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    std::istringstream row(lines[i]);
+    std::vector<std::string> f;
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    ASSERT_EQ(f.size(), 8u) << lines[i];
+    EXPECT_EQ(f[6], f[1]) << "a given orientation is the one reported";
+    EXPECT_TRUE(f[7] == "width" || f[7] == "depth");
+  }
+  // Orientation columns without a pair, a depth or a placement: refused, naming the field.
+  const auto planar = dir.write("pl.json", "{" + kObject + R"(, "motion": )" + kFirst + R"(,
+      "sweep": {"grid": {"surface.mu_s": [0.3]}, "outputs": ["axis"]}})");
+  const RunResult bad = run_plinth("sweep " + quote(planar.string()) + " --out-csv " + quote((dir.path / "x.csv").string()), dir.path);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("plinth: error: sweep.outputs: \"axis\" needs an oriented run"), std::string::npos) << bad.err;
+}
+
+TEST(OrientedCli, FragilityRunsOfAPairNameTheGoverningOrientation) {
+  TempDir dir;
+  const auto spec = dir.write("fr.json", "{" + kObject + R"(, "motions": [)" + kPair + R"(], "orientations": {"step": 45},
+      "options": {"after_motion": 1},
+      "fragility": {"measure": "pga", "levels": [0.2, 0.6], "units": "g", "limit_states": [{"kind": "uplift"}]}})");
+  const fs::path runs = dir.path / "runs.csv";
+  const RunResult r = run_plinth("fragility " + quote(spec.string()) + " --runs-csv " + quote(runs.string()) + " --out-json " +
+                                     quote((dir.path / "f.json").string()),
+                                 dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = csv_lines(read_file(runs));
+  ASSERT_EQ(lines.size(), 1u + 2u);
+  EXPECT_EQ(lines[0], "point,level,motion_index,motion,scale,max_theta_over_alpha,max_abs_slide,max_slide_right,"
+                      "max_slide_left,uplift,overturned,orientation_deg,axis");
+  // The first component's PGA is 0.5 g: at 0.2 g (RotD100 about 0.2 g) b/h = 0.4 holds; at 0.6 g it lifts.
+  EXPECT_NE(lines[1].find(",false,false,"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find(",true,"), std::string::npos) << lines[2];
+  // Resuming the finished table reads the orientation cells back.
+  const RunResult again = run_plinth("fragility " + quote(spec.string()) + " --runs-csv " + quote(runs.string()) + " --resume",
+                                     dir.path);
+  EXPECT_EQ(again.code, 0) << again.err;
+}
+
+TEST(OrientedCli, CalibrateRefusesAPairNamingTheMotion) {
+  TempDir dir;
+  fs::copy(kSource / "examples/data", dir.path / "data");
+  json spec = json::parse(read_file(kSource / "examples/calibrate_seed_cp.json"));
+  spec["motion"] = json::parse(kPair);
+  const auto path = dir.write("cal.json", spec.dump());
+  const RunResult r = run_plinth("calibrate " + quote(path.string()), dir.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("plinth: error: motion: a \"pair\" (two horizontal components) cannot be calibrated"), std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace plinth
