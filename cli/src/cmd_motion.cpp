@@ -54,6 +54,13 @@ nlohmann::ordered_json site_json(const SiteSummary& s) {
                              // EN 1998-1 §3.2.3.1.2 (4b): the mean zero-period value at least a_g S.
                              {"mean_pga_at_least_design", c.mean_pga_mps2 >= c.design_pga_mps2}};
   if (!s.scale_factors.empty()) out["scale_factors"] = s.scale_factors;
+  if (s.second_compliance) {  // a set of pairs: the figures above are the first components'
+    const auto& c2 = *s.second_compliance;
+    out["second_components"] = {{"mean_over_target_min", c2.min_ratio},
+                                {"mean_over_target_max", c2.max_ratio},
+                                {"passes_90_percent_rule", c2.passes_90},
+                                {"mean_pga_g", c2.mean_pga_mps2 / kStandardGravity}};
+  }
   return out;
 }
 

@@ -45,6 +45,15 @@ GroundMotion make_motion_pair(GroundMotion first, const GroundMotion& second, st
   return first;
 }
 
+GroundMotion second_component(const GroundMotion& pair) {
+  if (!pair.is_pair()) throw std::invalid_argument("motion \"" + pair.name + "\" is not a pair");
+  GroundMotion m;
+  m.name = pair.name;
+  m.time_s = pair.time_s;
+  m.accel_h_mps2 = pair.accel_h2_mps2;
+  return m;
+}
+
 GroundMotion project(const GroundMotion& motion, double psi_rad) {
   GroundMotion out;
   out.name = motion.name;

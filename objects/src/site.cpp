@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/spectra.hpp"
 
 namespace plinth {
@@ -99,6 +100,21 @@ double max_abs(const std::vector<double>& a) {
   return p;
 }
 
+// Pearson correlation of two equally long sample vectors.
+double sample_correlation(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    syy += y[i] * y[i];
+    sxy += x[i] * y[i];
+  }
+  const double den = std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+  return den > 0 ? (sxy - sx * sy / n) / den : 0.0;
+}
+
 }  // namespace
 
 double envelope_value(const Envelope& e, double t) {
@@ -172,18 +188,9 @@ std::vector<GroundMotion> compatible_records(const CompatibleRecordsOptions& o) 
   // Below 1/(1.5 T_max) no content: it only feeds baseline drift, not the band's spectrum.
   const double f_low = 1.0 / (1.5 * o.band.max_s);
 
-  std::vector<GroundMotion> out;
-  for (int r = 0; r < o.count; ++r) {
-    std::mt19937_64 rng(o.seed + static_cast<std::uint64_t>(r));
-    std::vector<double> amp(nfft / 2), phase(nfft / 2);
-    for (std::size_t k = 1; k < nfft / 2; ++k) {
-      // 53 random bits -> [0, 1): portable, unlike std::uniform_real_distribution.
-      phase[k] = kTwoPi * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-      const double f = static_cast<double>(k) * df;
-      // A_k ~ Sa / sqrt(f): the power spectral density that gives a spectrum Sa is roughly
-      // G ~ zeta Sa^2 / omega (Vanmarcke 1976); the loop below corrects the rest.
-      amp[k] = f < f_low ? 0.0 : target_clamped(o.target, 1.0 / f) / std::sqrt(f);
-    }
+  // One component: the spectral representation with these phases, its amplitudes corrected
+  // until its spectrum matches the target (the best pass is kept).
+  auto matched = [&](const std::vector<double>& phase, std::vector<double> amp, const std::string& name) {
     GroundMotion best;
     double best_error = std::numeric_limits<double>::infinity();
     std::vector<std::complex<double>> buf(nfft);
@@ -192,7 +199,7 @@ std::vector<GroundMotion> compatible_records(const CompatibleRecordsOptions& o) 
       for (std::size_t k = 1; k < nfft / 2; ++k) buf[k] = std::polar(amp[k], phase[k]);
       inverse_fft(buf);
       GroundMotion m;
-      m.name = o.name_prefix + "_" + std::to_string(r + 1);
+      m.name = name;
       m.time_s = t;
       m.accel_h_mps2.resize(n);
       for (std::size_t i = 0; i < n; ++i) m.accel_h_mps2[i] = env[i] * buf[i].real();
@@ -211,7 +218,50 @@ std::vector<GroundMotion> compatible_records(const CompatibleRecordsOptions& o) 
       for (std::size_t k = 1; k < nfft / 2; ++k) amp[k] *= ratio_at(log_control, ratio, 1.0 / (static_cast<double>(k) * df));
     }
     require(max_abs(best.accel_h_mps2) > 0.0, "the synthetic record came out zero");
-    out.push_back(std::move(best));
+    return best;
+  };
+  if (o.pair_correlation) {
+    require(std::abs(*o.pair_correlation) <= 1.0, "pairs.correlation: must be in [-1, 1]");
+  }
+
+  std::vector<GroundMotion> out;
+  for (int r = 0; r < o.count; ++r) {
+    std::mt19937_64 rng(o.seed + static_cast<std::uint64_t>(r));
+    std::vector<double> amp(nfft / 2), phase(nfft / 2);
+    for (std::size_t k = 1; k < nfft / 2; ++k) {
+      // 53 random bits -> [0, 1): portable, unlike std::uniform_real_distribution.
+      phase[k] = kTwoPi * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+      const double f = static_cast<double>(k) * df;
+      // A_k ~ Sa / sqrt(f): the power spectral density that gives a spectrum Sa is roughly
+      // G ~ zeta Sa^2 / omega (Vanmarcke 1976); the loop below corrects the rest.
+      amp[k] = f < f_low ? 0.0 : target_clamped(o.target, 1.0 / f) / std::sqrt(f);
+    }
+    const std::string name = o.name_prefix + "_" + std::to_string(r + 1);
+    GroundMotion first = matched(phase, amp, name);
+    if (o.pair_correlation) {
+      // Drawn after the first component's phases: the first components are those of the set
+      // without pairs, draw for draw.
+      const double rho = *o.pair_correlation;
+      std::vector<char> sign(nfft / 2);
+      for (std::size_t k = 1; k < nfft / 2; ++k) sign[k] = static_cast<char>(rng() >> 63);
+      auto second = [&](double cos_delta) {
+        const double delta = std::acos(std::clamp(cos_delta, -1.0, 1.0));
+        std::vector<double> phase2(phase.size());
+        for (std::size_t k = 1; k < nfft / 2; ++k) phase2[k] = phase[k] + (sign[k] ? delta : -delta);
+        return matched(phase2, amp, name + "_y");
+      };
+      GroundMotion y = second(rho);
+      // The envelope and the two components' own amplitude corrections shrink the sample
+      // correlation towards 0 (by ~8 % on the hazard default): one more pass with the phase
+      // offset scaled by rho / measured brings it back to within ~1 %.
+      const double measured = sample_correlation(first.accel_h_mps2, y.accel_h_mps2);
+      if (std::abs(rho) < 1.0 && std::abs(measured) > 1e-3 && std::signbit(measured) == std::signbit(rho)) {
+        y = second(rho * rho / measured);
+      }
+      first = make_motion_pair(std::move(first), y);
+      first.name = name;
+    }
+    out.push_back(std::move(first));
   }
   return out;
 }

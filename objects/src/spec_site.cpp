@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "plinth/objects/spec.hpp"
+#include "plinth/objects/motion_pair.hpp"
 
 namespace plinth {
 
@@ -174,7 +175,7 @@ MotionSet parse_site(const json& j, const std::filesystem::path& base_dir, const
   if (scaling) {
     keys.insert(keys.end(), {"scale_records", "band"});
   } else {
-    keys.insert(keys.end(), {"records", "seed", "dt", "envelope", "band", "iterations", "tolerance"});
+    keys.insert(keys.end(), {"records", "seed", "dt", "envelope", "band", "iterations", "tolerance", "pairs"});
   }
   reject_unknown_keys(j, path, keys);
   MotionSet set;
@@ -227,9 +228,22 @@ MotionSet parse_site(const json& j, const std::filesystem::path& base_dir, const
       if (j.contains("envelope")) o.envelope = parse_envelope(j.at("envelope"), join(path, "envelope"));
       o.iterations = whole_number(j, "iterations", path, o.iterations, 0, 1000);
       if (j.contains("tolerance")) o.tolerance = get_positive(j, "tolerance", path);
+      if (j.contains("pairs")) {  // two horizontal components per record, correlated by rho
+        const std::string pp = join(path, "pairs");
+        const json& p = require_object(j.at("pairs"), pp);
+        reject_unknown_keys(p, pp, {"correlation"});
+        const double rho = get_number_or(p, "correlation", pp, 0.0);
+        if (!(std::abs(rho) <= 1.0)) throw SpecError(join(pp, "correlation"), num(rho) + " is outside [-1, 1]");
+        o.pair_correlation = rho;
+      }
       set.motions = compatible_records(o);
     }
     site.compliance = spectrum_compliance(set.motions, site.target, band);
+    if (!set.motions.empty() && set.motions.front().is_pair()) {
+      std::vector<GroundMotion> second;
+      for (const GroundMotion& m : set.motions) second.push_back(second_component(m));
+      site.second_compliance = spectrum_compliance(second, site.target, band);
+    }
   } catch (const std::invalid_argument& e) {
     throw SpecError(path, e.what());
   }

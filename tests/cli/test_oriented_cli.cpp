@@ -171,5 +171,29 @@ TEST(OrientedCli, CalibrateRefusesAPairNamingTheMotion) {
       << r.err;
 }
 
+// A site set of pairs: `motion info` reports both components' compliance, and `simulate` runs
+// every pair on both axes.
+TEST(OrientedCli, SitePairsFromTheHazardDefault) {
+  TempDir dir;
+  const std::string motions = R"("motions": {"site": {"code": "EC8", "ag_g": 0.25, "ground_type": "C", "records": 2,
+      "pairs": {"correlation": 0.3}}})";
+  const auto info_spec = dir.write("i.json", "{" + motions + "}");
+  const RunResult info = run_plinth("motion info " + quote(info_spec.string()), dir.path);
+  ASSERT_EQ(info.code, 0) << info.err;
+  const json i = json::parse(info.out);
+  ASSERT_TRUE(i["site"].contains("second_components")) << info.out;
+  EXPECT_GT(i["site"]["second_components"]["mean_over_target_min"].get<double>(), 0.5);
+  ASSERT_EQ(i["motions"].size(), 2u);
+  EXPECT_TRUE(i["motions"][0].contains("rotd100_pga_g"));
+  const json s = simulate_json(dir, kObject + ", " + motions + R"(, "orientations": {"step": 45}, "options": {"after_motion": 0.5})");
+  ASSERT_EQ(s["motions"].size(), 2u);
+  for (const auto& m : s["motions"]) EXPECT_EQ(m["orientation"]["orientations"], 4);
+  const auto bad = dir.write("b.json", R"({"motions": {"site": {"code": "EC8", "ag_g": 0.25, "ground_type": "C",
+      "pairs": {"correlation": 2}}}})");
+  const RunResult r = run_plinth("motion info " + quote(bad.string()), dir.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("plinth: error: motions.site.pairs.correlation: 2 is outside [-1, 1]"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace plinth

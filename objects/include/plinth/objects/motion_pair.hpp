@@ -25,6 +25,11 @@ namespace plinth {
 GroundMotion make_motion_pair(GroundMotion first, const GroundMotion& second,
                               std::optional<double> correlation = std::nullopt);
 
+// A pair's second component as a one-component motion (its horizontal channel becomes
+// accel_h_mps2; the vertical channel is dropped). Throws std::invalid_argument for a motion
+// that is not a pair.
+GroundMotion second_component(const GroundMotion& pair);
+
 // The planar motion along the direction psi (radians): a_1 cos psi + a_2 sin psi, with the
 // vertical channel kept. A one-component motion is a pair with a zero second component.
 GroundMotion project(const GroundMotion& motion, double psi_rad);

@@ -11,6 +11,7 @@
 // the loop repeats until the ratio is within `tolerance` everywhere in the band or `iterations`
 // are spent. docs/motions.md ("Site hazard") has the details.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,12 @@ struct CompatibleRecordsOptions {
   int iterations = 10;           // spectrum-correction passes at most (the best pass is kept)
   double tolerance = 0.05;       // stop when |Sa / target - 1| <= tolerance at every control period
   std::string name_prefix = "site";
+  // Given: each record is a pair (GroundMotion::accel_h2_mps2) with this correlation rho in
+  // [-1, 1] between its components. The second component takes the first's random phases
+  // shifted by +-acos(rho) (signs from the same seed), so that the stationary parts correlate by
+  // exactly rho (sum A_k^2 cos(delta_k) / sum A_k^2), and is then matched to the target on its
+  // own: both components are spectrum-compatible, and the sample correlation stays near rho.
+  std::optional<double> pair_correlation;
   bool operator==(const CompatibleRecordsOptions&) const = default;
 };
 // Throws std::invalid_argument naming the field for bad options.

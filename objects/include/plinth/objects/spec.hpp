@@ -74,7 +74,8 @@ struct SiteSummary {
   std::string method;                // "synthetic" (spectrum-compatible) or "scaled" (real records)
   TargetSpectrum target;
   PeriodBand band;
-  SpectrumCompliance compliance;     // of the ground motions, before any floor
+  SpectrumCompliance compliance;     // of the ground motions, before any floor (a pair: first components)
+  std::optional<SpectrumCompliance> second_compliance;  // pairs: of the second components
   std::vector<double> scale_factors;  // "scaled": one per record
 };
 // parse_motions with what the hazard and floor parts computed, for reports.
