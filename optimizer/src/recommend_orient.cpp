@@ -110,8 +110,12 @@ constexpr double kMaxKineticRatio = 0.9999;  // as recommend.cpp: mu_k = mu_s st
 // How far case c breaks a limit at the window's edge, by direct simulation at the worst corner of
 // the pad box (as recommend.cpp's bounds): the slide beyond the clearance at the window's lower end
 // (low corner), and the upper limits at its top (high corner; 1 when broken). <= 0: it passes.
+// A check the case's demand ratio D decides is not simulated (exact): it neither slips nor lifts
+// while D <= mu_s at the low corner (|a_h| <= mu_s (g + a_v) throughout) and D < b/h, and it
+// cannot lift while D < b/h.
+// *simulations counts the simulations run.
 double probe_excess(const RecommendProblem& p, const RecommendOptions& o, const RigidBody& body, const Case& c,
-                    double lo, double hi) {
+                    double lo, double hi, int* simulations) {
   auto failed = [](const SimulationResult& r) {
     return r.termination == Termination::NumericalFailure || r.termination == Termination::EventCapReached;
   };
@@ -121,17 +125,20 @@ double probe_excess(const RecommendProblem& p, const RecommendOptions& o, const 
   so.stop_on_overturn = true;
   so.stop_at_first_uplift = false;
   double excess = -kInf;
-  if (lo > p.mu_s_min) {
+  const double b_min = std::min(body.half_width_left_m, body.half_width_right_m);
+  const bool can_lift = c.demand >= b_min / body.cg_height_m;
+  if (lo > p.mu_s_min && (can_lift || c.demand > lo * (1 - p.pad.mu_s_scatter))) {
     const double mu_s = lo * (1 - p.pad.mu_s_scatter);
+    ++*simulations;
     const SimulationResult r = simulate(body, Surface{mu_s, std::min(kMaxKineticRatio, p.pad.mu_k_ratio_min) * mu_s,
                                                       p.pad.restitution_max}, c.planar, so);
     if (failed(r)) return kInf;
     excess = std::max(r.max_slide_right - p.clearance_right_m, r.max_slide_left - p.clearance_left_m);
   }
-  const double b_min = std::min(body.half_width_left_m, body.half_width_right_m);
-  if (c.demand >= b_min / body.cg_height_m || p.limits.max_abs_acceleration_mps2) {  // else it cannot lift
+  if (can_lift || p.limits.max_abs_acceleration_mps2) {  // else it cannot lift
     so.stop_at_first_uplift = !p.limits.max_theta_over_alpha.has_value();
     const double mu_s = hi * (1 + p.pad.mu_s_scatter);
+    ++*simulations;
     const SimulationResult r = simulate(body, Surface{mu_s, std::min(kMaxKineticRatio, p.pad.mu_k_ratio_max) * mu_s,
                                                       p.pad.restitution_max}, c.planar, so);
     if (failed(r)) return kInf;
@@ -347,10 +354,11 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
       sub.result = recommend(sub.problem, o);
       if (!sub.result.feasible || sub.others.empty()) break;
       std::vector<double> excess(sub.others.size());
+      std::vector<int> runs(sub.others.size(), 0);
       detail::parallel_for(sub.others.size(), o.threads, [&](std::size_t k) {
-        excess[k] = probe_excess(p, o, sub.problem.body, cases[sub.others[k]], sub.result.mu_lo, sub.result.mu_hi);
+        excess[k] = probe_excess(p, o, sub.problem.body, cases[sub.others[k]], sub.result.mu_lo, sub.result.mu_hi, &runs[k]);
       });
-      probe_simulations += 2 * static_cast<long>(sub.others.size());
+      for (int n : runs) probe_simulations += n;
       summary.probed += static_cast<int>(sub.others.size());
       // The worst failing case of each motion and axis joins the search.
       std::vector<std::size_t> add;
