@@ -888,6 +888,24 @@ std::size_t governing_by_demand(const std::vector<double>& demand, int allowed_f
 
 }  // namespace
 
+namespace detail {
+
+std::vector<MotionCheck> checks_at(const RecommendProblem& problem, const RecommendOptions& options, double mu_s,
+                                   std::vector<bool>* rigid_uplift, long* simulations) {
+  Recommender rc(problem, options);
+  const Scene scene = scene_of(problem);
+  const std::size_t n = problem.motions.size();
+  std::vector<MotionCheck> checks(n);
+  std::vector<SimulationResult> rock(n);
+  detail::parallel_for(n, options.threads, [&](std::size_t i) { checks[i] = rc.check(scene, i, mu_s, &rock[i]); });
+  rigid_uplift->assign(n, false);
+  for (std::size_t i = 0; i < n; ++i) (*rigid_uplift)[i] = !std::isnan(rock[i].first_uplift_time_s);
+  *simulations += rc.simulations();
+  return checks;
+}
+
+}  // namespace detail
+
 Recommendation recommend(const RecommendProblem& problem, const RecommendOptions& options) {
   validate(problem, options);
   // Two horizontal components or two footprint axes: planar problems per axis (recommend_orient.cpp).

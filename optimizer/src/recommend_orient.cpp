@@ -399,6 +399,21 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
   Recommendation out;
   if (subs.size() == 2) {
     out = combine(p, o, subs[0].result, subs[1].result, motion_of);
+    // per_motion[].at_reference at the combined reference friction (the combined recommendation,
+    // or the governing axis's reference when infeasible), not at each axis's own.
+    if (out.feasible) out.reference_mu_s = out.recommended_mu_s;
+    for (auto& sub : subs) {
+      if (sub.result.reference_mu_s == out.reference_mu_s || sub.problem.motions.empty()) continue;
+      std::vector<bool> lifted;
+      const std::vector<MotionCheck> checks = checks_at(sub.problem, o, out.reference_mu_s, &lifted, &probe_simulations);
+      for (std::size_t k = 0; k < sub.result.per_motion.size(); ++k) {
+        MotionOutcome& mo = sub.result.per_motion[k];
+        mo.at_reference = checks[k];
+        mo.rigid_uplift_at_reference = lifted[k];
+        if (mo.enlarged_uplift) mo.criteria_agree = (*mo.enlarged_uplift == mo.rigid_uplift_at_reference);
+      }
+      sub.result.reference_mu_s = out.reference_mu_s;
+    }
   } else {
     out = subs[0].result;
     out.upper.motion = motion_of(0, out.upper.motion);

@@ -11,6 +11,7 @@
 #include "plinth/objects/generators.hpp"
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/optimizer/orientation.hpp"
+#include "plinth/optimizer/recommend.hpp"
 #include "plinth/optimizer/sweep.hpp"
 #include "recommend_cases.hpp"
 
@@ -169,6 +170,49 @@ TEST(OrientedRuns, FragilityRunOfAPairCarriesTheGoverningOrientation) {
   EXPECT_EQ(run.exceeded, planar.exceeded);
   EXPECT_TRUE(std::isnan(planar.orientation_deg));
   EXPECT_TRUE(planar.axis.empty());
+}
+
+// recommend() with two profiles: per_motion[].at_reference is simulated at the combined reference
+// friction, also for a motion whose worst case lies on the axis that does not close the window.
+// Pair A shakes mostly along Y (depth axis worst), pair B along X and harder (it sets the combined
+// lower bound on the width axis). With no scatter and mu_k / mu_s fixed at 0.8, the check's
+// slide run is one simulation at mu_s = reference: equal to it exactly (the same arithmetic).
+TEST(OrientedRecommend, TwoProfilesCheckEveryMotionAtTheCombinedReference) {
+  RecommendProblem p;
+  p.criterion = UpliftCriterion::Rigid;
+  p.body = make_body({0.6, 1.0, 50.0});
+  p.depth_body = make_body({1.2, 1.0, 50.0});
+  p.orientations.fixed_deg = 0.0;
+  p.clearance_left_m = p.clearance_right_m = 0.05;
+  p.pad.mu_s_scatter = 0.0;
+  p.pad.mu_k_ratio_min = p.pad.mu_k_ratio_max = 0.8;
+  GroundMotion a = make_motion_pair(testing::harmonic_g(0.1, 1.5, 3.0), testing::harmonic_g(0.45, 1.5, 3.0));
+  a.name = "A";
+  GroundMotion b = make_motion_pair(testing::harmonic_g(0.5, 1.5, 3.0), testing::harmonic_g(0.1, 1.5, 3.0));
+  b.name = "B";
+  p.motions = {a, b};
+  RecommendOptions o;
+  o.sensitivity = false;
+  o.simulation.after_motion_s = 1.0;
+  o.uncapped_lower_margin = 0.0;  // the reference at the window's lower end, where A still slides
+  const Recommendation r = recommend(p, o);
+  ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_EQ(r.reference_mu_s, r.recommended_mu_s);
+  ASSERT_EQ(r.per_motion.size(), 2u);
+  EXPECT_EQ(r.per_motion[0].axis, "depth");
+  EXPECT_EQ(r.per_motion[1].axis, "width");
+  for (std::size_t i = 0; i < 2; ++i) {
+    const MotionOutcome& mo = r.per_motion[i];
+    const FootprintAxis axis = mo.axis == "depth" ? FootprintAxis::Depth : FootprintAxis::Width;
+    SimulationOptions so = o.simulation;
+    so.stop_on_overturn = true;
+    const SimulationResult direct = simulate(axis == FootprintAxis::Depth ? *p.depth_body : p.body,
+                                             Surface{r.reference_mu_s, 0.8 * r.reference_mu_s, std::nullopt},
+                                             axis_motion(p.motions[i], *mo.orientation_deg, axis), so);
+    EXPECT_GT(direct.max_abs_slide, 0.0) << mo.name;  // it slides at the reference: the check means something
+    EXPECT_EQ(mo.at_reference.max_slide_m, direct.max_abs_slide) << mo.name;
+    EXPECT_TRUE(mo.at_reference.passes) << mo.name;
+  }
 }
 
 }  // namespace
