@@ -79,7 +79,8 @@ TEST(CliBinary, SimulateEveryExample) {
     const json example = json::parse(read_file(entry.path()));
     for (const auto& [key, value] : example.items())
       simulate_spec &= key == "object" || key == "surface" || key == "motion" || key == "motions" ||
-                       key == "options" || key == "initial" || key == "description";
+                       key == "options" || key == "initial" || key == "description" || key == "orientation" ||
+                       key == "orientations";
     if (!simulate_spec) continue;
     if (!records_reachable(entry.path())) continue;
     const RunResult r = run_plinth("simulate " + quote(entry.path().string()));
