@@ -96,6 +96,15 @@ def test_example_spec_gives_the_cli_answer():
     assert without(r, "date") == without(expected, "date")
 
 
+def test_pair_example_gives_the_cli_answer():
+    # Motion pairs and two footprint axes: the worst orientation and axis, as `plinth simulate`.
+    spec_path = EXAMPLES / "simulate_site_pairs.json"
+    r = plinth.simulate(json.loads(spec_path.read_text()), base_dir=str(EXAMPLES))
+    expected = cli("simulate", spec_path)
+    assert without(r, "date") == without(expected, "date")
+    assert all(m["orientation"]["axis"] in ("width", "depth") for m in r["motions"])
+
+
 def test_bad_input_has_the_cli_message():
     spec = sliding_pulse_spec([0.5, 0.5], [0.0, 1.0])
     spec["surface"]["mu_k"] = 0.3
