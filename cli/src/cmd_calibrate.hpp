@@ -1,12 +1,14 @@
 #pragma once
-// `plinth calibrate SPEC [--out result.json] [--report report.html]`
+// `plinth calibrate SPEC [--out result.json] [--report report.html] [--progress]`
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "calibrate_spec.hpp"
+#include "progress.hpp"
 
 namespace plinth::cli {
 
@@ -14,7 +16,12 @@ struct CalibrateCommand {
   std::filesystem::path spec;
   std::optional<std::filesystem::path> out;     // JSON result; stdout when absent
   std::optional<std::filesystem::path> report;  // self-contained HTML report (inline SVG plots)
+  bool progress = false;  // progress on stderr even when it is not a terminal
 };
+
+// The stages calibrate() reports (prescan, a pass of "fit" per start, uncertainty), weighted in
+// simulations, for the one progress reporter (progress.hpp).
+std::vector<ProgressStage> calibrate_progress_plan(const CalibrateSpec& spec);
 
 // The result as JSON (docs/calibrate.md "Output"); non-identifiable estimates are null.
 nlohmann::ordered_json calibration_json(const CalibrateSpec& spec, const CalibrationResult& r);

@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
   cal->add_option("spec", calibrate.spec, "JSON spec (docs/spec.md, \"plinth calibrate\"; docs/calibrate.md)")->required();
   cal->add_option("--out", calibrate.out, "Write the JSON result here instead of stdout");
   cal->add_option("--report", calibrate.report, "Write a self-contained HTML report (measured vs fitted plots) here");
+  cal->add_flag("--progress", calibrate.progress, "Progress on stderr even when it is not a terminal");
 
   plinth::cli::RecommendCommand recommend;
   CLI::App* rec = app.add_subcommand("recommend", "Recommend the pad friction that keeps SPEC's object out of rocking");

@@ -421,6 +421,9 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
     if (ik >= 0 && is >= 0) s[static_cast<std::size_t>(ik)] = std::min(s[static_cast<std::size_t>(ik)], s[static_cast<std::size_t>(is)]);
     return s;
   };
+  const auto report = [&options](const char* stage, double fraction) {
+    if (options.progress) options.progress(stage, fraction);
+  };
   std::vector<std::pair<double, std::vector<double>>> candidates;
   const int scan = std::max(options.prescan_points, options.multi_starts - 1);
   for (int k = 1; k <= scan; ++k) {
@@ -435,6 +438,7 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
       }
     }
     candidates.emplace_back(c, std::move(s));
+    if (options.prescan_points > 0) report("prescan", static_cast<double>(k) / scan);
   }
   std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (int k = 0; k + 1 < options.multi_starts; ++k) starts.push_back(candidates[static_cast<std::size_t>(k)].second);
@@ -443,6 +447,7 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
   for (const auto& s : starts) {
     detail::LocalFit fit = detail::solve_local(model, s, options);
     out.starts.push_back({s, fit.x, fit.cost, fit.iterations, fit.status});
+    report("fit", 1.0);
     if (fit.usable && (!best || fit.cost < best->cost)) best = fit;
   }
   if (!best) {
@@ -452,6 +457,7 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
     return out;
   }
   const std::vector<double>& x = best->x;
+  report("uncertainty", 0.0);
   const auto r = model.residuals(x);
   const auto jac = model.jacobian(x);
   const auto fits = model.channel_fits(x);
@@ -461,6 +467,7 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
     out.simulations = model.simulations();
     return out;
   }
+  report("uncertainty", 1.0);
   double cost = 0.0;
   for (double v : *r) cost += v * v;
   const double N = static_cast<double>(r->size());

@@ -7,6 +7,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -20,8 +21,8 @@ using Ipopt::Number;
 
 class CalibrationNlp : public Ipopt::TNLP {
  public:
-  CalibrationNlp(const ResidualModel& model, std::vector<double> start, LocalFit& out)
-      : model_(model), start_(std::move(start)), out_(out) {
+  CalibrationNlp(const ResidualModel& model, std::vector<double> start, LocalFit& out, const CalibrationOptions& options)
+      : model_(model), start_(std::move(start)), out_(out), options_(options) {
     mu_k_ = model.index_of(CalibrationParameter::MuK);
     mu_s_ = model.index_of(CalibrationParameter::MuS);
   }
@@ -118,6 +119,15 @@ class CalibrationNlp : public Ipopt::TNLP {
     return true;
   }
 
+  // Once per Ipopt iteration: this start's share of its iteration limit, for the progress.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (options_.progress && options_.max_iterations > 0) {
+      options_.progress("fit", std::min(1.0, static_cast<double>(iter) / options_.max_iterations));
+    }
+    return true;
+  }
+
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
@@ -168,6 +178,7 @@ class CalibrationNlp : public Ipopt::TNLP {
   const ResidualModel& model_;
   std::vector<double> start_;
   LocalFit& out_;
+  const CalibrationOptions& options_;
   int mu_k_ = -1, mu_s_ = -1;
   std::vector<double> r_at_, r_, jac_at_;
   std::vector<std::vector<double>> jac_;
@@ -195,7 +206,7 @@ std::string status_text(Ipopt::ApplicationReturnStatus s) {
 LocalFit solve_local(const ResidualModel& model, const std::vector<double>& start, const CalibrationOptions& options) {
   LocalFit fit;
   fit.x = start;
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new CalibrationNlp(model, start, fit);
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new CalibrationNlp(model, start, fit, options);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");

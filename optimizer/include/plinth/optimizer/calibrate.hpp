@@ -12,6 +12,7 @@
 // (CalibrationTermination), not an exception.
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -95,6 +96,11 @@ struct CalibrationOptions {
   // A parameter whose sensitivity (norm of its Jacobian column times its bound range, over the
   // norm of the scaled data) is below this is not identifiable.
   double identifiability_tol = 1e-6;
+  // Called on the calling thread with a stage and its fraction done (0..1): "prescan" (the
+  // Halton points evaluated so far), "fit" (Ipopt iterations of the current start over
+  // max_iterations, from 0 again for each start, 1 when it ends) and "uncertainty" (the
+  // Jacobian at the optimum).
+  std::function<void(const std::string& stage, double fraction)> progress;
 };
 
 struct ParameterEstimate {
