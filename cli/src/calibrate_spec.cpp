@@ -1,4 +1,5 @@
 #include "calibrate_spec.hpp"
+#include "run_files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -280,6 +281,7 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
   CalibrationProblem& pr = out.problem;
   pr.body = parse_body(spec.at("object"), "object");
   pr.surface = parse_surface(spec.at("surface"), "surface");
+  check_motion_reading_memory(spec, base_dir);  // before the motion is read (run_files.hpp)
   const std::vector<GroundMotion> motions = parse_motions(spec, base_dir, parse_run_gravity(spec));  // one g per run
   if (motions.size() != 1) throw SpecError("motion", "a calibration needs exactly one base motion (the test's), got " + std::to_string(motions.size()));
   // A shaking-table test drives one axis and measures the response along it: a pair's second

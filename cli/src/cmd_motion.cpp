@@ -11,14 +11,19 @@
 #include "plinth/objects/spectra.hpp"
 #include "svg_plot.hpp"
 #include "provenance.hpp"
+#include "run_files.hpp"
+#include "spec_options.hpp"
 
 namespace plinth::cli {
 
 namespace {
 
-// The motions of a spec (with its site and floor parts) or of one record file.
-MotionSet read_motions(const MotionInfoCommand& cmd, bool& from_spec_list) {
+// The motions of a spec (with its site and floor parts) or of one record file. `gravity_mps2`
+// gets the run's g: a spec's options.gravity (its records in g are read with it and its pga_g
+// is in it), standard g for a record file on its own.
+MotionSet read_motions(const MotionInfoCommand& cmd, bool& from_spec_list, double& gravity_mps2) {
   from_spec_list = false;
+  gravity_mps2 = kStandardGravity;
   if (cmd.input.extension() == ".json") {
     const nlohmann::json spec = read_json_file(cmd.input);
     json_fields::require_object(spec, "spec");
@@ -26,7 +31,9 @@ MotionSet read_motions(const MotionInfoCommand& cmd, bool& from_spec_list) {
     // checked key by key; a misspelt "motions" is still caught as missing.
     const auto base = cmd.input.parent_path().empty() ? std::filesystem::path(".") : cmd.input.parent_path();
     from_spec_list = spec.contains("motions");
-    return parse_motion_set(spec, base);
+    gravity_mps2 = parse_run_gravity(spec);
+    check_motion_reading_memory(spec, base);
+    return parse_motion_set(spec, base, gravity_mps2);
   }
   // A record file: reuse the spec layer so that errors read the same way.
   nlohmann::json record = {{"type", "record"}, {"path", std::filesystem::absolute(cmd.input).string()},
@@ -88,10 +95,10 @@ void add_set_reports(const MotionSet& set, nlohmann::ordered_json& out) {
 }
 
 // A pair's measures are those of its first component, plus the direction-independent peak.
-nlohmann::ordered_json pair_info(const GroundMotion& m, nlohmann::ordered_json j) {
+nlohmann::ordered_json pair_info(const GroundMotion& m, nlohmann::ordered_json j, double gravity_mps2) {
   if (!m.is_pair()) return j;
   j["components"] = 2;
-  j["rotd100_pga_g"] = rotd100_pga(m) / kStandardGravity;
+  j["rotd100_pga_g"] = rotd100_pga(m) / gravity_mps2;
   j["rotd100_demand_ratio"] = rotd100_demand_ratio(m);
   return j;
 }
@@ -113,14 +120,16 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 
 int run_motion_info(const MotionInfoCommand& cmd) {
   bool listed = false;
-  const MotionSet set = read_motions(cmd, listed);
+  double g = kStandardGravity;
+  const MotionSet set = read_motions(cmd, listed, g);
+  const auto info = [g](const GroundMotion& m) { return pair_info(m, intensity_json(m, intensity_measures(m), g), g); };
   nlohmann::ordered_json out;
   if (listed) {
     out["motions"] = nlohmann::ordered_json::array();
-    for (const auto& m : set.motions) out["motions"].push_back(pair_info(m, intensity_json(m, intensity_measures(m))));
+    for (const auto& m : set.motions) out["motions"].push_back(info(m));
     add_set_reports(set, out);
   } else {
-    out = pair_info(set.motions.front(), intensity_json(set.motions.front(), intensity_measures(set.motions.front())));
+    out = info(set.motions.front());
     if (!set.floors.empty()) out["floor"] = floor_json(set.floors.front());
   }
   std::cout << with_provenance(std::move(out)).dump(2) << "\n" << std::flush;
@@ -129,7 +138,8 @@ int run_motion_info(const MotionInfoCommand& cmd) {
 
 int run_motion_spectrum(const MotionSpectrumCommand& cmd) {
   bool listed = false;
-  const MotionSet set = read_motions(cmd.source, listed);
+  double g = kStandardGravity;  // Sa in the run's g, as its pga_g
+  const MotionSet set = read_motions(cmd.source, listed, g);
   const double damping = cmd.damping.value_or(set.site ? target_damping(set.site->target) : 0.05);
   if (!(damping >= 0.0 && damping < 1.0)) throw SpecError("--damping", "must be a damping ratio in [0, 1)");
   const double t_min = cmd.t_min_s.value_or(set.site ? set.site->band.min_s : 0.02);
@@ -139,7 +149,6 @@ int run_motion_spectrum(const MotionSpectrumCommand& cmd) {
   }
   if (cmd.points < 2 || cmd.points > 2000) throw SpecError("--points", "must be in [2, 2000]");
   const auto periods = log_spaced_periods(t_min, t_max, cmd.points);
-  const double g = kStandardGravity;
 
   std::vector<std::vector<double>> sa;
   std::vector<double> mean(periods.size(), 0.0);
@@ -202,7 +211,6 @@ int run_motion_spectrum(const MotionSpectrumCommand& cmd) {
       fig.series.push_back({"90 % of the target", periods, t90, "#d62728", true, false, {}, true});
       fig.bands.push_back({set.site->band.min_s, set.site->band.max_s, "#2ca02c", "matching band", 0.08});
     }
-    fig.legend = plot::LegendPosition::BottomLeft;
     plot::write_svg(*cmd.svg, fig);
   }
   nlohmann::ordered_json out{{"motions", set.motions.size()}, {"damping", damping}, {"periods", periods.size()},

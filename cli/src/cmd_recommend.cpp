@@ -259,19 +259,20 @@ std::string csv_text(const std::string& s) {
 
 }  // namespace
 
-std::string per_motion_csv(const Recommendation& r) {
+std::string per_motion_csv(const Recommendation& r, double gravity_mps2) {
+  const double g = gravity_mps2;  // the run's g, as the JSON's pga_g
   std::string out =
       "motion,pga_g,demand_ratio,above_safeguard_limit,rock_bound_mu_s,rock_limit,rigid_rock_bound_mu_s,"
       "slide_bound_mu_s,harmonic,reference_mu_s,mode_at_reference,max_slide_m,max_slide_left_m,max_slide_right_m,"
       "max_theta_over_alpha,peak_abs_acceleration_g,passes\n";
   for (const MotionOutcome& m : r.per_motion) {
     const MotionCheck& c = m.at_reference;
-    out += csv_text(m.name) + ',' + csv_number(m.pga_mps2 / kStandardGravity) + ',' + csv_number(m.demand_ratio) + ',' +
+    out += csv_text(m.name) + ',' + csv_number(m.pga_mps2 / g) + ',' + csv_number(m.demand_ratio) + ',' +
            (m.above_safeguard_limit ? "true" : "false") + ',' + csv_number(m.rock_bound) + ',' + csv_text(m.rock_limit) +
            ',' + csv_number(m.rigid_rock_bound) + ',' + csv_number(m.slide_bound) + ',' + (m.harmonic ? "true" : "false") +
            ',' + csv_number(r.reference_mu_s) + ',' + csv_text(c.mode_reached) + ',' + csv_number(c.max_slide_m) + ',' +
            csv_number(c.max_slide_left_m) + ',' + csv_number(c.max_slide_right_m) + ',' +
-           csv_number(c.max_theta_over_alpha) + ',' + csv_number(c.peak_abs_acceleration_mps2 / kStandardGravity) + ',' +
+           csv_number(c.max_theta_over_alpha) + ',' + csv_number(c.peak_abs_acceleration_mps2 / g) + ',' +
            (c.passes ? "true" : "false") + '\n';
   }
   return out;
@@ -338,7 +339,7 @@ int run_recommend(const RecommendCommand& cmd) {
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (cmd.report) files.emplace_back(*cmd.report, recommend_report_html(spec, r, run));
   if (cmd.out) files.emplace_back(*cmd.out, text);
-  if (cmd.out_csv) files.emplace_back(*cmd.out_csv, per_motion_csv(r));
+  if (cmd.out_csv) files.emplace_back(*cmd.out_csv, per_motion_csv(r, spec.options.simulation.gravity_mps2));
   write_files_atomically(files);
   // The same rule for every command: JSON on stdout only when no --out* file is given.
   if (!cmd.out && !cmd.out_csv) std::cout << text << std::flush;

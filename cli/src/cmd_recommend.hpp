@@ -37,7 +37,7 @@ nlohmann::ordered_json recommend_result_json(const RecommendSpec& spec, const Re
 
 // The per_motion table as a header-first CSV (one row per motion; bounds outside the search
 // range as inf / -inf; numbers as the shortest decimal that reads back to the same double).
-std::string per_motion_csv(const Recommendation& r);
+std::string per_motion_csv(const Recommendation& r, double gravity_mps2);
 
 // The stages recommend() reports, with their expected share of the work, for the progress line.
 std::vector<ProgressStage> recommend_progress_plan(const RecommendSpec& spec);

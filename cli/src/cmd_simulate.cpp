@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include <thread>
 
 #include "output.hpp"
+#include "plinth/objects/spec.hpp"
 #include "plinth/optimizer/batch.hpp"
 #include "plinth/optimizer/orientation.hpp"
 #include "plinth/optimizer/sweep.hpp"
@@ -245,12 +247,26 @@ nlohmann::ordered_json simulation_summary_json(const SimulateSpec& spec, const s
   return summary;
 }
 
+// Streamed histories above this size are announced before the run.
+constexpr double kHistoryNoteBytes = 1e9;
+
 int run_simulate(const SimulateCommand& cmd) {
   std::vector<OutputFile> outputs;
   if (cmd.out) outputs.push_back({"--out", *cmd.out});
   if (cmd.histories) outputs.push_back({"--histories", *cmd.histories});
   check_outputs(outputs, spec_inputs(cmd.spec));
-  const SimulateSpec spec = load_simulate_spec(cmd.spec);
+  // With --histories they stream to the file: no in-memory limit, but it must fit on the disk.
+  const SimulateSpec spec = load_simulate_spec(cmd.spec, cmd.histories ? HistoryStorage::Streamed : HistoryStorage::InMemory);
+  if (cmd.histories) {
+    // A file of gigabytes may be what the user wants, but should not be a surprise (a mistyped
+    // history_dt): say its size before the run, on stderr.
+    const HistorySize size = check_history_disk_space(spec, *cmd.histories);
+    if (size.csv_bytes > kHistoryNoteBytes) {
+      std::cerr << "plinth: note: --histories " << cmd.histories->string() << " gets about " << json_fields::num(std::round(size.rows))
+                << " rows, up to " << bytes_text(size.csv_bytes) << " of CSV (options.history_dt sets the rows)\n"
+                << std::flush;
+    }
+  }
   // Requested histories stream to their file as each simulation runs (simulate_streaming);
   // without them the motions run on --threads threads and only the summaries are kept.
   const bool stream = cmd.histories && !spec.options.histories.empty();

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <system_error>
@@ -49,11 +50,23 @@ void append_rows(std::string& out, const History& h, const std::string& prefix) 
   }
 }
 
+// A history channel's CSV column: its name with its unit (issue 16), e.g. "t_s", "theta_rad",
+// "x_dot_mps", "top_acceleration_mps2"; "mode" holds the mode's code (docs/spec.md).
+std::string history_column(const std::string& name) {
+  static const std::map<std::string, std::string> units{
+      {"t", "_s"},      {"theta", "_rad"},   {"theta_dot", "_radps"}, {"x", "_m"},
+      {"x_dot", "_mps"}, {"y", "_m"},        {"y_dot", "_mps"},       {"normal_force", "_n"},
+      {"friction_force", "_n"}};
+  if (const auto it = units.find(name); it != units.end()) return name + it->second;
+  if (name.ends_with("_acceleration")) return name + "_mps2";  // cg, ground and every named point
+  return name;
+}
+
 std::string header(const History& h) {
   std::string out;
   for (std::size_t c = 0; c < h.names.size(); ++c) {
     if (c > 0) out += ',';
-    out += csv_field(h.names[c]);
+    out += csv_field(history_column(h.names[c]));
   }
   return out;
 }
@@ -153,13 +166,13 @@ std::string histories_csv(const std::vector<std::string>& motion_names, const st
   return out;
 }
 
-ordered_json intensity_json(const GroundMotion& m, const IntensityMeasures& im) {
+ordered_json intensity_json(const GroundMotion& m, const IntensityMeasures& im, double gravity_mps2) {
   return {{"name", m.name},
           {"samples", m.size()},
           {"start_time", m.size() > 0 ? m.start_time() : 0.0},
           {"duration", im.duration_s},
           {"pga", im.pga_mps2},
-          {"pga_g", im.pga_mps2 / kStandardGravity},
+          {"pga_g", im.pga_mps2 / gravity_mps2},
           {"pga_time", im.pga_time_s},
           {"pgv", im.pgv_mps},
           {"pgd", im.pgd_m},

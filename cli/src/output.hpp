@@ -33,7 +33,8 @@ std::string history_csv(const History& history);
 // Several motions in one table: a first column "motion" with the motion's name.
 std::string histories_csv(const std::vector<std::string>& motion_names, const std::vector<History>& histories);
 
-nlohmann::ordered_json intensity_json(const GroundMotion& motion, const IntensityMeasures& im);
+// The motion's measures as `plinth motion info` prints them; pga_g in the run's g (options.gravity).
+nlohmann::ordered_json intensity_json(const GroundMotion& motion, const IntensityMeasures& im, double gravity_mps2);
 
 // Writes all files or none: each goes to "<file>.tmp" first and is renamed only when every
 // one was written (check_outputs, before the run, rules out the failures of a later rename).

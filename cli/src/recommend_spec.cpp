@@ -396,6 +396,7 @@ void parse_recommend_motions(const json& spec, const std::filesystem::path& base
   if (spec.contains("motion") && spec.contains("motions")) {
     throw SpecError("motion", "give either \"motion\" (one motion object) or \"motions\" (a list, or \"default\"), not both");
   }
+  check_motion_reading_memory(spec, base_dir);  // before any is read (run_files.hpp)
   // Eq. 3.2 is for harmonic base motion: a harmonic filtered by a building ("floor") is not one
   // (the floor adds its own transient and modes), so it is checked as any other motion.
   auto is_harmonic_entry = [](const json& e) {

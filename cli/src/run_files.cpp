@@ -192,6 +192,90 @@ void check_memory_estimate(const MemoryEstimate& estimate, const std::string& wh
   }
 }
 
+namespace {
+
+// What reading one motion costs, and where it is in the spec.
+struct MotionCost {
+  std::string path;    // JSON path of the field that sets it ("motions[2].accel")
+  double bytes = 0.0;  // its samples, and the JSON tree of inline lists
+  double text = 0.0;   // a record file's text, held while it is read
+};
+
+// A sample costs its time, horizontal and vertical values and the reader's own copy of a
+// value (4 doubles); an inline number's JSON tree about 35 bytes (measured, objects/src/spec.cpp).
+constexpr double kSampleBytes = 32.0, kJsonNumberBytes = 35.0, kRecordCharsPerSample = 8.0;
+
+std::string child(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+void motion_costs(const nlohmann::json& j, const std::string& path, const fs::path& base_dir, std::vector<MotionCost>& out) {
+  if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) motion_costs(j[i], path + "[" + std::to_string(i) + "]", base_dir, out);
+    return;
+  }
+  if (!j.is_object()) return;
+  if (const auto p = j.find("path"); p != j.end() && p->is_string()) {  // a record file (also a site's records)
+    std::error_code ec;
+    const fs::path file = fs::path(p->get<std::string>()).is_absolute() ? fs::path(p->get<std::string>())
+                                                                         : base_dir / p->get<std::string>();
+    const std::uintmax_t size = fs::is_regular_file(file, ec) ? fs::file_size(file, ec) : 0;
+    if (!ec && size > 0) {
+      const double chars = static_cast<double>(size);
+      out.push_back({child(path, "path"), chars / kRecordCharsPerSample * kSampleBytes, chars});
+    }
+    return;
+  }
+  double entries = 0;
+  std::string longest;
+  for (const char* key : {"accel", "accel_v", "time"}) {
+    if (const auto l = j.find(key); l != j.end() && l->is_array()) {
+      entries += static_cast<double>(l->size());
+      if (longest.empty()) longest = key;
+    }
+  }
+  if (entries > 0) {
+    out.push_back({child(path, longest), entries * (kJsonNumberBytes + kSampleBytes), 0.0});
+    return;
+  }
+  const auto duration = j.find("duration"), dt = j.find("dt");
+  if (duration != j.end() && dt != j.end() && duration->is_number() && dt->is_number() && dt->get<double>() > 0) {
+    const double samples = duration->get<double>() / dt->get<double>();
+    if (std::isfinite(samples) && samples > 0) out.push_back({child(path, "dt"), samples * kSampleBytes, 0.0});
+    return;
+  }
+  for (const auto& [key, value] : j.items()) motion_costs(value, child(path, key), base_dir, out);
+}
+
+}  // namespace
+
+MemoryEstimate motion_reading_memory(const nlohmann::json& spec, const fs::path& base_dir) {
+  std::vector<MotionCost> costs;
+  std::string list;
+  for (const char* key : {"motion", "motions"}) {
+    if (spec.is_object() && spec.contains(key)) {
+      motion_costs(spec.at(key), key, base_dir, costs);
+      list = key;
+    }
+  }
+  MemoryEstimate e;
+  e.field = list;
+  double text = 0.0;
+  const MotionCost* largest = nullptr;
+  for (const MotionCost& c : costs) {
+    e.bytes += c.bytes;
+    text = std::max(text, c.text);  // records are read one after the other
+    if (!largest || c.bytes > largest->bytes) largest = &c;
+  }
+  e.bytes += text;
+  if (largest && largest->bytes > 0.5 * e.bytes) e.field = largest->path;
+  e.change = costs.size() > 1 ? "give fewer or shorter motions (or a coarser dt)" : "give a shorter motion (or a coarser dt)";
+  return e;
+}
+
+void check_motion_reading_memory(const nlohmann::json& spec, const fs::path& base_dir) {
+  const MemoryEstimate e = motion_reading_memory(spec, base_dir);
+  if (e.bytes > 0) check_memory_estimate(e, "reading the motions");
+}
+
 unsigned hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 void remove_temporaries_on_signal() {

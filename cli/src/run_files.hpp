@@ -46,6 +46,15 @@ std::string bytes_text(double bytes);
 // Refuses a run whose estimate exceeds memory_budget_bytes(): SpecError (exit 2) at the
 // estimate's field, "<what> would need about 12.3 GB of memory, more than ...; <change>".
 void check_memory_estimate(const MemoryEstimate& estimate, const std::string& what);
+// The memory that reading a spec's motions takes, estimated from its JSON before any motion
+// is converted (issue 20): inline lists by their length (their JSON tree is already built and
+// stays until the conversion ends), generators by duration / dt, record files by their size
+// (a sample takes at least 8 characters of text, and the file's text is held while it is
+// read). `field` names the motion that costs most when it is more than half, else the list.
+MemoryEstimate motion_reading_memory(const nlohmann::json& spec, const std::filesystem::path& base_dir);
+// Refuses (SpecError naming the estimate's field, exit 2) motions that could not all be read
+// within memory_budget_bytes(). Record paths are relative to `base_dir`.
+void check_motion_reading_memory(const nlohmann::json& spec, const std::filesystem::path& base_dir);
 // The threads a run may use at most: the hardware's (at least 1).
 unsigned hardware_threads();
 

@@ -1,5 +1,7 @@
 #include "spec_options.hpp"
 
+#include <sys/statvfs.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cctype>
@@ -8,9 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "output.hpp"
 #include "plinth/objects/spec.hpp"
 #include "spec_tables.hpp"
 #include "spec_version.hpp"
+#include "run_files.hpp"
 
 namespace plinth::cli {
 
@@ -162,32 +166,29 @@ std::vector<BodyPoint> parse_points(const json& j, const std::string& path) {
   return points;
 }
 
-// At most this many history values (rows x columns, over all motions): 160 MB of doubles
-// and about 0.5 GB of CSV text. A mistyped history_dt (1e-9) would otherwise grow gigabytes.
+// Held in memory, the histories may have at most this many values (rows x columns, over all
+// motions): 160 MB of doubles and about 0.5 GB of CSV text. A mistyped history_dt (1e-9)
+// would otherwise grow gigabytes. Streamed to a file (simulate --histories) they take a few MB
+// of memory whatever their length, and check_history_disk_space bounds them instead.
 constexpr double kMaxHistoryValues = 2e7;
 
-void check_history_size(const SimulateSpec& spec) {
+void check_history_size(const SimulateSpec& spec, HistoryStorage storage) {
   const SimulationOptions& o = spec.options;
-  if (o.histories.empty()) return;
-  double values = 0;
-  for (const GroundMotion& m : spec.motions) {
-    if (m.size() < 2) continue;
-    const double dt = o.history_dt_s > 0 ? o.history_dt_s : m.time_s[1] - m.time_s[0];
-    const double span = m.time_s.back() - m.time_s.front() + o.after_motion_s;
-    values += (span / dt + 1) * static_cast<double>(o.histories.size() + 1);
-  }
+  if (o.histories.empty() || storage == HistoryStorage::Streamed) return;
+  const double values = history_size(spec).values;
   if (values > kMaxHistoryValues) {
     throw SpecError(o.history_dt_s > 0 ? "options.history_dt" : "options.histories",
                     "the histories would hold about " + num(std::round(values)) + " values (rows x columns" +
                         (spec.motions.size() > 1 ? ", over " + std::to_string(spec.motions.size()) + " motions" : "") +
-                        "); at most " + num(kMaxHistoryValues) + " are written: increase history_dt, request fewer "
-                        "channels or shorten after_motion");
+                        "); at most " + num(kMaxHistoryValues) + " are kept in memory: increase history_dt, request fewer "
+                        "channels or shorten after_motion (`plinth simulate --histories FILE` streams them to the file "
+                        "and has no such limit)");
   }
 }
 
 // The checks that no single section can make.
-void check_across_sections(const SimulateSpec& spec) {
-  check_history_size(spec);
+void check_across_sections(const SimulateSpec& spec, HistoryStorage storage) {
+  check_history_size(spec, storage);
   // A start tilt beyond the point of no return is a spec mistake, not a result.
   if (std::abs(spec.options.initial.theta) >= spec.options.overturn_angle_rad) {
     throw SpecError("initial.theta", num(spec.options.initial.theta) + " rad is at or beyond overturn_angle " +
@@ -341,7 +342,7 @@ bool is_oriented(const SimulateSpec& spec) {
   return std::any_of(spec.motions.begin(), spec.motions.end(), [](const GroundMotion& m) { return m.is_pair(); });
 }
 
-SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& base_dir) {
+SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& base_dir, HistoryStorage storage) {
   if (!spec.is_object()) throw SpecError("", "a spec must be a JSON object {...} at the top level");
   reject_unknown_keys(spec, "", simulate_spec_keys());
   check_plinth_version(spec);
@@ -356,11 +357,12 @@ SimulateSpec parse_simulate_spec(const json& spec, const std::filesystem::path& 
   out.depth_body = axes.depth;
   out.placement_given = parse_placement(spec, out.placement, spec_tables::simulate_orientations_keys());
   out.surface = parse_surface(spec.at("surface"), "surface");
+  check_motion_reading_memory(spec, base_dir);  // before any motion is read
   out.motions = parse_motions(spec, base_dir, parse_run_gravity(spec));
   out.motion_list = spec.contains("motions");
   if (spec.contains("options")) out.options = parse_simulation_options(spec.at("options"), out.body, "options");
   if (spec.contains("initial")) out.options.initial = parse_initial_state(spec.at("initial"), "initial");
-  check_across_sections(out);
+  check_across_sections(out, storage);
   return out;
 }
 
@@ -388,12 +390,61 @@ void reparse_sections(SimulateSpec& spec, const json& sections) {
       throw std::logic_error("reparse_sections: \"" + key + "\" is not a section it re-reads");
     }
   }
-  check_across_sections(spec);
+  check_across_sections(spec, HistoryStorage::InMemory);  // a sweep's rows keep theirs in memory
 }
 
-SimulateSpec load_simulate_spec(const std::filesystem::path& path) {
+SimulateSpec load_simulate_spec(const std::filesystem::path& path, HistoryStorage storage) {
   const json spec = read_json_file(path);
-  return parse_simulate_spec(spec, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+  return parse_simulate_spec(spec, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path(), storage);
+}
+
+HistorySize history_size(const SimulateSpec& spec) {
+  const SimulationOptions& o = spec.options;
+  HistorySize size;
+  if (o.histories.empty()) return size;
+  for (const GroundMotion& m : spec.motions) {
+    if (m.size() < 2) continue;
+    const double dt = o.history_dt_s > 0 ? o.history_dt_s : m.time_s[1] - m.time_s[0];
+    const double span = m.time_s.back() - m.time_s.front() + o.after_motion_s;
+    const double rows = span / dt + 1;
+    size.rows += rows;
+    size.values += rows * static_cast<double>(o.histories.size() + 1);
+    // %.17g of a negative double with a three-digit exponent is 24 characters, and a separator.
+    size.csv_bytes += rows * (25.0 * static_cast<double>(o.histories.size() + 1) +
+                              (spec.motion_list ? static_cast<double>(csv_field(m.name).size()) + 1 : 0.0));
+  }
+  return size;
+}
+
+HistorySize check_history_disk_space(const SimulateSpec& spec, const std::filesystem::path& file) {
+  namespace fs = std::filesystem;
+  const HistorySize size = history_size(spec);
+  if (size.rows == 0) return size;
+  std::error_code ec;
+  // A device or FIFO (a pipe into a compressor, /dev/null) takes the rows as they come.
+  const fs::file_status st = fs::status(file, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) return size;
+  fs::path folder = fs::absolute(file, ec).parent_path();
+  struct statvfs vfs {};
+  if (::statvfs(folder.c_str(), &vfs) != 0) return size;  // check_outputs has reported a missing folder
+  const double free = static_cast<double>(vfs.f_bavail) * static_cast<double>(vfs.f_frsize);
+  // Several threads stream motions to part files beside it that are appended as they finish:
+  // at worst the file and its largest part at once.
+  double largest = 0;
+  for (const GroundMotion& m : spec.motions) {
+    SimulateSpec one = spec;
+    one.motions = {m};
+    largest = std::max(largest, history_size(one).csv_bytes);
+  }
+  const double need = size.csv_bytes + (spec.motions.size() > 1 ? largest : 0.0);
+  if (need > free) {
+    throw SpecError(spec.options.history_dt_s > 0 ? "options.history_dt" : "options.histories",
+                    "the histories would write about " + num(std::round(size.rows)) + " rows, up to " + bytes_text(need) +
+                        " of CSV, and " + folder.string() + " has " + bytes_text(free) +
+                        " free: increase history_dt, request fewer channels, or give --histories a pipe (e.g. "
+                        "--histories >(gzip > h.csv.gz))");
+  }
+  return size;
 }
 
 }  // namespace plinth::cli

@@ -52,10 +52,26 @@ struct SimulateSpec {
 // planar run: a motion pair, a depth profile or a placement.
 bool is_oriented(const SimulateSpec& spec);
 
+// Where a run's histories go: held in memory (at most 2e7 values: options.history_dt names
+// the limit), or streamed row by row to `simulate --histories FILE` (no value limit; see
+// check_history_disk_space).
+enum class HistoryStorage { InMemory, Streamed };
+
 // Top-level keys: object, surface, motion | motions, options, initial, orientation | orientations,
 // description.
-SimulateSpec parse_simulate_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir);
-SimulateSpec load_simulate_spec(const std::filesystem::path& path);
+SimulateSpec parse_simulate_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir,
+                                 HistoryStorage storage = HistoryStorage::InMemory);
+SimulateSpec load_simulate_spec(const std::filesystem::path& path, HistoryStorage storage = HistoryStorage::InMemory);
+
+// The requested histories' size over all motions: rows, values (rows x columns with t) and an
+// upper bound of their CSV's bytes (25 a value, and the motion column).
+struct HistorySize {
+  double rows = 0, values = 0, csv_bytes = 0;
+};
+HistorySize history_size(const SimulateSpec& spec);
+// Refuses (SpecError naming options.history_dt, exit 2) histories whose CSV may not fit in the
+// free space of `file`'s file system; a device or FIFO is not checked. Returns their size.
+HistorySize check_history_disk_space(const SimulateSpec& spec, const std::filesystem::path& file);
 
 // Re-reads the sections present in `sections` ("object", "surface", "options", "initial",
 // "orientation", "orientations") into

@@ -64,12 +64,6 @@ const Keys& bootstrap_keys() {
 
 namespace {
 
-std::string fmt17(double x) {  // shortest exact round trip
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  return ec == std::errc() ? std::string(buf, end) : std::string();
-}
-
 ordered_json num_or_null(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
 
 std::string kind_name(LimitKind k) {
@@ -282,8 +276,16 @@ ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& r)
   return j;
 }
 
+// The level column's unit in the header (issue 16: units in every CSV header): "level_g",
+// "level_mps2", "level_cmps2", "level_mps", "level_cmps", from fragility.units.
+std::string level_column(const std::string& units) {
+  std::string tag;
+  for (char c : units) tag += c == '/' ? "p" : std::string(1, c);
+  return "level_" + tag;
+}
+
 std::string fragility_csv(const FragilitySpec& spec, const FragilityResult& r) {
-  std::string s = "level,records";
+  std::string s = level_column(spec.units) + ",records";
   for (const auto& ls : spec.options.limit_states) {
     s += ',';
     s += ls.name;
@@ -294,14 +296,14 @@ std::string fragility_csv(const FragilitySpec& spec, const FragilityResult& r) {
   s += "\n";
   const double n = static_cast<double>(spec.sim.motions.size());
   for (std::size_t l = 0; l < spec.levels.size(); ++l) {
-    s += fmt17(spec.levels[l]);
+    s += number_cell(spec.levels[l]);  // as typed: the grid's decimals (parse_range)
     s += ',';
     s += std::to_string(spec.sim.motions.size());
     for (std::size_t k = 0; k < spec.options.limit_states.size(); ++k) {
       s += ',';
       s += std::to_string(r.exceed_count[k][l]);
       s += ',';
-      s += fmt17(r.exceed_count[k][l] / n);
+      s += number_cell(r.exceed_count[k][l] / n);
     }
     s += "\n";
   }
@@ -386,8 +388,9 @@ RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& recor
   job.hash = spec.hash;
   job.points = L;
   for (std::size_t l = 0; l <= L; ++l) job.row_offset.push_back(l * R);
-  job.header = "point,level,motion_index,motion,scale,max_theta_over_alpha,max_abs_slide,max_slide_right,max_slide_left,"
-               "uplift,overturned";
+  // Old runs CSVs (slides without "_m") resume and merge too: sweep_units.hpp.
+  job.header = "point,level,motion_index,motion,scale,max_theta_over_alpha,max_abs_slide_m,max_slide_right_m,"
+               "max_slide_left_m,uplift,overturned";
   // A pair, two profiles or a placement: each run is the worst orientation and axis, named.
   const bool oriented = is_oriented(spec.sim);
   if (oriented) job.header += ",orientation_deg,axis";

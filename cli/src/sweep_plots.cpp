@@ -7,6 +7,7 @@
 #include <map>
 
 #include "output.hpp"
+#include "sweep_units.hpp"
 
 namespace plinth::cli {
 
@@ -15,8 +16,10 @@ namespace {
 struct Columns {
   std::vector<std::string> names;
   std::size_t axes = 0;
+  // An output by its key or by its column's name (the CSV's carries the unit: max_abs_slide_m).
   std::size_t find(const std::string& name) const {
-    const auto it = std::find(names.begin(), names.end(), name);
+    auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) it = std::find(names.begin(), names.end(), output_column(name));
     return it == names.end() ? std::string::npos : static_cast<std::size_t>(it - names.begin());
   }
 };
@@ -46,8 +49,10 @@ std::string label_of(const std::string& key) {
   if (key.ends_with("amplitude_ratio")) return "A_p / (g tan alpha)";
   if (key == "max_theta_over_alpha") return "max |theta| / alpha (-)";
   if (key.ends_with(".frequency")) return key + " (Hz)";
+  if (key.ends_with("mu_s") || key.ends_with("mu_k")) return key + " (-)";  // "_s" of mu_s is no second
   // The unit is in the column's name (max_slide_m, pga_g): say it on the axis too.
-  for (const auto& [suffix, unit] : {std::pair{"_mps2", "m/s^2"}, {"_m", "m"}, {"_g", "g"}, {"_s", "s"}, {"_kg", "kg"}}) {
+  for (const auto& [suffix, unit] : {std::pair{"_mps2", "m/s^2"}, {"_mps", "m/s"}, {"_m", "m"}, {"_g", "g"}, {"_s", "s"}, {"_kg", "kg"},
+                                      {"_rad", "rad"}, {"_j", "J"}}) {
     if (key.ends_with(suffix)) return key + " (" + unit + ")";
   }
   return key;
@@ -195,8 +200,8 @@ std::vector<std::pair<std::string, plot::Figure>> sweep_figures(const SweepSpec&
     }
     plot::Figure fig;
     fig.axes.title = short_label_of(p.y) + " vs " + short_label_of(p.x);
-    fig.axes.x_label = label_of(p.x);
-    fig.axes.y_label = label_of(p.y);
+    fig.axes.x_label = label_of(c.names[xc]);  // the column's name, with its unit
+    fig.axes.y_label = label_of(c.names[yc]);
     fig.axes.log_x = p.log_x;
     fig.axes.log_y = p.log_y;
     // Overturning (theta/alpha of 10 or more) would squash everything below 1 into the bottom of

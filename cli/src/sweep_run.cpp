@@ -25,6 +25,7 @@
 #include "plinth/objects/intensity.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
+#include "sweep_units.hpp"
 
 namespace plinth::cli {
 
@@ -168,6 +169,17 @@ std::string bad_output_cell(const std::string& column, const std::string& cell) 
     return w;
   }();
   return words.count(cell) ? "" : "\"" + cell + "\" is not a number or a value plinth writes";
+}
+
+// A header line as plinth writes it now: a CSV from before units were added to the output
+// columns (max_abs_slide, not max_abs_slide_m) reads as the same table.
+std::string current_header(const std::string& line) {
+  std::string out;
+  for (const std::string& name : with_unit_columns(split_csv_line(line))) {
+    if (!out.empty()) out += ',';
+    out += csv_field(name);
+  }
+  return out;
 }
 
 std::size_t axis_columns(const std::vector<std::string>& header, const std::string& origin) {
@@ -380,7 +392,7 @@ std::string sweep_header(const SweepSpec& sweep) {
   h += ",motion_index,motion";
   for (const auto& o : sweep.outputs) {
     h += ',';
-    h += csv_field(o);
+    h += csv_field(output_column(o));
   }
   return h;
 }
@@ -443,7 +455,8 @@ std::vector<std::string> resumed_rows(const std::string& text, const std::string
       throw SpecError("", origin + ": cannot resume: it was written for another spec or shard (\"" + lines[0] +
                               "\", this run is \"" + meta + "\")");
     }
-    if (lines.size() >= 2 && (lines.size() > 2 || complete) && lines[1] != job.header) {
+    // An old header (outputs without units) is accepted; the resumed file gets the new one.
+    if (lines.size() >= 2 && (lines.size() > 2 || complete) && current_header(lines[1]) != job.header) {
       throw SpecError("", origin + ": cannot resume: its header differs from this spec's");
     }
   }
@@ -792,7 +805,10 @@ ordered_json sweep_json(const std::string& csv_text) {
   info["spec_hash"] = meta.spec;
   if (!meta.shard.empty()) info["shard"] = meta.shard;
   info["parameters"] = std::vector<std::string>(header.begin() + 1, header.begin() + 1 + static_cast<long>(axes));
-  info["outputs"] = std::vector<std::string>(header.begin() + 3 + static_cast<long>(axes), header.end());
+  // The JSON names outputs by their summary keys (max_abs_slide), as sweep.outputs does.
+  std::vector<std::string> keys;
+  for (auto it = header.begin() + 3 + static_cast<long>(axes); it != header.end(); ++it) keys.push_back(output_key(*it));
+  info["outputs"] = keys;
   ordered_json rows = ordered_json::array();
   for (std::size_t i = 2; i < lines.size(); ++i) {
     const auto f = split_csv_line(lines[i]);
@@ -805,7 +821,7 @@ ordered_json sweep_json(const std::string& csv_text) {
     row["motion_index"] = typed(f[1 + axes]);
     row["motion"] = f[2 + axes];
     ordered_json outs = ordered_json::object();
-    for (std::size_t c = 3 + axes; c < header.size(); ++c) outs[header[c]] = typed(f[c]);
+    for (std::size_t c = 3 + axes; c < header.size(); ++c) outs[keys[c - 3 - axes]] = typed(f[c]);
     row["outputs"] = outs;
     rows.push_back(std::move(row));
   }
@@ -829,13 +845,13 @@ std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string
     const Meta m = parse_meta(lines[0], name);
     if (f == 0) {
       first = m;
-      header = lines[1];
+      header = current_header(lines[1]);  // old shards (outputs without units) merge to the new header
       meta_line = table_meta(m.kind, m.points, m.rows, m.spec, Shard{});
     } else {
       if (m.kind != first.kind || m.spec != first.spec || m.points != first.points || m.rows != first.rows) {
         throw SpecError("", name + ": comes from another " + first.kind + " spec than " + files[0].first + " (\"" + lines[0] + "\")");
       }
-      if (lines[1] != header) throw SpecError("", name + ": its header differs from " + files[0].first + "'s");
+      if (current_header(lines[1]) != header) throw SpecError("", name + ": its header differs from " + files[0].first + "'s");
     }
     const std::size_t axes = axis_columns(split_csv_line(header), name);
     const auto header_fields = split_csv_line(header);

@@ -20,6 +20,7 @@
 #include "plinth/optimizer/sweep.hpp"
 #include "spec_tables.hpp"
 #include "sweep_run.hpp"
+#include "sweep_units.hpp"
 
 namespace plinth::cli {
 
@@ -464,6 +465,8 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
   // Outputs: summary keys resolved against a default summary, so that the list follows
   // output.hpp and a typo fails here.
   out.outputs = s.contains("outputs") ? string_list(s.at("outputs"), "sweep.outputs") : default_sweep_outputs();
+  // A CSV column's name with its unit ("max_abs_slide_m") names the same output.
+  for (std::string& k : out.outputs) k = output_key(k);
   if (s.contains("map")) {
     if (!s.at("map").is_string() || s.at("map").get<std::string>() != "shenton") {
       throw SpecError("sweep.map", "unknown map; accepted: \"shenton\" (mu_s against PGA/g, coloured by first_mode)");
@@ -509,8 +512,8 @@ SweepSpec parse_sweep_spec(const json& spec, const std::filesystem::path& base_d
       require_object(pl[i], p);
       reject_unknown_keys(pl[i], p, spec_tables::sweep_plot_keys());
       SweepPlot plot;
-      plot.x = get_string(pl[i], "x", p);
-      plot.y = get_string(pl[i], "y", p);
+      plot.x = output_key(get_string(pl[i], "x", p));
+      plot.y = output_key(get_string(pl[i], "y", p));
       plot.series = pl[i].contains("series") ? get_string(pl[i], "series", p) : "";
       plot.name = pl[i].contains("name") ? get_string(pl[i], "name", p) : "plot_" + std::to_string(i);
       plot.log_x = get_bool_or(pl[i], "log_x", p, false);

@@ -103,4 +103,28 @@ inline RunResult run_plinth(const std::string& args, const std::filesystem::path
   return run_shell(quote(PLINTH_BINARY) + " " + args, dir);
 }
 
+// Whether run_limited sets an address-space limit: not under AddressSanitizer, whose shadow
+// memory needs terabytes of address space.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressLimit = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressLimit = false;
+#else
+constexpr bool kAddressLimit = true;
+#endif
+#else
+constexpr bool kAddressLimit = true;
+#endif
+
+// The binary with `args` under a wall-clock limit (SIGKILL after `seconds`, 4x under ASan:
+// code -1) and a 2 GiB address-space limit (the runs here need well under 200 MB; an unguarded allocation of
+// gigabytes becomes bad_alloc, which must not reach main unexplained).
+inline RunResult run_limited(const std::string& args, int seconds = 30) {
+  const std::string limit = kAddressLimit ? "ulimit -v 2097152; " : "";
+  if (!kAddressLimit) seconds *= 4;  // sanitizer builds run several times slower
+  return run_shell("timeout -s KILL " + std::to_string(seconds) + " sh -c " +
+                   quote(limit + "exec " + quote(PLINTH_BINARY) + " " + args));
+}
+
 }  // namespace plinth::testing

@@ -143,7 +143,7 @@ TEST(CliBinary, OutAndHistoriesWriteFiles) {
   std::istringstream lines(read_file(csv));
   std::string header, row;
   std::getline(lines, header);
-  EXPECT_THAT(header, StartsWith("t,"));
+  EXPECT_THAT(header, StartsWith("t_s,"));  // columns with units
   for (const auto& col : {"theta", "x", "mode", "top"}) EXPECT_THAT(header, HasSubstr(col));
   ASSERT_TRUE(std::getline(lines, row));
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
@@ -168,7 +168,7 @@ TEST(CliBinary, SeveralMotionsShareOneHistoryFileWithAMotionColumn) {
   EXPECT_EQ(out["motions"][0]["name"], "a");
   EXPECT_EQ(out["motions"][1]["name"], "b");
   const std::string text = read_file(csv);
-  EXPECT_THAT(text, StartsWith("motion,t,"));
+  EXPECT_THAT(text, StartsWith("motion,t_s,"));
   EXPECT_THAT(text, HasSubstr("\na,"));
   EXPECT_THAT(text, HasSubstr("\nb,"));
 }
@@ -455,7 +455,7 @@ TEST(CliOutput, HistoryCsvRoundTripsDoubles) {
   h.names = {"t", "theta"};
   h.columns = {{0.0, 0.1}, {1.0 / 3.0, -2.5e-300}};
   const std::string csv = cli::history_csv(h);
-  EXPECT_EQ(csv, "t,theta\n0,0.33333333333333331\n0.10000000000000001,-2.5e-300\n");
+  EXPECT_EQ(csv, "t_s,theta_rad\n0,0.33333333333333331\n0.10000000000000001,-2.5e-300\n");
   std::istringstream in(csv.substr(csv.find('\n') + 1));
   std::string a, b;
   std::getline(in, a, ',');
@@ -463,7 +463,7 @@ TEST(CliOutput, HistoryCsvRoundTripsDoubles) {
   EXPECT_EQ(std::stod(b), 1.0 / 3.0);
 
   const std::string many = cli::histories_csv({"x,y", "b"}, {h, h});
-  EXPECT_THAT(many, StartsWith("motion,t,theta\n\"x,y\",0,"));
+  EXPECT_THAT(many, StartsWith("motion,t_s,theta_rad\n\"x,y\",0,"));
   EXPECT_THAT(many, HasSubstr("\nb,0.10000000000000001,"));
   EXPECT_EQ(cli::history_csv(History{}), "\n");
 }

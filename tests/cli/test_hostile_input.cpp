@@ -28,28 +28,6 @@ using nlohmann::json;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressLimit = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressLimit = false;
-#else
-constexpr bool kAddressLimit = true;
-#endif
-#else
-constexpr bool kAddressLimit = true;
-#endif
-
-// The binary with `args` under a wall-clock limit (SIGKILL after `seconds`, 4x under ASan:
-// code -1) and a 2 GiB address-space limit (the runs here need well under 200 MB; an unguarded allocation of
-// gigabytes becomes bad_alloc, which must not reach main unexplained).
-RunResult run_limited(const std::string& args, int seconds = 30) {
-  const std::string limit = kAddressLimit ? "ulimit -v 2097152; " : "";
-  if (!kAddressLimit) seconds *= 4;  // sanitizer builds run several times slower
-  return run_shell("timeout -s KILL " + std::to_string(seconds) + " sh -c " +
-                   quote(limit + "exec " + quote(PLINTH_BINARY) + " " + args));
-}
-
 const char* kSmallSpec = R"({
   "object": {"shape": "block", "width": 0.2, "height": 0.6, "mass": 12},
   "surface": {"mu_s": 0.3},
@@ -267,13 +245,15 @@ TEST(HostileMemory, AnInlineListAboveTheCapIsRefusedWhileParsing) {
   EXPECT_THAT(r.err, StartsWith("plinth: error: motion.accel: has more than 10000000 entries"));
 }
 
+// Held in memory (no --histories file), the 5e8 rows of history_dt 1e-9 are refused; streamed
+// to a file they are bounded by the disk instead (test_parse_memory_cli.cpp, HistoryLimits).
 TEST(HostileMemory, HistoriesTooLargeForMemoryAreRefusedNamingHistoryDt) {
   TempDir dir;
   const fs::path spec = dir.write("s.json", small_spec_with(R"({"history_dt": 1e-9})"));
-  const RunResult r = run_limited("simulate " + quote(spec.string()) + " --histories " + quote((dir.path / "h.csv").string()));
+  const RunResult r = run_limited("simulate " + quote(spec.string()) + " --out " + quote((dir.path / "s.out").string()));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_THAT(r.err, StartsWith("plinth: error: options.history_dt: "));
-  EXPECT_FALSE(fs::exists(dir.path / "h.csv"));
+  EXPECT_FALSE(fs::exists(dir.path / "s.out"));
 }
 
 TEST(HostileMemory, AGridTooLargeForMemoryIsRefusedBeforeItIsBuilt) {
@@ -520,7 +500,7 @@ TEST(HostileHistory, GroundAccelerationAtTheRecordsLastSampleIsThatSample) {
   std::istringstream in(read_file(csv));
   std::string line;
   std::getline(in, line);
-  ASSERT_EQ(line, "t,ground_acceleration");
+  ASSERT_EQ(line, "t_s,ground_acceleration_mps2");
   std::vector<double> t, a;
   while (std::getline(in, line)) {
     t.push_back(std::stod(line.substr(0, line.find(','))));

@@ -22,7 +22,9 @@ plinth::cli::RowJob small_job() {
   job.hash = "0123456789abcdef";
   job.points = 3;
   job.row_offset = {0, 2, 4, 6};
-  job.header = "point,surface.mu_s,motion_index,motion,first_mode,max_theta_over_alpha,overturned,message";
+  // One output with a unit: the corpus's old-layout seed names it without ("max_abs_slide"),
+  // which resume and merge accept (sweep_units.hpp).
+  job.header = "point,surface.mu_s,motion_index,motion,first_mode,max_theta_over_alpha,overturned,max_abs_slide_m,message";
   job.parameter_columns = 1;
   return job;
 }
