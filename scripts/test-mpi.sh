@@ -27,11 +27,14 @@ echo "test-mpi.sh: 2-rank sweep equals the serial one ($(($(wc -l < "$out/mpi.cs
 
 # Interrupt a 2-rank sweep once rows have reached the CSV, check that both ranks' rows are there
 # (rank 1 has the odd points), then resume it under 2 ranks.
-big="$out/long_sweep.json"  # 300 points of a 20 s record: seconds serial, long enough to interrupt
+# 600 points of a 40 s record: about 2.6 s serial here (300 points of 20 s took 0.65 s and
+# finished before the kill), so that the kill lands mid-run and resume has rows of both ranks
+# to keep and rows to compute.
+big="$out/long_sweep.json"
 cat > "$big" <<'JSON'
 {"object": {"shape": "block", "width": 0.1, "height": 0.2, "mass": 5.0}, "surface": {"mu_s": 0.3},
- "motion": {"type": "harmonic", "displacement_amplitude": 0.0015, "frequency": 9.2, "duration": 20.0, "ramp": 0.2},
- "sweep": {"grid": {"surface.mu_s": {"from": 0.1, "to": 0.8, "steps": 100}, "object.width": {"values": [0.05, 0.1, 0.2]}}}}
+ "motion": {"type": "harmonic", "displacement_amplitude": 0.0015, "frequency": 9.2, "duration": 40.0, "ramp": 0.2},
+ "sweep": {"grid": {"surface.mu_s": {"from": 0.1, "to": 0.8, "steps": 200}, "object.width": {"values": [0.05, 0.1, 0.2]}}}}
 JSON
 t0=$(date +%s.%N)
 run 1 "$plinth" sweep "$big" --threads 1 --out-csv "$out/big_serial.csv"
@@ -50,8 +53,11 @@ kill -TERM "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
 kept=$(($(wc -l < "$out/big.csv") - 1))
 odd=$(awk -F, 'NR > 1 && $1 % 2 == 1' "$out/big.csv" | wc -l)
+# The point of this part is the resume of an interrupted 2-rank run: a sweep that ended before
+# the kill tests nothing, so it fails (make the sweep longer if a machine gets that fast).
 if [ "$kept" -ge "$rows" ]; then
-  echo "test-mpi.sh: the sweep finished before the interruption; resume is checked on a complete file"
+  echo "test-mpi.sh: FAIL: the 2-rank sweep finished ($kept of $rows rows) before the interruption" >&2
+  exit 1
 elif [ "$odd" -eq 0 ]; then
   echo "test-mpi.sh: FAIL: no row of rank 1 reached the CSV in 20 s of a 2-rank sweep" >&2
   exit 1
@@ -60,11 +66,7 @@ t2=$(date +%s.%N)
 run 2 "$plinth" sweep "$big" --threads 1 --resume --out-csv "$out/big.csv"
 t3=$(date +%s.%N)
 cmp "$out/big_serial.csv" "$out/big.csv"
-if [ "$kept" -lt "$rows" ]; then
-  echo "test-mpi.sh: interrupted 2-rank sweep kept $kept of $rows rows ($odd from rank 1); resumed under 2 ranks it equals the serial one"
-else
-  echo "test-mpi.sh: the uninterrupted 2-rank sweep, resumed, equals the serial one (no interruption tested this run)"
-fi
+echo "test-mpi.sh: interrupted 2-rank sweep kept $kept of $rows rows ($odd from rank 1); resumed under 2 ranks it equals the serial one"
 
 # Throughput of the bench_sweep spec (10^4 simulations) at 1 and 2 ranks, 1 thread each. MPI
 # start-up (~0.4 s here) is timed apart, on a one-point shard of the same spec, and taken off.
