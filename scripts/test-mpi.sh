@@ -27,7 +27,7 @@ echo "test-mpi.sh: 2-rank sweep equals the serial one ($(($(wc -l < "$out/mpi.cs
 
 # Interrupt a 2-rank sweep once rows have reached the CSV, check that both ranks' rows are there
 # (rank 1 has the odd points), then resume it under 2 ranks.
-# 600 points of a 40 s record: about 2.6 s serial here (300 points of 20 s took 0.65 s and
+# 600 points of a 40 s record: about 1.6 s serial here (300 points of 20 s took 0.65 s and
 # finished before the kill), so that the kill lands mid-run and resume has rows of both ranks
 # to keep and rows to compute.
 big="$out/long_sweep.json"
