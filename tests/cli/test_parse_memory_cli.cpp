@@ -102,7 +102,7 @@ TEST(ParseMemory, MotionsTooLargeToReadAreRefusedBeforeTheyAreRead) {
 }
 
 // 1.6e6 rows x 13 columns = 2.1e7 values: above the in-memory limit, so `simulate` without a
-// file refuses it, while --histories streams it (to /dev/null here: 500 MB of text, about 3 s).
+// file refuses it, while --histories streams it (to /dev/null here: 500 MB of text).
 TEST(HistoryLimits, StreamedHistoriesHaveNoValueLimitHistoriesInMemoryDo) {
   TempDir dir;
   const fs::path spec = dir.write("s.json", std::string("{") + kObject + R"(,
@@ -114,6 +114,8 @@ TEST(HistoryLimits, StreamedHistoriesHaveNoValueLimitHistoriesInMemoryDo) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_THAT(r.err, StartsWith("plinth: error: options.history_dt: the histories would hold about 20800013 values"));
   EXPECT_THAT(r.err, HasSubstr("--histories FILE"));
+  // 2e7 values formatted: 6 s alone in Release, 20 s under ctest -j2, minutes under ASan.
+  if (!kAddressLimit) GTEST_SKIP() << "too slow under AddressSanitizer; covered by the Release run";
   r = run_limited("simulate " + quote(spec.string()) + " --histories /dev/null --out " + quote((dir.path / "s.out").string()), 60);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(json::parse(read_file(dir.path / "s.out"))["termination"], "end_of_motion");
