@@ -102,7 +102,7 @@ TEST(OrientedCli, SimulateStreamsTheGoverningCasesHistory) {
   EXPECT_EQ(j["orientation"]["orientations"], 6);
   const auto lines = csv_lines(read_file(csv));
   ASSERT_GT(lines.size(), 100u);
-  EXPECT_EQ(lines[0], "t,theta");
+  EXPECT_EQ(lines[0], "t_s,theta_rad");  // columns with units (test_csv_units_cli.cpp)
   // The streamed theta reaches the reported peak (histories at the output grid: not above it).
   double peak = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) peak = std::max(peak, std::abs(std::stod(lines[i].substr(lines[i].find(',') + 1))));
@@ -148,8 +148,8 @@ TEST(OrientedCli, FragilityRunsOfAPairNameTheGoverningOrientation) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto lines = csv_lines(read_file(runs));
   ASSERT_EQ(lines.size(), 1u + 2u);
-  EXPECT_EQ(lines[0], "point,level,motion_index,motion,scale,max_theta_over_alpha,max_abs_slide,max_slide_right,"
-                      "max_slide_left,uplift,overturned,orientation_deg,axis");
+  EXPECT_EQ(lines[0], "point,level,motion_index,motion,scale,max_theta_over_alpha,max_abs_slide_m,max_slide_right_m,"
+                      "max_slide_left_m,uplift,overturned,orientation_deg,axis");
   // The first component's PGA is 0.5 g: at 0.2 g (RotD100 about 0.2 g) b/h = 0.4 holds; at 0.6 g it lifts.
   EXPECT_NE(lines[1].find(",false,false,"), std::string::npos) << lines[1];
   EXPECT_NE(lines[2].find(",true,"), std::string::npos) << lines[2];
