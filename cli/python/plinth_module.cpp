@@ -152,7 +152,8 @@ py::dict recommend(const py::dict& spec_dict, const std::string& base_dir, int t
     spec.options.threads = threads;
     const plinth::Recommendation r = plinth::recommend(spec.problem, spec.options);
     const auto run = plinth::cli::recommend_run_record("", ordered_json(j), folder(base_dir),
-                                                       plinth::cli::hash_spec_inputs(j, folder(base_dir)));
+                                                       plinth::cli::hash_spec_inputs(j, folder(base_dir)),
+                                                       spec.options.simulation.gravity_mps2);
     result = plinth::cli::recommend_result_json(spec, r, run);
   }
   return to_python(plinth::cli::with_provenance(std::move(result)));

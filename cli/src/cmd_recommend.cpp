@@ -293,13 +293,13 @@ std::vector<ProgressStage> recommend_progress_plan(const RecommendSpec& spec) {
 }
 
 RunRecord recommend_run_record(std::string spec_file, ordered_json typed, const std::filesystem::path& base_dir,
-                               std::vector<InputFileRecord> files) {
-  RunRecord run{std::move(spec_file), std::move(typed), std::move(files), {}, {}};
+                               std::vector<InputFileRecord> files, double gravity_mps2) {
+  RunRecord run{std::move(spec_file), std::move(typed), std::move(files), {}, {}, gravity_mps2};
   // A site-defined set or a floor filter: what they computed, for the checks beside the answer
   // (the motions are made again from the spec; cheap next to the search).
   if (run.typed.dump().find("\"floor\"") != std::string::npos ||
       (run.typed.contains("motions") && run.typed["motions"].is_object())) {
-    MotionSet set = parse_motion_set(nlohmann::json(run.typed), base_dir);
+    MotionSet set = parse_motion_set(nlohmann::json(run.typed), base_dir, gravity_mps2);
     run.site = std::move(set.site);
     run.floors = std::move(set.floors);
   }
@@ -323,7 +323,7 @@ int run_recommend(const RecommendCommand& cmd) {
   // The conservation-file record: the spec as typed and every file it reads, hashed before the run.
   const RunRecord run = recommend_run_record(cmd.spec.string(), ordered_json::parse(read_input_file(cmd.spec)),
                                              cmd.spec.parent_path().empty() ? "." : cmd.spec.parent_path(),
-                                             hash_spec_inputs(cmd.spec));
+                                             hash_spec_inputs(cmd.spec), spec.options.simulation.gravity_mps2);
   spec.options.threads = cmd.threads;
   // The report's friction plots need the curves; a spec may ask for its own number of points.
   if (cmd.report && spec.options.curve_points == 0) spec.options.curve_points = 25;

@@ -29,7 +29,8 @@ nlohmann::ordered_json recommendation_json(const RecommendSpec& spec, const Reco
 // What the run read, for the conservation-file record: the spec as typed (`typed`, keys in the
 // file's order), `files` hashed, and what a site-defined set or floor filter computed.
 RunRecord recommend_run_record(std::string spec_file, nlohmann::ordered_json typed,
-                               const std::filesystem::path& base_dir, std::vector<InputFileRecord> files);
+                               const std::filesystem::path& base_dir, std::vector<InputFileRecord> files,
+                               double gravity_mps2);
 
 // The whole `plinth recommend` JSON: the recommendation, its site checks and the conservation
 // record (the CLI and the Python module give the same).

@@ -198,7 +198,7 @@ std::string history_plots(const RecommendSpec& spec, const Recommendation& r, co
   const double alpha = std::min(corner_alpha(body, Corner::Left), corner_alpha(body, Corner::Right));
   for (double& x : theta) x /= alpha;
   std::vector<double> ag = column("ground_acceleration");
-  for (double& x : ag) x /= kStandardGravity;
+  for (double& x : ag) x /= so.gravity_mps2;
   const double t0 = t.empty() ? 0.0 : t.front(), t1 = t.empty() ? 1.0 : t.back();
 
   auto panel = [&](const std::string& title, const std::string& y_label, int height) {
@@ -428,8 +428,8 @@ ordered_json site_checks_json(const Recommendation& r, const RunRecord& run) {
   j["floors"] = ordered_json::array();
   for (const FloorCheck& f : run.floors) {
     j["floors"].push_back({{"motion", f.motion},
-                           {"ground_pga_g", f.ground_pga_mps2 / kStandardGravity},
-                           {"floor_pfa_g", f.floor_pfa_mps2 / kStandardGravity},
+                           {"ground_pga_g", f.ground_pga_mps2 / run.gravity_mps2},
+                           {"floor_pfa_g", f.floor_pfa_mps2 / run.gravity_mps2},
                            {"amplification", f.amplification},
                            {"demand_ratio", f.demand_ratio},
                            {"code_demand_ratio", code_demand(f)},
@@ -562,11 +562,11 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
        "<th>slides too far below mu_s</th><th>mode at mu_s = " << fmt(r.reference_mu_s) << "</th><th>max slide (m)</th>"
        "<th>max |theta|/alpha</th><th>peak accel. (g)</th><th>demand ratio (g)</th><th>above safeguard limit</th></tr>\n";
   for (const auto& m : r.per_motion) {
-    h << "<tr><td>" << esc(m.name) << "</td><td>" << fmt(m.pga_mps2 / kStandardGravity) << "</td><td>"
+    h << "<tr><td>" << esc(m.name) << "</td><td>" << fmt(m.pga_mps2 / run.gravity_mps2) << "</td><td>"
       << fmt(m.rock_bound) << "</td><td>" << esc(m.rock_limit) << "</td><td>" << fmt(m.slide_bound) << "</td>";
     h << "<td>" << esc(m.at_reference.mode_reached) << "</td><td>" << fmt(m.at_reference.max_slide_m) << "</td><td>"
       << fmt(m.at_reference.max_theta_over_alpha) << "</td><td>"
-      << fmt(m.at_reference.peak_abs_acceleration_mps2 / kStandardGravity) << "</td>";
+      << fmt(m.at_reference.peak_abs_acceleration_mps2 / run.gravity_mps2) << "</td>";
     h << "<td>" << fmt(m.demand_ratio) << "</td><td>" << (m.above_safeguard_limit ? "yes" : "no") << "</td></tr>\n";
   }
   h << "</table>\n";
@@ -591,8 +591,8 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
         << " times the target over the period band: "
         << (c.passes_90 ? "it meets" : "<strong>it does not meet</strong>")
         << " the 90 % rule; their mean PGA is " << (c.mean_pga_mps2 >= c.design_pga_mps2 ? "at least" : "<strong>below</strong>")
-        << " the design value (" << fmt(c.mean_pga_mps2 / kStandardGravity) << " g against "
-        << fmt(c.design_pga_mps2 / kStandardGravity) << " g).</p>\n";
+        << " the design value (" << fmt(c.mean_pga_mps2 / run.gravity_mps2) << " g against "
+        << fmt(c.design_pga_mps2 / run.gravity_mps2) << " g).</p>\n";
     }
     if (!run.floors.empty()) {
       h << "<table><tr><th>motion</th><th>ground PGA (g)</th><th>floor PFA (g)</th><th>amplification</th>"
@@ -600,8 +600,8 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
         << fmt(r.safeguard_limit_ratio) << "</th></tr>\n";
       for (const FloorCheck& f : run.floors) {
         const bool above = std::isfinite(r.safeguard_limit_ratio) && code_demand(f) > r.safeguard_limit_ratio;
-        h << "<tr><td>" << esc(f.motion) << "</td><td>" << fmt(f.ground_pga_mps2 / kStandardGravity) << "</td><td>"
-          << fmt(f.floor_pfa_mps2 / kStandardGravity) << "</td><td>" << fmt(f.amplification) << "</td><td>"
+        h << "<tr><td>" << esc(f.motion) << "</td><td>" << fmt(f.ground_pga_mps2 / run.gravity_mps2) << "</td><td>"
+          << fmt(f.floor_pfa_mps2 / run.gravity_mps2) << "</td><td>" << fmt(f.amplification) << "</td><td>"
           << fmt(f.demand_ratio) << "</td><td>" << fmt(code_demand(f)) << "</td><td>" << (above ? "yes" : "no")
           << "</td></tr>\n";
       }

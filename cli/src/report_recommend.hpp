@@ -26,6 +26,7 @@ struct RunRecord {
   // What a site-defined set and the floor filter computed (issue 18), when the spec has them.
   std::optional<SiteSummary> site;
   std::vector<FloorCheck> floors;
+  double gravity_mps2 = kStandardGravity;  // the run's g: the accelerations "in g" are in it
 };
 
 // {"site": {method, target, mean_over_target_min/_max, passes_90_percent_rule,

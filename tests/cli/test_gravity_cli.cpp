@@ -113,6 +113,25 @@ TEST(OneGravity, RecommendTakesGravityAndReportsPgaInTheRunsG) {
   EXPECT_NEAR(r["per_motion"][0]["demand_ratio"].get<double>(), 0.3, 1e-12);
 }
 
+TEST(OneGravity, RecommendSiteChecksAreInTheRunsG) {
+  // A 0.3 g harmonic through a floor: the site checks' ground PGA is 0.3 in the run's g, whatever
+  // g is (it was divided by standard g: 0.3 x 9.81 / 9.80665 under g = 9.81). 1e-12: rounding.
+  for (double g : {9.81, 1.62}) {
+    const json spec = {{"object", {{"shape", "block"}, {"width", 0.3}, {"height", 0.6}, {"mass", 20}}},
+                       {"clearance", 0.1},
+                       {"motions", {{{"type", "harmonic"}, {"frequency", 2}, {"acceleration_amplitude", 0.3},
+                                     {"units", "g"}, {"duration", 2},
+                                     {"floor", {{"z_over_h", 0.5}, {"building_period", 0.4}}}}}},
+                       {"options", {{"gravity", g}, {"sensitivity", false}, {"after_motion", 1}}}};
+    const json r = run_json("recommend", spec, "--threads 1");
+    ASSERT_EQ(r["site_checks"]["floors"].size(), 1u) << g;
+    const json& f = r["site_checks"]["floors"][0];
+    EXPECT_NEAR(f["ground_pga_g"].get<double>(), 0.3, 1e-12) << g;
+    EXPECT_NEAR(f["floor_pfa_g"].get<double>() / f["ground_pga_g"].get<double>(), f["amplification"].get<double>(), 1e-12)
+        << g;
+  }
+}
+
 TEST(OneGravity, FragilityLevelsInGScaleRecordsInGAlikeUnderAnyG) {
   // Levels in g and a motion in g: the scale factor to each level is level / PGA_g, which must
   // not depend on g (with levels and motion converted by different g's it moved by g / 9.80665,
