@@ -66,19 +66,10 @@ std::string short_label_of(const std::string& key) {
 
 }  // namespace
 
-double shenton_rock_slide_rock_boundary(double gamma, double mu) {
-  const double den = 1 + 4 * gamma * gamma - 3 * gamma * mu;
-  return den > 0 ? (mu * (4 + gamma * gamma) - 3 * gamma) / den : INFINITY;
-}
-
 Mode shenton_mode(double gamma, double mu, double A) {
-  if (A <= mu && A <= gamma) return Mode::Rest;
+  if (stays_at_rest(gamma, mu, A)) return Mode::Rest;
   if (mu < gamma) return Mode::Slide;
-  return A <= shenton_rock_slide_rock_boundary(gamma, mu) ? Mode::Rock : Mode::SlideRock;
-}
-
-double seed_enlarged_slide_rock_edge(double gamma, double mu) {
-  return std::max(gamma, shenton_rock_slide_rock_boundary(gamma, mu));
+  return A <= shenton_slide_rock_boundary(gamma, mu) ? Mode::Rock : Mode::SlideRock;
 }
 
 std::string mode_color(const std::string& mode) {
@@ -161,7 +152,7 @@ std::vector<std::pair<double, plot::Figure>> shenton_figures(const SweepSpec& sw
       } else {
         rest_rock.x.push_back(mu);
         rest_rock.y.push_back(gamma);
-        const double b = shenton_rock_slide_rock_boundary(gamma, mu);
+        const double b = shenton_slide_rock_boundary(gamma, mu);
         sr.x.push_back(mu);
         sr.y.push_back(b <= a_max ? b : NAN);
       }

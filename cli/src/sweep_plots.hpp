@@ -5,22 +5,17 @@
 #include <string>
 #include <vector>
 
+#include "plinth/objects/criteria.hpp"
 #include "plinth/optimizer/sweep.hpp"
 #include "svg_plot.hpp"
 #include "sweep_run.hpp"
 
 namespace plinth::cli {
 
-// Shenton (1996) for a uniform block under a uniform base acceleration A (in g), gamma = b/h,
-// mu = mu_s = mu_k (derived in docs/physics.md "Leaving rest"; tests/solver/test_shenton.cpp):
-// rest if A <= mu and A <= gamma; else slide if mu < gamma; else rock if A <= A_sr, else
-// slide-rock, with A_sr = (mu (4 + gamma^2) - 3 gamma) / (1 + 4 gamma^2 - 3 gamma mu)
-// (infinite when the denominator is not positive).
-double shenton_rock_slide_rock_boundary(double gamma, double mu);
+// The first mode of a uniform block under a uniform base acceleration A (in g), gamma = b/h,
+// mu = mu_s = mu_k, by Shenton (1996): the criteria of plinth/objects/criteria.hpp (where
+// shenton_slide_rock_boundary and eq. 3.2's seed_enlarged_slide_rock_edge live).
 Mode shenton_mode(double gamma, double mu, double A_g);
-// The seed's eq. 3.2 (harmonic input): slide-rock where A > gamma and A > A_sr(mu), for any
-// mu; returns the lower edge of that region, max(gamma, A_sr(mu)).
-double seed_enlarged_slide_rock_edge(double gamma, double mu);
 
 // One figure per distinct gamma (b/h of the point's body): the simulated first modes as
 // coloured markers at (mu_s, PGA/g) with Shenton's boundaries and the eq. 3.2 edge drawn over.

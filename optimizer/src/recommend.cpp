@@ -741,29 +741,6 @@ double safeguard_plate_half_width(const RigidBody& body, const SafeguardCriterio
   return (sg.safety_factor * demand_ratio * body.cg_height_m + sg.footprint_loss_m) / (1 - sg.footprint_loss_fraction);
 }
 
-double shenton_slide_rock_boundary(double gamma, double mu) {
-  const double den = 1 + 4 * gamma * gamma - 3 * gamma * mu;
-  return den > 0 ? (mu * (4 + gamma * gamma) - 3 * gamma) / den : kInf;
-}
-
-double peak_demand_ratio(const GroundMotion& motion, double gravity_mps2) {
-  double d = 0.0;
-  for (std::size_t k = 0; k < motion.accel_h_mps2.size(); ++k) {
-    const double g_eff = gravity_mps2 + (motion.has_vertical() ? motion.accel_v_mps2[k] : 0.0);
-    if (!(g_eff > 0)) return kInf;  // the base falls faster than g: nothing holds the body down
-    d = std::max(d, std::abs(motion.accel_h_mps2[k]) / g_eff);
-  }
-  return d;
-}
-
-bool enlarged_criterion_uplift(double gamma, double mu, double pga_g) {
-  // mu >= gamma: Shenton's own rock or slide-rock regions (eq. 3.1), both need A > gamma.
-  if (mu >= gamma) return pga_g > gamma;
-  // mu < gamma: eq. 3.2. A_sr - gamma = 4 (1 + gamma^2) (mu - gamma) / den < 0 here, so the
-  // second condition adds nothing: uplift iff A > gamma, whatever the friction.
-  return pga_g > gamma && pga_g > shenton_slide_rock_boundary(gamma, mu);
-}
-
 RigidBody on_base_plate(const RigidBody& body, double half_width_m) {
   RigidBody b = body;
   b.half_width_left_m = std::max(body.half_width_left_m, half_width_m);

@@ -58,7 +58,7 @@ TEST(SweepMap, ReproducesShentonsRegionsUnderUniformAcceleration) {
     const auto f = split_csv_line(row);
     const double mu = std::stod(f[mu_c]), A = std::stod(f[a_c]), gamma = std::stod(f[w_c]) / 0.2;
     const double edge = std::min({std::abs(A - mu), std::abs(A - gamma), std::abs(mu - gamma),
-                                  std::abs(A - shenton_rock_slide_rock_boundary(gamma, mu))});
+                                  std::abs(A - shenton_slide_rock_boundary(gamma, mu))});
     if (edge < 1e-3) continue;
     const std::string expected = mode_name(shenton_mode(gamma, mu, A));
     ASSERT_EQ(f[mode_c], expected) << "gamma=" << gamma << " mu=" << mu << " A=" << A;
@@ -78,9 +78,9 @@ TEST(SweepMap, ReproducesShentonsRegionsUnderUniformAcceleration) {
 
 TEST(SweepMap, SeedEnlargedRegionEdge) {
   // Eq. 3.2's edge is A = gamma up to mu = gamma, where it meets A_sr (A_sr(gamma) = gamma).
-  EXPECT_NEAR(shenton_rock_slide_rock_boundary(0.5, 0.5), 0.5, 1e-15);
+  EXPECT_NEAR(shenton_slide_rock_boundary(0.5, 0.5), 0.5, 1e-15);
   EXPECT_EQ(seed_enlarged_slide_rock_edge(0.5, 0.2), 0.5);
-  EXPECT_EQ(seed_enlarged_slide_rock_edge(0.5, 0.8), shenton_rock_slide_rock_boundary(0.5, 0.8));
+  EXPECT_EQ(seed_enlarged_slide_rock_edge(0.5, 0.8), shenton_slide_rock_boundary(0.5, 0.8));
 }
 
 // ---- driver ------------------------------------------------------------------------------

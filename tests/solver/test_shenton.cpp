@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "plinth/objects/criteria.hpp"
 #include "scenes.hpp"
 
 namespace plinth {
@@ -11,23 +12,17 @@ namespace {
 
 using testing::kG;
 
-// Rock/slide-rock boundary for a uniform block, gamma = b/h, mu = mu_s:
-// A_sr = (mu (4 + gamma^2) - 3 gamma) / (1 + 4 gamma^2 - 3 gamma mu), infinite when the
-// denominator is not positive. The seed's eq. 3.1 has this form with gamma = h/b.
-double rock_slide_rock_boundary(double gamma, double mu) {
-  const double den = 1 + 4 * gamma * gamma - 3 * gamma * mu;
-  return den > 0 ? (mu * (4 + gamma * gamma) - 3 * gamma) / den : INFINITY;
-}
-
+// The regions of plinth/objects/criteria.hpp (A_sr: shenton_slide_rock_boundary; the seed's
+// eq. 3.1 has its form with gamma = h/b).
 Mode shenton_mode(double gamma, double mu, double A) {
-  if (A <= mu && A <= gamma) return Mode::Rest;
+  if (stays_at_rest(gamma, mu, A)) return Mode::Rest;
   if (mu < gamma) return Mode::Slide;
-  return A <= rock_slide_rock_boundary(gamma, mu) ? Mode::Rock : Mode::SlideRock;
+  return A <= shenton_slide_rock_boundary(gamma, mu) ? Mode::Rock : Mode::SlideRock;
 }
 
 double distance_to_boundaries(double gamma, double mu, double A) {
   return std::min({std::abs(A - mu), std::abs(A - gamma), std::abs(mu - gamma),
-                   std::abs(A - rock_slide_rock_boundary(gamma, mu))});
+                   std::abs(A - shenton_slide_rock_boundary(gamma, mu))});
 }
 
 TEST(Shenton, InitialModeOverAGrid) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "plinth/objects/criteria.hpp"
 #include "random_scenes.hpp"
 #include "closed_forms.hpp"
 #include "scenes.hpp"
@@ -92,12 +93,6 @@ TEST(StressRestitution, OneConservesTheEnergyOfFreeRocking) {
 
 // --- aspect ratio ---------------------------------------------------------------------------
 
-// Shenton's rock / slide-rock boundary (as in test_shenton.cpp), gamma = b/h, mu = mu_s = mu_k.
-double rock_slide_rock_boundary(double gamma, double mu) {
-  const double den = 1 + 4 * gamma * gamma - 3 * gamma * mu;
-  return den > 0 ? (mu * (4 + gamma * gamma) - 3 * gamma) / den : INFINITY;
-}
-
 TEST(StressAspectRatio, ThresholdsFromSlenderToSquat) {
   // A block at rest under a uniform push a stays at rest while a < g min(tan alpha, mu_s); just
   // above, it rocks (tan alpha < mu_s, below the slide-rock boundary) or slides (tan alpha > mu_s).
@@ -117,7 +112,7 @@ TEST(StressAspectRatio, ThresholdsFromSlenderToSquat) {
       const SimulationResult above = simulate(body, {mu, mu, std::nullopt}, testing::constant(sign * 1.01 * threshold, 0.5), o);
       EXPECT_TRUE(clean(above) || above.termination == Termination::FirstUplift) << above.message;
       const Mode expected = gamma > mu ? Mode::Slide
-                                       : (1.01 * gamma <= rock_slide_rock_boundary(gamma, mu) ? Mode::Rock : Mode::SlideRock);
+                                       : (1.01 * gamma <= shenton_slide_rock_boundary(gamma, mu) ? Mode::Rock : Mode::SlideRock);
       EXPECT_EQ(above.first_mode, expected) << "alpha " << alpha << " sign " << sign;
       EXPECT_TRUE(finite_summary(above)) << "alpha " << alpha;
     }

@@ -39,7 +39,7 @@ GroundMotion project(const GroundMotion& motion, double psi_rad);
 // linear vector function is convex on each segment). Exact; no angle grid.
 double rotd100_pga(const GroundMotion& motion);
 // The direction-independent demand ratio max_t |(a_1, a_2)(t)| / (g + a_v(t)) (+inf when
-// g + a_v <= 0 at a sample); one component: peak_demand_ratio of recommend.hpp.
+// g + a_v <= 0 at a sample); one component: peak_demand_ratio of criteria.hpp.
 double rotd100_demand_ratio(const GroundMotion& motion, double gravity_mps2 = kStandardGravity);
 
 // The RotD100 pseudo-acceleration spectrum: at each period, w^2 max_t |(u_1, u_2)(t)| of the

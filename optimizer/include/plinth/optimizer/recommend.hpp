@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "plinth/objects/body.hpp"
+#include "plinth/objects/criteria.hpp"
 #include "plinth/objects/ground_motion.hpp"
 #include "plinth/optimizer/orientation.hpp"
 #include "plinth/solver/simulate.hpp"
@@ -400,18 +401,8 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
 std::vector<RecommendWarning> recommend_warnings(const RecommendProblem& problem, const RecommendOptions& options,
                                                  const Recommendation& result);
 
-// The seed's eq. 3.1 rock / slide-rock boundary in the corrected form, gamma = b/h, mu = mu_s:
-// A_sr = (mu (4 + gamma^2) - 3 gamma) / (1 + 4 gamma^2 - 3 gamma mu) (in g); +inf when the
-// denominator is not positive.
-double shenton_slide_rock_boundary(double gamma, double mu);
-// The seed's eq. 3.2 (enlarged slide-rock region, harmonic input): uplift (rock or slide-rock)
-// is predicted when A > gamma and A > A_sr(gamma, mu); for mu < gamma, A_sr < gamma, so this
-// is A > gamma for every mu. A in g; with a vertical channel A is peak_demand_ratio().
-bool enlarged_criterion_uplift(double gamma, double mu, double pga_g);
-
-// Peak demand ratio max_k |a_h(t_k)| / (g + a_v(t_k)) over the samples (exact for piecewise-linear
-// input: the ratio of two linear functions is monotone on each segment). +inf when g + a_v <= 0.
-double peak_demand_ratio(const GroundMotion& motion, double gravity_mps2 = kStandardGravity);
+// shenton_slide_rock_boundary, enlarged_criterion_uplift (eq. 3.2) and peak_demand_ratio:
+// plinth/objects/criteria.hpp.
 
 // The body on a base plate of half-width b_p (massless, thin, centred under the CG).
 RigidBody on_base_plate(const RigidBody& body, double half_width_m);
