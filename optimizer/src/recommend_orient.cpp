@@ -105,10 +105,10 @@ struct Sub {
   Recommendation result;
 };
 
-constexpr double kMaxKineticRatio = 0.9999;  // as recommend.cpp: mu_k = mu_s stalls the stick-slip decision
+constexpr double kMaxKineticRatio = 0.9999;  // as recommend_bounds.hpp: mu_k = mu_s stalls the stick-slip decision
 
 // How far case c breaks a limit at the window's edge, by direct simulation at the worst corner of
-// the pad box (as recommend.cpp's bounds): the slide beyond the clearance at the window's lower end
+// the pad box (as recommend_bounds.cpp): the slide beyond the clearance at the window's lower end
 // (low corner), and the upper limits at its top (high corner; 1 when broken). <= 0: it passes.
 // A check the case's demand ratio D decides is not simulated (exact): it neither slips nor lifts
 // while D <= mu_s at the low corner (|a_h| <= mu_s (g + a_v) throughout) and D < b/h, and it
@@ -165,7 +165,7 @@ Range intersect(Range a, Range b, double tol) {
   return r;
 }
 
-// Where the recommendation sits (as recommend.cpp's rule, docs/recommend.md "Recommendation").
+// Where the recommendation sits (as recommend_window.cpp's place_in, docs/recommend.md "Recommendation").
 std::pair<double, std::string> place(double lo, double hi, bool capped, double lower_margin) {
   if (capped) return {std::sqrt(lo * hi), "geometric_mean"};
   const double mu = lo / (1 - lower_margin);

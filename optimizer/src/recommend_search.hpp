@@ -1,5 +1,5 @@
 #pragma once
-// Internal: one-dimensional boundary search on a pass/fail function of mu_s (recommend.cpp),
+// Internal: one-dimensional boundary search on a pass/fail function of mu_s (recommend_bounds.cpp),
 // and a small thread pool over independent tasks. NLopt stays behind this header.
 
 #include <cstddef>
