@@ -11,19 +11,12 @@
 
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/solver/simulate.hpp"
+#include "recommend_bounds.hpp"  // kMaxKineticRatio, kInf, place_in
+#include "recommend_format.hpp"
 #include "recommend_search.hpp"
 
 namespace plinth::detail {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string fmt(double x, int digits = 3) {
-  std::ostringstream os;
-  os.precision(digits);
-  os << x;
-  return os.str();
-}
 
 // One planar run: motion `motion` turned so that axis `axis` (0 width, 1 depth) lies at psi.
 struct Case {
@@ -105,8 +98,6 @@ struct Sub {
   Recommendation result;
 };
 
-constexpr double kMaxKineticRatio = 0.9999;  // as recommend_bounds.hpp: mu_k = mu_s stalls the stick-slip decision
-
 // How far case c breaks a limit at the window's edge, by direct simulation at the worst corner of
 // the pad box (as recommend_bounds.cpp): the slide beyond the clearance at the window's lower end
 // (low corner), and the upper limits at its top (high corner; 1 when broken). <= 0: it passes.
@@ -165,14 +156,6 @@ Range intersect(Range a, Range b, double tol) {
   return r;
 }
 
-// Where the recommendation sits (as recommend_window.cpp's place_in, docs/recommend.md "Recommendation").
-std::pair<double, std::string> place(double lo, double hi, bool capped, double lower_margin) {
-  if (capped) return {std::sqrt(lo * hi), "geometric_mean"};
-  const double mu = lo / (1 - lower_margin);
-  if (mu <= hi) return {mu, "lowest_with_margin"};
-  return {std::sqrt(lo * hi), "search_bound_mean"};
-}
-
 // The two axes' answers combined: the window is the intersection (every axis must pass), the rest
 // comes from the axis that closes it (its upper bound, or the infeasible one).
 // Motion indices come out as the problem's (motion_of(sub, index in the sub)).
@@ -195,7 +178,7 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
     out.mu_hi = both.hi;
     out.lower = gov_lower == 0 ? w.lower : d.lower;
     out.upper = gov == 0 ? w.upper : d.upper;
-    std::tie(out.recommended_mu_s, out.placement) = place(both.lo, both.hi, out.upper.motion >= 0, o.uncapped_lower_margin);
+    std::tie(out.recommended_mu_s, out.placement) = place_in(both.lo, both.hi, out.upper.motion >= 0, o.uncapped_lower_margin);
     out.margin_upper = both.hi / out.recommended_mu_s - 1;
     out.margin_lower = 1 - both.lo / out.recommended_mu_s;
     out.pads.clear();
