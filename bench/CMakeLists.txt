@@ -40,8 +40,8 @@ endif()
 plinth_bench(bench_startup startup.cpp)
 add_dependencies(bench_startup plinth)
 
-# plinth recommend over 50 records (issue 5): simulations needed and wall time.
+# plinth recommend over 50 records: simulations needed and wall time.
 plinth_bench(bench_recommend bench_recommend.cpp plinth::optimizer)
 
-# plinth sweep (issue 7): points per second at 1 and 2 threads, machinery overhead.
+# plinth sweep: points per second at 1 and 2 threads, machinery overhead.
 plinth_bench(bench_sweep bench_sweep.cpp plinth::cli)

@@ -3,7 +3,7 @@
 // clearance. Prints the window, the number of simulations and the wall time, with and without
 // the sensitivity table, on 1 thread and on all cores, then once more (all cores, no table) with
 // the base plate as a design variable; writes recommend.csv to the results folder.
-// Then two horizontal components (issue 18): 7 real AT2 pairs (first component scaled to
+// Then two horizontal components: 7 real AT2 pairs (first component scaled to
 // 0.3 g, then each pair scaled to RotD100 PGA 0.2 g, which is feasible) under a 0.6 x 1.0 m block, swept over 36 orientations (square footprint, then with a
 // 0.8 m depth), against the same 7 first components along one axis: simulations and wall
 // time, with the default orientation screen and with every orientation simulated.

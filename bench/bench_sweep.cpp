@@ -1,4 +1,4 @@
-// plinth sweep throughput (issue 7): points per second at 1 and 2 threads for 10^4 cheap
+// plinth sweep throughput: points per second at 1 and 2 threads for 10^4 cheap
 // simulations (a block resting or sliding under a 5 s table motion, a 100 x 100 grid over
 // mu_s x width), and the sweep machinery's overhead against bare simulate() calls on the same
 // parsed scenes (target: under 5 %). 2 MPI ranks: scripts/test-mpi.sh builds the MPI binary;
@@ -133,7 +133,7 @@ nlohmann::ordered_json measure(const nlohmann::json& spec, const std::filesystem
       {"points_per_s_bare_1_thread", n / med(kBare1, &Timing::wall)},
       {"points_per_s_1_thread", n / med(kOneCsv, &Timing::wall)},
       {"points_per_s_2_threads", n / med(kTwoCsv, &Timing::wall)},
-      // The target of issue 7: the sweep machinery's cost over the bare simulations, < 5 %.
+      // The target: the sweep machinery's cost over the bare simulations, < 5 %.
       {"overhead_1_thread", overhead(kOne, kBare1)},
       {"overhead_1_thread_streamed_csv", overhead(kOneCsv, kBare1)},
       {"overhead_2_threads", overhead(kTwo, kBare2)},

@@ -1,4 +1,4 @@
-# Install and export (issue 19): libraries, public headers, the executable, a CMake package
+# Install and export: libraries, public headers, the executable, a CMake package
 # (find_package(plinth) -> plinth::objects, plinth::solver, plinth::optimizer, plinth::plinth)
 # and plinth.pc. Included from the top-level CMakeLists.txt after the targets exist.
 include(GNUInstallDirs)

@@ -31,20 +31,6 @@ std::string channel_kind(Channel c) {
   }
 }
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string fmt(double x, int digits = 5) {
   if (!std::isfinite(x)) return "&ndash;";
   std::ostringstream os;
@@ -124,7 +110,7 @@ std::string calibration_report_html(const CalibrateSpec& spec, const Calibration
        "<style>body{font-family:sans-serif;max-width:60em;margin:2em auto;color:#222}"
        "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:right}"
        "th{background:#f4f4f4}td.l,th.l{text-align:left}.bad{color:#b00}</style></head><body>\n";
-  h << "<h1>Calibration</h1>\n<p>" << html_escape(r.message) << " (termination: " << to_string(r.termination)
+  h << "<h1>Calibration</h1>\n<p>" << plot::escape(r.message) << " (termination: " << to_string(r.termination)
     << "; " << r.simulations << " simulations at rtol " << fmt(spec.problem.simulation.rtol, 3)
     << ", finite-difference step " << fmt(r.fd_relative_step, 3) << " relative).</p>\n";
   h << "<table><tr><th class=\"l\">parameter</th><th>estimate</th><th>standard error</th><th>bounds</th><th>start</th>"
@@ -137,7 +123,7 @@ std::string calibration_report_html(const CalibrateSpec& spec, const Calibration
       h << "<td class=\"bad\">not identifiable</td><td>&ndash;</td>";
     }
     h << "<td>[" << fmt(e.lower) << ", " << fmt(e.upper) << "]</td><td>" << fmt(e.start) << "</td><td class=\"l\">"
-      << html_escape(e.note) << "</td></tr>\n";
+      << plot::escape(e.note) << "</td></tr>\n";
   }
   h << "</table>\n<p>mu_s " << fmt(r.fitted_surface.mu_s) << ", mu_k " << fmt(kinetic_friction(r.fitted_surface));
   if (r.mu_k_over_mu_s) h << ", mu_k/mu_s " << fmt(*r.mu_k_over_mu_s, 4) << " (a " << fmt(100 * (1 - *r.mu_k_over_mu_s), 3) << " % reduction)";

@@ -50,7 +50,7 @@ void append_rows(std::string& out, const History& h, const std::string& prefix) 
   }
 }
 
-// A history channel's CSV column: its name with its unit (issue 16), e.g. "t_s", "theta_rad",
+// A history channel's CSV column: its name with its unit, e.g. "t_s", "theta_rad",
 // "x_dot_mps", "top_acceleration_mps2"; "mode" holds the mode's code (docs/spec.md).
 std::string history_column(const std::string& name) {
   static const std::map<std::string, std::string> units{

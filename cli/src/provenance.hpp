@@ -1,8 +1,8 @@
 #pragma once
-// Provenance of every JSON result (issue 19): which plinth made it, from which commit, on
+// Provenance of every JSON result: which plinth made it, from which commit, on
 // which day, so that a result file can be traced back to the code that produced it; and the
 // files a run read, each with its SHA-256, so that a conservation file can prove which records
-// an answer rests on (issue 16).
+// an answer rests on.
 #include <cstdint>
 #include <filesystem>
 #include <string>

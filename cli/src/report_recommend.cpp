@@ -11,19 +11,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+const auto& esc = plot::escape;
 
 std::string fmt(double x, int digits = 3) {
   if (x == INFINITY) return "above range";

@@ -23,7 +23,7 @@ struct RunRecord {
   std::string spec_file;               // as given on the command line ("" when none)
   nlohmann::ordered_json typed;        // the spec as read, keys in the file's order (inputs as typed)
   std::vector<InputFileRecord> files;  // the spec and every record file it reads, hashed
-  // What a site-defined set and the floor filter computed (issue 18), when the spec has them.
+  // What a site-defined set and the floor filter computed, when the spec has them.
   std::optional<SiteSummary> site;
   std::vector<FloorCheck> floors;
   double gravity_mps2 = kStandardGravity;  // the run's g: the accelerations "in g" are in it

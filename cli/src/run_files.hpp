@@ -47,7 +47,7 @@ std::string bytes_text(double bytes);
 // estimate's field, "<what> would need about 12.3 GB of memory, more than ...; <change>".
 void check_memory_estimate(const MemoryEstimate& estimate, const std::string& what);
 // The memory that reading a spec's motions takes, estimated from its JSON before any motion
-// is converted (issue 20): inline lists by their length (their JSON tree is already built and
+// is converted: inline lists by their length (their JSON tree is already built and
 // stays until the conversion ends), generators by duration / dt, record files by their size
 // (a sample takes at least 8 characters of text, and the file's text is held while it is
 // read). `field` names the motion that costs most when it is more than half, else the list.

@@ -20,21 +20,6 @@ constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 // Plot-area margins in px: room for tick labels and axis labels (left, bottom) and the title.
 constexpr double kMarginLeft = 72.0, kMarginRight = 20.0, kMarginTop = 36.0, kMarginBottom = 52.0;
 
-std::string escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Coordinates with two decimals: sub-pixel exact, and short files.
 std::string px(double v) {
@@ -423,6 +408,21 @@ void write_svg(const std::filesystem::path& path, const Figure& figure) {
   out << render_svg(figure);
   out.close();
   if (!out) throw std::runtime_error("error while writing SVG file " + path.string());
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
 }  // namespace plinth::plot

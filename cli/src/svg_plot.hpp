@@ -13,6 +13,10 @@
 
 namespace plinth::plot {
 
+// & < > and " as entities: text and double-quoted attributes of SVG and HTML alike (the one
+// escaper of the plots and reports).
+std::string escape(const std::string& text);
+
 enum class MarkerShape { Circle, TriangleUp };
 
 struct Series {

@@ -276,7 +276,7 @@ ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& r)
   return j;
 }
 
-// The level column's unit in the header (issue 16: units in every CSV header): "level_g",
+// The level column's unit in the header (units in every CSV header): "level_g",
 // "level_mps2", "level_cmps2", "level_mps", "level_cmps", from fragility.units.
 std::string level_column(const std::string& units) {
   std::string tag;

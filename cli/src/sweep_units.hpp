@@ -1,5 +1,5 @@
 #pragma once
-// Units in CSV headers (issue 16): a sweep's or fragility run's CSV names each output column with
+// Units in CSV headers: a sweep's or fragility run's CSV names each output column with
 // its unit, e.g. `max_abs_slide_m`, `motion.pga_mps2`, `end_time_s`, while the spec's
 // `sweep.outputs`, the plots and the JSON keep the summary's own keys (`max_abs_slide`), which
 // docs/spec.md documents with their units. Both spellings are accepted in `outputs`, and a CSV

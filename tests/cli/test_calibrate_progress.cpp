@@ -1,4 +1,4 @@
-// `plinth calibrate` progress (issue 16): calibrate() reports its stages through
+// `plinth calibrate` progress: calibrate() reports its stages through
 // CalibrationOptions::progress, and the one reporter (progress.hpp) turns them into a monotone
 // percentage with the stage, its count and an ETA; `--progress` draws it when stderr is not a
 // terminal, and changes no output byte.

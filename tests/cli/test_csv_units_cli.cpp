@@ -1,4 +1,4 @@
-// Units in CSV headers (issue 16): sweep, fragility (runs and curves), recommend --out-csv and
+// Units in CSV headers: sweep, fragility (runs and curves), recommend --out-csv and
 // simulate --histories name their columns with units (max_abs_slide_m, motion.pga_mps2, t_s);
 // sweep.outputs takes either spelling; a CSV written before the rename (outputs without units)
 // resumes and merges to the rows of a fresh run, byte for byte, under the new header. The

@@ -1,4 +1,4 @@
-// One g per run (issue 20): options.gravity is the g of the dynamics and of every value given
+// One g per run: options.gravity is the g of the dynamics and of every value given
 // in g (records, inline motions, generators, the default set, fragility levels, recommend's
 // limits and per-motion pga_g), through the binary. With the default 9.80665 nothing moves.
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// Grid values as a user types them (issue 16 item 6): a linear grid's values are the short
+// Grid values as a user types them: a linear grid's values are the short
 // decimals (0.3, not 0.30000000000000004) where that is what the interpolation meant, exact
 // values stay exact; whole ends with a whole step give an integer grid that integer fields
 // accept (motion.seed); and fragility --out-csv alone prints nothing on stdout.

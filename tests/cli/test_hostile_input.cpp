@@ -1,4 +1,4 @@
-// Hostile and careless input (issue 20), through the binary: outputs that are inputs, devices,
+// Hostile and careless input, through the binary: outputs that are inputs, devices,
 // FIFOs, missing or unwritable folders, signals during a write, inputs that never end or are
 // huge, and the messages and exit codes of each. Every run has a time limit and (except under
 // AddressSanitizer, which reserves terabytes of address space) an address-space limit, so that

@@ -1,4 +1,4 @@
-// `plinth motion info` and `motion spectrum` in the run's g (issue 20, "one g per run"): a
+// `plinth motion info` and `motion spectrum` in the run's g ("one g per run"): a
 // spec's options.gravity converts its motions given in g and divides pga_g and Sa (g), as
 // simulate, sweep and recommend do; a record file on its own stays in standard g.
 #include <gmock/gmock.h>

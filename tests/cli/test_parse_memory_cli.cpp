@@ -1,4 +1,4 @@
-// Memory taken while reading the motions (issue 20): estimated from the spec's JSON and the
+// Memory taken while reading the motions: estimated from the spec's JSON and the
 // record files' sizes before any motion is converted, and refused with exit 2 naming the field;
 // and the history limits: streamed histories (simulate --histories) have no value limit but
 // must fit on the disk, histories held in memory keep the 2e7-value limit.

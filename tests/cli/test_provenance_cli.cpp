@@ -1,4 +1,4 @@
-// Every JSON result says which plinth made it, from which commit, on which day (issue 19).
+// Every JSON result says which plinth made it, from which commit, on which day.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

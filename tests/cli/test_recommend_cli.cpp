@@ -327,7 +327,7 @@ TEST(RecommendCli, VaseAnswerDoesNotMoveWithTheSearchRange) {
 }
 
 
-// ---- issue 16: the curator's report ----
+// ---- the curator's report ----
 
 double deg(double mu) { return std::atan(mu) * 180.0 / std::numbers::pi; }
 

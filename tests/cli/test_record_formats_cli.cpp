@@ -1,4 +1,4 @@
-// The record formats of issue 19 end to end through the executable: `plinth motion info` and a
+// The record formats end to end through the executable: `plinth motion info` and a
 // simulate spec on the CSMIP V2 and GeoNet V2A files of the shared set, with and without a
 // component, and an unrecognised file.
 #include <gmock/gmock.h>

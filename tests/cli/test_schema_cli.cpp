@@ -1,4 +1,4 @@
-// `plinth schema KIND` and the spec keys "$schema" and "plinth_version" (issue 19). The
+// `plinth schema KIND` and the spec keys "$schema" and "plinth_version". The
 // schema's agreement with the parsers is checked with python3-jsonschema (test_schema.py).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Start-up (issue 19): the `plinth` front runs simulate without loading the optimisation stack,
+// Start-up: the `plinth` front runs simulate without loading the optimisation stack,
 // and hands every other command to plinth-full next to it with the same arguments and result.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Memory a run will need, estimated before it starts (issue 20): what grows with the inputs
+// Memory a run will need, estimated before it starts: what grows with the inputs
 // (motion samples, copies of them per thread and per sensitivity scene, the rows of a table),
 // not the process's fixed cost. The CLI compares an estimate with the memory the process may
 // use and refuses the run (exit 2) naming `field`, instead of failing with bad_alloc mid-run.
