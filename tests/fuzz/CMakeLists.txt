@@ -5,11 +5,10 @@
 add_executable(fuzz_records fuzz_records.cpp)
 target_link_libraries(fuzz_records PRIVATE plinth::objects plinth_warnings)
 
-# cli's spec loader is compiled in directly rather than linking plinth::cli, which would pull in
-# the optimizer (NLopt, Ipopt) and every subcommand for one parsing file.
-add_executable(fuzz_spec fuzz_spec.cpp ${PROJECT_SOURCE_DIR}/cli/src/spec_options.cpp)
-target_include_directories(fuzz_spec PRIVATE ${PROJECT_SOURCE_DIR}/cli/src)
-target_link_libraries(fuzz_spec PRIVATE plinth::solver plinth::objects nlohmann_json::nlohmann_json plinth_warnings)
+# cli's spec loader, from the cli library: it reads orientations (optimizer) and checks the
+# memory of reading the motions (run_files) before it parses them.
+add_executable(fuzz_spec fuzz_spec.cpp)
+target_link_libraries(fuzz_spec PRIVATE plinth::cli plinth_warnings)
 target_compile_definitions(fuzz_spec PRIVATE PLINTH_FUZZ_RECORDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus/fuzz_records")
 
 foreach(target fuzz_records fuzz_spec)
