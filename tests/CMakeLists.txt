@@ -32,6 +32,8 @@ if(solver_tests)
 endif()
 if(optimizer_tests)
   plinth_test(test_optimizer plinth::optimizer ${optimizer_tests})
+  # test_window.cpp tests the recommender's internal window function directly.
+  target_include_directories(test_optimizer PRIVATE ${PROJECT_SOURCE_DIR}/optimizer/src)
 endif()
 if(cli_tests)
   plinth_test(test_cli plinth::cli ${cli_tests})
