@@ -52,9 +52,9 @@ int main(int argc, char** argv) {
     for (bool sensitivity : {false, true}) {
       const auto [r, wall] = timed(threads, sensitivity);
       std::printf("threads %d, sensitivity %-3s: %s; window [%.4f, %.4f], %ld simulations, %.3f s (%.1f us/simulation)\n",
-                  threads, sensitivity ? "yes" : "no", r.feasible ? "feasible" : "infeasible", r.mu_lo, r.mu_hi,
+                  threads, sensitivity ? "yes" : "no", r.feasible() ? "feasible" : "infeasible", r.mu_lo, r.mu_hi,
                   r.simulations, wall, 1e6 * wall * threads / static_cast<double>(r.simulations));
-      csv << threads << "," << sensitivity << ",0," << r.feasible << "," << r.mu_lo << "," << r.mu_hi << ",,"
+      csv << threads << "," << sensitivity << ",0," << r.feasible() << "," << r.mu_lo << "," << r.mu_hi << ",,"
           << r.simulations << "," << wall << "\n";
     }
   }
@@ -64,9 +64,9 @@ int main(int argc, char** argv) {
   const double plate = r.base_plate ? r.base_plate->half_width_m : NAN;
   std::printf("threads %d, base plate: %s; plate half-width %.4f m (%d windows), window [%.4f, %.4f], %ld simulations, "
               "%.3f s\n",
-              hw, r.feasible ? "feasible" : "infeasible", plate, r.base_plate ? r.base_plate->windows_evaluated : 0,
+              hw, r.feasible() ? "feasible" : "infeasible", plate, r.base_plate ? r.base_plate->windows_evaluated : 0,
               r.mu_lo, r.mu_hi, r.simulations, wall);
-  csv << hw << ",0,1," << r.feasible << "," << r.mu_lo << "," << r.mu_hi << "," << plate << "," << r.simulations << ","
+  csv << hw << ",0,1," << r.feasible() << "," << r.mu_lo << "," << r.mu_hi << "," << plate << "," << r.simulations << ","
       << wall << "\n";
 
   // Two components: 7 pairs, 36 orientations, against one axis (the first components alone).
@@ -116,9 +116,9 @@ int main(int argc, char** argv) {
     };
     const auto [base, base_wall] = run(one_axis);
     std::printf("%s, one axis, 7 records: %s window [%.4f, %.4f], %ld simulations, %.3f s\n", scaling,
-                base.feasible ? "feasible" : "infeasible", base.mu_lo, base.mu_hi, base.simulations, base_wall);
+                base.feasible() ? "feasible" : "infeasible", base.mu_lo, base.mu_hi, base.simulations, base_wall);
     csv << "\ncase,scaling,feasible,mu_lo,mu_hi,simulations,wall_s,simulations_ratio,wall_ratio\n";
-    csv << "one_axis," << (by_rotd100 ? "rotd100_0.2g" : "first_0.3g") << "," << base.feasible << "," << base.mu_lo
+    csv << "one_axis," << (by_rotd100 ? "rotd100_0.2g" : "first_0.3g") << "," << base.feasible() << "," << base.mu_lo
         << "," << base.mu_hi << "," << base.simulations << "," << base_wall << ",1,1\n";
     for (bool depth : {false, true}) {
       for (int per_axis : {2, 0}) {
@@ -130,12 +130,12 @@ int main(int argc, char** argv) {
         std::printf("%s, pairs, 36 orientations, %s, %s: %s window [%.4f, %.4f], %ld simulations (%.2fx), %.3f s "
                     "(%.2fx); %d cases, %d at rest, %d by rank, %d simulated, %d probed, %d added by probe\n",
                     scaling, depth ? "depth 0.8 m" : "square", per_axis ? "screened" : "all orientations",
-                    rp.feasible ? "feasible" : "infeasible", rp.mu_lo, rp.mu_hi, rp.simulations, ratio, wall_p,
+                    rp.feasible() ? "feasible" : "infeasible", rp.mu_lo, rp.mu_hi, rp.simulations, ratio, wall_p,
                     wall_p / base_wall, rp.orientations->cases, rp.orientations->screened_at_rest,
                     rp.orientations->screened_by_rank, rp.orientations->simulated, rp.orientations->probed,
                     rp.orientations->added_by_probe);
         csv << (depth ? "pairs_depth" : "pairs_square") << (per_axis ? "_screened" : "_all") << ","
-            << (by_rotd100 ? "rotd100_0.2g" : "first_0.3g") << "," << rp.feasible << "," << rp.mu_lo << "," << rp.mu_hi
+            << (by_rotd100 ? "rotd100_0.2g" : "first_0.3g") << "," << rp.feasible() << "," << rp.mu_lo << "," << rp.mu_hi
             << "," << rp.simulations << "," << wall_p << "," << ratio << "," << wall_p / base_wall << "\n";
       }
     }

@@ -63,10 +63,10 @@ ordered_json friction_window_json(const RecommendSpec& spec, const FrictionWindo
 ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r) {
   const RecommendProblem& p = spec.problem;
   ordered_json j;
-  j["feasible"] = r.feasible;
+  j["feasible"] = r.feasible();
   j["recommended_mu_s"] = number_or_null(r.recommended_mu_s);
   j["reference_mu_s"] = number_or_null(r.reference_mu_s);
-  j["mu_s_window"] = r.feasible ? ordered_json::array({r.mu_lo, r.mu_hi}) : ordered_json(nullptr);
+  j["mu_s_window"] = r.feasible() ? ordered_json::array({r.mu_lo, r.mu_hi}) : ordered_json(nullptr);
   j["margins"] = {{"upper", number_or_null(r.margin_upper)}, {"lower", number_or_null(r.margin_lower)}};
   j["message"] = r.message;
   j["criterion"] = r.criterion;
@@ -87,11 +87,11 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
   j["rigid_window"] = friction_window_json(spec, r.rigid_window);
   j["rigid_window"]["note"] = "best case: a perfectly flat, rigid contact";
   j["placement"] = r.placement.empty() ? ordered_json(nullptr) : ordered_json(r.placement);
-  j["robust"] = r.feasible ? ordered_json(r.robust) : ordered_json(nullptr);
+  j["robust"] = r.feasible() ? ordered_json(r.robust) : ordered_json(nullptr);
   j["failing_rows"] = r.failing_rows;
-  j["governing"] = {{"lower", window_bound_json(spec, r.lower, r.feasible)},
-                    {"upper", window_bound_json(spec, r.upper, r.feasible)}};
-  j["reason"] = r.feasible ? ordered_json(nullptr) : ordered_json(r.reason);
+  j["governing"] = {{"lower", window_bound_json(spec, r.lower, r.feasible())},
+                    {"upper", window_bound_json(spec, r.upper, r.feasible())}};
+  j["reason"] = r.feasible() ? ordered_json(nullptr) : ordered_json(r.reason);
   j["remedies"] = r.remedies;
   j["clearance_needed"] = optional_json(r.clearance_needed_m);
   j["clearance_needed_sides"] = r.clearance_needed_m ? ordered_json{{"left", *r.clearance_needed_left_m},
@@ -179,7 +179,7 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
       e["criteria_agree"] = optional_json(m.criteria_agree);
       const MotionCheck& c = m.at_reference;
       e["at_reference"] = {{"mu_s", r.reference_mu_s},
-                           {"mode_reached", c.mode_reached},
+                           {"mode_reached", reached_text(c)},
                              {"max_slide", c.max_slide_m},
                              {"max_slide_sides", {{"left", c.max_slide_left_m}, {"right", c.max_slide_right_m}}},
                              {"max_theta_over_alpha", c.max_theta_over_alpha},
@@ -270,7 +270,7 @@ std::string per_motion_csv(const Recommendation& r, double gravity_mps2) {
     out += csv_text(m.name) + ',' + csv_number(m.pga_mps2 / g) + ',' + csv_number(m.demand_ratio) + ',' +
            (m.above_safeguard_limit ? "true" : "false") + ',' + csv_number(m.rock_bound) + ',' + csv_text(m.rock_limit) +
            ',' + csv_number(m.rigid_rock_bound) + ',' + csv_number(m.slide_bound) + ',' + (m.harmonic ? "true" : "false") +
-           ',' + csv_number(r.reference_mu_s) + ',' + csv_text(c.mode_reached) + ',' + csv_number(c.max_slide_m) + ',' +
+           ',' + csv_number(r.reference_mu_s) + ',' + csv_text(reached_text(c)) + ',' + csv_number(c.max_slide_m) + ',' +
            csv_number(c.max_slide_left_m) + ',' + csv_number(c.max_slide_right_m) + ',' +
            csv_number(c.max_theta_over_alpha) + ',' + csv_number(c.peak_abs_acceleration_mps2 / g) + ',' +
            (c.passes ? "true" : "false") + '\n';

@@ -53,7 +53,7 @@ std::string plain_limit(const std::string& limit) {
 std::string cm(double m) { return fmt(100 * m, 3) + " cm"; }
 
 std::vector<plot::Band> window_bands(const Recommendation& r) {
-  if (!r.feasible) return {};
+  if (!r.feasible()) return {};
   return {plot::Band{r.mu_lo, r.mu_hi, "#2ca02c", "feasible window", 0.15}};
 }
 
@@ -128,7 +128,7 @@ std::vector<GoverningCase> governing_cases(const RecommendSpec& spec, const Reco
   const PadUncertainty& pad = spec.problem.pad;
   std::vector<GoverningCase> out;
   const bool by_demand = r.upper.limit == "safeguard" || r.upper.limit == "enlarged_slide_rock";
-  if (r.feasible) {
+  if (r.feasible()) {
     if (r.upper.motion >= 0 && !by_demand) {
       const double mu = (r.upper.confirmed ? r.upper.outside_mu_s : r.upper.mu_s) * (1 + pad.mu_s_scatter);
       out.push_back({r.upper.motion, "sets the top of the window: it " + plain_limit(r.upper.limit) +
@@ -230,7 +230,7 @@ struct BuyWindow {
 };
 
 BuyWindow buy_window(const Recommendation& r) {
-  if (r.feasible) return {true, r.mu_lo, r.mu_hi, r.recommended_mu_s, r.base_plate.has_value()};
+  if (r.feasible()) return {true, r.mu_lo, r.mu_hi, r.recommended_mu_s, r.base_plate.has_value()};
   if (r.safeguard_plate && r.safeguard_plate->window.feasible) {
     const SafeguardPlate& p = *r.safeguard_plate;
     return {true, p.window.mu_lo, p.window.mu_hi, p.recommended_mu_s, true};
@@ -263,7 +263,7 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
   const double cl = std::min(p.clearance_left_m, p.clearance_right_m);
   std::ostringstream h;
   h << "<p><strong>What to put under it.</strong> ";
-  if (r.feasible) {
+  if (r.feasible()) {
     if (r.base_plate && r.base_plate->half_width_m > std::min(p.body.half_width_left_m, p.body.half_width_right_m)) {
       h << "Mount it on a base plate " << cm(2 * r.base_plate->half_width_m) << " wide, then put under the plate ";
     } else {
@@ -294,12 +294,12 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
       h << "No catalogue pad is sure to fit; the nearest are " << pad_names(r, 3)
         << ": buy samples and keep one only if it passes the tilt test. ";
     }
-    const bool search_top = r.feasible ? r.upper.motion < 0
+    const bool search_top = r.feasible() ? r.upper.motion < 0
                                        : r.safeguard_plate && r.safeguard_plate->window.upper_motion < 0;
     if (r.acceptance_test) h << acceptance_sentence(*r.acceptance_test, search_top);
   }
   h << "</p>\n<p><strong>Why.</strong> ";
-  if (r.feasible) {
+  if (r.feasible()) {
     h << "The pad must grip enough that the object slides less than its clearance (" << cm(cl) << ")";
     h << (r.lower.motion >= 0 ? " under the record that slides it most (" + esc(motion_name(spec, r.lower.motion)) + ")"
                               : std::string());
@@ -325,7 +325,7 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
     h << esc(r.reason) << ". ";
   }
   h << "</p>\n<p><strong>How sure.</strong> ";
-  if (r.feasible) {
+  if (r.feasible()) {
     // In the curator's terms: how far the aim is from each edge, relative to that edge.
     if (r.upper.motion >= 0) {
       h << "The aim is " << percent(r.margin_upper / (1 + r.margin_upper)) << " below the tipping side and "
@@ -453,7 +453,7 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
        "figure,table,tr,.todo,.warnings{break-inside:avoid}figure{margin:.5em 0}}\n"
     << "</style></head><body>\n";
   h << "<h1>Pad recommendation" << (description.empty() ? "" : " for " + esc(description)) << "</h1>\n";
-  h << "<section id=\"what-to-do\" class=\"todo" << (r.feasible ? "" : " no") << "\">\n<h2>What to do</h2>\n"
+  h << "<section id=\"what-to-do\" class=\"todo" << (r.feasible() ? "" : " no") << "\">\n<h2>What to do</h2>\n"
     << what_to_do_html(spec, r) << "</section>\n";
   if (!r.warnings.empty()) {
     h << "<div class=\"warnings\"><strong>Warnings</strong><ul>\n";
@@ -522,7 +522,7 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
       << " m; widths to &plusmn;" << fmt(d.tol_m) << " m, " << d.windows_evaluated << " window solves.</p>\n";
   }
 
-  if (!r.feasible) {
+  if (!r.feasible()) {
     h << "<h2>Why no friction works, and what would</h2>\n<p>" << esc(r.reason) << ".</p>\n<ul>\n";
     for (const auto& rem : r.remedies) h << "<li>" << esc(rem) << "</li>\n";
     h << "</ul>\n";
@@ -552,7 +552,7 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
   for (const auto& m : r.per_motion) {
     h << "<tr><td>" << esc(m.name) << "</td><td>" << fmt(m.pga_mps2 / run.gravity_mps2) << "</td><td>"
       << fmt(m.rock_bound) << "</td><td>" << esc(m.rock_limit) << "</td><td>" << fmt(m.slide_bound) << "</td>";
-    h << "<td>" << esc(m.at_reference.mode_reached) << "</td><td>" << fmt(m.at_reference.max_slide_m) << "</td><td>"
+    h << "<td>" << esc(reached_text(m.at_reference)) << "</td><td>" << fmt(m.at_reference.max_slide_m) << "</td><td>"
       << fmt(m.at_reference.max_theta_over_alpha) << "</td><td>"
       << fmt(m.at_reference.peak_abs_acceleration_mps2 / run.gravity_mps2) << "</td>";
     h << "<td>" << fmt(m.demand_ratio) << "</td><td>" << (m.above_safeguard_limit ? "yes" : "no") << "</td></tr>\n";

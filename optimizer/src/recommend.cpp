@@ -108,7 +108,7 @@ void validate(const RecommendProblem& p, const RecommendOptions& o) {
 
 std::string Recommendation::brief_report() const {
   std::ostringstream os;
-  if (feasible) {
+  if (feasible()) {
     if (base_plate) os << "base plate half-width " << fmt(base_plate->half_width_m) << " m, ";
     os << "mu_s = " << fmt(recommended_mu_s) << " (window " << fmt(mu_lo) << " .. " << fmt(mu_hi) << ", "
        << simulations << " simulations, " << fmt(wall_time_s, 2) << " s)";
@@ -225,7 +225,7 @@ bool motion_outcomes(const detail::Recommender& rc, const RecommendProblem& prob
 // Where every motion is re-simulated: the recommendation; when infeasible the best friction, or
 // the rigid window's point when the safeguard criterion closed it, else mu_s_min.
 double reference_friction(const RecommendProblem& problem, const RecommendOptions& options, const Recommendation& out) {
-  if (out.feasible) return out.recommended_mu_s;
+  if (out.feasible()) return out.recommended_mu_s;
   if (out.best_mu_s) return *out.best_mu_s;
   if (out.safeguard_plate && out.rigid_window.feasible) {
     return detail::place_in(out.rigid_window.mu_lo, out.rigid_window.mu_hi, out.rigid_window.upper_motion >= 0,
@@ -292,7 +292,6 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   out.criterion = safeguard ? "safeguard" : enlarged_changed ? "enlarged_slide_rock" : "rigid";
 
   if (w.feasible) {
-    out.feasible = true;
     out.termination = RecommendTermination::Feasible;
     out.mu_lo = w.lo;
     out.mu_hi = w.hi;
@@ -311,7 +310,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   }
 
   if (options.sensitivity) out.sensitivity = detail::sensitivity_rows(rc, problem, options, scene, bs, w, out.base_plate);
-  if (out.feasible) {
+  if (out.feasible()) {
     detail::place_robustly(problem, options, w, out);
     out.message = feasible_message(problem, options, w, out);
   }
@@ -334,7 +333,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   if (options.curve_points > 0) out.curves = rc.curves(scene);
 
   // What to buy and how to check it: against the window, or the plate's when the object needs one.
-  if (out.feasible) {
+  if (out.feasible()) {
     out.pads_ranked = rank_pads(problem.catalogue, out.mu_lo, out.mu_hi, out.reference_mu_s);
     out.acceptance_test = acceptance_test(out.mu_lo, out.mu_hi, problem.pad.mu_s_scatter);
   } else if (out.safeguard_plate && out.safeguard_plate->window.feasible) {

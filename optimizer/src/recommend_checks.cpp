@@ -43,17 +43,17 @@ WindowBound Recommender::confirm(const Scene& sc, double mu, int motion, Limit l
 MotionCheck Recommender::check(const Scene& sc, std::size_t i, double mu, SimulationResult* rock_result) {
   const SimulationResult hi = run(sc.body, rock_surface(sc, mu), sc.motions[i], summary_options(o_.simulation, false));
   const SimulationResult lo = run(sc.body, slide_surface(sc, mu), sc.motions[i], slide_options());
-  auto severity = [](const SimulationResult& r) {
-    if (r.overturned) return 5;
-    if (r.time_in_mode.flight > 0) return 4;
-    if (r.time_in_mode.slide_rock > 0) return 3;
-    if (r.time_in_mode.rock > 0) return 2;
-    if (r.time_in_mode.slide > 0) return 1;
-    return 0;
+  auto mode_reached = [](const SimulationResult& r) {
+    const ModeTimes& t = r.time_in_mode;
+    if (t.flight > 0) return Mode::Flight;
+    if (t.slide_rock > 0) return Mode::SlideRock;
+    if (t.rock > 0) return Mode::Rock;
+    if (t.slide > 0) return Mode::Slide;
+    return Mode::Rest;
   };
-  static const char* names[] = {"rest", "slide", "rock", "slide_rock", "flight", "overturned"};
   MotionCheck c;
-  c.mode_reached = names[std::max(severity(hi), severity(lo))];
+  c.mode_reached = std::max(mode_reached(hi), mode_reached(lo));
+  c.overturned = hi.overturned || lo.overturned;
   c.max_slide_m = std::max(lo.max_abs_slide, hi.max_abs_slide);
   c.max_slide_left_m = std::max(lo.max_slide_left, hi.max_slide_left);
   c.max_slide_right_m = std::max(lo.max_slide_right, hi.max_slide_right);

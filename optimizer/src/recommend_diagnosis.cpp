@@ -39,7 +39,6 @@ void diagnose_safeguard(Recommender& rc, const RecommendProblem& problem, const 
   auto name_of = [&](int i) { return motion_name(problem, i); };
   // Friction cannot help: the safeguard criterion lifts the object at any mu_s. The answer is
   // the plate (sized in closed form), a restraint, or an isolator.
-  out.feasible = false;
   out.termination = RecommendTermination::Infeasible;
   const std::size_t gov = governing_by_demand(demand, rc.allowed_failures());
   const SafeguardCriterion& sg = problem.safeguard;
@@ -107,7 +106,6 @@ void diagnose_empty_window(Recommender& rc, const RecommendProblem& problem, con
                            Recommendation& out) {
   const std::size_t n = problem.motions.size();
   auto name_of = [&](int i) { return motion_name(problem, i); };
-  out.feasible = false;
   out.termination = RecommendTermination::Infeasible;
   std::ostringstream why;
   if (std::isnan(w.upper_only_hi)) {

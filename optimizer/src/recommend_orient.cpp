@@ -162,13 +162,13 @@ Range intersect(Range a, Range b, double tol) {
 Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, const Recommendation& w,
                        const Recommendation& d, const std::function<int(int, int)>& motion_of) {
   int gov_lower = 0;
-  const Range rw{w.feasible, w.mu_lo, w.mu_hi}, rd{d.feasible, d.mu_lo, d.mu_hi};
+  const Range rw{w.feasible(), w.mu_lo, w.mu_hi}, rd{d.feasible(), d.mu_lo, d.mu_hi};
   const Range both = intersect(rw, rd, o.mu_tol);
-  const int gov = !w.feasible ? 0 : !d.feasible ? 1 : (w.mu_hi <= d.mu_hi ? 0 : 1);
+  const int gov = !w.feasible() ? 0 : !d.feasible() ? 1 : (w.mu_hi <= d.mu_hi ? 0 : 1);
   Recommendation out = gov == 0 ? w : d;
   gov_lower = gov;
   auto window_text = [](const Recommendation& r) {
-    return r.feasible ? fmt(r.mu_lo) + " to " + fmt(r.mu_hi) : std::string("nothing (") + r.reason + ")";
+    return r.feasible() ? fmt(r.mu_lo) + " to " + fmt(r.mu_hi) : std::string("nothing (") + r.reason + ")";
   };
   const std::string axes_text =
       "the width axis allows mu_s " + window_text(w) + " and the depth axis " + window_text(d);
@@ -213,12 +213,11 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
                   fmt(both.lo, 2) + " to " + fmt(both.hi, 2) + ": " + axes_text + ", over every orientation swept)." +
                   (out.robust ? std::string() : std::string(" Not robust over the sensitivity rows."));
   } else {
-    out.feasible = false;
     out.termination = RecommendTermination::Infeasible;
     out.recommended_mu_s = out.mu_lo = out.mu_hi = NAN;
     out.margin_upper = out.margin_lower = NAN;
     out.pads.clear();
-    if (w.feasible && d.feasible) {
+    if (w.feasible() && d.feasible()) {
       out.pads_ranked = rank_pads(p.catalogue, NAN, NAN, out.reference_mu_s);
       out.acceptance_test.reset();
       out.reason = axes_text + ": no friction serves both axes";
@@ -335,7 +334,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     if (p.harmonic.empty()) sub.problem.harmonic.clear();
     for (int round = 0;; ++round) {
       sub.result = recommend(sub.problem, o);
-      if (!sub.result.feasible || sub.others.empty()) break;
+      if (!sub.result.feasible() || sub.others.empty()) break;
       std::vector<double> excess(sub.others.size());
       std::vector<int> runs(sub.others.size(), 0);
       detail::parallel_for(sub.others.size(), o.threads, [&](std::size_t k) {
@@ -384,7 +383,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     out = combine(p, o, subs[0].result, subs[1].result, motion_of);
     // per_motion[].at_reference at the combined reference friction (the combined recommendation,
     // or the governing axis's reference when infeasible), not at each axis's own.
-    if (out.feasible) out.reference_mu_s = out.recommended_mu_s;
+    if (out.feasible()) out.reference_mu_s = out.recommended_mu_s;
     for (auto& sub : subs) {
       if (sub.result.reference_mu_s == out.reference_mu_s || sub.problem.motions.empty()) continue;
       std::vector<bool> lifted;

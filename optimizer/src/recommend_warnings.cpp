@@ -76,7 +76,7 @@ std::vector<RecommendWarning> recommend_warnings(const RecommendProblem& p, cons
         static_cast<int>(i), "per_motion");
   }
   for (const auto& row : r.sensitivity) {
-    if (!r.feasible || row.contains_recommendation) continue;
+    if (!r.feasible() || row.contains_recommendation) continue;
     std::ostringstream os;
     os << row.input << (row.change >= 0 ? "+" : "") << row.change;
     add("outside_sensitivity_window",
@@ -84,18 +84,18 @@ std::vector<RecommendWarning> recommend_warnings(const RecommendProblem& p, cons
             os.str() + (row.feasible ? " (" + fmt(row.mu_lo) + " to " + fmt(row.mu_hi) + ")" : " (no window at all)"),
         -1, "sensitivity");
   }
-  if (r.feasible && r.mu_hi - r.mu_lo < 2 * p.pad.mu_s_scatter * r.recommended_mu_s) {
+  if (r.feasible() && r.mu_hi - r.mu_lo < 2 * p.pad.mu_s_scatter * r.recommended_mu_s) {
     add("narrow_window",
         "the window " + fmt(r.mu_lo) + " to " + fmt(r.mu_hi) + " is narrower than twice the pad scatter (+-" +
             fmt(100 * p.pad.mu_s_scatter, 2) + " % of mu_s): a pad must be measured, not taken from a catalogue",
         -1, "mu_s_window");
   }
-  if (r.feasible && r.placement.find("search_bound") != std::string::npos) {
+  if (r.feasible() && r.placement.find("search_bound") != std::string::npos) {
     add("recommendation_set_by_search_bound",
         "nothing caps the friction from above and the rule's point lies beyond pad.mu_s.max = " + fmt(p.mu_s_max) +
             ": the recommendation depends on the search range; widen it",
         -1, "pad.mu_s");
-  } else if (r.feasible && r.lower.limit == "search_bound" && r.upper.limit == "search_bound") {
+  } else if (r.feasible() && r.lower.limit == "search_bound" && r.upper.limit == "search_bound") {
     add("recommendation_set_by_search_bound",
         "no limit bounds the friction inside the search range (any pad in " + fmt(p.mu_s_min) + " to " + fmt(p.mu_s_max) +
             " works): the value given is the rule applied to pad.mu_s.min",

@@ -52,12 +52,12 @@ TEST(Orientations, PairWithAZeroSecondComponentEqualsThePlanarRun) {
   for (double& x : zero.accel_h_mps2) x = 0.0;
   const RecommendOptions o = fast_options();
   const Recommendation planar = recommend(problem_of(body, {a}, 0.10), o);
-  ASSERT_TRUE(planar.feasible);
+  ASSERT_TRUE(planar.feasible());
   for (bool swept : {false, true}) {
     RecommendProblem p = problem_of(body, {pair_of(a, zero)}, 0.10);
     if (!swept) p.orientations.fixed_deg = 0.0;
     const Recommendation r = recommend(p, o);
-    ASSERT_TRUE(r.feasible) << swept;
+    ASSERT_TRUE(r.feasible()) << swept;
     EXPECT_DOUBLE_EQ(r.mu_lo, planar.mu_lo) << swept;
     EXPECT_DOUBLE_EQ(r.mu_hi, planar.mu_hi) << swept;
     EXPECT_DOUBLE_EQ(r.recommended_mu_s, planar.recommended_mu_s) << swept;
@@ -88,8 +88,8 @@ TEST(Orientations, APairTurnedByNinetyDegreesSwapsTheAxes) {
   pb.depth_body = w;
   pb.orientations.fixed_deg = 0.0;
   const Recommendation ra = recommend(pa, o), rb = recommend(pb, o);
-  ASSERT_EQ(ra.feasible, rb.feasible);
-  ASSERT_TRUE(ra.feasible);
+  ASSERT_EQ(ra.feasible(), rb.feasible());
+  ASSERT_TRUE(ra.feasible());
   EXPECT_NEAR(ra.mu_lo, rb.mu_lo, o.mu_tol);
   EXPECT_NEAR(ra.mu_hi, rb.mu_hi, o.mu_tol);
   EXPECT_TRUE(ra.orientations->two_profiles);
@@ -109,7 +109,7 @@ TEST(Orientations, WorstOrientationOfAHarmonicPairIsTheClosedFormRotD100) {
   const GroundMotion pair = pair_of(scaled(s, std::cos(beta * kDeg)), scaled(s, std::sin(beta * kDeg)));
   const RecommendOptions o = fast_options();
   const Recommendation r = recommend(problem_of(body, {pair}, 0.05, UpliftCriterion::Safeguard), o);
-  EXPECT_FALSE(r.feasible);
+  EXPECT_FALSE(r.feasible());
   EXPECT_EQ(r.upper.limit, "safeguard");
   EXPECT_EQ(r.upper.motion, 0);
   const MotionOutcome& mo = r.per_motion[0];
@@ -156,10 +156,10 @@ TEST(Orientations, ScreenedSweepMatchesTheFullSweepOnARealPair) {
   const Recommendation screened = recommend(p, o);
   p.orientations.simulated_per_axis = 0;
   const Recommendation full = recommend(p, o);
-  EXPECT_EQ(screened.feasible, full.feasible);
+  EXPECT_EQ(screened.feasible(), full.feasible());
   EXPECT_NEAR(screened.mu_lo, full.mu_lo, o.mu_tol);
   EXPECT_NEAR(screened.mu_hi, full.mu_hi, o.mu_tol);
-  EXPECT_TRUE(screened.feasible);
+  EXPECT_TRUE(screened.feasible());
   EXPECT_LT(screened.simulations * 3, full.simulations);
   std::printf("screened: %ld simulations, window %.4f..%.4f; full: %ld simulations, window %.4f..%.4f\n",
               screened.simulations, screened.mu_lo, screened.mu_hi, full.simulations, full.mu_lo, full.mu_hi);

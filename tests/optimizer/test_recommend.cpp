@@ -75,7 +75,7 @@ TEST(Recommend, RockingBoundUnderHarmonicInputIsShentonsThreshold) {
   RecommendProblem p = problem_of(block(0.2, 0.6), {harmonic(0.6, 2.0, 4.0)}, 1.0);
   p.pad.mu_s_scatter = s;
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   // Bracketed to mu_tol = 1e-3 (the reported bound is the passing end).
   EXPECT_NEAR(r.mu_hi, gamma / (1 + s), 1.5e-3);
   EXPECT_LE(r.mu_hi, gamma / (1 + s) + 1e-9);
@@ -96,7 +96,7 @@ TEST(Recommend, SlidingBoundFollowsNewmarksRectangularPulse) {
   const double expected = newmark_mu_lo(a, td, c, s, r_min);
   ASSERT_LT(expected * (1 - s), a) << "the low corner must slide at the bound for the test to mean anything";
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   EXPECT_NEAR(r.mu_lo, expected, 1.5e-3);
   EXPECT_GE(r.mu_lo, expected - 1e-6);  // the reported bound passes
   EXPECT_EQ(r.lower.limit, "clearance");
@@ -114,7 +114,7 @@ TEST(Recommend, RecommendedValuePassesEveryLimitWhenResimulated) {
   RecommendProblem p = problem_of(block(0.2, 0.5), {harmonic(0.5, 2.0, 4.0), rectangle(0.35, 0.4)}, 0.15);
   p.limits.max_abs_acceleration_mps2 = 0.5 * kG;
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   ASSERT_EQ(r.per_motion.size(), 2u);
   for (const auto& m : r.per_motion) {
     EXPECT_TRUE(m.at_reference.passes) << m.name;
@@ -135,7 +135,7 @@ TEST(Recommend, WindowShrinksAsThePadScatterGrows) {
     RecommendProblem p = problem_of(block(0.2, 0.5), {harmonic(0.5, 2.0, 4.0)}, 0.1);
     p.pad.mu_s_scatter = s;
     const Recommendation r = recommend(p, fast_options());
-    ASSERT_TRUE(r.feasible) << "scatter " << s << ": " << r.message;
+    ASSERT_TRUE(r.feasible()) << "scatter " << s << ": " << r.message;
     // The rocking bound is exactly (b/h) / (1 + s); the slide bound rises with 1 / (1 - s).
     EXPECT_NEAR(r.mu_hi, 0.4 / (1 + s), 1.5e-3) << s;
     EXPECT_LT(r.mu_hi, prev_hi) << s;
@@ -152,7 +152,7 @@ TEST(Recommend, InfeasibleWhenTheSlideAtTheRockingBoundExceedsTheClearance) {
   // No base_plate in the problem: the plate that would open it is searched up to 5 x 0.05 m.
   RecommendProblem p = problem_of(block(0.1, 0.5), {harmonic(0.5, 1.0, 6.0)}, 0.01);
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_FALSE(r.feasible);
+  ASSERT_FALSE(r.feasible());
   EXPECT_EQ(r.termination, RecommendTermination::Infeasible);
   EXPECT_NE(r.reason.find("clearance"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("harmonic"), std::string::npos) << r.reason;
@@ -165,10 +165,10 @@ TEST(Recommend, InfeasibleWhenTheSlideAtTheRockingBoundExceedsTheClearance) {
 
   RecommendProblem wider = p;
   wider.clearance_left_m = wider.clearance_right_m = *r.clearance_needed_m * 1.05;
-  EXPECT_TRUE(recommend(wider, fast_options()).feasible);
+  EXPECT_TRUE(recommend(wider, fast_options()).feasible());
   RecommendProblem plated = p;
   plated.body = on_base_plate(p.body, *r.base_plate_half_width_m + 2e-3);
-  EXPECT_TRUE(recommend(plated, fast_options()).feasible);
+  EXPECT_TRUE(recommend(plated, fast_options()).feasible());
 }
 
 TEST(Recommend, EnlargedCriterionClosesTheWindowAndNeedsAPlateOfHalfWidthAh) {
@@ -177,7 +177,7 @@ TEST(Recommend, EnlargedCriterionClosesTheWindowAndNeedsAPlateOfHalfWidthAh) {
   RecommendProblem p = problem_of(block(0.2, 0.5), {harmonic(0.5, 2.0, 4.0)}, 0.5);
   p.harmonic = {true};
   const Recommendation rigid = recommend(p, fast_options());
-  ASSERT_TRUE(rigid.feasible);
+  ASSERT_TRUE(rigid.feasible());
   ASSERT_TRUE(rigid.per_motion[0].enlarged_uplift.has_value());
   EXPECT_TRUE(*rigid.per_motion[0].enlarged_uplift);
   ASSERT_TRUE(rigid.per_motion[0].criteria_agree.has_value());
@@ -186,7 +186,7 @@ TEST(Recommend, EnlargedCriterionClosesTheWindowAndNeedsAPlateOfHalfWidthAh) {
 
   p.limits.enlarged_slide_rock = true;
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_FALSE(r.feasible);
+  ASSERT_FALSE(r.feasible());
   EXPECT_EQ(r.criterion, "enlarged_slide_rock");
   EXPECT_NE(r.reason.find("enlarged_slide_rock"), std::string::npos) << r.reason;
   ASSERT_TRUE(r.base_plate_half_width_m.has_value());
@@ -197,7 +197,7 @@ TEST(Recommend, EnlargedCriterionClosesTheWindowAndNeedsAPlateOfHalfWidthAh) {
   // wider ones the same (b/h > A: it cannot lift, mu_hi = mu_s_max), and ties go to the narrower.
   p.base_plate = BasePlate{0.1, 0.4, 0.0};
   const Recommendation plated = recommend(p, fast_options());
-  ASSERT_TRUE(plated.feasible) << plated.message;
+  ASSERT_TRUE(plated.feasible()) << plated.message;
   ASSERT_TRUE(plated.base_plate.has_value());
   EXPECT_NEAR(plated.base_plate->half_width_m, 0.5 * 0.25, 2e-3);
   EXPECT_NE(plated.message.find("base plate of half-width"), std::string::npos) << plated.message;
@@ -221,7 +221,7 @@ TEST(Recommend, OneSidedPulseIsCheckedAgainstTheClearanceOnItsOwnSide) {
     const double expected = newmark_mu_lo(a, td, p.clearance_left_m, s, r_min);
     ASSERT_LT(expected * (1 - s), a) << "the low corner must slide at the bound";
     const Recommendation r = recommend(p, fast_options());
-    ASSERT_TRUE(r.feasible) << r.message;
+    ASSERT_TRUE(r.feasible()) << r.message;
     (left_small ? mu_lo_left_near : mu_lo_left_far) = r.mu_lo;
     // Bracketed to mu_tol = 1e-3, the passing end reported.
     EXPECT_NEAR(r.mu_lo, expected, 1.5e-3) << left_small;
@@ -267,9 +267,9 @@ TEST(RecommendBasePlate, WithoutCostTheWidestUsefulPlateIsChosen) {
   ASSERT_LT(pc.narrowest(), pc.a * pc.h - 0.03);  // the two answers must be apart to mean anything
   const Recommendation bare = recommend([&] { auto p = pc.problem(0.0); p.base_plate.reset(); return p; }(),
                                         fast_options());
-  ASSERT_FALSE(bare.feasible) << "mu_hi = 0.2 / (0.95 x 1.1) < mu_lo = " << pc.mu_lo();
+  ASSERT_FALSE(bare.feasible()) << "mu_hi = 0.2 / (0.95 x 1.1) < mu_lo = " << pc.mu_lo();
   const Recommendation r = recommend(pc.problem(0.0), fast_options());
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   ASSERT_TRUE(r.base_plate.has_value());
   const PlateDesign& d = *r.base_plate;
   // The margin jumps at b_p = A h and is flat beyond: the narrowest plate on the plateau, to
@@ -290,7 +290,7 @@ TEST(RecommendBasePlate, WithoutCostTheWidestUsefulPlateIsChosen) {
 TEST(RecommendBasePlate, CostlyPlateIsTheNarrowestThatOpensTheWindow) {
   const PlateCase pc;
   const Recommendation r = recommend(pc.problem(10.0), fast_options());
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   ASSERT_TRUE(r.base_plate.has_value());
   const PlateDesign& d = *r.base_plate;
   // b_f to base_plate_tol (1 mm) plus h r_max (1 + s) x 2 mu_tol from the two bracketed bounds.
@@ -328,7 +328,7 @@ TEST(RecommendBasePlate, SensitivityVariesTheObjectNotThePlate) {
   RecommendProblem p = pc.problem(10.0);
   p.body = block(0.16, 2 * pc.h);
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   ASSERT_TRUE(r.base_plate.has_value());
   ASSERT_LT(0.08 * 1.1, r.base_plate->half_width_m) << "the widened object must stay inside the plate";
   int checked = 0;
@@ -373,7 +373,7 @@ TEST(RecommendBasePlate, NoPlateInRangeStaysInfeasibleAndSaysSo) {
   RecommendProblem p = pc.problem(0.0);
   p.base_plate = BasePlate{0.1, 0.101, 0.0};  // all narrower than b_f = 0.1026 m
   const Recommendation r = recommend(p, fast_options());
-  EXPECT_FALSE(r.feasible);
+  EXPECT_FALSE(r.feasible());
   EXPECT_FALSE(r.base_plate.has_value());
   EXPECT_FALSE(r.base_plate_half_width_m.has_value());
   ASSERT_FALSE(r.remedies.empty());
@@ -418,7 +418,7 @@ TEST(EnlargedCriterion, DownwardVerticalMotionLowersTheHorizontalThreshold) {
   p.harmonic = {true};
   p.limits.enlarged_slide_rock = true;
   const Recommendation r = recommend(p, fast_options());
-  EXPECT_FALSE(r.feasible);
+  EXPECT_FALSE(r.feasible());
   EXPECT_EQ(r.criterion, "enlarged_slide_rock");
   EXPECT_EQ(r.upper.limit, "enlarged_slide_rock");
 }
@@ -434,7 +434,7 @@ TEST(Recommend, ClearanceNeededWithAFractionRequiredCountsWholeMotions) {
   RecommendProblem p = problem_of(block(0.1, 0.5), {rectangle(0.3, 0.3), minus}, 0.05);
   p.required_fraction = 0.5;
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_FALSE(r.feasible) << r.message;
+  ASSERT_FALSE(r.feasible()) << r.message;
   ASSERT_TRUE(r.best_mu_s.has_value());
   ASSERT_TRUE(r.clearance_needed_m.has_value());
   // Newmark at the low corner of best_mu_s: mu_k = 0.8 x 0.9 x best.
@@ -445,7 +445,7 @@ TEST(Recommend, ClearanceNeededWithAFractionRequiredCountsWholeMotions) {
   EXPECT_EQ(std::min(*r.clearance_needed_left_m, *r.clearance_needed_right_m), 0.0);
   RecommendProblem wider = p;
   wider.clearance_left_m = wider.clearance_right_m = *r.clearance_needed_m * 1.05;
-  EXPECT_TRUE(recommend(wider, fast_options()).feasible);
+  EXPECT_TRUE(recommend(wider, fast_options()).feasible());
 }
 
 TEST(Recommend, RequiredFractionLetsTheWorstMotionFail) {
@@ -455,8 +455,8 @@ TEST(Recommend, RequiredFractionLetsTheWorstMotionFail) {
   const Recommendation all = recommend(p, fast_options());
   p.required_fraction = 0.5;
   const Recommendation half = recommend(p, fast_options());
-  ASSERT_TRUE(all.feasible);
-  ASSERT_TRUE(half.feasible);
+  ASSERT_TRUE(all.feasible());
+  ASSERT_TRUE(half.feasible());
   EXPECT_EQ(all.lower.motion, 1);
   EXPECT_EQ(half.lower.motion, 0);
   EXPECT_LT(half.mu_lo, all.mu_lo);
@@ -467,7 +467,7 @@ TEST(Recommend, CataloguePadsInsideTheWindowAreListed) {
   RecommendProblem p = problem_of(block(0.2, 0.5), {harmonic(0.5, 2.0, 4.0)}, 0.1);
   p.catalogue = {{"inside", 0.30, 0.33, "test"}, {"straddles", 0.2, 0.5, "test"}, {"too_high", 0.6, 0.7, "test"}};
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   ASSERT_LT(r.mu_lo, 0.30);
   ASSERT_EQ(r.pads.size(), 1u);
   EXPECT_EQ(r.pads[0].name, "inside");
@@ -478,7 +478,7 @@ TEST(Recommend, SensitivityMovesTheRockingBoundWithTheAspectRatio) {
   RecommendOptions o = fast_options();
   o.sensitivity = true;
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible);
+  ASSERT_TRUE(r.feasible());
   ASSERT_EQ(r.sensitivity.size(), 10u);
   for (const auto& row : r.sensitivity) {
     if (row.input == "aspect_ratio") {

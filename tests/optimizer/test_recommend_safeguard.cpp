@@ -71,7 +71,7 @@ TEST(SafeguardCriterion, HarmonicsBelowTheLimitPassAndAboveItCloseEveryFriction)
   // search bound and the motion passes at the recommendation.
   {
     const Recommendation r = recommend(problem_of({harmonic(0.30)}), fast_options());
-    ASSERT_TRUE(r.feasible) << r.message;
+    ASSERT_TRUE(r.feasible()) << r.message;
     EXPECT_EQ(r.criterion, "safeguard");
     EXPECT_FALSE(r.per_motion[0].above_safeguard_limit);
     EXPECT_EQ(r.per_motion[0].rock_bound, INFINITY);
@@ -83,7 +83,7 @@ TEST(SafeguardCriterion, HarmonicsBelowTheLimitPassAndAboveItCloseEveryFriction)
   // "safeguard"), although the rigid model allows mu_s below (b/h) / (1 + s) = 0.364.
   {
     const Recommendation r = recommend(problem_of({harmonic(0.40)}), fast_options());
-    EXPECT_FALSE(r.feasible);
+    EXPECT_FALSE(r.feasible());
     EXPECT_TRUE(r.per_motion[0].above_safeguard_limit);
     EXPECT_EQ(r.per_motion[0].rock_bound, -INFINITY);
     EXPECT_EQ(r.per_motion[0].rock_limit, "safeguard");
@@ -108,7 +108,7 @@ TEST(SafeguardCriterion, PlateIsFsDhPlusTheLossToBasePlateTol) {
     p.safeguard.footprint_loss_m = loss;
     const RecommendOptions o = fast_options();
     const Recommendation r = recommend(p, o);
-    ASSERT_FALSE(r.feasible);
+    ASSERT_FALSE(r.feasible());
     ASSERT_TRUE(r.safeguard_plate.has_value());
     const double d = r.per_motion[0].demand_ratio;
     EXPECT_NEAR(d, 0.52, 0.52e-3);  // the sampled sine's peak, to 0.1 %
@@ -126,7 +126,7 @@ TEST(SafeguardCriterion, PlateIsFsDhPlusTheLossToBasePlateTol) {
     RecommendProblem on_plate = p;
     on_plate.body = on_base_plate(p.body, r.safeguard_plate->half_width_m);
     const Recommendation direct = recommend(on_plate, o);
-    ASSERT_TRUE(direct.feasible) << direct.message;
+    ASSERT_TRUE(direct.feasible()) << direct.message;
     EXPECT_NEAR(direct.mu_lo, r.safeguard_plate->window.mu_lo, o.mu_tol);
     EXPECT_EQ(direct.lower.limit, "clearance");
     EXPECT_DOUBLE_EQ(direct.mu_hi, r.safeguard_plate->window.mu_hi);
@@ -152,7 +152,7 @@ TEST(SafeguardCriterion, ChosenBasePlateTakesTheSameMarginAsTheRows) {
   RecommendOptions o = fast_options();
   o.sensitivity = true;
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   ASSERT_TRUE(r.base_plate.has_value());
   const double need = 1.3 * 1.1 * r.per_motion[0].demand_ratio * 0.25;
   EXPECT_GE(r.base_plate->half_width_m, need - 1e-12);
@@ -169,7 +169,7 @@ TEST(SafeguardCriterion, NoiseJustAboveAndJustBelowTheLimitSwitchesTheAnswer) {
   const GroundMotion noise = make_kanai_tajimi(k);
   for (const double f : {0.99, 1.01}) {
     const Recommendation r = recommend(problem_of({with_demand(noise, f * kLimit)}), fast_options());
-    EXPECT_EQ(r.feasible, f < 1) << f << ": " << r.message;
+    EXPECT_EQ(r.feasible(), f < 1) << f << ": " << r.message;
     EXPECT_EQ(r.per_motion[0].above_safeguard_limit, f > 1) << f;
   }
 }
@@ -181,7 +181,7 @@ TEST(SafeguardCriterion, RecordJustAboveAndJustBelowTheLimitSwitchesTheAnswer) {
   const GroundMotion at2 = read_peer_at2(*dir / "at2/RSN763_LOMAP_GIL067.AT2", ro);
   for (const double f : {0.99, 1.01}) {
     const Recommendation r = recommend(problem_of({with_demand(at2, f * kLimit)}), fast_options());
-    EXPECT_EQ(r.feasible, f < 1) << f << ": " << r.message;
+    EXPECT_EQ(r.feasible(), f < 1) << f << ": " << r.message;
     EXPECT_EQ(r.per_motion[0].above_safeguard_limit, f > 1) << f;
   }
 }
@@ -200,7 +200,7 @@ TEST(SafeguardCriterion, VerticalChannelLowersTheThresholdAsGPlusAvPredicts) {
     const Recommendation r = recommend(problem_of({flat, down}), fast_options());
     EXPECT_FALSE(r.per_motion[0].above_safeguard_limit) << f;
     EXPECT_EQ(r.per_motion[1].above_safeguard_limit, f > 1) << f;
-    EXPECT_EQ(r.feasible, f < 1) << f << ": " << r.message;
+    EXPECT_EQ(r.feasible(), f < 1) << f << ": " << r.message;
   }
 }
 
@@ -211,7 +211,7 @@ TEST(SafeguardCriterion, BaseFallingFasterThanGLeavesOnlyRestraintOrIsolator) {
   m.accel_v_mps2[m.size() / 2] = -1.2 * kG;
   EXPECT_EQ(peak_demand_ratio(m), INFINITY);
   const Recommendation r = recommend(problem_of({m}), fast_options());
-  EXPECT_FALSE(r.feasible);
+  EXPECT_FALSE(r.feasible());
   EXPECT_EQ(r.upper.limit, "safeguard");
   EXPECT_FALSE(r.safeguard_plate.has_value());
   EXPECT_FALSE(r.base_plate_half_width_m.has_value());
@@ -266,7 +266,7 @@ TEST(SafeguardCriterion, RigidCriterionIsAvailableAndWarns) {
   RecommendProblem p = problem_of({harmonic(0.40)});
   p.criterion = UpliftCriterion::Rigid;
   const Recommendation r = recommend(p, fast_options());
-  EXPECT_TRUE(r.feasible) << r.message;  // D = 0.40 <= b/h: the rigid model never lifts it
+  EXPECT_TRUE(r.feasible()) << r.message;  // D = 0.40 <= b/h: the rigid model never lifts it
   EXPECT_EQ(r.criterion, "rigid");
   EXPECT_TRUE(has_warning(r, "rigid_criterion"));
   EXPECT_TRUE(has_warning(r, "above_safeguard_limit"));  // the two criteria disagree
@@ -284,7 +284,7 @@ TEST(RecommendPlacement, UncappedWindowGivesAnAnswerIndependentOfTheSearchRange)
     p.mu_s_max = top;
     const RecommendOptions o = fast_options();
     const Recommendation r = recommend(p, o);
-    ASSERT_TRUE(r.feasible) << r.message;
+    ASSERT_TRUE(r.feasible()) << r.message;
     EXPECT_EQ(r.upper.limit, "search_bound");
     EXPECT_EQ(r.placement, "lowest_with_margin");
     EXPECT_NEAR(r.recommended_mu_s, r.mu_lo / 0.8, 1e-12);
@@ -295,7 +295,7 @@ TEST(RecommendPlacement, UncappedWindowGivesAnAnswerIndependentOfTheSearchRange)
   RecommendProblem p = problem_of({harmonic(0.25)}, 0.03);
   p.mu_s_max = 1.1 * answers[0] * 0.8;  // above mu_lo, below mu_lo / 0.8
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   EXPECT_EQ(r.placement, "search_bound_mean");
   EXPECT_TRUE(has_warning(r, "recommendation_set_by_search_bound"));
   EXPECT_FALSE(has_warning(recommend(problem_of({harmonic(0.25)}, 0.03), fast_options()),
@@ -310,7 +310,7 @@ TEST(RecommendRobustness, RowsThatMoveDAcrossTheLimitAreNamedExactly) {
   RecommendOptions o = fast_options();
   o.sensitivity = true;
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   EXPECT_FALSE(r.robust);
   std::vector<std::string> failing = r.failing_rows;
   std::sort(failing.begin(), failing.end());
@@ -333,7 +333,7 @@ TEST(RecommendRobustness, TheRecommendationIsPlacedInsideEveryRowsWindow) {
   RecommendOptions o = fast_options();
   o.sensitivity = true;
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible) << r.message;
+  ASSERT_TRUE(r.feasible()) << r.message;
   EXPECT_TRUE(r.robust);
   EXPECT_TRUE(r.failing_rows.empty());
   EXPECT_FALSE(has_warning(r, "outside_sensitivity_window"));
@@ -382,7 +382,7 @@ TEST(RecommendWarnings, EachCodeHasASpecThatGivesItAndOneThatDoesNot) {
     RecommendProblem p = problem_of({harmonic(0.25)}, c);
     p.limits.max_abs_acceleration_mps2 = 0.2 * kG;
     const Recommendation r = recommend(p, o);
-    ASSERT_TRUE(r.feasible) << r.message;
+    ASSERT_TRUE(r.feasible()) << r.message;
     EXPECT_EQ(r.upper.limit, "acceleration");
     const bool narrow = r.mu_hi - r.mu_lo < 2 * 0.1 * r.recommended_mu_s;
     EXPECT_EQ(narrow, c < 0.025) << c;

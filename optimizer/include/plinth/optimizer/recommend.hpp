@@ -194,13 +194,17 @@ struct WindowBound {
 // A motion's result at one friction value (worst corners: slide at the low one, the rest at
 // the high one).
 struct MotionCheck {
-  std::string mode_reached;   // most severe: rest, slide, rock, slide_rock, flight, overturned
+  Mode mode_reached = Mode::Rest;  // the most severe mode reached (Mode's order is severity's)
+  bool overturned = false;         // beyond every mode
   double max_slide_m = 0.0;
   double max_theta_over_alpha = 0.0;
   double max_slide_left_m = 0.0, max_slide_right_m = 0.0;  // per direction (low corner), exact
   double peak_abs_acceleration_mps2 = 0.0;
   bool passes = false;
 };
+
+// What a check reached as the outputs print it: "overturned", or the mode's name.
+inline const char* reached_text(const MotionCheck& c) { return c.overturned ? "overturned" : to_string(c.mode_reached); }
 
 struct MotionOutcome {
   std::string name;
@@ -332,7 +336,7 @@ enum class RecommendTermination {
 struct Recommendation {
   RecommendTermination termination = RecommendTermination::Infeasible;
   std::string message;  // one sentence for a curator
-  bool feasible = false;
+  bool feasible() const { return termination == RecommendTermination::Feasible; }
   double recommended_mu_s = NAN;
   double reference_mu_s = NAN;  // where per_motion[i].at_reference was simulated
   double mu_lo = NAN, mu_hi = NAN;  // the window [mu_lo, mu_hi] of nominal mu_s
