@@ -164,6 +164,8 @@ def test_the_gil_is_released_during_a_run():
     inside = [span["start"]] + [t for t in stamps if span["start"] < t < span["end"]] + [span["end"]]
     largest_gap = max(b - a for a, b in zip(inside, inside[1:]))
     # With the GIL held through the call this loop would stop for all of it (one gap as long as
-    # the call); released, it runs throughout, paused only by the scheduler (a few ms, more on a
-    # loaded machine: hence half the call, which is 0.1-0.5 s here).
-    assert largest_gap < 0.5 * call, f"the loop stopped for {largest_gap:.3f} s of a {call:.3f} s call"
+    # the call, less the microseconds of the Python-side conversions); released, it runs
+    # throughout, paused only by the scheduler: a few ms, but up to about half the call on a
+    # 2-core machine with builds beside the tests (0.5 of it was exceeded once). Hence 0.8 of the
+    # call, which is 0.1-0.5 s here: still far below what holding the GIL gives.
+    assert largest_gap < 0.8 * call, f"the loop stopped for {largest_gap:.3f} s of a {call:.3f} s call"
