@@ -106,18 +106,6 @@ void validate(const RecommendProblem& p, const RecommendOptions& o) {
   validate(o.simulation);
 }
 
-std::string Recommendation::brief_report() const {
-  std::ostringstream os;
-  if (feasible()) {
-    if (base_plate) os << "base plate half-width " << fmt(base_plate->half_width_m) << " m, ";
-    os << "mu_s = " << fmt(recommended_mu_s) << " (window " << fmt(mu_lo) << " .. " << fmt(mu_hi) << ", "
-       << simulations << " simulations, " << fmt(wall_time_s, 2) << " s)";
-  } else {
-    os << "infeasible: " << reason;
-  }
-  return os.str();
-}
-
 namespace detail {
 
 std::vector<MotionCheck> checks_at(const RecommendProblem& problem, const RecommendOptions& options, double mu_s,

@@ -1,5 +1,5 @@
 #pragma once
-// Internal: the numbers in the recommender's sentences (validate(), brief_report(), reason,
+// Internal: the numbers in the recommender's sentences (validate(), reason,
 // remedies, message): C++ stream formatting at `digits` significant digits.
 
 #include <sstream>

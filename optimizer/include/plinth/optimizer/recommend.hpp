@@ -5,7 +5,7 @@
 //
 //   RecommendProblem problem{...};
 //   Recommendation r = recommend(problem, RecommendOptions{});
-//   r.feasible, r.recommended_mu_s, r.mu_lo, r.mu_hi, r.upper.motion, r.reason ...
+//   r.feasible(), r.recommended_mu_s, r.mu_lo, r.mu_hi, r.upper.motion, r.reason ...
 //
 // Method in brief: for every motion, the rocking bound (lowest nominal mu_s at which the
 // rocking limit is broken at the worst corner of the uncertainty box: high mu_s, high mu_k)
@@ -395,7 +395,6 @@ struct Recommendation {
   ToleranceReport tolerances;  // the simulator's settings
   double mu_tol = 0.0;
 
-  std::string brief_report() const;  // one line
 };
 
 Recommendation recommend(const RecommendProblem& problem, const RecommendOptions& options = {});
