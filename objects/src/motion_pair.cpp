@@ -130,13 +130,29 @@ std::vector<double> rotd100_spectrum(const GroundMotion& motion, const std::vect
 }
 
 double directional_energy(const GroundMotion& motion, double psi_rad) {
-  const GroundMotion a = project(motion, psi_rad);
+  // The projection of project(), sample by sample, without building the projected motion.
+  const double c = std::cos(psi_rad), s = std::sin(psi_rad);
+  const bool pair = motion.is_pair();
+  auto along = [&](std::size_t k) { return c * motion.accel_h_mps2[k] + (pair ? s * motion.accel_h2_mps2[k] : 0.0); };
   double e = 0.0;
-  for (std::size_t k = 1; k < a.size(); ++k) {
-    const double p = a.accel_h_mps2[k - 1], q = a.accel_h_mps2[k];
-    e += (a.time_s[k] - a.time_s[k - 1]) * (p * p + p * q + q * q) / 3.0;
+  for (std::size_t k = 1; k < motion.size(); ++k) {
+    const double p = along(k - 1), q = along(k);
+    e += (motion.time_s[k] - motion.time_s[k - 1]) * (p * p + p * q + q * q) / 3.0;
   }
   return e;
+}
+
+double directional_demand_ratio(const GroundMotion& motion, double psi_rad, double gravity_mps2) {
+  const double c = std::cos(psi_rad), s = std::sin(psi_rad);
+  const bool pair = motion.is_pair();
+  double d = 0.0;
+  for (std::size_t k = 0; k < motion.size(); ++k) {
+    const double g_eff = gravity_mps2 + (motion.has_vertical() ? motion.accel_v_mps2[k] : 0.0);
+    if (!(g_eff > 0)) return std::numeric_limits<double>::infinity();
+    const double a = c * motion.accel_h_mps2[k] + (pair ? s * motion.accel_h2_mps2[k] : 0.0);
+    d = std::max(d, std::abs(a) / g_eff);
+  }
+  return d;
 }
 
 }  // namespace plinth

@@ -9,7 +9,9 @@
 namespace plinth::detail {
 
 Scene scene_of(const RecommendProblem& p) {
-  return Scene{p.body, p.motions, p.clearance_left_m, p.clearance_right_m, p.pad.mu_k_ratio_min, p.pad.mu_k_ratio_max};
+  // The aliasing constructor with no owner: a view of p.motions.
+  return Scene{p.body, std::shared_ptr<const std::vector<GroundMotion>>(std::shared_ptr<void>(), &p.motions),
+               p.clearance_left_m, p.clearance_right_m, p.pad.mu_k_ratio_min, p.pad.mu_k_ratio_max};
 }
 
 SimulationOptions summary_options(const SimulationOptions& base, bool stop_at_first_uplift) {
@@ -109,7 +111,7 @@ Bracket Recommender::polish(const std::function<bool(double)>& fails, double ok,
 // The narrower side's b/h is the one that lifts first.
 bool Recommender::enlarged_uplift(const Scene& sc, std::size_t i) const {
   const double gamma = std::min(sc.body.half_width_left_m, sc.body.half_width_right_m) / sc.body.cg_height_m;
-  return enlarged_criterion_uplift(gamma, gamma, peak_demand_ratio(sc.motions[i], o_.simulation.gravity_mps2));
+  return enlarged_criterion_uplift(gamma, gamma, peak_demand_ratio(sc.motions()[i], o_.simulation.gravity_mps2));
 }
 
 // The rigid body cannot lift off under motion i at any friction, so the upper limits hold without
@@ -121,7 +123,7 @@ bool Recommender::enlarged_uplift(const Scene& sc, std::size_t i) const {
 bool Recommender::cannot_lift(const Scene& sc, std::size_t i) const {
   if (p_.limits.max_abs_acceleration_mps2) return false;
   const double b_min = std::min(sc.body.half_width_left_m, sc.body.half_width_right_m);
-  return peak_demand_ratio(sc.motions[i], o_.simulation.gravity_mps2) < b_min / sc.body.cg_height_m;
+  return peak_demand_ratio(sc.motions()[i], o_.simulation.gravity_mps2) < b_min / sc.body.cg_height_m;
 }
 
 // The limit that closes motion i at every friction by geometry alone: Safeguard (D above
@@ -129,7 +131,7 @@ bool Recommender::cannot_lift(const Scene& sc, std::size_t i) const {
 // One pass over the samples; nothing is simulated.
 Limit Recommender::geometric_closure(const Scene& sc, std::size_t i) const {
   if (p_.criterion == UpliftCriterion::Safeguard) {
-    const double d = peak_demand_ratio(sc.motions[i], o_.simulation.gravity_mps2);
+    const double d = peak_demand_ratio(sc.motions()[i], o_.simulation.gravity_mps2);
     return sc.demand_factor * d > safeguard_limit_ratio(sc.body, p_.safeguard) ? Limit::Safeguard : Limit::None;
   }
   if (p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i)) return Limit::EnlargedSlideRock;
@@ -140,7 +142,7 @@ Limit Recommender::geometric_closure(const Scene& sc, std::size_t i) const {
 // scan over the whole range. need_rigid: also the rigid model's bounds of a motion that geometry
 // closes (for the rigid window); otherwise such a motion costs no simulation.
 MotionBounds Recommender::bounds(const Scene& sc, std::size_t i, const MotionBounds* hint, bool need_rigid) {
-  const GroundMotion& m = sc.motions[i];
+  const GroundMotion& m = sc.motions()[i];
   MotionBounds b;
   const Limit closed = geometric_closure(sc, i);
   if (closed != Limit::None && !need_rigid) {
@@ -272,9 +274,9 @@ MotionBounds Recommender::bounds(const Scene& sc, std::size_t i, const MotionBou
 std::vector<MotionBounds> Recommender::all_bounds(const Scene& sc, const std::vector<MotionBounds>* hints,
                                                   const std::vector<bool>* only, const std::string& stage,
                                                   bool need_rigid) {
-  std::vector<MotionBounds> out(sc.motions.size());
+  std::vector<MotionBounds> out(sc.motions().size());
   std::atomic<std::size_t> done{0};
-  parallel_for(sc.motions.size(), o_.threads, [&](std::size_t i) {
+  parallel_for(sc.motions().size(), o_.threads, [&](std::size_t i) {
     // The geometric closure is re-evaluated for every motion of every scene (a varied intensity
     // or size moves D or b_eff across the limit); a nominally closed motion is re-solved.
     const bool hint_closed = hints && (*hints)[i].rock_ok == -kInf && closed_by_geometry((*hints)[i].rock_limit);
@@ -288,7 +290,7 @@ std::vector<MotionBounds> Recommender::all_bounds(const Scene& sc, const std::ve
     } else {
       out[i] = bounds(sc, i, hints ? &(*hints)[i] : nullptr, need_rigid);
     }
-    progress(stage, double(++done) / double(sc.motions.size()));
+    progress(stage, double(++done) / double(sc.motions().size()));
   });
   return out;
 }

@@ -5,6 +5,7 @@
 // (recommend_checks.cpp), and the base plate (recommend_plate.cpp). It counts the simulations.
 
 #include <atomic>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -24,7 +25,11 @@ inline constexpr double kMaxKineticRatio = 0.9999;
 // The inputs that the sensitivity runs vary; everything a bound search needs.
 struct Scene {
   RigidBody body;
-  std::vector<GroundMotion> motions;
+  // The motions, shared and not copied: the problem's own (not owned: the problem outlives every
+  // scene of its recommend() call), or a row's scaled copy. A scene per sensitivity row and
+  // per round of the orientation search made the copies a quarter of a pair run's time.
+  std::shared_ptr<const std::vector<GroundMotion>> motion_set;
+  const std::vector<GroundMotion>& motions() const { return *motion_set; }
   double clearance_left_m = 0.0, clearance_right_m = 0.0;
   double ratio_min = 0.8, ratio_max = 0.95;
   // The safeguard criterion compares demand_factor x D with its limit: 1 for the object as it is,

@@ -9,12 +9,12 @@ namespace plinth::detail {
 
 // Counts motions breaking the upper (or the sliding) limit at mu, by direct simulation.
 int Recommender::count_failures(const Scene& sc, double mu, bool upper) {
-  std::vector<int> f(sc.motions.size(), 0);
-  parallel_for(sc.motions.size(), o_.threads, [&](std::size_t i) {
+  std::vector<int> f(sc.motions().size(), 0);
+  parallel_for(sc.motions().size(), o_.threads, [&](std::size_t i) {
     if (upper) {
-      f[i] = geometric_closure(sc, i) != Limit::None || upper_violation(sc, sc.motions[i], mu) != Limit::None ? 1 : 0;
+      f[i] = geometric_closure(sc, i) != Limit::None || upper_violation(sc, sc.motions()[i], mu) != Limit::None ? 1 : 0;
     } else {
-      f[i] = slide_fails(sc, sc.motions[i], mu) ? 1 : 0;
+      f[i] = slide_fails(sc, sc.motions()[i], mu) ? 1 : 0;
     }
   });
   int c = 0;
@@ -41,8 +41,8 @@ WindowBound Recommender::confirm(const Scene& sc, double mu, int motion, Limit l
 }
 
 MotionCheck Recommender::check(const Scene& sc, std::size_t i, double mu, SimulationResult* rock_result) {
-  const SimulationResult hi = run(sc.body, rock_surface(sc, mu), sc.motions[i], summary_options(o_.simulation, false));
-  const SimulationResult lo = run(sc.body, slide_surface(sc, mu), sc.motions[i], slide_options());
+  const SimulationResult hi = run(sc.body, rock_surface(sc, mu), sc.motions()[i], summary_options(o_.simulation, false));
+  const SimulationResult lo = run(sc.body, slide_surface(sc, mu), sc.motions()[i], slide_options());
   auto mode_reached = [](const SimulationResult& r) {
     const ModeTimes& t = r.time_in_mode;
     if (t.flight > 0) return Mode::Flight;
@@ -70,7 +70,7 @@ FrictionCurve Recommender::curves(const Scene& sc) {
   for (int k = 0; k < n; ++k) {
     fc.mu_s.push_back(p_.mu_s_min * std::pow(p_.mu_s_max / p_.mu_s_min, double(k) / std::max(1, n - 1)));
   }
-  const std::size_t nm = sc.motions.size();
+  const std::size_t nm = sc.motions().size();
   fc.max_theta_over_alpha.assign(nm, std::vector<double>(fc.mu_s.size()));
   fc.max_slide_m.assign(nm, std::vector<double>(fc.mu_s.size()));
   const SimulationOptions so = summary_options(o_.simulation, false);
@@ -78,7 +78,7 @@ FrictionCurve Recommender::curves(const Scene& sc) {
   const std::size_t total = nm * fc.mu_s.size();
   parallel_for(total, o_.threads, [&](std::size_t t) {
     const std::size_t i = t / fc.mu_s.size(), k = t % fc.mu_s.size();
-    const SimulationResult r = run(sc.body, nominal_surface(sc, fc.mu_s[k]), sc.motions[i], so);
+    const SimulationResult r = run(sc.body, nominal_surface(sc, fc.mu_s[k]), sc.motions()[i], so);
     fc.max_theta_over_alpha[i][k] = r.max_theta_over_alpha;
     fc.max_slide_m[i][k] = r.max_abs_slide;
     progress("curves", double(++done) / double(total));

@@ -18,17 +18,22 @@
 namespace plinth::detail {
 namespace {
 
-// One planar run: motion `motion` turned so that axis `axis` (0 width, 1 depth) lies at psi.
+// One planar run: motion `motion` turned so that axis `axis` (0 width, 1 depth) lies at psi. Its
+// planar motion is projected when it is simulated (planar()), not stored: most cases are
+// screened out, and a copy per case was most of a pair run's memory traffic.
 struct Case {
   std::size_t motion = 0;
   double psi_deg = 0.0;
   int axis = 0;
-  GroundMotion planar;
   double demand = 0.0;  // peak demand ratio along the axis
   double energy = 0.0;  // directional energy, integral of a^2 dt
 };
 
 FootprintAxis axis_of(int axis) { return axis == 0 ? FootprintAxis::Width : FootprintAxis::Depth; }
+
+GroundMotion planar(const RecommendProblem& p, const Case& c) {
+  return axis_motion(p.motions[c.motion], c.psi_deg, axis_of(c.axis));
+}
 
 bool symmetric(const RigidBody& b) { return b.half_width_left_m == b.half_width_right_m; }
 
@@ -118,20 +123,24 @@ double probe_excess(const RecommendProblem& p, const RecommendOptions& o, const 
   double excess = -kInf;
   const double b_min = std::min(body.half_width_left_m, body.half_width_right_m);
   const bool can_lift = c.demand >= b_min / body.cg_height_m;
-  if (lo > p.mu_s_min && (can_lift || c.demand > lo * (1 - p.pad.mu_s_scatter))) {
+  const bool slide_check = lo > p.mu_s_min && (can_lift || c.demand > lo * (1 - p.pad.mu_s_scatter));
+  const bool upper_check = can_lift || p.limits.max_abs_acceleration_mps2.has_value();
+  if (!slide_check && !upper_check) return excess;
+  const GroundMotion motion = planar(p, c);
+  if (slide_check) {
     const double mu_s = lo * (1 - p.pad.mu_s_scatter);
     ++*simulations;
     const SimulationResult r = simulate(body, Surface{mu_s, std::min(kMaxKineticRatio, p.pad.mu_k_ratio_min) * mu_s,
-                                                      p.pad.restitution_max}, c.planar, so);
+                                                      p.pad.restitution_max}, motion, so);
     if (failed(r)) return kInf;
     excess = std::max(r.max_slide_right - p.clearance_right_m, r.max_slide_left - p.clearance_left_m);
   }
-  if (can_lift || p.limits.max_abs_acceleration_mps2) {  // else it cannot lift
+  if (upper_check) {  // else it cannot lift
     so.stop_at_first_uplift = !p.limits.max_theta_over_alpha.has_value();
     const double mu_s = hi * (1 + p.pad.mu_s_scatter);
     ++*simulations;
     const SimulationResult r = simulate(body, Surface{mu_s, std::min(kMaxKineticRatio, p.pad.mu_k_ratio_max) * mu_s,
-                                                      p.pad.restitution_max}, c.planar, so);
+                                                      p.pad.restitution_max}, motion, so);
     if (failed(r)) return kInf;
     bool broken = p.limits.max_theta_over_alpha
                       ? (r.overturned || r.max_theta_over_alpha > *p.limits.max_theta_over_alpha)
@@ -287,8 +296,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
         c.psi_deg = psi;
         c.axis = axis;
         const double dir = (psi + 90.0 * axis) * std::numbers::pi / 180.0;
-        c.planar = axis_motion(p.motions[i], psi, axis_of(axis));
-        c.demand = peak_demand_ratio(c.planar, o.simulation.gravity_mps2);
+        c.demand = directional_demand_ratio(p.motions[i], dir, o.simulation.gravity_mps2);
         c.energy = directional_energy(p.motions[i], dir);
         cases.push_back(std::move(c));
       }
@@ -316,7 +324,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
       for (std::size_t c : screen(cases, group, p, o, sub.problem.body, &summary.screened_at_rest, &summary.screened_by_rank,
                                   &sub.others)) {
         sub.index.push_back(c);
-        sub.problem.motions.push_back(cases[c].planar);
+        sub.problem.motions.push_back(planar(p, cases[c]));
         // A projected harmonic is a harmonic of the projected amplitude: eq. 3.2 still applies.
         sub.problem.harmonic.push_back(i < p.harmonic.size() && p.harmonic[i]);
       }
@@ -364,7 +372,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
       }
       for (std::size_t c : add) {
         sub.index.push_back(c);
-        sub.problem.motions.push_back(cases[c].planar);
+        sub.problem.motions.push_back(planar(p, cases[c]));
         if (!p.harmonic.empty()) sub.problem.harmonic.push_back(p.harmonic[cases[c].motion]);
         sub.others.erase(std::find(sub.others.begin(), sub.others.end(), c));
       }

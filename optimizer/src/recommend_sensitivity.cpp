@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace plinth::detail {
@@ -56,7 +57,10 @@ std::vector<SensitivityRow> sensitivity_rows(Recommender& rc, const RecommendPro
       s.clearance_right_m *= 1 + d;
     }
     if (input == "intensity") {
-      for (auto& m : s.motions) m = scaled(std::move(m), 1 + d);
+      auto more = std::make_shared<std::vector<GroundMotion>>();
+      more->reserve(scene.motions().size());
+      for (const auto& m : scene.motions()) more->push_back(scaled(m, 1 + d));
+      s.motion_set = std::move(more);
     }
     if (input == "mu_k_ratio") {
       s.ratio_min = std::min(1.0, scene.ratio_min * (1 + d));

@@ -55,4 +55,8 @@ std::vector<double> rotd100_spectrum(const GroundMotion& motion, const std::vect
 // sliding, which grows with the energy delivered along the axis.
 double directional_energy(const GroundMotion& motion, double psi_rad);
 
+// The demand ratio along the direction psi, peak_demand_ratio(project(motion, psi_rad)) to the
+// bit, without building the projected motion (+inf when g + a_v <= 0 at a sample).
+double directional_demand_ratio(const GroundMotion& motion, double psi_rad, double gravity_mps2 = kStandardGravity);
+
 }  // namespace plinth
