@@ -194,7 +194,7 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
                          {"two_profiles", o.two_profiles}, {"cases", o.cases},
                          {"screened_at_rest", o.screened_at_rest}, {"screened_by_rank", o.screened_by_rank},
                          {"probed", o.probed},               {"added_by_probe", o.added_by_probe},
-                         {"simulated", o.simulated}};
+                         {"simulated", o.simulated},         {"same_as_width", o.same_as_width}};
   }
   j["sensitivity"] = ordered_json::array();
   for (const auto& s : r.sensitivity) {

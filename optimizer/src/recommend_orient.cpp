@@ -14,6 +14,7 @@
 #include "recommend_bounds.hpp"  // kMaxKineticRatio, kInf, place_in
 #include "recommend_format.hpp"
 #include "recommend_search.hpp"
+#include "recommend_sensitivity.hpp"
 
 namespace plinth::detail {
 namespace {
@@ -36,6 +37,31 @@ GroundMotion planar(const RecommendProblem& p, const Case& c) {
 }
 
 bool symmetric(const RigidBody& b) { return b.half_width_left_m == b.half_width_right_m; }
+
+// The demand ratio below which `body` cannot lift and is not closed by the safeguard, for the
+// object as it is and in every sensitivity row (size and aspect ratio change the body by
+// 1 +- step, intensity scales D by 1 + step). Below it the body slides as a point mass: a body
+// that does not lift slides the same whatever its geometry (as plate_bounds in
+// recommend_bounds.cpp uses), and rocking, the safeguard and eq. 3.2 (which needs D > b/h) do not
+// apply.
+double pure_sliding_ratio(const RigidBody& body, const RecommendProblem& p, const RecommendOptions& o) {
+  auto limit = [&](const RigidBody& b) {
+    double r = std::min(b.half_width_left_m, b.half_width_right_m) / b.cg_height_m;
+    if (p.criterion == UpliftCriterion::Safeguard) r = std::min(r, safeguard_limit_ratio(b, p.safeguard));
+    return r;
+  };
+  double r = limit(body);
+  if (!o.sensitivity) return r;
+  for (double k : {1 - o.sensitivity_step, 1 + o.sensitivity_step}) {
+    RigidBody aspect = body;
+    aspect.half_width_left_m *= k;
+    aspect.half_width_right_m *= k;
+    RigidBody size = aspect;
+    size.cg_height_m *= k;
+    r = std::min({r, limit(aspect), limit(size)});
+  }
+  return r / (1 + o.sensitivity_step);
+}
 
 // Keeps, of one motion's cases along one axis, those that go to the friction search.
 // A case whose demand ratio D stays below mu_s_min (1 - scatter), the narrower b/h and (safeguard)
@@ -188,17 +214,6 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
     out.lower = gov_lower == 0 ? w.lower : d.lower;
     out.upper = gov == 0 ? w.upper : d.upper;
     std::tie(out.recommended_mu_s, out.placement) = place_in(both.lo, both.hi, out.upper.motion >= 0, o.uncapped_lower_margin);
-    out.margin_upper = both.hi / out.recommended_mu_s - 1;
-    out.margin_lower = 1 - both.lo / out.recommended_mu_s;
-    out.pads.clear();
-    for (const auto& pad : p.catalogue) {
-      if (pad.purchasable && pad.mu_s_min >= both.lo && pad.mu_s_max <= both.hi) out.pads.push_back(pad);
-    }
-    // What to buy and how to check it, against the combined window (as recommend.cpp does).
-    out.pads_ranked = rank_pads(p.catalogue, both.lo, both.hi, out.recommended_mu_s);
-    out.acceptance_test = acceptance_test(both.lo, both.hi, p.pad.mu_s_scatter);
-    out.robust = true;
-    out.failing_rows.clear();
     if (w.sensitivity.size() == d.sensitivity.size()) {
       for (std::size_t k = 0; k < out.sensitivity.size(); ++k) {
         SensitivityRow& row = out.sensitivity[k];
@@ -209,15 +224,25 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
         row.mu_lo = r.lo;
         row.mu_hi = r.hi;
         row.upper_limit = (a.mu_hi <= b.mu_hi ? a : b).upper_limit;
-        row.contains_recommendation = r.feasible && r.lo <= out.recommended_mu_s && out.recommended_mu_s <= r.hi;
-        if (!row.contains_recommendation) {
-          out.robust = false;
-          std::ostringstream name;
-          name << row.input << (row.change >= 0 ? "+" : "") << row.change;
-          out.failing_rows.push_back(name.str());
-        }
       }
     }
+    // The same robust placement in the rows' common window as one planar problem gets (margins,
+    // each row's contains_recommendation, robust, failing_rows).
+    out.robust = true;
+    out.failing_rows.clear();
+    Window combined;
+    combined.feasible = true;
+    combined.lo = both.lo;
+    combined.hi = both.hi;
+    combined.hi_motion = out.upper.motion;
+    place_robustly(p, o, combined, out);
+    out.pads.clear();
+    for (const auto& pad : p.catalogue) {
+      if (pad.purchasable && pad.mu_s_min >= both.lo && pad.mu_s_max <= both.hi) out.pads.push_back(pad);
+    }
+    // What to buy and how to check it, against the combined window (as recommend.cpp does).
+    out.pads_ranked = rank_pads(p.catalogue, both.lo, both.hi, out.recommended_mu_s);
+    out.acceptance_test = acceptance_test(both.lo, both.hi, p.pad.mu_s_scatter);
     out.message = "Use a pad with static friction mu_s = " + fmt(out.recommended_mu_s, 2) + " (acceptable " +
                   fmt(both.lo, 2) + " to " + fmt(both.hi, 2) + ": " + axes_text + ", over every orientation swept)." +
                   (out.robust ? std::string() : std::string(" Not robust over the sensitivity rows."));
@@ -287,9 +312,24 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
   const bool mirror = !two_profiles && symmetric(p.body) && p.clearance_left_m == p.clearance_right_m;
   const bool depth_runs = !(mirror && summary.swept);
 
+  // With two profiles, the depth axis at psi feels the motion of the width axis at psi + 90
+  // (the same projection), or at psi - 90 mirrored (a -> -a: the same slides with the sides
+  // swapped, so equal clearances are needed). Where the demand ratio D of that motion is below
+  // pure_sliding_ratio of both profiles, neither lifts in any row and both slide as the same point
+  // mass: the depth case has the width case's bounds at every friction, and the width axis, whose
+  // every case is searched, probed or proved at rest, answers for it (exact, no simulation). The
+  // grid must hold psi + 90 (a step dividing 90); not with an acceleration limit.
+  const double quarter = os.step_deg > 0 ? 90.0 / os.step_deg : 0.0;
+  const bool can_carry = two_profiles && summary.swept && !p.limits.max_abs_acceleration_mps2 &&
+                         quarter == std::round(quarter) &&
+                         summary.psi_deg.size() == 2 * static_cast<std::size_t>(quarter);
+  const double carry_below =
+      can_carry ? std::min(pure_sliding_ratio(p.body, p, o), pure_sliding_ratio(*p.depth_body, p, o)) : -kInf;
+  std::vector<bool> carried;
   std::vector<Case> cases;
   for (std::size_t i = 0; i < p.motions.size(); ++i) {
-    for (double psi : summary.psi_deg) {
+    for (std::size_t j = 0; j < summary.psi_deg.size(); ++j) {
+      const double psi = summary.psi_deg[j];
       for (int axis = 0; axis < (depth_runs ? 2 : 1); ++axis) {
         Case c;
         c.motion = i;
@@ -298,6 +338,10 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
         const double dir = (psi + 90.0 * axis) * std::numbers::pi / 180.0;
         c.demand = directional_demand_ratio(p.motions[i], dir, o.simulation.gravity_mps2);
         c.energy = directional_energy(p.motions[i], dir);
+        const bool mirrored = j + static_cast<std::size_t>(quarter) >= summary.psi_deg.size();
+        carried.push_back(axis == 1 && c.demand < carry_below &&
+                          (!mirrored || p.clearance_left_m == p.clearance_right_m));
+        if (carried.back()) ++summary.same_as_width;
         cases.push_back(std::move(c));
       }
     }
@@ -318,8 +362,9 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     for (int axis = 0; axis < (depth_runs ? 2 : 1); ++axis) {
       std::vector<std::size_t> group;
       for (std::size_t c = 0; c < cases.size(); ++c) {
-        if (cases[c].motion == i && cases[c].axis == axis) group.push_back(c);
+        if (cases[c].motion == i && cases[c].axis == axis && !carried[c]) group.push_back(c);
       }
+      if (group.empty()) continue;
       Sub& sub = subs[two_profiles ? static_cast<std::size_t>(axis) : 0];
       for (std::size_t c : screen(cases, group, p, o, sub.problem.body, &summary.screened_at_rest, &summary.screened_by_rank,
                                   &sub.others)) {
@@ -339,6 +384,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
   long probe_simulations = 0;
   bool verified = true;
   for (auto& sub : subs) {
+    if (sub.problem.motions.empty()) continue;  // every depth case carried by the width axis
     if (p.harmonic.empty()) sub.problem.harmonic.clear();
     for (int round = 0;; ++round) {
       sub.result = recommend(sub.problem, o);
@@ -387,7 +433,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     return k < 0 ? -1 : static_cast<int>(cases[subs[static_cast<std::size_t>(s)].index[static_cast<std::size_t>(k)]].motion);
   };
   Recommendation out;
-  if (subs.size() == 2) {
+  if (subs.size() == 2 && !subs[1].problem.motions.empty()) {
     out = combine(p, o, subs[0].result, subs[1].result, motion_of);
     // per_motion[].at_reference at the combined reference friction (the combined recommendation,
     // or the governing axis's reference when infeasible), not at each axis's own.
@@ -406,6 +452,11 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     }
   } else {
     out = subs[0].result;
+    if (two_profiles) {  // the depth axis carried whole: its profile's safeguard limit still counts
+      out.safeguard_limit_ratio = std::min(out.safeguard_limit_ratio, safeguard_limit_ratio(*p.depth_body, p.safeguard));
+      out.message += " The depth axis needs no search of its own: at every orientation it feels a motion the width "
+                     "axis feels at psi +- 90 degrees, under which neither profile can lift, so both slide alike.";
+    }
     out.upper.motion = motion_of(0, out.upper.motion);
     out.lower.motion = motion_of(0, out.lower.motion);
     out.rigid_window.upper_motion = motion_of(0, out.rigid_window.upper_motion);

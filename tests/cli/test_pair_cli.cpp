@@ -33,7 +33,7 @@ TEST(PairCli, PairExampleSweepsBothAxesAndEveryOrientation) {
   EXPECT_EQ(j["orientations"]["cases"], 3 * 36 * 2);
   EXPECT_EQ(j["orientations"]["cases"].get<int>(),
             j["orientations"]["screened_at_rest"].get<int>() + j["orientations"]["screened_by_rank"].get<int>() +
-                j["orientations"]["simulated"].get<int>());
+                j["orientations"]["simulated"].get<int>() + j["orientations"]["same_as_width"].get<int>());
   ASSERT_EQ(j["per_motion"].size(), 3u);
   for (const auto& m : j["per_motion"]) {
     EXPECT_TRUE(m["axis"] == "width" || m["axis"] == "depth");

@@ -165,5 +165,44 @@ TEST(Orientations, ScreenedSweepMatchesTheFullSweepOnARealPair) {
               screened.simulations, screened.mu_lo, screened.mu_hi, full.simulations, full.mu_lo, full.mu_hi);
 }
 
+// Two profiles that cannot lift (0.6 and 0.8 m wide, 1 m tall, under the Gilroy pair at RotD100
+// 0.2 g: D <= 0.2 against b/h 0.6 and 0.8): every depth case at psi is the width case at psi +- 90,
+// which slides alike, so the width axis answers for it. The same problem with an acceleration
+// limit that never binds (1000 m/s^2: it turns off every demand-ratio shortcut, this one included)
+// searches and probes the depth axis itself; the windows agree to mu_tol (the bisections of the
+// governing case are the same, their brackets may differ), and so do the sensitivity rows and the
+// robust placement in their common window, for fewer simulations.
+TEST(Orientations, DepthCasesThatSlideAsTheWidthAxisAreCarriedByIt) {
+  const auto dir = testing::records_dir();
+  if (!dir) GTEST_SKIP() << "no records folder";
+  const GroundMotion a1 = read_peer_at2(*dir / "at2/RSN763_LOMAP_GIL067.AT2");
+  const GroundMotion a2 = read_peer_at2(*dir / "at2/RSN763_LOMAP_GIL337.AT2");
+  GroundMotion xy = pair_of(a1, a2);
+  xy = scaled(xy, 0.2 * kG / rotd100_pga(xy));
+  RecommendProblem p = problem_of(make_body({0.6, 1.0, 150.0}), {xy}, 0.005, UpliftCriterion::Safeguard);
+  p.depth_body = make_body({0.8, 1.0, 150.0});
+  RecommendOptions o = fast_options();
+  o.sensitivity = true;  // the carry must hold in every row too
+  const Recommendation carried = recommend(p, o);
+  ASSERT_TRUE(carried.orientations);
+  EXPECT_EQ(carried.orientations->same_as_width, 36);
+  p.limits.max_abs_acceleration_mps2 = 1000.0;
+  const Recommendation searched = recommend(p, o);
+  EXPECT_EQ(searched.orientations->same_as_width, 0);
+  EXPECT_EQ(carried.feasible(), searched.feasible());
+  EXPECT_TRUE(carried.feasible());
+  EXPECT_NEAR(carried.mu_lo, searched.mu_lo, o.mu_tol);
+  EXPECT_NEAR(carried.mu_hi, searched.mu_hi, o.mu_tol);
+  EXPECT_NEAR(carried.recommended_mu_s, searched.recommended_mu_s, o.mu_tol);
+  ASSERT_EQ(carried.sensitivity.size(), searched.sensitivity.size());
+  for (std::size_t k = 0; k < carried.sensitivity.size(); ++k) {
+    EXPECT_NEAR(carried.sensitivity[k].mu_lo, searched.sensitivity[k].mu_lo, o.mu_tol) << carried.sensitivity[k].input;
+    EXPECT_NEAR(carried.sensitivity[k].mu_hi, searched.sensitivity[k].mu_hi, o.mu_tol) << carried.sensitivity[k].input;
+  }
+  EXPECT_LT(carried.simulations, searched.simulations);
+  std::printf("carried: %ld simulations, window %.4f..%.4f; searched: %ld simulations, window %.4f..%.4f\n",
+              carried.simulations, carried.mu_lo, carried.mu_hi, searched.simulations, searched.mu_lo, searched.mu_hi);
+}
+
 }  // namespace
 }  // namespace plinth

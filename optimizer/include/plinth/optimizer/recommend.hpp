@@ -124,6 +124,9 @@ struct OrientationSummary {
   int probed = 0;                // edge checks of ranked-out cases (two simulations each)
   int added_by_probe = 0;        // ranked-out cases that failed an edge check and joined the search
   int simulated = 0;             // planar cases passed to the friction search
+  // Two profiles: depth cases at psi whose motion is the width axis's at psi +- 90 and under which
+  // neither profile can lift (both slide as the same point mass): the width case answers for them.
+  int same_as_width = 0;
 };
 
 struct RecommendProblem {
