@@ -410,6 +410,14 @@ ordered_json site_checks_json(const Recommendation& r, const RunRecord& run) {
                  {"mean_over_target_max", c.max_ratio},
                  {"passes_90_percent_rule", c.passes_90},
                  {"mean_pga_at_least_design", c.mean_pga_mps2 >= c.design_pga_mps2}};
+    // A set of pairs: the figures above are the first components', these the second's.
+    if (run.site->second_compliance) {
+      const SpectrumCompliance& c2 = *run.site->second_compliance;
+      j["site"]["second_components"] = {{"mean_over_target_min", c2.min_ratio},
+                                        {"mean_over_target_max", c2.max_ratio},
+                                        {"passes_90_percent_rule", c2.passes_90},
+                                        {"mean_pga_at_least_design", c2.mean_pga_mps2 >= c2.design_pga_mps2}};
+    }
   } else {
     j["site"] = nullptr;
   }
@@ -580,7 +588,15 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
         << (c.passes_90 ? "it meets" : "<strong>it does not meet</strong>")
         << " the 90 % rule; their mean PGA is " << (c.mean_pga_mps2 >= c.design_pga_mps2 ? "at least" : "<strong>below</strong>")
         << " the design value (" << fmt(c.mean_pga_mps2 / run.gravity_mps2) << " g against "
-        << fmt(c.design_pga_mps2 / run.gravity_mps2) << " g).</p>\n";
+        << fmt(c.design_pga_mps2 / run.gravity_mps2) << " g)"
+        << (run.site->second_compliance ? " (the first components of the pairs)" : "") << ".</p>\n";
+    }
+    if (run.site && run.site->second_compliance) {
+      const SpectrumCompliance& c = *run.site->second_compliance;
+      h << "<p>The second components: mean spectrum " << fmt(c.min_ratio, 3) << "&ndash;" << fmt(c.max_ratio, 3)
+        << " times the target, " << (c.passes_90 ? "meeting" : "<strong>not meeting</strong>")
+        << " the 90 % rule; mean PGA " << fmt(c.mean_pga_mps2 / run.gravity_mps2) << " g ("
+        << (c.mean_pga_mps2 >= c.design_pga_mps2 ? "at least" : "<strong>below</strong>") << " the design value).</p>\n";
     }
     if (!run.floors.empty()) {
       h << "<table><tr><th>motion</th><th>ground PGA (g)</th><th>floor PFA (g)</th><th>amplification</th>"

@@ -188,6 +188,22 @@ TEST(OrientedCli, SitePairsFromTheHazardDefault) {
   const json s = simulate_json(dir, kObject + ", " + motions + R"(, "orientations": {"step": 45}, "options": {"after_motion": 0.5})");
   ASSERT_EQ(s["motions"].size(), 2u);
   for (const auto& m : s["motions"]) EXPECT_EQ(m["orientation"]["orientations"], 4);
+  // recommend's site_checks and report carry both components' compliance, the same numbers as
+  // motion info's (one set, one computation: compared exactly).
+  const auto rec_spec = dir.write("r.json", R"({"object": {"shape": "block", "width": 0.4, "height": 1.0, "mass": 50},
+      "clearance": 0.1, )" + motions + R"(, "orientations": {"step": 45},
+      "options": {"sensitivity": false, "after_motion": 0.5}})");
+  const RunResult rec = run_plinth("recommend " + quote(rec_spec.string()) + " --out " + quote((dir.path / "out.json").string()) +
+                                       " --report " + quote((dir.path / "r.html").string()),
+                                   dir.path);
+  ASSERT_EQ(rec.code, 0) << rec.err;
+  const json rj = json::parse(read_file(dir.path / "out.json"));
+  const json& second = rj["site_checks"]["site"]["second_components"];
+  ASSERT_TRUE(second.is_object()) << rj["site_checks"].dump();
+  EXPECT_EQ(second["mean_over_target_min"], i["site"]["second_components"]["mean_over_target_min"]);
+  EXPECT_EQ(second["passes_90_percent_rule"], i["site"]["second_components"]["passes_90_percent_rule"]);
+  EXPECT_EQ(rj["site_checks"]["site"]["mean_over_target_min"], i["site"]["mean_over_target_min"]);
+  EXPECT_NE(read_file(dir.path / "r.html").find("The second components: mean spectrum"), std::string::npos);
   const auto bad = dir.write("b.json", R"({"motions": {"site": {"code": "EC8", "ag_g": 0.25, "ground_type": "C",
       "pairs": {"correlation": 2}}}})");
   const RunResult r = run_plinth("motion info " + quote(bad.string()), dir.path);
