@@ -337,11 +337,11 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
         c.axis = axis;
         const double dir = (psi + 90.0 * axis) * std::numbers::pi / 180.0;
         c.demand = directional_demand_ratio(p.motions[i], dir, o.simulation.gravity_mps2);
-        c.energy = directional_energy(p.motions[i], dir);
         const bool mirrored = j + static_cast<std::size_t>(quarter) >= summary.psi_deg.size();
         carried.push_back(axis == 1 && c.demand < carry_below &&
                           (!mirrored || p.clearance_left_m == p.clearance_right_m));
         if (carried.back()) ++summary.same_as_width;
+        if (!carried.back()) c.energy = directional_energy(p.motions[i], dir);  // ranks only the searched
         cases.push_back(std::move(c));
       }
     }
