@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/default_set.hpp"
 #include "plinth/objects/spec.hpp"
 #include "plinth_pads_json.hpp"
@@ -458,8 +459,9 @@ void apply_scale_to(const json& j, double gravity_mps2, RecommendProblem& p) {
   reject_unknown_keys(j, path, spec_tables::scale_to_keys());
   const double target = get_positive(j, "pga", path) * acceleration_units(j, path, "pga", gravity_mps2);
   for (std::size_t i = 0; i < p.motions.size(); ++i) {
-    double pga = 0.0;
-    for (double a : p.motions[i].accel_h_mps2) pga = std::max(pga, std::abs(a));
+    // A pair's PGA is its peak over every direction (RotD100), both components scaled alike: the
+    // same for any orientation of the pair; one component: max |a_h|.
+    const double pga = rotd100_pga(p.motions[i]);
     if (!(pga > 0)) {
       throw SpecError(path, "motion \"" + p.motions[i].name + "\" has no horizontal acceleration to scale");
     }

@@ -23,6 +23,7 @@
 #include "plinth/objects/spec.hpp"
 #include "provenance.hpp"
 #include "plinth/objects/intensity.hpp"
+#include "plinth/objects/motion_pair.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
 #include "sweep_units.hpp"
@@ -315,7 +316,10 @@ class SweepRows {
     std::optional<IntensityMeasures> im;  // once per motion, and only when a column needs it
     for (const Column& c : columns_) {
       if (!c.motion) continue;
-      if (!im) im = intensity_measures(m);
+      if (!im) {
+        im = intensity_measures(m);
+        if (m.is_pair()) im->pga_mps2 = rotd100_pga(m);  // a pair's: the peak over every direction
+      }
       p.cells.push_back(motion_cell(*im, c.key, gravity_mps2));
     }
     return p;

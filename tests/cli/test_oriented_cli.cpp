@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -209,6 +212,73 @@ TEST(OrientedCli, SitePairsFromTheHazardDefault) {
   const RunResult r = run_plinth("motion info " + quote(bad.string()), dir.path);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("plinth: error: motions.site.pairs.correlation: 2 is outside [-1, 1]"), std::string::npos) << r.err;
+}
+
+// A pair's sweep measure motion.pga_g and recommend's scale_to use the peak over every direction
+// (RotD100): 0.3 g sin and 0.4 g cos in quadrature (2 Hz, 64 samples a period, so the peaks are
+// samples) give 0.4 g, the same pair turned by 30 degrees too (to 1e-12: the rotation's
+// rounding), and a pair with a zero second component the one-component value exactly; scale_to
+// 0.2 g brings every pair's direction-independent peak to 0.2 g (1e-12).
+TEST(OrientedCli, APairsMeasureAndScaleToAreDirectionIndependent) {
+  TempDir dir;
+  const double turn = 30.0 * 3.14159265358979323846 / 180.0;
+  std::ostringstream x, y, xr, yr, z;
+  for (int k = 0; k <= 256; ++k) {
+    const double t = k / 128.0, a1 = 0.3 * std::sin(4 * 3.14159265358979323846 * t),
+                 a2 = 0.4 * std::cos(4 * 3.14159265358979323846 * t);
+    char line[160];
+    auto put = [&](std::ostringstream& o, double a) {
+      std::snprintf(line, sizeof line, "%.17g %.17g\n", t, a);
+      o << line;
+    };
+    put(x, a1);
+    put(y, a2);
+    put(xr, a1 * std::cos(turn) - a2 * std::sin(turn));
+    put(yr, a1 * std::sin(turn) + a2 * std::cos(turn));
+    put(z, 0.0);
+  }
+  for (const auto& [name, text] : {std::pair{"x.txt", &x}, {"y.txt", &y}, {"xr.txt", &xr}, {"yr.txt", &yr}, {"z.txt", &z}}) {
+    dir.write(name, text->str());
+  }
+  auto rec = [&](const std::string& f) {
+    return R"({"type": "record", "path": ")" + (dir.path / f).string() + R"(", "units": "g"})";
+  };
+  auto pair = [&](const std::string& n, const std::string& a, const std::string& b) {
+    return R"({"type": "pair", "name": ")" + n + R"(", "components": [)" + rec(a) + ", " + rec(b) + "]}";
+  };
+  const std::string motions = R"("motions": [)" + pair("xy", "x.txt", "y.txt") + ", " + pair("turned", "xr.txt", "yr.txt") +
+                              ", " + pair("x0", "x.txt", "z.txt") + ", " + rec("x.txt") + "]";
+  const auto spec = dir.write("m.json", "{" + kObject + ", " + motions + R"(, "orientations": {"step": 45},
+      "options": {"after_motion": 0.5}, "sweep": {"grid": {"surface.mu_s": [0.6]}, "outputs": ["motion.pga_g"]}})");
+  const fs::path csv = dir.path / "m.csv";
+  const RunResult r = run_plinth("sweep " + quote(spec.string()) + " --out-csv " + quote(csv.string()), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = csv_lines(read_file(csv));
+  ASSERT_EQ(lines.size(), 5u) << read_file(csv);
+  auto field = [](const std::string& line, std::size_t n) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    return n < f.size() ? f[n] : std::string();
+  };
+  std::size_t col = 0;
+  while (!field(lines[0], col).empty() && field(lines[0], col).find("pga_g") == std::string::npos) ++col;
+  ASSERT_FALSE(field(lines[0], col).empty()) << lines[0];
+  std::vector<double> pga;
+  for (std::size_t i = 1; i < lines.size(); ++i) pga.push_back(std::stod(field(lines[i], col)));
+  EXPECT_NEAR(pga[0], 0.4, 1e-12);
+  EXPECT_NEAR(pga[1], pga[0], 1e-12);
+  EXPECT_EQ(pga[2], pga[3]);
+  EXPECT_NEAR(pga[3], 0.3, 1e-12);
+
+  const auto rspec = dir.write("r.json", R"({"object": {"shape": "block", "width": 0.4, "height": 1.0, "mass": 50},
+      "clearance": 0.1, )" + motions + R"(, "scale_to": {"pga": 0.2, "units": "g"}, "orientations": {"step": 45},
+      "options": {"sensitivity": false, "after_motion": 0.5}})");
+  const RunResult rr = run_plinth("recommend " + quote(rspec.string()), dir.path);
+  ASSERT_EQ(rr.code, 0) << rr.err;
+  const json j = json::parse(rr.out);
+  ASSERT_EQ(j["per_motion"].size(), 4u);
+  for (const auto& m : j["per_motion"]) EXPECT_NEAR(m["pga_g"].get<double>(), 0.2, 1e-12) << m["name"];
 }
 
 }  // namespace
