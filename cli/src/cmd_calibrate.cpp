@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "output.hpp"
-#include "progress.hpp"
+#include "plinth/runs/progress.hpp"
 #include "run_files.hpp"
 #include "svg_plot.hpp"
 #include "provenance.hpp"

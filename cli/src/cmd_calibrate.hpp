@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibrate_spec.hpp"
-#include "progress.hpp"
+#include "plinth/runs/progress.hpp"
 
 namespace plinth::cli {
 

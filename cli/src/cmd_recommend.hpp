@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "plinth/optimizer/recommend.hpp"
-#include "progress.hpp"
+#include "plinth/runs/progress.hpp"
 #include "recommend_spec.hpp"
 #include "report_recommend.hpp"
 

@@ -1,7 +1,6 @@
 #include "cmd_simulate.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +9,6 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "output.hpp"
 #include "plinth/objects/spec.hpp"
@@ -156,8 +154,7 @@ std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, const
     return spec.motion_list ? std::optional(spec.motions[i].name) : std::nullopt;
   };
   std::vector<SimulationResult> results(n);
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int workers = std::clamp(threads > 0 ? threads : hw, 1, static_cast<int>(std::max<std::size_t>(1, n)));
+  const int workers = resolve_threads(threads, n);
   if (workers == 1 || !file.is_regular()) {
     for (std::size_t i = 0; i < n; ++i) {
       CsvHistorySink sink(file, motion_column(i), i == 0);
@@ -170,37 +167,24 @@ std::vector<SimulationResult> simulate_streaming(const SimulateSpec& spec, const
   std::vector<char> complete(n, 0);
   std::size_t head = 0;  // the parts before it are in the file
   std::mutex order;
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  auto worker = [&] {
-    try {
-      for (std::size_t i = next++; i < n; i = next++) {
-        fs::path part_path = file.path();
-        part_path += ".part" + std::to_string(i);
-        auto part = std::make_unique<HistoryFile>(part_path);
-        CsvHistorySink sink(*part, motion_column(i), i == 0);
-        results[i] = simulate(*runs.bodies[i], spec.surface, runs.motions[i], spec.options, sink);
-        sink.flush();
-        part->close();
-        std::lock_guard lock(order);
-        parts[i] = std::move(part);
-        complete[i] = 1;
-        for (; head < n && complete[head]; ++head) {
-          file.append_file(parts[head]->written_path());
-          parts[head].reset();  // removes the part
-        }
-      }
-    } catch (...) {
-      std::lock_guard lock(order);
-      if (!failure) failure = std::current_exception();
-      next = n;  // the others stop after their current motion
+  // A failure stops handing out motions; the parts already written are removed with their
+  // HistoryFile objects.
+  parallel_for(n, ParallelOptions{workers}, [&](std::size_t i) {
+    fs::path part_path = file.path();
+    part_path += ".part" + std::to_string(i);
+    auto part = std::make_unique<HistoryFile>(part_path);
+    CsvHistorySink sink(*part, motion_column(i), i == 0);
+    results[i] = simulate(*runs.bodies[i], spec.surface, runs.motions[i], spec.options, sink);
+    sink.flush();
+    part->close();
+    std::lock_guard lock(order);
+    parts[i] = std::move(part);
+    complete[i] = 1;
+    for (; head < n && complete[head]; ++head) {
+      file.append_file(parts[head]->written_path());
+      parts[head].reset();  // removes the part
     }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (int k = 0; k < workers; ++k) pool.emplace_back(worker);
-  }
-  if (failure) std::rethrow_exception(failure);
+  });
   return results;
 }
 

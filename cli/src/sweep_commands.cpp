@@ -44,7 +44,7 @@ SweepRunOptions table_run_options(int threads, const std::string& shard, const s
   if (!shard.empty()) options.shard = parse_shard(shard);
   options.csv = csv;
   options.resume = resume;
-  options.mpi = &mpi;
+  options.transport = &mpi;
   return options;
 }
 
@@ -52,10 +52,10 @@ SweepTable run_table_on_ranks(const RowJob& job, const SweepRunOptions& options)
   try {
     return run_rows(job, options);
   } catch (const std::exception& e) {
-    if (options.mpi == nullptr || options.mpi->size() == 1) throw;
+    if (options.transport == nullptr || options.transport->size() == 1) throw;
     // The other ranks may be waiting in a collective: end them all.
-    std::cerr << "plinth: error (rank " << options.mpi->rank() << "): " << e.what() << std::endl;
-    options.mpi->abort(1);
+    std::cerr << "plinth: error (rank " << options.transport->rank() << "): " << e.what() << std::endl;
+    options.transport->abort(1);
   }
   return {};
 }

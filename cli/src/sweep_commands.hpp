@@ -15,6 +15,8 @@
 
 namespace plinth::cli {
 
+class MpiContext;  // sweep_mpi.hpp
+
 struct SweepCommand {
   std::filesystem::path spec;
   std::optional<std::filesystem::path> out_csv, out_json, plots;

@@ -14,7 +14,6 @@
 #include "svg_plot.hpp"
 #include "sweep_commands.hpp"
 #include "sweep_mpi.hpp"
-#include "sweep_progress.hpp"
 #include "spec_tables.hpp"
 #include "sweep_spec.hpp"
 #include "provenance.hpp"

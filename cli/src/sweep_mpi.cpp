@@ -45,7 +45,7 @@ void MpiContext::send_to_root(int tag, const std::string& text) const {
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, tag, MPI_COMM_WORLD);
 }
 
-std::optional<MpiContext::Message> MpiContext::try_receive() const {
+std::optional<RankTransport::Message> MpiContext::try_receive() const {
   int flag = 0;
   MPI_Status status;
   MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
@@ -71,7 +71,7 @@ MpiContext::MpiContext() = default;
 MpiContext::~MpiContext() = default;
 std::string MpiContext::broadcast(const std::string& from_root) const { return from_root; }
 void MpiContext::send_to_root(int, const std::string&) const {}
-std::optional<MpiContext::Message> MpiContext::try_receive() const { return std::nullopt; }
+std::optional<RankTransport::Message> MpiContext::try_receive() const { return std::nullopt; }
 void MpiContext::abort(int code) const { std::exit(code); }
 
 #endif

@@ -1,12 +1,9 @@
 #include "sweep_run.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
-#include <chrono>
-#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,8 +11,6 @@
 #include <map>
 #include <set>
 #include <memory>
-#include <mutex>
-#include <thread>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,8 +19,8 @@
 #include "provenance.hpp"
 #include "plinth/objects/intensity.hpp"
 #include "plinth/objects/motion_pair.hpp"
-#include "sweep_mpi.hpp"
-#include "sweep_progress.hpp"
+#include "plinth/runs/row_stream.hpp"
+#include "plinth/runs/shard.hpp"
 #include "sweep_units.hpp"
 
 namespace plinth::cli {
@@ -415,16 +410,6 @@ RowJob sweep_job(const SweepSpec& sweep) {
 
 SweepTable run_sweep(const SweepSpec& sweep, const SweepRunOptions& options) { return run_rows(sweep_job(sweep), options); }
 
-namespace {
-
-// MPI tags of the messages to rank 0: finished rows ("line\n..."), and "this rank is done".
-constexpr int kRowsTag = 1, kFinishedTag = 2;
-
-// How long finished rows may wait before they reach the CSV (or rank 0): one write and flush
-// per batch instead of per row, which for microsecond simulations was most of the overhead.
-constexpr auto kFlushInterval = std::chrono::milliseconds(100);
-
-}  // namespace
 
 std::vector<std::string> resumed_rows(const std::string& text, const std::string& origin, const RowJob& job,
                                       const Shard& shard, std::size_t line_shift) {
@@ -502,207 +487,125 @@ std::vector<std::string> resumed_rows(const std::string& text, const std::string
   return rows;
 }
 
+namespace {
+
+// The rows a resumed run keeps (by global row number, "" = absent): those of the CSV that
+// belong to this spec and shard, read on rank 0 (none without --resume or a CSV yet).
+std::vector<std::string> resumed_from_csv(const RowJob& job, const SweepRunOptions& options) {
+  std::vector<std::string> rows(job.row_offset.at(job.points));
+  if (options.resume && options.csv && std::filesystem::exists(*options.csv)) {
+    std::size_t shift = 0;
+    const std::string text = read_table_text(*options.csv, &shift);
+    rows = resumed_rows(text, options.csv->string(), job, options.shard, shift);
+  }
+  return rows;
+}
+
+// The CSV as rank 0 streams it: rewritten at the start with exactly the kept rows, then
+// appended to (buffered, flushed once per batch).
+class CsvAppender {
+ public:
+  CsvAppender(const std::filesystem::path& csv, const SweepTable& kept) : csv_(csv) {
+    write_files_atomically(table_files(csv, sweep_csv(kept)));
+    out_ = std::fopen(csv.c_str(), "ab");
+    if (!out_) throw std::runtime_error(csv.string() + ": cannot open for appending");
+    std::setvbuf(out_, nullptr, _IOFBF, std::size_t{1} << 16);
+  }
+  ~CsvAppender() {
+    if (out_) std::fclose(out_);
+  }
+  CsvAppender(const CsvAppender&) = delete;
+  CsvAppender& operator=(const CsvAppender&) = delete;
+
+  void write(const std::string& row) {
+    if (std::fwrite(row.data(), 1, row.size(), out_) != row.size() || std::fputc('\n', out_) == EOF) fail();
+  }
+  void flush() {
+    if (std::fflush(out_) != 0) fail();
+  }
+  void close() {
+    std::fclose(out_);
+    out_ = nullptr;
+  }
+
+ private:
+  [[noreturn]] void fail() const { throw std::runtime_error(csv_.string() + ": write failed"); }
+  std::filesystem::path csv_;
+  std::FILE* out_ = nullptr;
+};
+
+}  // namespace
+
 SweepTable run_rows(const RowJob& job, const SweepRunOptions& options) {
   validate(options.shard);
   if (options.resume && !options.csv) throw std::invalid_argument(std::string("--resume needs the CSV to resume: ") + (job.kind == "sweep" ? "--out-csv" : "--runs-csv") + " FILE");
-  const int rank = options.mpi ? options.mpi->rank() : 0;
-  const int ranks = options.mpi ? options.mpi->size() : 1;
+  const LocalTransport one_process;
+  const RankTransport& transport = options.transport ? *options.transport : one_process;
+  const int rank = transport.rank();
+  const RowGrid grid{job.row_offset, job.split_by_motion};
   const std::size_t total_rows = job.row_offset.at(job.points);
 
   SweepTable table;
   table.meta = table_meta(job.kind, job.points, total_rows, job.hash, options.shard);
   table.header = job.header;
   table.rows.assign(total_rows, std::string());
-  auto row_id = [&](std::size_t p, std::size_t k) { return job.row_offset[p] + k; };
-  auto rows_of = [&](std::size_t p) { return job.row_offset[p + 1] - job.row_offset[p]; };
-  auto unit_of = [&](std::size_t p, std::size_t k) { return job.split_by_motion ? k : p; };
-  const auto shard_count = static_cast<std::size_t>(options.shard.count);
-  auto in_this_shard = [&](std::size_t p, std::size_t k) { return p < job.points && in_shard(unit_of(p, k), options.shard); };
 
-  // Rank 0 owns the CSV: read what a resumed run keeps, then rewrite it with exactly those rows.
-  std::FILE* out = nullptr;
-  std::string done_text;
+  // Rank 0 owns the CSV: read what a resumed run keeps, then rewrite it with exactly those
+  // rows; every rank learns which rows are kept.
+  std::optional<CsvAppender> csv;
+  std::string kept_text;
   if (rank == 0 && options.csv) {
-    if (options.resume && std::filesystem::exists(*options.csv)) {
-      std::size_t shift = 0;
-      const std::string text = read_table_text(*options.csv, &shift);
-      table.rows = resumed_rows(text, options.csv->string(), job, options.shard, shift);
-      for (std::size_t id = 0; id < total_rows; ++id) {
-        if (!table.rows[id].empty()) done_text += std::to_string(id) + "\n";
-      }
+    table.rows = resumed_from_csv(job, options);
+    for (std::size_t id = 0; id < total_rows; ++id) {
+      if (!table.rows[id].empty()) kept_text += std::to_string(id) + "\n";
     }
-    std::string kept = table.meta + "\n" + table.header + "\n";
-    for (const auto& r : table.rows) {
-      if (!r.empty()) kept += r + "\n";
-    }
-    write_files_atomically(table_files(*options.csv, kept));
-    out = std::fopen(options.csv->c_str(), "ab");
-    if (!out) throw std::runtime_error(options.csv->string() + ": cannot open for appending");
-    std::setvbuf(out, nullptr, _IOFBF, std::size_t{1} << 16);
+    csv.emplace(*options.csv, table);
   }
-  struct Closer {
-    std::FILE* f;
-    ~Closer() {
-      if (f) std::fclose(f);
-    }
-  } closer{out};
-  if (options.mpi) done_text = options.mpi->broadcast(done_text);
+  kept_text = transport.broadcast(kept_text);
   std::vector<char> kept(total_rows, 0);
   {
-    std::istringstream in(done_text);
+    std::istringstream in(kept_text);
     for (std::size_t id; in >> id;) kept[id] = 1;
   }
 
-  // This process's tasks: missing rows of its shard and of its rank (every ranks-th unit).
-  std::vector<std::pair<std::size_t, std::size_t>> tasks;
-  std::size_t missing = 0;  // over all ranks, for the progress bar
-  for (std::size_t p = 0; p < job.points; ++p) {
-    for (std::size_t k = 0; k < rows_of(p); ++k) {
-      if (!in_this_shard(p, k) || kept[row_id(p, k)]) continue;
-      ++missing;
-      if ((unit_of(p, k) / shard_count) % static_cast<std::size_t>(ranks) == static_cast<std::size_t>(rank)) {
-        tasks.emplace_back(p, k);
-      }
-    }
-  }
-
-  // Worker threads compute rows and queue their ids; this thread writes them to the CSV (rank
-  // 0) or sends them to rank 0, at least every kFlushInterval, and on rank 0 receives the
-  // other ranks' rows. Only this thread calls MPI (MPI_THREAD_FUNNELED).
-  ProgressBar bar(rank == 0 ? missing : 0, job.kind, options.progress && rank == 0 && (options.progress_always || isatty(STDERR_FILENO)));
-  std::mutex mutex;  // guards queued, finished, failure and the progress bar
-  std::condition_variable wake;
-  std::vector<std::size_t> queued;
-  bool finished = false;
-  std::exception_ptr failure;
-  std::atomic<bool> cancel{false};
-  std::jthread compute([&] {
-    try {
-      parallel_for(tasks.size(), ParallelOptions{options.threads}, [&](std::size_t t) {
-        if (cancel.load(std::memory_order_relaxed)) return;
-        const auto [p, k] = tasks[t];
-        std::string& row = table.rows[row_id(p, k)];  // each task owns its slot
-        row.reserve(160);
-        job.row(p, k, row);
-        std::lock_guard lock(mutex);
-        queued.push_back(t);
-        bar.tick();
-      });
-    } catch (...) {
-      std::lock_guard lock(mutex);
-      failure = std::current_exception();
-    }
-    std::lock_guard lock(mutex);
-    finished = true;
-    wake.notify_all();
-  });
-  struct Canceller {  // an exception below must not wait for the whole computation
-    std::atomic<bool>& flag;
-    ~Canceller() { flag = true; }
-  } canceller{cancel};
-
-  std::string batch;
-  std::vector<std::size_t> ids;
-  // Whether the file is already sorted: its rows were appended in increasing row order (a
-  // 1-thread run without resume), so the final rewrite can be skipped.
-  std::size_t next_in_order = 0;
+  // This process's tasks: missing rows of its shard and of its rank.
+  const TaskAssignment assigned = assign_tasks(grid, options.shard, kept, rank, transport.size());
+  const auto& tasks = assigned.tasks;
+  ProgressBar bar(rank == 0 ? assigned.missing : 0, job.kind,
+                  options.progress && rank == 0 && (options.progress_always || isatty(STDERR_FILENO)));
+  RowStream stream;
+  stream.threads = options.threads;
+  for (const auto& [p, k] : tasks) stream.task_rows.push_back(grid.row_id(p, k));
   for (std::size_t id = 0; id < total_rows; ++id) {
-    if (kept[id]) next_in_order = id + 1;
+    if (kept[id]) stream.rows_before = id + 1;
   }
-  bool in_order = true;
-  auto note_written = [&](std::size_t id) {
-    in_order = in_order && id >= next_in_order;
-    next_in_order = id + 1;
+  stream.compute = [&](std::size_t t) {
+    const auto [p, k] = tasks[t];
+    std::string& row = table.rows[grid.row_id(p, k)];  // each task owns its slot
+    row.reserve(160);
+    job.row(p, k, row);
   };
-  auto write_out = [&](const std::string& text) {
-    if (!out || text.empty()) return;
-    if (std::fwrite(text.data(), 1, text.size(), out) != text.size() || std::fflush(out) != 0) {
-      throw std::runtime_error(options.csv->string() + ": write failed");
-    }
+  stream.row = [&](std::size_t t) -> const std::string& { return table.rows[stream.task_rows[t]]; };
+  stream.write = [&](const std::string& row) {
+    if (csv) csv->write(row);
   };
-  // Rows are written in task (= row) order as far as they are complete, so that a run without
-  // resume or other ranks needs no sorting rewrite at the end; a row that has waited a whole
-  // interval for an earlier one is written anyway (and the file sorted at the end), so nothing
-  // finished waits more than about two intervals.
-  std::vector<char> task_done(tasks.size(), 0), task_written(tasks.size(), 0);
-  std::size_t next_task = 0;
-  std::vector<std::size_t> held, still_held;
-  auto write_task = [&](std::size_t t) {
-    const std::size_t id = row_id(tasks[t].first, tasks[t].second);
-    if (out) {  // straight into the stdio buffer; flushed once per batch
-      const std::string& r = table.rows[id];
-      if (std::fwrite(r.data(), 1, r.size(), out) != r.size() || std::fputc('\n', out) == EOF) {
-        throw std::runtime_error(options.csv->string() + ": write failed");
-      }
-    } else if (rank != 0) {
-      batch += table.rows[id];
-      batch += '\n';
-    }
-    note_written(id);
-    task_written[t] = 1;
+  stream.flush = [&] {
+    if (csv) csv->flush();
   };
-  int ranks_finished = 1;  // rank 0 counts itself once its own rows are done
-  std::size_t received = 0;
-  for (bool done = false; !done;) {
-    bool local_finished = false;
-    {
-      std::unique_lock lock(mutex);
-      wake.wait_for(lock, ranks > 1 && rank == 0 ? kFlushInterval / 5 : kFlushInterval, [&] { return finished; });
-      local_finished = finished;
-      ids.swap(queued);
-      if (failure) std::rethrow_exception(failure);
-    }
-    batch.clear();
-    for (std::size_t t : ids) task_done[t] = 1;
-    for (; next_task < tasks.size() && task_done[next_task]; ++next_task) {
-      if (!task_written[next_task]) write_task(next_task);
-    }
-    for (std::size_t t : held) {
-      if (!task_written[t]) write_task(t);
-    }
-    still_held.clear();
-    for (std::size_t t : ids) {
-      if (!task_written[t]) still_held.push_back(t);
-    }
-    held.swap(still_held);
-    ids.clear();
-    if (out && std::fflush(out) != 0) throw std::runtime_error(options.csv->string() + ": write failed");
-    if (rank == 0) {
-      std::string incoming;
-      while (ranks > 1) {
-        auto message = options.mpi->try_receive();
-        if (!message) break;
-        if (message->tag == kFinishedTag) {
-          ++ranks_finished;
-          continue;
-        }
-        for (std::string& line : lines_of(message->text)) {
-          const auto [p, k] = row_key(split_csv_line(line), job.parameter_columns);
-          incoming += line;
-          incoming += '\n';
-          table.rows[row_id(p, k)] = std::move(line);
-          note_written(row_id(p, k));
-          ++received;
-          std::lock_guard lock(mutex);
-          bar.tick();
-        }
-      }
-      write_out(incoming);
-      done = local_finished && ranks_finished == ranks;
-    } else {
-      if (!batch.empty()) options.mpi->send_to_root(kRowsTag, batch);
-      if (local_finished) options.mpi->send_to_root(kFinishedTag, "");
-      done = local_finished;
-    }
-  }
-  compute.join();
+  stream.receive = [&](const std::string& line) {
+    const auto [p, k] = row_key(split_csv_line(line), job.parameter_columns);
+    table.rows[grid.row_id(p, k)] = line;
+    return grid.row_id(p, k);
+  };
+  stream.progress = &bar;
+  const RowStreamSummary summary = stream_rows(stream, transport);
   bar.finish();
-  table.computed = tasks.size() + received;
+  table.computed = summary.computed + summary.received;
 
-  if (rank == 0 && options.csv) {
-    std::fclose(out);
-    closer.f = nullptr;
-    if (!in_order) write_files_atomically({{*options.csv, csv_part(sweep_csv(table))}});
+  if (csv) {
+    csv->close();
+    // Rows written out of order (threads, ranks, resume): the file is rewritten sorted.
+    if (!summary.in_order) write_files_atomically({{*options.csv, csv_part(sweep_csv(table))}});
   }
   return table;
 }

@@ -25,11 +25,10 @@
 #include <nlohmann/json.hpp>
 
 #include "plinth/optimizer/sweep.hpp"
+#include "plinth/runs/transport.hpp"
 #include "sweep_spec.hpp"
 
 namespace plinth::cli {
-
-class MpiContext;
 
 struct SweepRunOptions {
   int threads = 0;  // per process; 0 = all cores
@@ -41,7 +40,7 @@ struct SweepRunOptions {
   bool resume = false;       // keep the rows already in `csv` (same spec and shard) and skip them
   bool progress = true;      // progress bar on stderr (only drawn when it is a terminal)
   bool progress_always = false;  // --progress: drawn even when stderr is not a terminal
-  const MpiContext* mpi = nullptr;  // null = one process
+  const RankTransport* transport = nullptr;  // the ranks (sweep_mpi.hpp); null = one process
 };
 
 struct SweepTable {

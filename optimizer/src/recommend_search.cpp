@@ -1,11 +1,7 @@
 #include "recommend_search.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <vector>
 
 #include <nlopt.hpp>
@@ -90,33 +86,6 @@ Bracket polish_bracket(const std::function<bool(double)>& fails, Bracket start, 
     s.add(t, f);
   }
   return {mu_at(s.ok_t), mu_at(s.fail_t), start.evaluations + evaluations};
-}
-
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& task) {
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int count = std::clamp(threads > 0 ? threads : hw, 1, static_cast<int>(std::max<std::size_t>(1, n)));
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < n && !stop; i = next++) {
-      try {
-        task(i);
-      } catch (...) {
-        std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  if (count == 1) {
-    worker();
-  } else {
-    std::vector<std::jthread> pool;
-    for (int k = 0; k < count; ++k) pool.emplace_back(worker);
-  }
-  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace plinth::detail

@@ -1,9 +1,11 @@
 #pragma once
 // Internal: one-dimensional boundary search on a pass/fail function of mu_s (recommend_bounds.cpp),
-// and a small thread pool over independent tasks. NLopt stays behind this header.
+// and the thread pool's shape the recommender calls. NLopt stays behind this header.
 
 #include <cstddef>
 #include <functional>
+
+#include "plinth/runs/parallel.hpp"
 
 namespace plinth::detail {
 
@@ -22,8 +24,10 @@ struct Bracket {
 Bracket polish_bracket(const std::function<bool(double)>& fails, Bracket start, double tol, bool use_nlopt,
                        int max_evaluations);
 
-// Runs task(i) for i in [0, n) on up to `threads` threads (0 = hardware concurrency); the first
-// exception is rethrown after all workers stop.
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& task);
+// task(i) for i in [0, n) on the one thread pool (plinth/runs/parallel.hpp), `threads` being
+// RecommendOptions::threads (0 = hardware concurrency).
+inline void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& task) {
+  plinth::parallel_for(n, ParallelOptions{threads}, task);
+}
 
 }  // namespace plinth::detail

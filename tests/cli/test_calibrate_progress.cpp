@@ -16,7 +16,7 @@
 #include "calibrate_spec.hpp"
 #include "cli_helpers.hpp"
 #include "cmd_calibrate.hpp"
-#include "progress.hpp"
+#include "plinth/runs/progress.hpp"
 
 namespace plinth {
 namespace {
@@ -60,14 +60,14 @@ TEST(CalibrateProgress, StagesArriveInOrderAndTheReporterStaysMonotone) {
   // prescan with its count of points, each fit with its start, 100 % at the end.
   double now = 0.0;
   std::vector<std::string> lines;
-  cli::ProgressOptions o;
+  ProgressOptions o;
   o.command = "calibrate";
   o.enabled = true;
   o.delay_s = 0.0;
   o.min_interval_s = 0.0;
   o.clock = [&now] { return now; };
   o.write = [&lines](const std::string& s) { lines.push_back(s); };
-  cli::ProgressReporter p(cli::calibrate_progress_plan(spec), o);
+  ProgressReporter p(cli::calibrate_progress_plan(spec), o);
   const std::size_t scan = 6;
   double last = 0.0;
   for (const auto& [stage, f] : calls) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cmd_recommend.hpp"
-#include "progress.hpp"
+#include "plinth/runs/progress.hpp"
 
 namespace plinth::cli {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 // The pure parts of sweeps and fragility analysis (no JSON, no files): grid values and point
-// numbering, shard assignment, a thread pool whose results do not depend on the thread count,
-// lognormal fragility fits by maximum likelihood, and the incremental-scaling fragility run.
+// numbering, lognormal fragility fits by maximum likelihood, and the incremental-scaling
+// fragility run.
 // The JSON-level sweep driver (`plinth sweep`) lives in cli/src/sweep_*.cpp.
 
 #include <cstddef>
@@ -12,6 +12,8 @@
 
 #include "plinth/objects/spectra.hpp"
 #include "plinth/optimizer/orientation.hpp"
+#include "plinth/runs/parallel.hpp"
+#include "plinth/runs/shard.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -32,34 +34,7 @@ std::size_t grid_size(const std::vector<std::size_t>& axis_sizes);
 // Per-axis indices of point `index`: mixed radix, the last axis varies fastest (row-major).
 std::vector<std::size_t> grid_point(std::size_t index, const std::vector<std::size_t>& axis_sizes);
 
-// ---- shards --------------------------------------------------------------------------------
-
-// Shard `index` of `count` (0-based): a cluster job array runs shard i with `--shard i/N`.
-struct Shard {
-  int index = 0;
-  int count = 1;
-};
-// Round-robin over point indices (point % count == index), which spreads the expensive corners
-// of a grid over all shards instead of giving them to one.
-bool in_shard(std::size_t point, const Shard& shard);
-// Throws std::invalid_argument unless 0 <= index < count.
-void validate(const Shard& shard);
-
-// ---- thread pool ---------------------------------------------------------------------------
-
-struct ParallelOptions {
-  int threads = 0;  // 0 = std::thread::hardware_concurrency()
-};
-// The thread count actually used for `tasks` tasks: at least 1, at most tasks.
-int resolve_threads(int requested, std::size_t tasks);
-
-// Calls work(i) for every i in [0, tasks) over a pool of threads; tasks are handed out in
-// index order. After work(i) returns, done(i) runs serialised (one at a time, under a lock), in
-// completion order: the place to write a row or tick a progress bar. Results are reproducible
-// when work(i) depends only on i. The first exception of work or done stops handing out new
-// tasks, lets running ones finish and is rethrown.
-void parallel_for(std::size_t tasks, const ParallelOptions& options, const std::function<void(std::size_t)>& work,
-                  const std::function<void(std::size_t)>& done = {});
+// Shards (plinth/runs/shard.hpp) and the thread pool (plinth/runs/parallel.hpp) are plinth::runs'.
 
 // ---- lognormal fragility fit ---------------------------------------------------------------
 

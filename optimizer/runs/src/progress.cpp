@@ -1,4 +1,4 @@
-#include "progress.hpp"
+#include "plinth/runs/progress.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-namespace plinth::cli {
+namespace plinth {
 
 ProgressOptions stderr_progress(std::string command, bool enabled) {
   ProgressOptions o;
@@ -127,4 +127,4 @@ void ProgressReporter::finish() {
   if (o_.enabled && printed_ && o_.terminal) o_.write("\r\033[K");
 }
 
-}  // namespace plinth::cli
+}  // namespace plinth

@@ -7,13 +7,15 @@
 // counts as its next pass, and the overall value never goes back. Drawn over itself on a
 // terminal; otherwise (on request, e.g. --progress into a log) one line per update, at most one
 // a second. Not thread-safe: callers serialise (recommend's callback and parallel_for's done
-// callback already are).
+// callback already are). ProgressBar below is the reporter of a run of rows (sweep, fragility).
+#include <unistd.h>
+
 #include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
 
-namespace plinth::cli {
+namespace plinth {
 
 struct ProgressStage {
   std::string name;     // matched as a prefix of the reported stage ("plate" matches "plate 3")
@@ -72,4 +74,26 @@ ProgressOptions stderr_progress(std::string command, bool enabled);
 // "MM:SS" (or "H:MM:SS"), "--:--" when not known, ">99 h" beyond.
 std::string eta_text(double seconds);
 
-}  // namespace plinth::cli
+// The progress of a run of rows (rows done of the rows to run), e.g. a sweep's
+// "sweep: rows 120/1000  12% ETA 00:41". Drawn only when `enabled` (the caller decides: a
+// terminal, or on request). Not thread-safe: call tick() from one thread at a time.
+class ProgressBar {
+ public:
+  ProgressBar(std::size_t total, std::string label, bool enabled = isatty(STDERR_FILENO) != 0)
+      : total_(total),
+        reporter_({{"rows", 1.0, 1}}, stderr_progress(std::move(label), enabled && total > 0)) {}
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+
+  void tick(std::size_t n = 1) {
+    done_ += n;
+    reporter_.count("rows", done_, total_);
+  }
+  void finish() { reporter_.finish(); }
+
+ private:
+  std::size_t total_, done_ = 0;
+  ProgressReporter reporter_;
+};
+
+}  // namespace plinth
