@@ -2,11 +2,10 @@
 # Each bench/*.cpp with a main is one executable; rk4_baseline.cpp is the fixed-step reference
 # integrator they share. All take the results folder as their first argument.
 
-# The SVG plots come from cli/src/svg_plot.cpp, compiled in here rather than linking the whole
-# cli library: the benchmarks need nothing else of it.
-add_library(plinth_bench_support STATIC rk4_baseline.cpp ${PROJECT_SOURCE_DIR}/cli/src/svg_plot.cpp)
-target_include_directories(plinth_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cli/src)
-target_link_libraries(plinth_bench_support PUBLIC plinth::solver plinth::objects PRIVATE plinth_warnings)
+# The SVG plots come from plinth::report (cli/report), which needs nothing else of the cli.
+add_library(plinth_bench_support STATIC rk4_baseline.cpp)
+target_include_directories(plinth_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(plinth_bench_support PUBLIC plinth::report plinth::solver plinth::objects PRIVATE plinth_warnings)
 
 set(PLINTH_RECORDS_DIR "${PROJECT_SOURCE_DIR}/../shared/records" CACHE PATH "Folder of real records")
 

@@ -8,7 +8,7 @@
 #include "bench_common.hpp"
 #include "plinth/objects/generators.hpp"
 #include "plinth/solver/simulate.hpp"
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 
 namespace plinth::bench {
 namespace {

@@ -12,7 +12,7 @@
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/solver/simulate.hpp"
 #include "rk4_baseline.hpp"
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 
 namespace plinth::bench {
 namespace {

@@ -1,3 +1,6 @@
+# cli/report: plinth::report, the plots and the one escaper.
+add_subdirectory(report)
+
 # Every cli/src/*.cpp except main.cpp: one file per subcommand plus shared output helpers.
 file(GLOB plinth_cli_sources CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM plinth_cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
@@ -5,7 +8,7 @@ add_library(plinth_cli ${plinth_cli_sources})
 add_library(plinth::cli ALIAS plinth_cli)
 target_include_directories(plinth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(plinth_cli
-  PUBLIC plinth::optimizer plinth::solver plinth::objects nlohmann_json::nlohmann_json CLI11::CLI11
+  PUBLIC plinth::report plinth::optimizer plinth::solver plinth::objects nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE plinth_warnings)
 target_compile_definitions(plinth_cli PRIVATE PLINTH_VERSION="${PROJECT_VERSION}")
 # The commit in every JSON result (src/provenance.cpp): read at configure time, and a new commit
@@ -67,7 +70,7 @@ add_dependencies(plinth plinth-full)
 include(CheckLinkerFlag)
 check_linker_flag(CXX -static PLINTH_CAN_LINK_STATIC)
 if(PLINTH_CAN_LINK_STATIC AND NOT PLINTH_SANITIZE AND NOT PLINTH_MPI AND NOT BUILD_SHARED_LIBS)
-  foreach(lib plinth_cli plinth_optimizer plinth_runs plinth_solver plinth_objects)
+  foreach(lib plinth_cli plinth_report plinth_optimizer plinth_runs plinth_solver plinth_objects)
     target_include_directories(plinth PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
     target_link_libraries(plinth PRIVATE $<TARGET_FILE:${lib}>)
     add_dependencies(plinth ${lib})

@@ -19,7 +19,7 @@ if(PROJECT_VERSION_MAJOR EQUAL 0)
 else()
   set(plinth_soversion ${PROJECT_VERSION_MAJOR})
 endif()
-foreach(lib IN LISTS plinth_exported_libraries ITEMS plinth_cli)
+foreach(lib IN LISTS plinth_exported_libraries ITEMS plinth_cli plinth_report)
   set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${plinth_soversion})
 endforeach()
 # The installed executables find the installed shared libraries, and those find each other
@@ -30,7 +30,7 @@ get_target_property(plinth_front_link_options plinth LINK_OPTIONS)
 if(NOT "-static" IN_LIST plinth_front_link_options)  # a static front has no libraries to find
   set_target_properties(plinth PROPERTIES INSTALL_RPATH "$ORIGIN/${plinth_bin_to_lib}")
 endif()
-set_target_properties(${plinth_exported_libraries} plinth_cli PROPERTIES INSTALL_RPATH "$ORIGIN")
+set_target_properties(${plinth_exported_libraries} plinth_cli plinth_report PROPERTIES INSTALL_RPATH "$ORIGIN")
 
 install(TARGETS ${plinth_exported_libraries} plinth
   EXPORT plinthTargets
@@ -40,11 +40,11 @@ install(TARGETS ${plinth_exported_libraries} plinth
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The front `plinth` execs plinth-full from its own folder for the optimisation commands.
 install(TARGETS plinth-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The executable's own library (CLI11 subcommands) is not an API: installed only when it is a
-# shared library the executable needs at run time, and never exported.
+# The executable's own libraries (CLI11 subcommands, the plots) are not an API: installed only
+# when they are shared libraries the executable needs at run time, and never exported.
 get_target_property(plinth_cli_type plinth_cli TYPE)
 if(plinth_cli_type STREQUAL "SHARED_LIBRARY")
-  install(TARGETS plinth_cli LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS plinth_cli plinth_report LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 foreach(folder objects solver optimizer optimizer/runs)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/include/plinth DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

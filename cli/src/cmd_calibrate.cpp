@@ -10,7 +10,7 @@
 #include "output.hpp"
 #include "plinth/runs/progress.hpp"
 #include "run_files.hpp"
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 #include "provenance.hpp"
 
 namespace plinth::cli {

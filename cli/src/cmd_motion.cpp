@@ -9,7 +9,7 @@
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/spec.hpp"
 #include "plinth/objects/spectra.hpp"
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 #include "provenance.hpp"
 #include "run_files.hpp"
 #include "spec_options.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 
 namespace plinth::cli {
 namespace {

@@ -11,7 +11,7 @@
 #include "plinth/optimizer/memory.hpp"
 #include "run_files.hpp"
 #include "plinth/objects/spec.hpp"
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 #include "sweep_commands.hpp"
 #include "sweep_mpi.hpp"
 #include "spec_tables.hpp"

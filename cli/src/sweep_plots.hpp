@@ -7,7 +7,7 @@
 
 #include "plinth/objects/criteria.hpp"
 #include "plinth/optimizer/sweep.hpp"
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 #include "sweep_run.hpp"
 
 namespace plinth::cli {

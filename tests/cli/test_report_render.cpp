@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 
 namespace plinth {
 namespace {

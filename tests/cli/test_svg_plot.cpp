@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "cli_helpers.hpp"
-#include "svg_plot.hpp"
+#include "plinth/report/svg_plot.hpp"
 
 namespace plinth::plot {
 namespace {
