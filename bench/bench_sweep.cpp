@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep_run.hpp"
-#include "sweep_spec.hpp"
+#include "plinth/spec/sweep_spec.hpp"
 
 using namespace plinth;
 using namespace plinth::cli;

@@ -1,3 +1,6 @@
+# The JSON layer (specs in, results out): its own library, below the subcommands.
+add_subdirectory(spec)
+
 # Every cli/src/*.cpp except main.cpp: one file per subcommand plus shared output helpers.
 file(GLOB plinth_cli_sources CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM plinth_cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
@@ -5,7 +8,7 @@ add_library(plinth_cli ${plinth_cli_sources})
 add_library(plinth::cli ALIAS plinth_cli)
 target_include_directories(plinth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(plinth_cli
-  PUBLIC plinth::optimizer plinth::solver plinth::objects nlohmann_json::nlohmann_json CLI11::CLI11
+  PUBLIC plinth::spec plinth::optimizer plinth::solver plinth::objects nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE plinth_warnings)
 target_compile_definitions(plinth_cli PRIVATE PLINTH_VERSION="${PROJECT_VERSION}")
 # The commit in every JSON result (src/provenance.cpp): read at configure time, and a new commit
@@ -67,7 +70,7 @@ add_dependencies(plinth plinth-full)
 include(CheckLinkerFlag)
 check_linker_flag(CXX -static PLINTH_CAN_LINK_STATIC)
 if(PLINTH_CAN_LINK_STATIC AND NOT PLINTH_SANITIZE AND NOT PLINTH_MPI AND NOT BUILD_SHARED_LIBS)
-  foreach(lib plinth_cli plinth_optimizer plinth_solver plinth_objects)
+  foreach(lib plinth_cli plinth_spec plinth_optimizer plinth_solver plinth_objects)
     target_include_directories(plinth PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
     target_link_libraries(plinth PRIVATE $<TARGET_FILE:${lib}>)
     add_dependencies(plinth ${lib})
@@ -85,14 +88,6 @@ if(PLINTH_MPI)
   target_link_libraries(plinth-full PRIVATE MPI::MPI_CXX)
 endif()
 
-# The built-in pad catalogue (objects/data/pads.json) is embedded at build time so that the
-# binary needs no data files next to it; editing the JSON re-runs the configure step.
-set(plinth_pads_json ${PROJECT_SOURCE_DIR}/objects/data/pads.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${plinth_pads_json})
-file(READ ${plinth_pads_json} PLINTH_PADS_JSON_TEXT)
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/plinth_pads_json.hpp
-     CONTENT "#pragma once\n// Generated from objects/data/pads.json by cli/CMakeLists.txt; do not edit.\nnamespace plinth::cli {\ninline constexpr const char* kBuiltinPadsJson = R\"plinthpads(@PLINTH_PADS_JSON_TEXT@)plinthpads\";\n}\n"
-     @ONLY)
 target_include_directories(plinth_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # `import plinth` (cli/python, docs/python.md)

@@ -1,14 +1,15 @@
 # Install and export: libraries, public headers, the executable, a CMake package
-# (find_package(plinth) -> plinth::objects, plinth::solver, plinth::optimizer, plinth::plinth)
+# (find_package(plinth) -> plinth::objects, plinth::solver, plinth::optimizer, plinth::spec, plinth::plinth)
 # and plinth.pc. Included from the top-level CMakeLists.txt after the targets exist.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # The library targets a consumer links to, by their exported names (plinth::<name>).
-set(plinth_exported_libraries plinth_objects plinth_solver plinth_optimizer)
+set(plinth_exported_libraries plinth_objects plinth_solver plinth_optimizer plinth_spec)
 set_target_properties(plinth_objects PROPERTIES EXPORT_NAME objects)
 set_target_properties(plinth_solver PROPERTIES EXPORT_NAME solver)
 set_target_properties(plinth_optimizer PROPERTIES EXPORT_NAME optimizer)
+set_target_properties(plinth_spec PROPERTIES EXPORT_NAME spec)
 
 # Shared builds: while the major version is 0, every minor release may break the ABI
 # (CHANGELOG.md), so the soname carries MAJOR.MINOR until 1.0 and MAJOR from then on.
@@ -44,7 +45,7 @@ get_target_property(plinth_cli_type plinth_cli TYPE)
 if(plinth_cli_type STREQUAL "SHARED_LIBRARY")
   install(TARGETS plinth_cli LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
-foreach(folder objects solver optimizer)
+foreach(folder objects solver optimizer cli/spec)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/include/plinth DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CHANGELOG.md ${PROJECT_SOURCE_DIR}/README.md

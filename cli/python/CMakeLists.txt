@@ -20,7 +20,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 # A shared module links the static plinth libraries: they must be position-independent. Without
 # semantic interposition gcc still inlines and calls directly inside them, as in the executable.
-foreach(lib plinth_objects plinth_solver plinth_optimizer plinth_cli)
+foreach(lib plinth_objects plinth_solver plinth_optimizer plinth_spec plinth_cli)
   set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
   set_property(TARGET ${lib} APPEND PROPERTY COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 endforeach()

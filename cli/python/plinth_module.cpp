@@ -13,13 +13,13 @@
 #include "cmd_recommend.hpp"
 #include "cmd_simulate.hpp"
 #include "plinth/objects/motion_readers.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "plinth/optimizer/batch.hpp"
 #include "provenance.hpp"
-#include "schema.hpp"
-#include "spec_options.hpp"
+#include "plinth/spec/schema.hpp"
+#include "plinth/spec/spec_options.hpp"
 #include "sweep_run.hpp"
-#include "sweep_spec.hpp"
+#include "plinth/spec/sweep_spec.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;

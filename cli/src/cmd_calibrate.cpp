@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "output.hpp"
+#include "plinth/spec/result_json.hpp"
 #include "progress.hpp"
 #include "run_files.hpp"
 #include "svg_plot.hpp"

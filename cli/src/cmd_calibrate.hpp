@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calibrate_spec.hpp"
+#include "plinth/spec/calibrate_spec.hpp"
 #include "progress.hpp"
 
 namespace plinth::cli {

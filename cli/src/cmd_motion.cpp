@@ -4,15 +4,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "output.hpp"
+#include "plinth/spec/result_json.hpp"
 #include "plinth/objects/intensity.hpp"
 #include "plinth/objects/motion_pair.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "plinth/objects/spectra.hpp"
 #include "svg_plot.hpp"
 #include "provenance.hpp"
 #include "run_files.hpp"
-#include "spec_options.hpp"
+#include "plinth/spec/spec_options.hpp"
 
 namespace plinth::cli {
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "output.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "plinth/spec/spec.hpp"
 #include "report_recommend.hpp"
 #include "run_files.hpp"
 #include "provenance.hpp"

@@ -8,7 +8,7 @@
 
 #include "plinth/optimizer/recommend.hpp"
 #include "progress.hpp"
-#include "recommend_spec.hpp"
+#include "plinth/spec/recommend_spec.hpp"
 #include "report_recommend.hpp"
 
 namespace plinth::cli {

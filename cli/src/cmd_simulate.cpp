@@ -12,13 +12,13 @@
 #include <stdexcept>
 #include <thread>
 
-#include "output.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "plinth/spec/spec.hpp"
 #include "plinth/optimizer/batch.hpp"
 #include "plinth/optimizer/orientation.hpp"
 #include "plinth/optimizer/sweep.hpp"
 #include "run_files.hpp"
-#include "spec_options.hpp"
+#include "plinth/spec/spec_options.hpp"
 #include "provenance.hpp"
 
 namespace plinth::cli {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "spec_options.hpp"
+#include "plinth/spec/spec_options.hpp"
 
 namespace plinth::cli {
 

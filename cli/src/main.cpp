@@ -19,10 +19,10 @@
 #include "cmd_recommend.hpp"
 #include "cmd_simulate.hpp"
 #include "run_files.hpp"
-#include "schema.hpp"
+#include "plinth/spec/schema.hpp"
 #include "sweep_commands.hpp"
 #include "plinth/objects/motion_readers.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 
 namespace {
 

@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "plinth/optimizer/recommend.hpp"
 #include "provenance.hpp"
-#include "recommend_spec.hpp"
+#include "plinth/spec/recommend_spec.hpp"
 
 namespace plinth::cli {
 

@@ -6,13 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "output.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "plinth/spec/spec.hpp"
 #include "run_files.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_plots.hpp"
 #include "sweep_run.hpp"
-#include "sweep_spec.hpp"
+#include "plinth/spec/sweep_spec.hpp"
 #include "provenance.hpp"
 
 namespace plinth::cli {

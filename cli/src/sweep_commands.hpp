@@ -10,7 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "plinth/optimizer/sweep.hpp"
-#include "spec_options.hpp"
+#include "plinth/spec/fragility_spec.hpp"
+#include "plinth/spec/spec_options.hpp"
 #include "sweep_run.hpp"
 
 namespace plinth::cli {
@@ -54,15 +55,6 @@ SweepRunOptions table_run_options(int threads, const std::string& shard, const s
 // run_rows; under MPI an error ends every rank (the others may be waiting for this one).
 SweepTable run_table_on_ranks(const RowJob& job, const SweepRunOptions& options);
 
-// The fragility spec: a simulate spec plus "fragility" (docs/sweep.md).
-struct FragilitySpec {
-  std::string hash;  // spec_hash of the whole spec
-  SimulateSpec sim;
-  FragilityOptions options;   // levels in SI
-  std::vector<double> levels; // as written, in `units`
-  std::string units;
-};
-FragilitySpec parse_fragility_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir);
 // The per-run table: one point per level, one row per record (rows split over shards and MPI
 // ranks by record); the analysis is computed from these rows, so that a resumed or merged
 // table gives the serial result exactly.

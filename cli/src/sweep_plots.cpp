@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <map>
 
-#include "output.hpp"
-#include "sweep_units.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "plinth/spec/sweep_units.hpp"
 
 namespace plinth::cli {
 

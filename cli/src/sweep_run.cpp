@@ -19,14 +19,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "output.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "plinth/spec/spec.hpp"
 #include "provenance.hpp"
+#include "run_files.hpp"
 #include "plinth/objects/intensity.hpp"
 #include "plinth/objects/motion_pair.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
-#include "sweep_units.hpp"
+#include "plinth/spec/sweep_units.hpp"
 
 namespace plinth::cli {
 
@@ -34,28 +35,6 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 
 namespace {
-
-// Appends the shortest text that reads back to the same double (std::to_chars): exact round
-// trip, and several times faster than printf("%.17g"), which matters for microsecond
-// simulations. NaN and infinities append nothing (an empty cell).
-void append_number(std::string& out, double x) {
-  if (!std::isfinite(x)) return;
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  if (ec == std::errc()) out.append(buf, end);
-}
-
-
-template <class J>
-std::string cell(const J& v) {
-  if (v.is_null()) return "";
-  if (v.is_boolean()) return v.template get<bool>() ? "true" : "false";
-  if (v.is_number_float()) return number_cell(v.template get<double>());
-  if (v.is_number()) return v.dump();
-  if (v.is_string()) return csv_field(v.template get<std::string>());
-  return csv_field(v.dump());
-}
-
 
 // A CSV cell back to a typed JSON value: empty -> null, true/false, integers, doubles (the
 // 17-digit text round-trips), anything else a string.
@@ -332,14 +311,6 @@ class SweepRows {
 
 }  // namespace
 
-std::string number_cell(double x) {
-  std::string s;
-  append_number(s, x);
-  return s;
-}
-
-std::string value_cell(const json& value) { return cell(value); }
-
 std::string output_cell(const std::string& key, const SimulationResult& r, const std::vector<BodyPoint>& points) {
   if (const CellWriter fast = fast_writer(key)) {
     std::string out;
@@ -348,7 +319,7 @@ std::string output_cell(const std::string& key, const SimulationResult& r, const
   }
   const ordered_json summary = summary_json(r, points);
   const ordered_json* v = find_key(summary, key);
-  return v ? cell(*v) : std::string();
+  return v ? value_cell(*v) : std::string();
 }
 
 std::vector<std::string> split_csv_line(const std::string& line) {

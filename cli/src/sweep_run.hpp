@@ -25,7 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "plinth/optimizer/sweep.hpp"
-#include "sweep_spec.hpp"
+#include "plinth/spec/sweep_spec.hpp"
 
 namespace plinth::cli {
 
@@ -121,13 +121,9 @@ nlohmann::ordered_json sweep_json(const std::string& csv_text);
 std::string merge_sweep_csv(const std::vector<std::pair<std::string, std::string>>& files,
                             const std::vector<std::size_t>& line_shifts = {});
 
-// The CSV text of a grid value (numbers as the shortest text that reads back exactly).
-std::string value_cell(const nlohmann::json& value);
 // The CSV text of one output of a result: the value summary_json(result, points) gives at that
 // dotted key (null -> empty), without building the whole summary for the common keys.
 std::string output_cell(const std::string& key, const SimulationResult& result, const std::vector<BodyPoint>& points);
-// The shortest text that reads back to the same double ("" for NaN and infinities).
-std::string number_cell(double x);
 
 // RFC 4180 fields of one line (quotes, doubled quotes).
 std::vector<std::string> split_csv_line(const std::string& line);

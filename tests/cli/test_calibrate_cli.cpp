@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
-#include "calibrate_spec.hpp"
+#include "plinth/spec/calibrate_spec.hpp"
 #include "cli_helpers.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 
 namespace plinth {
 namespace {

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "calibrate_spec.hpp"
+#include "plinth/spec/calibrate_spec.hpp"
 #include "cli_helpers.hpp"
 #include "cmd_calibrate.hpp"
 #include "progress.hpp"

@@ -8,10 +8,11 @@
 #include <regex>
 #include <sstream>
 
-#include "output.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "run_files.hpp"
+#include "plinth/spec/spec.hpp"
 #include "cli_helpers.hpp"
-#include "spec_options.hpp"
+#include "plinth/spec/spec_options.hpp"
 #include "test_support.hpp"
 
 namespace plinth {

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
-#include "sweep_units.hpp"
+#include "plinth/spec/sweep_units.hpp"
 
 namespace plinth {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli_helpers.hpp"
-#include "sweep_spec.hpp"
+#include "plinth/spec/sweep_spec.hpp"
 
 namespace plinth::cli {
 namespace {

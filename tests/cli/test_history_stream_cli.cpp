@@ -9,9 +9,10 @@
 #include <sstream>
 
 #include "cli_helpers.hpp"
-#include "output.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "run_files.hpp"
 #include "plinth/solver/simulate.hpp"
-#include "spec_options.hpp"
+#include "plinth/spec/spec_options.hpp"
 
 namespace plinth {
 namespace {

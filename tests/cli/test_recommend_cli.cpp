@@ -9,9 +9,9 @@
 #include <regex>
 
 #include "cli_helpers.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "provenance.hpp"
-#include "recommend_spec.hpp"
+#include "plinth/spec/recommend_spec.hpp"
 
 namespace plinth {
 namespace {

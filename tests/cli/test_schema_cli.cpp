@@ -10,11 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
-#include "plinth/objects/spec.hpp"
-#include "plinth/objects/spec_keys.hpp"
-#include "schema.hpp"
-#include "spec_tables.hpp"
-#include "spec_version.hpp"
+#include "plinth/spec/spec.hpp"
+#include "plinth/spec/spec_keys.hpp"
+#include "plinth/spec/schema.hpp"
+#include "plinth/spec/spec_tables.hpp"
+#include "plinth/spec/spec_version.hpp"
 
 namespace {
 

@@ -11,12 +11,12 @@
 
 #include "cli_helpers.hpp"
 #include "closed_forms.hpp"
-#include "output.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "plinth/spec/spec.hpp"
 #include "sweep_commands.hpp"
 #include "sweep_plots.hpp"
 #include "sweep_run.hpp"
-#include "sweep_spec.hpp"
+#include "plinth/spec/sweep_spec.hpp"
 
 namespace plinth::cli {
 namespace {

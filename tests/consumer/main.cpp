@@ -3,7 +3,8 @@
 // checked against Newmark's rigid-plastic closed form; the README's example must rock, as
 // Shenton's initiation regions say. Then the optimizer library
 // (plinth::optimizer, Ipopt behind it) recovers the kinetic friction that produced a slide
-// history, which proves that the installed package's private dependencies link too.
+// history, which proves that the installed package's private dependencies link too. Last, the
+// JSON layer (plinth::spec, nlohmann-json behind it) reads the README's spec object.
 // Exit 0 = pass.
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "plinth/objects/ground_motion.hpp"
 #include "plinth/optimizer/calibrate.hpp"
 #include "plinth/solver/simulate.hpp"
+#include "plinth/spec/spec.hpp"
 
 int main() {
   // 1.0 m wide, 0.5 m tall: uplift needs a demand of g b/h = 2 g, far above the pulse.
@@ -81,6 +83,14 @@ int main() {
   // cost) puts mu_k within ~1e-6; 1e-4 leaves room and still fails for a wrong minimum.
   if (!(std::abs(mu_k - 0.16) <= 1e-4)) {
     std::puts("plinth consumer: FAIL (calibration)");
+    return 1;
+  }
+  // The README's spec object through the installed JSON layer: the same block as `figure`.
+  const plinth::RigidBody parsed = plinth::parse_body(
+      plinth::parse_json_text(R"({"shape": "block", "width": 0.20, "height": 0.60, "mass": 12.0})", "consumer"));
+  std::printf("plinth consumer: parsed block b %g m, h %g m\n", parsed.half_width_right_m, parsed.cg_height_m);
+  if (!(parsed == figure)) {  // the same arithmetic on the same decimals: equal to the bit
+    std::puts("plinth consumer: FAIL (plinth::spec)");
     return 1;
   }
   std::puts("plinth consumer: OK");

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <string>
 
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "sweep_run.hpp"
 
 namespace {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "plinth/objects/spec.hpp"
-#include "spec_options.hpp"
+#include "plinth/spec/spec.hpp"
+#include "plinth/spec/spec_options.hpp"
 
 namespace {
 

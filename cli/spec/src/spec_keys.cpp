@@ -1,11 +1,11 @@
-#include "plinth/objects/spec_keys.hpp"
+#include "plinth/spec/spec_keys.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 
 namespace plinth {
 

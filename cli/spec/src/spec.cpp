@@ -1,4 +1,4 @@
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -17,7 +17,7 @@
 #include "plinth/objects/generators.hpp"
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/motion_readers.hpp"
-#include "plinth/objects/spec_keys.hpp"
+#include "plinth/spec/spec_keys.hpp"
 
 namespace plinth {
 

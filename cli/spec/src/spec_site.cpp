@@ -2,7 +2,7 @@
 // beside spec.cpp so that the motion parsers there stay as they were.
 #include <cmath>
 
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "plinth/objects/motion_pair.hpp"
 
 namespace plinth {

@@ -1,16 +1,8 @@
-#include "output.hpp"
+#include "plinth/spec/result_json.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <map>
-#include <memory>
-#include <stdexcept>
-#include <system_error>
-
-#include "run_files.hpp"
 
 namespace plinth::cli {
 
@@ -83,6 +75,29 @@ std::string csv_field(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
+
+template <class J>
+std::string cell(const J& v) {
+  if (v.is_null()) return "";
+  if (v.is_boolean()) return v.template get<bool>() ? "true" : "false";
+  if (v.is_number_float()) return number_cell(v.template get<double>());
+  if (v.is_number()) return v.dump();
+  if (v.is_string()) return csv_field(v.template get<std::string>());
+  return csv_field(v.dump());
+}
+
+}  // namespace
+
+std::string number_cell(double x) {
+  std::string s;
+  append_number(s, x);
+  return s;
+}
+
+std::string value_cell(const json& value) { return cell(value); }
+std::string value_cell(const ordered_json& value) { return cell(value); }
 
 ordered_json summary_json(const SimulationResult& r, const std::vector<BodyPoint>& points, bool with_events) {
   ordered_json j;
@@ -180,56 +195,6 @@ ordered_json intensity_json(const GroundMotion& m, const IntensityMeasures& im, 
           {"significant_duration", im.significant_duration_s},
           {"has_vertical", m.has_vertical()},
           {"pga_vertical", im.pga_v_mps2}};
-}
-
-void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
-  namespace fs = std::filesystem;
-  // Regular files go to "<file>.tmp" and are renamed once every one is written; an existing
-  // device or FIFO is written in place (renaming over /dev/null would replace the system's
-  // /dev/null with a regular file) before the renames, so that its failure leaves none. So is a
-  // symbolic link: renaming over /dev/stdout (-> /proc/self/fd/1) would replace the system's
-  // link with a regular file and leave the file the shell redirected to empty.
-  std::vector<std::unique_ptr<TemporaryFile>> temps(files.size());
-  std::vector<std::size_t> in_place;
-  auto write_to = [](const fs::path& target, const std::string& text) {
-    errno = 0;
-    std::FILE* f = std::fopen(target.c_str(), "wb");
-    bool ok = f != nullptr;
-    if (ok) ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    if (f != nullptr && std::fclose(f) != 0) ok = false;
-    return ok ? std::string() : std::string(errno != 0 ? std::strerror(errno) : "write error");
-  };
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    const auto& [path, text] = files[i];
-    std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (fs::is_directory(st)) throw std::runtime_error(path.string() + ": is a folder; give a file name");
-    if ((fs::exists(st) && !fs::is_regular_file(st)) || fs::is_symlink(fs::symlink_status(path, ec))) {
-      in_place.push_back(i);
-      continue;
-    }
-    fs::path tmp = path;
-    tmp += ".tmp";
-    temps[i] = std::make_unique<TemporaryFile>(tmp);
-    if (const std::string why = write_to(tmp, text); !why.empty()) {
-      throw std::runtime_error(path.string() + ": cannot write " + tmp.string() + ": " + why);
-    }
-  }
-  for (std::size_t i : in_place) {
-    if (const std::string why = write_to(files[i].first, files[i].second); !why.empty()) {
-      throw std::runtime_error(files[i].first.string() + ": cannot write: " + why);
-    }
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    if (!temps[i]) continue;
-    std::error_code ec;
-    fs::rename(temps[i]->path(), files[i].first, ec);
-    if (ec) {
-      throw std::runtime_error(files[i].first.string() + ": cannot rename from " + temps[i]->path().string() + ": " +
-                               ec.message());
-    }
-    temps[i]->release();
-  }
 }
 
 }  // namespace plinth::cli

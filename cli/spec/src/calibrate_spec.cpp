@@ -1,5 +1,5 @@
-#include "calibrate_spec.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/calibrate_spec.hpp"
+#include "plinth/spec/input_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <stdexcept>
 
 #include "plinth/objects/motion_readers.hpp"
-#include "plinth/objects/spec.hpp"
-#include "spec_options.hpp"
-#include "spec_tables.hpp"
-#include "spec_version.hpp"
+#include "plinth/spec/spec.hpp"
+#include "plinth/spec/spec_options.hpp"
+#include "plinth/spec/spec_tables.hpp"
+#include "plinth/spec/spec_version.hpp"
 
 namespace plinth::cli {
 

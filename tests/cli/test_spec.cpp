@@ -10,7 +10,7 @@
 #include "plinth/objects/default_set.hpp"
 #include "plinth/objects/generators.hpp"
 #include "plinth/objects/motion_readers.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "test_support.hpp"
 
 namespace plinth {

@@ -1,9 +1,9 @@
-#include "spec_version.hpp"
+#include "plinth/spec/spec_version.hpp"
 
 #include <charconv>
 #include <string>
 
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 
 namespace plinth::cli {
 

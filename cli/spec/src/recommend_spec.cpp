@@ -1,4 +1,4 @@
-#include "recommend_spec.hpp"
+#include "plinth/spec/recommend_spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,13 +7,13 @@
 
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/default_set.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "plinth_pads_json.hpp"
 #include "plinth/optimizer/memory.hpp"
-#include "run_files.hpp"
-#include "spec_options.hpp"
-#include "spec_tables.hpp"
-#include "spec_version.hpp"
+#include "plinth/spec/input_checks.hpp"
+#include "plinth/spec/spec_options.hpp"
+#include "plinth/spec/spec_tables.hpp"
+#include "plinth/spec/spec_version.hpp"
 
 namespace plinth::cli {
 

@@ -1,4 +1,4 @@
-#include "spec_options.hpp"
+#include "plinth/spec/spec_options.hpp"
 
 #include <sys/statvfs.h>
 
@@ -10,11 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "output.hpp"
-#include "plinth/objects/spec.hpp"
-#include "spec_tables.hpp"
-#include "spec_version.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "plinth/spec/spec.hpp"
+#include "plinth/spec/spec_tables.hpp"
+#include "plinth/spec/spec_version.hpp"
+#include "plinth/spec/input_checks.hpp"
 
 namespace plinth::cli {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "plinth/objects/spectra.hpp"
 
 namespace plinth {

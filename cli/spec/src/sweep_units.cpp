@@ -1,4 +1,4 @@
-#include "sweep_units.hpp"
+#include "plinth/spec/sweep_units.hpp"
 
 #include <algorithm>
 #include <array>

@@ -12,7 +12,7 @@
 #include "plinth/objects/body.hpp"
 #include "plinth/objects/ground_motion.hpp"
 #include "plinth/optimizer/orientation.hpp"
-#include "spec_tables.hpp"
+#include "plinth/spec/spec_tables.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth::cli {

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "plinth/objects/spec_keys.hpp"
+#include "plinth/spec/spec_keys.hpp"
 
 namespace plinth::cli {
 

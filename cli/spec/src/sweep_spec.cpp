@@ -1,4 +1,4 @@
-#include "sweep_spec.hpp"
+#include "plinth/spec/sweep_spec.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -13,14 +13,13 @@
 #include <set>
 #include <stdexcept>
 
-#include "output.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/result_json.hpp"
+#include "plinth/spec/input_checks.hpp"
 #include "plinth/objects/body.hpp"
-#include "plinth/objects/spec.hpp"
+#include "plinth/spec/spec.hpp"
 #include "plinth/optimizer/sweep.hpp"
-#include "spec_tables.hpp"
-#include "sweep_run.hpp"
-#include "sweep_units.hpp"
+#include "plinth/spec/spec_tables.hpp"
+#include "plinth/spec/sweep_units.hpp"
 
 namespace plinth::cli {
 

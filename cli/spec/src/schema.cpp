@@ -1,10 +1,10 @@
-#include "schema.hpp"
+#include "plinth/spec/schema.hpp"
 
 #include <iostream>
 #include <stdexcept>
 
-#include "plinth/objects/spec_keys.hpp"
-#include "spec_tables.hpp"
+#include "plinth/spec/spec_keys.hpp"
+#include "plinth/spec/spec_tables.hpp"
 
 namespace plinth::cli {
 

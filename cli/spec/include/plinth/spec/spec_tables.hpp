@@ -3,7 +3,7 @@
 // defined next to the parser that reads it, which rejects unknown keys from it; `plinth
 // schema` (schema.cpp) writes the JSON Schema from the same tables.
 
-#include "plinth/objects/spec_keys.hpp"
+#include "plinth/spec/spec_keys.hpp"
 
 namespace plinth::cli::spec_tables {
 

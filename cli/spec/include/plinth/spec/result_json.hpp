@@ -2,7 +2,8 @@
 // Formatting of simulation results: the JSON summary (SI units, radians; docs/spec.md
 // "Output") and time histories as CSV.
 
-#include <filesystem>
+#include <charconv>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,23 @@ std::string termination_name(Termination t);
 // A CSV field, quoted (RFC 4180) when it contains a separator, quote or line break.
 std::string csv_field(const std::string& s);
 
+// Appends the shortest text that reads back to the same double (std::to_chars): exact round
+// trip, and several times faster than printf("%.17g"), which matters for microsecond
+// simulations. NaN and infinities append nothing (an empty cell). Inline: the sweep's rows
+// call it per cell.
+inline void append_number(std::string& out, double x) {
+  if (!std::isfinite(x)) return;
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  if (ec == std::errc()) out.append(buf, end);
+}
+// The shortest text that reads back to the same double ("" for NaN and infinities).
+std::string number_cell(double x);
+// The CSV text of a JSON value (a grid value, a summary entry): numbers as number_cell,
+// null empty, strings and anything else csv_field-quoted.
+std::string value_cell(const nlohmann::json& value);
+std::string value_cell(const nlohmann::ordered_json& value);
+
 // The summary; `points` names the entries of peak_point_acceleration (SimulationOptions::points).
 // NaN times (never happened) are null. "events" (possibly empty) only when with_events, i.e.
 // when the options asked for them (SimulationOptions::record_events).
@@ -35,12 +53,5 @@ std::string histories_csv(const std::vector<std::string>& motion_names, const st
 
 // The motion's measures as `plinth motion info` prints them; pga_g in the run's g (options.gravity).
 nlohmann::ordered_json intensity_json(const GroundMotion& motion, const IntensityMeasures& im, double gravity_mps2);
-
-// Writes all files or none: each goes to "<file>.tmp" first and is renamed only when every
-// one was written (check_outputs, before the run, rules out the failures of a later rename).
-// An existing device or FIFO is written in place, before the renames. The temporaries are removed on
-// failure and on SIGINT/SIGTERM (run_files.hpp). Throws std::runtime_error naming the file
-// and the reason on failure.
-void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 }  // namespace plinth::cli

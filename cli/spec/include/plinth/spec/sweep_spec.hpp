@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "spec_options.hpp"
+#include "plinth/spec/spec_options.hpp"
 
 namespace plinth::cli {
 

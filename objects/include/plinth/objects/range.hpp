@@ -1,0 +1,36 @@
+#pragma once
+// The accepted values of one numeric option, stated once next to the Options struct it bounds
+// and read by both sides that check it: the struct's validate() and the spec's key table (whose
+// messages and JSON Schema follow from it), so that the library and the spec cannot disagree.
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace plinth {
+
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;  // "(0, ..." rather than "[0, ..."
+  bool max_exclusive = false;
+
+  // NaN is never inside.
+  constexpr bool contains(double x) const {
+    return (min_exclusive ? x > min : x >= min) && (max_exclusive ? x < max : x <= max);
+  }
+  // "(0, 0.05]", "[2, 200]", "[1, inf)": the ends as the shortest text that reads back.
+  std::string text() const {
+    const auto end = [](double x) {
+      if (std::isinf(x)) return std::string(x > 0 ? "inf" : "-inf");
+      char buf[32];
+      const auto [p, ec] = std::to_chars(buf, buf + sizeof buf, x);
+      return std::string(buf, p);
+    };
+    return (min_exclusive || std::isinf(min) ? "(" : "[") + end(min) + ", " + end(max) +
+           (max_exclusive || std::isinf(max) ? ")" : "]");
+  }
+};
+
+}  // namespace plinth
