@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plinth/spec/calibrate_json.hpp"
 #include "plinth/spec/calibrate_spec.hpp"
 #include "progress.hpp"
 
@@ -23,8 +24,6 @@ struct CalibrateCommand {
 // simulations, for the one progress reporter (progress.hpp).
 std::vector<ProgressStage> calibrate_progress_plan(const CalibrateSpec& spec);
 
-// The result as JSON (docs/calibrate.md "Output"); non-identifiable estimates are null.
-nlohmann::ordered_json calibration_json(const CalibrateSpec& spec, const CalibrationResult& r);
 // The HTML report: tables and one measured-vs-fitted SVG plot per channel, no external files.
 std::string calibration_report_html(const CalibrateSpec& spec, const CalibrationResult& r);
 

@@ -8,6 +8,7 @@
 
 #include "plinth/optimizer/recommend.hpp"
 #include "progress.hpp"
+#include "plinth/spec/recommend_json.hpp"
 #include "plinth/spec/recommend_spec.hpp"
 #include "report_recommend.hpp"
 
@@ -23,9 +24,6 @@ struct RecommendCommand {
   bool strict = false;    // any warning makes the exit code 2 (the outputs are still written)
 };
 
-// The result as JSON (docs/recommend.md "Output").
-nlohmann::ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r);
-
 // What the run read, for the conservation-file record: the spec as typed (`typed`, keys in the
 // file's order), `files` hashed, and what a site-defined set or floor filter computed.
 RunRecord recommend_run_record(std::string spec_file, nlohmann::ordered_json typed,
@@ -35,10 +33,6 @@ RunRecord recommend_run_record(std::string spec_file, nlohmann::ordered_json typ
 // The whole `plinth recommend` JSON: the recommendation, its site checks and the conservation
 // record (the CLI and the Python module give the same).
 nlohmann::ordered_json recommend_result_json(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run);
-
-// The per_motion table as a header-first CSV (one row per motion; bounds outside the search
-// range as inf / -inf; numbers as the shortest decimal that reads back to the same double).
-std::string per_motion_csv(const Recommendation& r, double gravity_mps2);
 
 // The stages recommend() reports, with their expected share of the work, for the progress line.
 std::vector<ProgressStage> recommend_progress_plan(const RecommendSpec& spec);

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plinth/spec/simulate_json.hpp"
 #include "plinth/spec/spec_options.hpp"
 
 namespace plinth::cli {
@@ -22,13 +23,6 @@ struct SimulateCommand {
 // stream later. For specs where is_oriented(spec).
 std::vector<OrientedResult> simulate_orientations(const SimulateSpec& spec, const SimulationOptions& options,
                                                   int threads);
-
-// The JSON summary of a run of `spec` (docs/spec.md "Output"): one object for "motion", a
-// {"motions": [...]} list for "motions"; without provenance. Also the Python module's result.
-// With `orientations` (a pair, a depth or a placement: is_oriented), each motion's entry gains
-// its "orientation" block (the governing orientation and axis, both axes' summaries).
-nlohmann::ordered_json simulation_summary_json(const SimulateSpec& spec, const std::vector<SimulationResult>& results,
-                                               const std::vector<OrientedResult>* orientations = nullptr);
 
 // Runs the spec and writes its outputs (all or none). Returns the process exit code; throws
 // SpecError / MotionReadError for bad input and std::exception for other failures (main maps

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "plinth/optimizer/sweep.hpp"
+#include "plinth/spec/fragility_json.hpp"
 #include "plinth/spec/fragility_spec.hpp"
 #include "plinth/spec/spec_options.hpp"
 #include "sweep_run.hpp"
@@ -61,8 +62,4 @@ SweepTable run_table_on_ranks(const RowJob& job, const SweepRunOptions& options)
 RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& record_intensity);
 FragilityResult fragility_from_table(const FragilitySpec& spec, const std::vector<double>& record_intensity,
                                      const SweepTable& table);
-// JSON and CSV of a finished analysis.
-nlohmann::ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& result);
-std::string fragility_csv(const FragilitySpec& spec, const FragilityResult& result);
-
 }  // namespace plinth::cli

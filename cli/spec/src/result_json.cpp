@@ -16,10 +16,6 @@ std::string termination_name(Termination t) { return to_string(t); }
 
 namespace {
 
-// JSON has no NaN / inf: "did not happen" (NaN) is null; an infinite value is also null
-// rather than an invalid document.
-ordered_json number_or_null(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
-
 std::string corner_name(Corner c) { return c == Corner::Left ? "left" : "right"; }
 
 std::string rocking_name(RockingModel r) { return r == RockingModel::Linearized ? "linearized" : "nonlinear"; }

@@ -19,6 +19,12 @@ std::string mode_name(Mode m);
 std::string event_name(EventKind k);
 std::string termination_name(Termination t);
 
+// JSON has no NaN / inf: "did not happen" (NaN) is null, and an infinite value is null too
+// rather than an invalid document.
+inline nlohmann::ordered_json number_or_null(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
 // A CSV field, quoted (RFC 4180) when it contains a separator, quote or line break.
 std::string csv_field(const std::string& s);
 

@@ -1,0 +1,20 @@
+#pragma once
+// The result of `plinth recommend` as text: the recommendation's JSON (docs/recommend.md
+// "Output") and the per_motion table as CSV.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "plinth/optimizer/recommend.hpp"
+#include "plinth/spec/recommend_spec.hpp"
+
+namespace plinth::cli {
+
+// The result as JSON (docs/recommend.md "Output").
+nlohmann::ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r);
+
+// The per_motion table as a header-first CSV (one row per motion; bounds outside the search
+// range as inf / -inf; numbers as the shortest decimal that reads back to the same double).
+std::string per_motion_csv(const Recommendation& r, double gravity_mps2);
+
+}  // namespace plinth::cli
