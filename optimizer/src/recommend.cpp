@@ -45,6 +45,10 @@ RigidBody on_base_plate(const RigidBody& body, double half_width_m) {
 
 void validate(const RecommendProblem& p, const RecommendOptions& o) {
   auto bad = [](const std::string& field, const std::string& what) { throw std::invalid_argument(field + ": " + what); };
+  using namespace recommend_ranges;
+  const auto in_range = [&](double x, const Range& r, const std::string& field) {
+    if (!r.contains(x)) bad(field, "must be in " + r.text());
+  };
   validate(p.body);
   if (p.motions.empty()) bad("motions", "at least one motion is needed");
   for (const auto& m : p.motions) validate(m);
@@ -56,9 +60,9 @@ void validate(const RecommendProblem& p, const RecommendOptions& o) {
   if (!(p.mu_s_min > 0) || !(p.mu_s_max > p.mu_s_min) || !std::isfinite(p.mu_s_max)) {
     bad("pad.mu_s", "search bounds must satisfy 0 < min < max (finite)");
   }
-  if (!(p.required_fraction > 0 && p.required_fraction <= 1)) bad("pad.requirement", "fraction must be in (0, 1]");
+  in_range(p.required_fraction, kRequiredFraction, "pad.requirement");
   const auto& u = p.pad;
-  if (!(u.mu_s_scatter >= 0 && u.mu_s_scatter < 1)) bad("pad.scatter", "must be in [0, 1)");
+  in_range(u.mu_s_scatter, kScatter, "pad.scatter");
   if (!(u.mu_k_ratio_min > 0 && u.mu_k_ratio_min <= u.mu_k_ratio_max && u.mu_k_ratio_max <= 1)) {
     bad("pad.mu_k_ratio", "must satisfy 0 < min <= max <= 1");
   }
@@ -66,9 +70,7 @@ void validate(const RecommendProblem& p, const RecommendOptions& o) {
   if (u.restitution_min && !(*u.restitution_min >= 0 && *u.restitution_min <= *u.restitution_max && *u.restitution_max <= 1)) {
     bad("pad.restitution", "must satisfy 0 <= min <= max <= 1");
   }
-  if (p.limits.max_theta_over_alpha && !(*p.limits.max_theta_over_alpha > 0 && *p.limits.max_theta_over_alpha < 10)) {
-    bad("limits.max_theta_over_alpha", "must be in (0, 10)");
-  }
+  if (p.limits.max_theta_over_alpha) in_range(*p.limits.max_theta_over_alpha, kMaxThetaOverAlpha, "limits.max_theta_over_alpha");
   if (p.limits.max_abs_acceleration_mps2 && !(*p.limits.max_abs_acceleration_mps2 > 0)) {
     bad("limits.max_acceleration", "must be positive");
   }
@@ -83,26 +85,22 @@ void validate(const RecommendProblem& p, const RecommendOptions& o) {
     if (!(pad.mu_s_min > 0 && pad.mu_s_min <= pad.mu_s_max)) bad("catalogue." + pad.name, "needs 0 < mu_s_min <= mu_s_max");
   }
   const SafeguardCriterion& sg = p.safeguard;
-  if (!(sg.safety_factor >= 1 && sg.safety_factor <= 10)) bad("criterion.safety_factor", "must be in [1, 10]");
+  in_range(sg.safety_factor, kSafetyFactor, "criterion.safety_factor");
   if (!(sg.footprint_loss_m >= 0) || !std::isfinite(sg.footprint_loss_m)) bad("criterion.footprint_loss", "must be >= 0 (m)");
-  if (!(sg.footprint_loss_fraction >= 0 && sg.footprint_loss_fraction < 1)) {
-    bad("criterion.footprint_loss.fraction", "must be in [0, 1)");
-  }
+  in_range(sg.footprint_loss_fraction, kFootprintLossFraction, "criterion.footprint_loss.fraction");
   if (p.criterion == UpliftCriterion::Safeguard && !(effective_half_width(p.body, sg) > 0)) {
     bad("criterion.footprint_loss", "leaves no footprint: it must be smaller than the narrower half-width " +
                                         fmt(std::min(p.body.half_width_left_m, p.body.half_width_right_m)) + " m");
   }
-  if (o.scan_points < 2) bad("options.scan_points", "must be >= 2");
-  if (!(o.uncapped_lower_margin >= 0 && o.uncapped_lower_margin < 0.9)) {
-    bad("options.uncapped_lower_margin", "must be in [0, 0.9)");
-  }
-  if (!(o.mu_tol > 0 && o.mu_tol < 0.1)) bad("options.mu_tol", "must be in (0, 0.1)");
-  if (o.polish_max_evaluations < 0) bad("options.polish_max_evaluations", "must be >= 0");
-  if (!(o.sensitivity_step > 0 && o.sensitivity_step < 0.5)) bad("options.sensitivity_step", "must be in (0, 0.5)");
-  if (!(o.sensitivity_band >= 1)) bad("options.sensitivity_band", "must be >= 1");
-  if (o.curve_points < 0 || o.curve_points > 400) bad("options.curve_points", "must be in [0, 400]");
-  if (!(o.base_plate_tol_m > 0)) bad("options.base_plate_tol", "must be positive");
-  if (o.base_plate_points < 2 || o.base_plate_points > 100) bad("options.base_plate_points", "must be in [2, 100]");
+  in_range(o.scan_points, kScanPoints, "options.scan_points");
+  in_range(o.uncapped_lower_margin, kUncappedLowerMargin, "options.uncapped_lower_margin");
+  in_range(o.mu_tol, kMuTol, "options.mu_tol");
+  in_range(o.polish_max_evaluations, kPolishMaxEvaluations, "options.polish_max_evaluations");
+  in_range(o.sensitivity_step, kSensitivityStep, "options.sensitivity_step");
+  in_range(o.sensitivity_band, kSensitivityBand, "options.sensitivity_band");
+  in_range(o.curve_points, kCurvePoints, "options.curve_points");
+  in_range(o.base_plate_tol_m, kBasePlateTol, "options.base_plate_tol");
+  in_range(o.base_plate_points, kBasePlatePoints, "options.base_plate_points");
   validate(o.simulation);
 }
 

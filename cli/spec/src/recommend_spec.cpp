@@ -20,6 +20,7 @@ namespace plinth::cli {
 using nlohmann::json;
 using namespace plinth::json_fields;
 using namespace plinth::spec_keys;
+using namespace plinth::recommend_ranges;
 
 namespace spec_tables {
 
@@ -54,17 +55,17 @@ const Keys& recommend_options_keys() {
       k.push_back(key(options_keys(), name));
     }
     k.insert(k.end(), {
-        {.name = "scan_points", .type = kInteger, .min = 2, .max = 200},
-        {.name = "mu_tol", .type = kNumber, .min = 0, .max = 0.05, .min_exclusive = true},
+        with_range({.name = "scan_points", .type = kInteger}, kScanPoints),
+        with_range({.name = "mu_tol", .type = kNumber}, kMuTol),
         {.name = "polish", .type = kString, .values = {"nlopt_direct", "bisection"}},
-        {.name = "polish_max_evaluations", .type = kInteger, .min = 0, .max = 10000},
+        with_range({.name = "polish_max_evaluations", .type = kInteger}, kPolishMaxEvaluations),
         {.name = "sensitivity", .type = kBoolean},
-        {.name = "sensitivity_step", .type = kNumber, .min = 0, .max = 0.45, .min_exclusive = true},
-        {.name = "sensitivity_band", .type = kNumber, .min = 1, .max = 100},
-        {.name = "curve_points", .type = kInteger, .min = 0, .max = 400},
-        {.name = "base_plate_tol", .type = kNumber, .min = 0, .max = 1, .min_exclusive = true, .unit = "m"},
-        {.name = "base_plate_points", .type = kInteger, .min = 2, .max = 100},
-        {.name = "uncapped_lower_margin", .type = kNumber, .min = 0, .max = 0.5},
+        with_range({.name = "sensitivity_step", .type = kNumber}, kSensitivityStep),
+        with_range({.name = "sensitivity_band", .type = kNumber}, kSensitivityBand),
+        with_range({.name = "curve_points", .type = kInteger}, kCurvePoints),
+        with_range({.name = "base_plate_tol", .type = kNumber, .unit = "m"}, kBasePlateTol),
+        with_range({.name = "base_plate_points", .type = kInteger}, kBasePlatePoints),
+        with_range({.name = "uncapped_lower_margin", .type = kNumber}, kUncappedLowerMargin),
     });
     return k;
   }();
@@ -82,7 +83,7 @@ const Keys& clearance_keys() {
 const Keys& limits_keys() {
   static const Keys keys{
       {.name = "rocking", .type = kString, .values = {"no_uplift", "theta_limit"}},
-      {.name = "max_theta_over_alpha", .type = kNumber, .min = 0, .max = 1, .min_exclusive = true},
+      with_range({.name = "max_theta_over_alpha", .type = kNumber}, kMaxThetaOverAlpha),
       {.name = "max_acceleration", .type = kNumber, .min = 0, .min_exclusive = true, .about = "in units"},
       {.name = "units", .type = kString, .values = {"g", "m/s2", "cm/s2"}},
       {.name = "enlarged_slide_rock", .type = kBoolean},
@@ -93,11 +94,12 @@ const Keys& limits_keys() {
 const Keys& pad_keys() {
   static const Keys keys{
       {.name = "mu_s", .type = kObject, .about = "search range {\"min\", \"max\"} in (0, 5]"},
-      {.name = "scatter", .type = kNumber, .min = 0, .max = 0.5, .about = "+- fraction of mu_s"},
+      with_range({.name = "scatter", .type = kNumber, .about = "+- fraction of mu_s"}, kScatter),
       {.name = "mu_k_ratio", .type = kObject, .about = "{\"min\", \"max\"} in (0, 1]"},
       {.name = "restitution", .type = kObject, .about = "{\"min\", \"max\"} in [0, 1]"},
-      {.name = "requirement", .type = kNumber | kString, .min = 0, .max = 1, .min_exclusive = true, .values = {"all"},
-       .about = "fraction of the motions that must pass"},
+      with_range({.name = "requirement", .type = kNumber | kString, .values = {"all"},
+                  .about = "fraction of the motions that must pass"},
+                 kRequiredFraction),
   };
   return keys;
 }
@@ -122,14 +124,14 @@ const Keys& base_plate_keys() {
 const Keys& criterion_keys() {
   static const Keys keys{
       {.name = "name", .type = kString, .values = {"safeguard", "rigid"}},
-      {.name = "safety_factor", .type = kNumber, .min = 1, .max = 10},
+      with_range({.name = "safety_factor", .type = kNumber}, kSafetyFactor),
       {.name = "footprint_loss", .type = kNumber | kObject, .min = 0, .unit = "m", .about = "or {\"fraction\"}"},
   };
   return keys;
 }
 
 const Keys& footprint_loss_keys() {
-  static const Keys keys{{.name = "fraction", .type = kNumber, .min = 0, .max = 0.9}};
+  static const Keys keys{with_range({.name = "fraction", .type = kNumber}, kFootprintLossFraction)};
   return keys;
 }
 
@@ -295,7 +297,7 @@ void parse_pad(const json& j, RecommendProblem& p) {
       }
       p.required_fraction = 1.0;
     } else {
-      p.required_fraction = fraction_in(j, "requirement", path, 0.0, 1.0, true, 1.0);
+      p.required_fraction = fraction_in(j, key(spec_tables::pad_keys(), "requirement"), path, 1.0);
     }
   }
 }
@@ -341,7 +343,9 @@ void parse_criterion(const json& j, RecommendProblem& p) {
   }
   if (j.contains("safety_factor")) {
     const double fs = get_number(j, "safety_factor", path);
-    if (!(fs >= 1 && fs <= 10)) throw SpecError(join(path, "safety_factor"), "must be in [1, 10], got " + num(fs));
+    if (!kSafetyFactor.contains(fs)) {
+      throw SpecError(join(path, "safety_factor"), "must be in " + kSafetyFactor.text() + ", got " + num(fs));
+    }
     p.safeguard.safety_factor = fs;
   }
   if (j.contains("footprint_loss")) {
@@ -349,7 +353,7 @@ void parse_criterion(const json& j, RecommendProblem& p) {
     const std::string lp = join(path, "footprint_loss");
     if (l.is_object()) {
       reject_unknown_keys(l, lp, spec_tables::footprint_loss_keys());
-      p.safeguard.footprint_loss_fraction = fraction_in(l, "fraction", lp, 0.0, 0.9, false, 0.0);
+      p.safeguard.footprint_loss_fraction = fraction_in(l, key(spec_tables::footprint_loss_keys(), "fraction"), lp, 0.0);
     } else {
       const double x = get_number(j, "footprint_loss", path);
       if (!(x >= 0)) throw SpecError(lp, "must be >= 0 (m), got " + num(x));

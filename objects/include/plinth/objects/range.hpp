@@ -28,8 +28,13 @@ struct Range {
       const auto [p, ec] = std::to_chars(buf, buf + sizeof buf, x);
       return std::string(buf, p);
     };
-    return (min_exclusive || std::isinf(min) ? "(" : "[") + end(min) + ", " + end(max) +
-           (max_exclusive || std::isinf(max) ? ")" : "]");
+    // Appended piece by piece: gcc 12 warns falsely (-Wrestrict) on "(" + std::string.
+    std::string s(1, min_exclusive || std::isinf(min) ? '(' : '[');
+    s += end(min);
+    s += ", ";
+    s += end(max);
+    s += max_exclusive || std::isinf(max) ? ')' : ']';
+    return s;
   }
 };
 

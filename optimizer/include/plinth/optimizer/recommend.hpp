@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "plinth/objects/range.hpp"
 #include "plinth/objects/body.hpp"
 #include "plinth/objects/criteria.hpp"
 #include "plinth/objects/ground_motion.hpp"
@@ -180,6 +181,26 @@ struct RecommendOptions {
   // Called from the calling thread's workers (serialised) with a stage name and 0..1.
   std::function<void(const std::string& stage, double fraction)> progress;
 };
+
+// The accepted ranges of the numeric options and problem fields, stated once: validate() checks
+// them and the recommend spec's key tables (plinth/spec, docs/spec.md) are written from them, so
+// that a value the spec accepts is one the library accepts and the reverse.
+namespace recommend_ranges {
+inline constexpr Range kScanPoints{2, 200};
+inline constexpr Range kMuTol{0, 0.05, true, false};
+inline constexpr Range kPolishMaxEvaluations{0, 10000};
+inline constexpr Range kSensitivityStep{0, 0.45, true, false};
+inline constexpr Range kSensitivityBand{1, 100};
+inline constexpr Range kCurvePoints{0, 400};
+inline constexpr Range kBasePlateTol{0, 1, true, false};  // m
+inline constexpr Range kBasePlatePoints{2, 100};
+inline constexpr Range kUncappedLowerMargin{0, 0.5};
+inline constexpr Range kMaxThetaOverAlpha{0, 1, true, false};  // limits.max_theta_over_alpha
+inline constexpr Range kScatter{0, 0.5};                        // pad.scatter
+inline constexpr Range kRequiredFraction{0, 1, true, false};    // pad.requirement
+inline constexpr Range kSafetyFactor{1, 10};                    // criterion.safety_factor
+inline constexpr Range kFootprintLossFraction{0, 0.9};          // criterion.footprint_loss.fraction
+}  // namespace recommend_ranges
 
 // Throws std::invalid_argument naming the field (problem or options) that is out of range.
 void validate(const RecommendProblem& problem, const RecommendOptions& options);

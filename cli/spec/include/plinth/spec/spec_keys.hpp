@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plinth/objects/range.hpp"
+
 namespace plinth::spec_keys {
 
 // JSON types a key accepts (a bit set: restitution is a number or a string).
@@ -42,6 +44,16 @@ struct Key {
 };
 
 using Keys = std::vector<Key>;
+
+// k with the accepted range of its option, stated once beside the option (plinth/objects/range.hpp)
+// so that the table, its messages and schema, and the option's validate() agree.
+inline Key with_range(Key k, const Range& r) {
+  k.min = r.min;
+  k.max = r.max;
+  k.min_exclusive = r.min_exclusive;
+  k.max_exclusive = r.max_exclusive;
+  return k;
+}
 
 // The key names of a table, in table order (the "accepted keys here" of error messages).
 std::vector<std::string> names(const Keys& keys);
