@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "plinth/optimizer/sweep.hpp"
-#include "spec_options.hpp"
+#include "plinth/spec/fragility_json.hpp"
+#include "plinth/spec/fragility_spec.hpp"
+#include "plinth/spec/spec_options.hpp"
 #include "sweep_run.hpp"
 
 namespace plinth::cli {
@@ -56,23 +58,10 @@ SweepRunOptions table_run_options(int threads, const std::string& shard, const s
 // run_rows; under MPI an error ends every rank (the others may be waiting for this one).
 SweepTable run_table_on_ranks(const RowJob& job, const SweepRunOptions& options);
 
-// The fragility spec: a simulate spec plus "fragility" (docs/sweep.md).
-struct FragilitySpec {
-  std::string hash;  // spec_hash of the whole spec
-  SimulateSpec sim;
-  FragilityOptions options;   // levels in SI
-  std::vector<double> levels; // as written, in `units`
-  std::string units;
-};
-FragilitySpec parse_fragility_spec(const nlohmann::json& spec, const std::filesystem::path& base_dir);
 // The per-run table: one point per level, one row per record (rows split over shards and MPI
 // ranks by record); the analysis is computed from these rows, so that a resumed or merged
 // table gives the serial result exactly.
 RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& record_intensity);
 FragilityResult fragility_from_table(const FragilitySpec& spec, const std::vector<double>& record_intensity,
                                      const SweepTable& table);
-// JSON and CSV of a finished analysis.
-nlohmann::ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& result);
-std::string fragility_csv(const FragilitySpec& spec, const FragilityResult& result);
-
 }  // namespace plinth::cli
