@@ -187,6 +187,13 @@ struct LinearRocking {
   }
 };
 
+// Vertical acceleration of corner c in flight (G'' = -(a_h, g_eff), theta'' = 0):
+// P_c,y'' = -g_eff - theta'^2 (Rot(theta) r_c)_y. A pivot may leave the base only if it is >= 0.
+inline double flight_corner_acc_y(const Model& model, Corner c, const Angle& theta, double theta_dot,
+                                  const Forcing& f) {
+  return -f.g_eff(model) - theta_dot * theta_dot * rotate(theta, model.corner_vector(c)).y;
+}
+
 // Rotation with the pivot slipping in direction sigma under kinetic friction.
 // Returns false (Painlevé-type inconsistency) when the effective inertia is not positive.
 bool slide_rock_dynamics(const Model& model, Corner pivot, int sigma, const Angle& theta, double theta_dot,

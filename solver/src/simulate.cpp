@@ -144,6 +144,13 @@ static_assert(kStates <= kMaxState);
 // The first step after an impact, in units of |theta' / theta''|: 1.25 lobes of 2 |theta'/theta''|.
 constexpr double kFirstLobeSteps = 2.5;
 
+// -m P_c,y'' of corner r_c in flight (flight_corner_acc_y) from values only: a const function,
+// so that its call at the step ends of a held lift-off leaves the step loop's registers alone.
+[[gnu::const, gnu::noinline]] double held_lift_guard(double m, double g_eff, Vec2 r_c, double theta,
+                                                     double theta_dot) {
+  return m * (g_eff + theta_dot * theta_dot * rotate(theta, r_c).y);
+}
+
 class Simulation {
  public:
   // `clock_origin_s`: where the caller's clock starts (messages give times on it).
@@ -169,7 +176,11 @@ class Simulation {
   double last_event_time_ = -kInf;
   bool left_rest_ = false;
   bool quiet_ = false;       // a committed transition records no event (the caller records one)
-  bool pivot_held_ = false;  // Painleve: the pivot-slip guard is suspended while negative
+  // Decisions suspended while no contact mode is consistent (docs/physics.md), bits of kHold*:
+  // Painleve's held pivot (the pivot-slip guard is suspended while negative) and K2's held
+  // lift-off (the lift guard is flight's consistency, -m P_c,y'', until N is back positive).
+  static constexpr unsigned kHoldPivot = 1, kHoldLift = 2;
+  unsigned holds_ = 0;
   bool potential_is_linear_ = false;  // the energy report's potential is K2's (mode_changed)
   // The overturn guard's angle: +inf once it has overturned and the run goes on (reported once).
   double overturn_guard_angle_ = opt_.overturn_angle_rad;
@@ -286,6 +297,22 @@ class Simulation {
     p.kin.theta_dot = y[1];
     p.kin.theta_ddot = d.theta_ddot;
     p.kin.G_acc = model_.inverse_mass * d.contact_force - Vec2{f.a_h, f.g_eff(model_)};
+  }
+  // While K2's lift-off is held, the lift guard is -m P_c,y'' of the pivot corner in flight
+  // (held_lift_guard): positive while flight would land at once, zero where it becomes consistent.
+  void hold_lift_guard(const Forcing& f, Probe& p) const {
+    p.guard[guard_index(Guard::Lift)] = held_lift_guard(model_.m, f.g_eff(model_), model_.corner_vector(st_.pivot),
+                                                        p.kin.theta, p.kin.theta_dot);
+  }
+  // At a step end while a decision is held: a hold ends once its mode is consistent again.
+  [[gnu::always_inline]] void update_holds(const Forcing& f, Probe& p) {
+    if ((holds_ & kHoldPivot) && p.guard[guard_index(Guard::PivotSlip)] > 0.0) holds_ &= ~kHoldPivot;
+    if (!(holds_ & kHoldLift)) return;
+    if (p.guard[guard_index(Guard::Lift)] > 0.0) {
+      holds_ &= ~kHoldLift;  // the pivot pushes again (rock_probe left N there)
+    } else {
+      hold_lift_guard(f, p);
+    }
   }
   // The integrator's working storage: integrate() runs a mode from its start to a mode change or
   // the record's end (across samples the state, derivative and guards carry over in it), and kept
@@ -467,7 +494,7 @@ void Simulation::commit(const Transition& t) {
   if (t.impact) book_impact(t.energy_before_j, t.energy_after_j);
   if (!t.changes_mode) return;
   mode_changed(before, pivot_before, t.kind);
-  pivot_held_ = t.pivot_held;
+  holds_ = (t.pivot_held ? kHoldPivot : 0u) | (t.lift_held ? kHoldLift : 0u);
 }
 
 // The bookkeeping of a mode change, the new mode, pivot and state already in st_.
@@ -488,7 +515,7 @@ void Simulation::mode_changed(Mode before, Corner pivot_before, EventKind kind) 
       done_ = true;
     }
   }
-  pivot_held_ = false;
+  holds_ = 0;
   if (potential_is_linear_ != (model_.linearized && m == Mode::Rock)) switch_potential();
   if (!quiet_) record_event(kind, before, pivot_before);
 }
@@ -621,7 +648,10 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
     case Mode::SlideRock: {
       const Angle a{y[0], y[4], y[5]};
       PivotDynamics d;
-      if (!slide_rock_dynamics(model_, st_.pivot, st_.sigma, a, y[1], f, d)) return false;
+      if (!slide_rock_dynamics(model_, st_.pivot, st_.sigma, a, y[1], f, d)) {
+        dy.fill(std::numeric_limits<double>::quiet_NaN());  // Painleve at this state: every error NaN
+        return false;
+      }
       const Vec2 Gv = Vec2{y[3], 0.0} - y[1] * rotate_derivative(a, model_.corner_vector(st_.pivot));
       dy[0] = y[1];
       dy[1] = d.theta_ddot;
@@ -655,7 +685,11 @@ bool Simulation::derivatives(const Segment& s, double t, const StateVec& y, Stat
 // Guard values, positive while the mode holds (docs/physics.md "Event functions"), and what
 // observe() needs at the same instant; a guard that does not apply to the mode is +inf.
 void Simulation::probe(const Segment& s, double t, const StateVec& y, Probe& p) const {
-  if (st_.mode == Mode::Rock) return rock_probe(s, t, y, p);
+  if (st_.mode == Mode::Rock) {
+    rock_probe(s, t, y, p);
+    if (holds_ & kHoldLift) hold_lift_guard(s.at(t), p);
+    return;
+  }
   auto& g = p.guard;
   g.fill(kInf);
   const Forcing f = s.at(t);
@@ -716,6 +750,7 @@ void Simulation::enter_mode(StepperStats& stats) {
   ++stats.rhs;
   if (st_.mode == Mode::Rock) {
     rock_probe(r.s, t_, y, *r.p0);
+    if (holds_ & kHoldLift) hold_lift_guard(r.s.at(t_), *r.p0);
   } else {
     probe(r.s, t_, y, *r.p0);
   }
@@ -744,7 +779,13 @@ inline bool Simulation::take_step(StepperStats& stats) {
   StateVec& y = r.y;
   StateVec& dy = r.dy;
   const Segment& s = r.s;
-  auto rhs = [&](double t, const StateVec& yy, StateVec& d) { return derivatives(r.s, t, yy, d); };
+  // A trial state of slide-rock without a solution (derivatives() leaves the derivative NaN)
+  // makes the step too long, not the motion impossible: the NaN reaches dopri5_step's error norm,
+  // which rejects the step and shortens it (down to the step size's underflow).
+  auto rhs = [&](double t, const StateVec& yy, StateVec& d) {
+    derivatives(r.s, t, yy, d);
+    return true;
+  };
   if (r.closed_form) {
     r.exact = LinearRocking(model_, st_.pivot, t_, s.at(t_).a_h, s.sh, y[0], y[1]);
     // At most 0.2 / p long, so that no guard can cross and recross inside it.
@@ -760,7 +801,7 @@ inline bool Simulation::take_step(StepperStats& stats) {
     y[4] = r.exact.work_input(model_.m, r.t_x, t_);
     ++stats.accepted;
     ++stats.rhs;
-    if (!rhs(t_, y, dy)) {
+    if (!derivatives(s, t_, y, dy)) {
       fail("the equations of motion have no finite solution");
       return false;
     }
@@ -789,7 +830,7 @@ inline bool Simulation::take_step(StepperStats& stats) {
   } else {
     probe(s, t_, y, *r.p1);
   }
-  if (pivot_held_ && r.p1->guard[guard_index(Guard::PivotSlip)] > 0.0) pivot_held_ = false;
+  if (holds_ != 0) update_holds(s.at(t_), *r.p1);
   return true;
 }
 
@@ -819,7 +860,7 @@ Crossing Simulation::locate_crossing(double t_start) {
       if (bound <= res_.max_abs_theta && bound <= res_.max_theta_over_alpha * model_.alpha[index(st_.pivot)])
         return false;
     }
-    if (g == Guard::PivotSlip && pivot_held_) return false;
+    if (g == Guard::PivotSlip && (holds_ & kHoldPivot)) return false;
     // A guard that starts at zero and stays within round-off of it (a grazing start, e.g. a
     // corner that has just lifted off with zero normal velocity and acceleration) is not an
     // event: only a clear move out of the mode is. Just after an impact theta = 0 with theta'
@@ -904,7 +945,13 @@ Simulation::AfterEvent Simulation::handle_event(Guard event, const Forcing& f) {
       }
       break;
     }
-    case Guard::Lift: commit(lift_off(model_, st_, st_.pivot)); break;
+    case Guard::Lift:
+      // K2's N reaching zero is checked against flight (leave_pivot); a held lift-off's guard
+      // reaching zero is flight becoming consistent.
+      commit(model_.linearized && st_.mode == Mode::Rock && !(holds_ & kHoldLift)
+                 ? leave_pivot(context(), st_, st_.pivot, f, EventKind::PivotStick)
+                 : lift_off(model_, st_, st_.pivot));
+      break;
     case Guard::PivotSlip: commit(pivot_starts_slipping(context(), st_, f)); break;
     case Guard::PivotStick: commit(choose_pivot(context(), st_, st_.pivot, st_.theta, st_.theta_dot, 0.0, f)); break;
     case Guard::LandLeft:

@@ -180,22 +180,8 @@ Transition choose_pivot(const TransitionContext& cx, ContactState s, Corner c, d
   s.theta_dot = theta_dot;
   s.x_dot = slip_velocity;
   const Mode before = s.mode;
-  // Leaving the base is consistent only if the free corner would then move away from it
-  // (P_c,y'' = -g_eff - theta'^2 (Rot r_c)_y >= 0 in flight). When it would not, a pivot
-  // that cannot stick must slip: a slipping pivot with N >= 0 in either direction is taken.
-  auto to_flight = [&] {
-    const double free_corner_acc = -f.g_eff(model) - theta_dot * theta_dot * rotate(theta, model.corner_vector(c)).y;
-    if (free_corner_acc < 0.0 && slip_velocity == 0.0) {
-      for (int sigma : {1, -1}) {
-        PivotDynamics d;
-        if (slide_rock_dynamics(model, c, sigma, theta, theta_dot, f, d) && d.contact_force.y >= 0.0 &&
-            sigma * d.pivot_acc_x > -1e-9 * model.g) {
-          return enter(s, Mode::SlideRock, c, sigma, EventKind::PivotSlip);
-        }
-      }
-    }
-    return lift_off(model, s, c);
-  };
+  const EventKind kind = before == Mode::Rest || before == Mode::Slide ? EventKind::Uplift : EventKind::PivotStick;
+  auto to_flight = [&] { return leave_pivot(cx, s, c, f, kind); };
   if (!(f.g_eff(model) > 0.0)) return lift_off(model, s, c);
   if (slip_velocity != 0.0) {
     const int sigma = sign_of(slip_velocity);
@@ -209,7 +195,6 @@ Transition choose_pivot(const TransitionContext& cx, ContactState s, Corner c, d
   }
   const PivotDynamics d = sticking ? *sticking : rock_dynamics(model, c, theta, theta_dot, f);
   if (d.contact_force.y < 0.0) return to_flight();
-  const EventKind kind = before == Mode::Rest || before == Mode::Slide ? EventKind::Uplift : EventKind::PivotStick;
   if (sticks(model.mu_s, d.contact_force.y, d.contact_force.x)) return enter(s, Mode::Rock, c, 0, kind);
   // The pivot slips, in the direction in which the slipping solution accelerates it.
   const int sigma = consistent_slip_direction(model, c, theta, theta_dot, d.contact_force.x, f);
@@ -218,6 +203,30 @@ Transition choose_pivot(const TransitionContext& cx, ContactState s, Corner c, d
   slide_rock_dynamics(model, c, sigma, theta, theta_dot, f, ds);
   if (ds.contact_force.y < 0.0) return to_flight();
   return enter(s, Mode::SlideRock, c, sigma, before == Mode::Rock ? EventKind::PivotSlip : kind);
+}
+
+Transition leave_pivot(const TransitionContext& cx, ContactState s, Corner c, const Forcing& f, EventKind kind) {
+  const Model& model = cx.model;
+  // Leaving the base is consistent only if the free corner would then move away from it
+  // (P_c,y'' >= 0 in flight). When it would not, a pivot that cannot stick must slip: a slipping
+  // pivot with N >= 0 in either direction is taken.
+  if (flight_corner_acc_y(model, c, Angle::of(s.theta), s.theta_dot, f) < 0.0 && s.x_dot == 0.0) {
+    for (int sigma : {1, -1}) {
+      PivotDynamics d;
+      if (slide_rock_dynamics(model, c, sigma, s.theta, s.theta_dot, f, d) && d.contact_force.y >= 0.0 &&
+          sigma * d.pivot_acc_x > -1e-9 * model.g) {
+        return enter(s, Mode::SlideRock, c, sigma, EventKind::PivotSlip);
+      }
+    }
+    // K2's N < 0 comes from its small-angle kinematics, and flight (exact kinematics) would land
+    // at once: neither mode is consistent. The pivot is held, as in Painleve's case.
+    if (model.linearized) {
+      Transition t = hold_pivot(s, c, kind);
+      t.lift_held = true;
+      return t;
+    }
+  }
+  return lift_off(model, s, c);
 }
 
 Transition pivot_starts_slipping(const TransitionContext& cx, ContactState s, const Forcing& f) {

@@ -35,6 +35,9 @@ struct Transition {
   EventKind kind = EventKind::Stick;
   // Painleve's case: the pivot is held and the pivot-slip guard suspended (docs/physics.md).
   bool pivot_held = false;
+  // K2's held lift-off: the pivot keeps contact with N taken as zero, and the lift guard watches
+  // whether flight becomes consistent (docs/physics.md "Grazing lift-off").
+  bool lift_held = false;
   // An impulse that stopped a slipping pivot (tangential impact): the kinetic energy it took.
   bool impact = false;
   double energy_before_j = 0.0, energy_after_j = 0.0;
@@ -58,6 +61,10 @@ Transition choose_pivot(const TransitionContext& cx, ContactState s, Corner c, d
 Transition pivot_starts_slipping(const TransitionContext& cx, ContactState s, const Forcing& f);
 // The pivot corner leaves the base: flight from the pivot state.
 Transition lift_off(const Model& model, ContactState s, Corner c);
+// The pivot's normal force would pull (N < 0) in the state s (theta, theta', x' at pivot c): flight
+// if the pivot corner would then move away from the base; else a slipping pivot with N >= 0; else,
+// under K2, the pivot held with its lift-off suspended (recorded as `kind`); else flight.
+Transition leave_pivot(const TransitionContext& cx, ContactState s, Corner c, const Forcing& f, EventKind kind);
 // Both corners leave the base at once (apparent gravity <= 0), keeping the slip velocity.
 Transition fly_from_flat(ContactState s, double slip_velocity);
 

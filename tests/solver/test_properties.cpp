@@ -193,7 +193,7 @@ TEST(RandomScenes, LinearisedModelBalancesItsEnergy) {
   SimulationOptions options;
   options.rocking = RockingModel::Linearized;
   Failures failures;
-  int hangs = 0, rocked = 0, scenes = 0, failed_runs = 0;
+  int hangs = 0, rocked = 0, scenes = 0;
   for (int i = 0; i < kMassScenes && hangs < kMaxHangs; ++i, ++scenes) {
     const Scene s = testing::random_scene(dice);
     const auto r = testing::simulate_within(s, options, kHangLimit);
@@ -202,20 +202,12 @@ TEST(RandomScenes, LinearisedModelBalancesItsEnergy) {
       failures.add(i, s, "hang", "still running after " + std::to_string(kHangLimit.count()) + " ms (a hang)");
       continue;
     }
-    // Known and left open: on squat bodies tilted far beyond the small-angle range K2's contact
-    // force and flight's geometry disagree, and lift-off and landing alternate at one instant
-    // (13 of 1000 scenes end in "no progress"; the same before the energy was fixed).
-    if (r->termination == Termination::NumericalFailure) {
-      ++failed_runs;
-      continue;
-    }
     const Problems p = check_run(s, *r, options.rtol);
     if (!p.empty()) failures.add(i, s, p.kinds, p.details);
     rocked += r->impacts > 0;
   }
   EXPECT_EQ(failures.count(), 0) << failures.report(scenes, kMassScenes);
   EXPECT_GT(rocked, scenes / 10);
-  EXPECT_LE(failed_runs, scenes / 50);
 }
 
 // Relative difference with an absolute floor (for quantities that are zero up to rounding).
@@ -474,6 +466,50 @@ TEST(PropertyRegressions, ImpactDuringSlideRockDissipates) {
       scaled(harmonic_motion(7.0989214801585092, 6.3210742983745218, 3.7334364677918406, 0.54302428556350157, 0),
              -1.8580819805420004),
       "scene 1432: off-centre body, mu_s 0.39, default mu_k, Housner e, harmonic 7.1 Hz 1.2 g"));
+}
+
+void expect_linearised_properties_hold(const Scene& s) {
+  SimulationOptions options;
+  options.rocking = RockingModel::Linearized;
+  const auto r = testing::simulate_within(s, options, kHangLimit);
+  ASSERT_TRUE(r.has_value()) << "still running after " << kHangLimit.count() << " ms (a hang): " << s.description;
+  const Problems p = check_run(s, *r, options.rtol);
+  EXPECT_TRUE(p.empty()) << p.details << "\n  " << s.description;
+}
+
+TEST(PropertyRegressions, LinearisedLiftOffThatFlightWouldUndo) {
+  // Linearised scene 677 (12 of 1000 alike, all squat): K2's pivot force reached zero with the
+  // pivot held (Painleve), but in flight the pivot corner falls at 1.3 m/s^2 (g_eff 1.3 m/s^2
+  // under the vertical pulse): lift-off and landing alternated at t = 0.2126 s until "no
+  // progress". The lift-off is now held too, until K2's N is back positive.
+  expect_linearised_properties_hold(pinned(
+      RigidBody{0.18852729118697539, 0.18528094093375483, 0.22247799163672766, 185.71073577948025,
+                1.6191154472681408, 0.35475110907076457},
+      {1.347114008037424, std::nullopt, 0.47988991855731045},
+      with_vertical(scaled(harmonic_motion(7.6041144619479262, 1.8886011495602615, 2.942126325110765, 0,
+                                           0.20000000000000001),
+                           1.0951553012747774),
+                    pulse_motion(3, -8.4703700414616669, 1.9172825424857456, 2.6875266552900428)),
+      "linearised scene 677: off-centre body b/h 0.85, mu_s 1.35, e 0.48, harmonic 0.2 g + 0.9 g vertical pulse"));
+  // Linearised scene 90: a squat block (b/h 1.38) under a one-cosine pulse, the same
+  // alternation at t = 0.2964 s and theta = 0.10 rad, without vertical motion (K2's closed form).
+  expect_linearised_properties_hold(pinned(
+      make_body({3.05505496304293, 2.2104480721604567, 34.929780624895344}),
+      {1.4494156587029925, 1.4494156587029925, 0.0096029406109570115},
+      scaled(pulse_motion(1, -14.633575071942454, 1.0535014456649996, 0), 1.4119191029458769),
+      "linearised scene 90: block b/h 1.38, mu_s = mu_k 1.45, e 0.01, one-cosine pulse 2.1 g"));
+}
+
+TEST(PropertyRegressions, LinearisedSlideRockStepThroughAPainleveTrialState) {
+  // Linearised scene 618: the first Dormand-Prince step of slide-rock after an impact (0.3 s
+  // proposed) put a trial stage at theta = -3.8 rad, where slide-rock has no solution, and the
+  // run ended in "step size underflow in mode slide_rock" at t = 2.4524 s instead of shortening
+  // the step.
+  expect_linearised_properties_hold(pinned(
+      make_body({0.10990693271683231, 0.19003795466328133, 1796.8239723963661}),
+      {0.63520427346716368, std::nullopt, 0.28190170210064547},
+      scaled(harmonic_motion(5.7349571261470249, 11.126501628891839, 2.3473191573926, 0, 0), 0.93338847065843522),
+      "linearised scene 618: block b/h 0.58, mu_s 0.64, e 0.28, harmonic 5.7 Hz 1.1 g"));
 }
 
 TEST(PropertyRegressions, GivenRestitutionCreatesNoEnergyOnAnOffCentreBody) {
