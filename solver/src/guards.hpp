@@ -35,7 +35,7 @@ struct GuardInfo {
 constexpr std::array<GuardInfo, kGuards> kGuardTable = {{
     {Guard::Impact, false, GuardFloor::Atol, 0},      // s_c theta: back on the base
     {Guard::Overturn, false, GuardFloor::Atol, -1},   // overturn angle - s_c theta
-    {Guard::Lift, false, GuardFloor::Force, -1},      // normal force at the pivot
+    {Guard::Lift, false, GuardFloor::Force, -1},      // normal force at the pivot (K2 held: -m P_c,y'')
     {Guard::PivotSlip, false, GuardFloor::Force, -1}, // mu_s N - |F| (friction_slack)
     {Guard::PivotStick, false, GuardFloor::Atol, -1}, // sigma x': the slip stops
     {Guard::LandLeft, false, GuardFloor::Atol, -1},   // height of the left corner in flight
