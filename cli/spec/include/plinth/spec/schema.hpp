@@ -1,7 +1,7 @@
 #pragma once
 // `plinth schema [simulate|recommend|calibrate|sweep|fragility]`: the JSON Schema (draft
 // 2020-12) of a spec kind, written from the key tables the parsers validate with
-// (plinth/objects/spec_keys.hpp, spec_tables.hpp), for editors and other validators.
+// (spec_keys.hpp, spec_tables.hpp), for editors and other validators.
 // The schema is the parsers' key lists, types, accepted strings and numeric ranges; rules that
 // join keys ("exactly one of dt and time", mu_k <= mu_s, a file that must exist) stay with
 // the parsers, so a spec the schema accepts can still be refused by plinth, never the reverse.

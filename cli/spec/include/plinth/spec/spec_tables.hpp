@@ -1,5 +1,5 @@
 #pragma once
-// The key tables of the cli's spec sections (see plinth/objects/spec_keys.hpp): each is
+// The key tables of the cli's spec sections (see spec_keys.hpp): each is
 // defined next to the parser that reads it, which rejects unknown keys from it; `plinth
 // schema` (schema.cpp) writes the JSON Schema from the same tables.
 
