@@ -9,6 +9,7 @@
 
 #include "calibrate_spec.hpp"
 #include "plinth/runs/progress.hpp"
+#include "command_line.hpp"
 
 namespace plinth::cli {
 
@@ -18,6 +19,16 @@ struct CalibrateCommand {
   std::optional<std::filesystem::path> report;  // self-contained HTML report (inline SVG plots)
   bool progress = false;  // progress on stderr even when it is not a terminal
 };
+
+// `plinth calibrate` and its options, filling cmd when parsed.
+inline CLI::App* add_calibrate_command(CLI::App& app, CalibrateCommand& cmd) {
+  CLI::App* c = app.add_subcommand("calibrate", "Fit mu_k, e, mu_s and a time shift to SPEC's measured test (Ipopt)");
+  c->add_option("spec", cmd.spec, "JSON spec (docs/spec.md, \"plinth calibrate\"; docs/calibrate.md)")->required();
+  c->add_option("--out", cmd.out, "Write the JSON result here instead of stdout");
+  c->add_option("--report", cmd.report, "Write a self-contained HTML report (measured vs fitted plots) here");
+  c->add_flag("--progress", cmd.progress, "Progress on stderr even when it is not a terminal");
+  return c;
+}
 
 // The stages calibrate() reports (prescan, a pass of "fit" per start, uncertainty), weighted in
 // simulations, for the one progress reporter (progress.hpp).

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "command_line.hpp"
+
 namespace plinth::cli {
 
 struct MotionInfoCommand {
@@ -34,5 +36,34 @@ struct MotionSpectrumCommand {
 // motion, their mean, and, for a site-defined set, the target and 90 % of it. CSV in g: a row per
 // period. Prints a JSON summary on stdout when a file is written.
 int run_motion_spectrum(const MotionSpectrumCommand& cmd);
+
+// `plinth motion info` and `plinth motion spectrum` and their options, on the `motion` command.
+inline CLI::App* add_motion_info_command(CLI::App& motion, MotionInfoCommand& cmd) {
+  CLI::App* c = motion.add_subcommand("info", "Intensity measures (JSON) of a record file or a spec's motions");
+  c->add_option("input", cmd.input, "Record file (.AT2, .V2, .V2A, ITACA .cor.acc, two-column text) or spec (.json)")->required();
+  c->add_option("--units", cmd.units, "Units of the record's values")->check(CLI::IsMember({"g", "m/s2", "cm/s2"}));
+  c->add_option("--format", cmd.format, "Record format")
+      ->check(CLI::IsMember({"auto", "at2", "two_column", "csmip_v2", "geonet_v2a", "itaca"}));
+  c->add_option("--component", cmd.component, "Component of a multi-component file (CSMIP V2, GeoNet V2A), from 1")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--scale", cmd.scale, "Scale factor applied to the record");
+  return c;
+}
+
+inline CLI::App* add_motion_spectrum_command(CLI::App& motion, MotionSpectrumCommand& cmd) {
+  CLI::App* c = motion.add_subcommand(
+      "spectrum", "Pseudo-acceleration spectra (CSV, SVG) of a record or a spec's motions, with the site's target");
+  c->add_option("input", cmd.source.input, "Record file (.AT2, two-column text) or spec (.json)")->required();
+  c->add_option("--units", cmd.source.units, "Units of the record's values")->check(CLI::IsMember({"g", "m/s2", "cm/s2"}));
+  c->add_option("--format", cmd.source.format, "Record format")->check(CLI::IsMember({"auto", "at2", "two_column"}));
+  c->add_option("--scale", cmd.source.scale, "Scale factor applied to the record");
+  c->add_option("--csv", cmd.csv, "Write the table (period_s, Sa in g per motion, mean, target) here");
+  c->add_option("--svg", cmd.svg, "Write the log-log plot here");
+  c->add_option("--damping", cmd.damping, "Damping ratio (default: the site target's, else 0.05)");
+  c->add_option("--t-min", cmd.t_min_s, "Shortest period, s (default: the site band's, else 0.02)");
+  c->add_option("--t-max", cmd.t_max_s, "Longest period, s (default: the site band's, else 4)");
+  c->add_option("--points", cmd.points, "Log-spaced periods, ends included (default 100)");
+  return c;
+}
 
 }  // namespace plinth::cli

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "spec_options.hpp"
+#include "command_line.hpp"
 
 namespace plinth::cli {
 
@@ -16,6 +17,16 @@ struct SimulateCommand {
   std::optional<std::filesystem::path> histories;  // CSV of the requested histories
   int threads = 0;                                 // 0 = all cores
 };
+
+// `plinth simulate` and its options, filling cmd when parsed.
+inline CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& cmd) {
+  CLI::App* c = app.add_subcommand("simulate", "Simulate the object of SPEC under its motion(s); JSON summary");
+  c->add_option("spec", cmd.spec, "JSON spec (docs/spec.md)")->required();
+  c->add_option("--out", cmd.out, "Write the JSON summary here instead of stdout");
+  c->add_option("--histories", cmd.histories, "Write the requested time histories as CSV here");
+  add_threads_option(*c, cmd.threads, "Threads over motions");
+  return c;
+}
 
 // Each motion along both footprint axes at every orientation of the placement (simulate_oriented),
 // on `threads` threads (0: all cores); `options` as the spec's, or without histories when they

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_line.hpp"
+
 namespace plinth::cli {
 
 // "simulate", "recommend", "calibrate", "sweep", "fragility". Inline: the `plinth` front
@@ -26,6 +28,13 @@ nlohmann::json spec_schema(std::string_view kind);
 struct SchemaCommand {
   std::string kind = "simulate";
 };
+
+// `plinth schema` and its argument, filling cmd when parsed.
+inline CLI::App* add_schema_command(CLI::App& app, SchemaCommand& cmd) {
+  CLI::App* c = app.add_subcommand("schema", "Print the JSON Schema (draft 2020-12) of a spec kind, for editors");
+  c->add_option("kind", cmd.kind, "Spec kind (default simulate)")->check(CLI::IsMember(schema_kinds()));
+  return c;
+}
 
 // Prints the schema on stdout (redirect it to a file for an editor).
 int run_schema(const SchemaCommand& cmd);
