@@ -1,6 +1,5 @@
 #include "plinth/spec/schema.hpp"
 
-#include <iostream>
 #include <stdexcept>
 
 #include "plinth/spec/spec_keys.hpp"
@@ -236,11 +235,6 @@ json spec_schema(std::string_view kind) {
   schema.update(top);
   schema["$defs"] = std::move(defs);
   return schema;
-}
-
-int run_schema(const SchemaCommand& cmd) {
-  std::cout << spec_schema(cmd.kind).dump(2) << "\n" << std::flush;
-  return 0;
 }
 
 }  // namespace plinth::cli

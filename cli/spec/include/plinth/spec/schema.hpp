@@ -23,11 +23,4 @@ inline const std::vector<std::string>& schema_kinds() {
 // The schema of one kind; std::invalid_argument for any other name.
 nlohmann::json spec_schema(std::string_view kind);
 
-struct SchemaCommand {
-  std::string kind = "simulate";
-};
-
-// Prints the schema on stdout (redirect it to a file for an editor).
-int run_schema(const SchemaCommand& cmd);
-
 }  // namespace plinth::cli
