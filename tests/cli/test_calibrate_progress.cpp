@@ -91,14 +91,16 @@ TEST(CalibrateProgress, StagesArriveInOrderAndTheReporterStaysMonotone) {
 }
 
 // --progress into a file: a line a second after the 1 s delay (required only when the run
-// outlasted it), nothing without the flag, and the same JSON either way.
+// clearly outlasted it: the delay counts from the reporter's start, after the process has started
+// and read the spec and records, which under build load took more than the 0.2 s margin once),
+// nothing without the flag, and the same JSON either way.
 TEST(CalibrateProgress, OnRequestWhenStderrIsNotATerminal) {
   TempDir dir;
   const auto t0 = std::chrono::steady_clock::now();
   RunResult r = run_plinth("calibrate " + quote(kExample.string()) + " --progress --out " + quote((dir.path / "p.json").string()));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(r.code, 0) << r.err;
-  if (seconds > 1.2) {
+  if (seconds > 2.5) {
     EXPECT_THAT(r.err, HasSubstr("calibrate: ")) << seconds << " s";
     EXPECT_THAT(r.err, HasSubstr(" ETA ")) << r.err;
   }
