@@ -66,6 +66,10 @@ def absolute_paths(node, base):
     mutated copy can live in a temporary folder."""
     if isinstance(node, dict):
         for k, v in node.items():
+            if k == "path" and isinstance(v, str) and "shared/records/" in v and not (base / v).exists():
+                # The shared records are read in place: a clone elsewhere has none, and the run
+                # would stop at the missing file, not at the mutation.
+                pytest.skip(f"{base / v} is missing (the records are not next to this clone)")
             if k == "path" and isinstance(v, str) and (base / v).exists():
                 node[k] = str((base / v).resolve())
             else:
