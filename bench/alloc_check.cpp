@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "bench_common.hpp"
 #include "plinth/objects/generators.hpp"
 #include "plinth/solver/simulate.hpp"
 
@@ -59,11 +60,7 @@ using namespace plinth;
 
 // Stationary noise, so that a longer record has proportionally more slips, impacts and steps.
 GroundMotion noise(std::size_t samples, double pga_g) {
-  KanaiTajimiSpec spec;
-  spec.enveloped = false;
-  spec.dt_s = 0.005;
-  spec.duration_s = (samples - 1) * spec.dt_s;
-  spec.seed = 3;
+  KanaiTajimiSpec spec = bench::stationary_noise(samples, 3);
   spec.target_pga_mps2 = pga_g * kStandardGravity;
   return make_kanai_tajimi(spec);
 }

@@ -13,6 +13,8 @@
 
 #include <time.h>
 
+#include "plinth/objects/generators.hpp"
+
 namespace plinth::bench {
 
 namespace fs = std::filesystem;
@@ -77,6 +79,17 @@ inline double max_time_error(const std::vector<double>& a, const std::vector<dou
   double err = 0.0;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) err = std::max(err, std::abs(a[i] - b[i]));
   return err;
+}
+
+// Stationary Kanai-Tajimi noise of `samples` samples at 200 Hz, without an envelope: the same
+// activity per second at any length.
+inline KanaiTajimiSpec stationary_noise(std::size_t samples, std::uint64_t seed) {
+  KanaiTajimiSpec spec;
+  spec.enveloped = false;
+  spec.dt_s = 0.005;
+  spec.duration_s = (samples - 1) * spec.dt_s;
+  spec.seed = seed;
+  return spec;
 }
 
 class Csv {

@@ -26,11 +26,7 @@ double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
 
 // Stationary Kanai-Tajimi noise (no envelope: the same activity per second at any length).
 GroundMotion stationary(std::size_t samples, double pga_g) {
-  KanaiTajimiSpec spec;
-  spec.enveloped = false;
-  spec.dt_s = 0.005;
-  spec.duration_s = (samples - 1) * spec.dt_s;
-  spec.seed = 11;
+  KanaiTajimiSpec spec = bench::stationary_noise(samples, 11);
   spec.s0_m2_s3 = 1.0;
   GroundMotion m = make_kanai_tajimi(spec);
   // Scale by a fixed factor (from the first 1000 samples' peak), not to each record's own PGA,

@@ -28,12 +28,19 @@ struct Outcome {
   double rock_s = 0.0, slide_rock_s = 0.0, slide_s = 0.0;  // time in mode (solver only)
 };
 
-Outcome outcome_of(const SimulationResult& r) {
+// The peaks both results name alike.
+template <class Result>
+Outcome peaks_of(const Result& r) {
   Outcome o;
   o.max_abs_theta = r.max_abs_theta;
   o.residual_slide = r.residual_slide;
   o.max_abs_slide = r.max_abs_slide;
   o.overturned = r.overturned;
+  return o;
+}
+
+Outcome outcome_of(const SimulationResult& r) {
+  Outcome o = peaks_of(r);
   o.work = r.tolerances.rhs_evaluations;
   o.rock_s = r.time_in_mode.rock, o.slide_rock_s = r.time_in_mode.slide_rock, o.slide_s = r.time_in_mode.slide;
   for (const Event& e : r.events) {
@@ -46,11 +53,7 @@ Outcome outcome_of(const SimulationResult& r) {
 }
 
 Outcome outcome_of(const Rk4Result& r) {
-  Outcome o;
-  o.max_abs_theta = r.max_abs_theta;
-  o.residual_slide = r.residual_slide;
-  o.max_abs_slide = r.max_abs_slide;
-  o.overturned = r.overturned;
+  Outcome o = peaks_of(r);
   o.work = r.steps;
   for (const Rk4EventRecord& e : r.events) {
     if (e.kind == Rk4Event::Impact) o.impact_times.push_back(e.time_s);

@@ -48,7 +48,9 @@ if(PLINTH_PYTEST_PYTHON AND cli_tests)
   if(plinth_no_pytest EQUAL 0)
     add_test(NAME cli.schema_jsonschema
              COMMAND ${PLINTH_PYTEST_PYTHON} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_schema.py)
-    set_tests_properties(cli.schema_jsonschema PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "PLINTH_SKIP"
+    # Labelled slow: under ASan it took 175 of the suite's 320 s (the parser runs once per schema
+    # case); scripts/test.sh runs it in the Release suite, and fuzz_spec drives the parser under ASan.
+    set_tests_properties(cli.schema_jsonschema PROPERTIES TIMEOUT 600 LABELS slow SKIP_REGULAR_EXPRESSION "PLINTH_SKIP"
       ENVIRONMENT "PLINTH_BINARY=$<TARGET_FILE:plinth>;PLINTH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
     if(TARGET plinth_python)
       add_test(NAME python.module

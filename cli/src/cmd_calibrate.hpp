@@ -24,10 +24,10 @@ struct CalibrateCommand {
 // `plinth calibrate` and its options, filling cmd when parsed.
 inline CLI::App* add_calibrate_command(CLI::App& app, CalibrateCommand& cmd) {
   CLI::App* c = app.add_subcommand("calibrate", "Fit mu_k, e, mu_s and a time shift to SPEC's measured test (Ipopt)");
-  c->add_option("spec", cmd.spec, "JSON spec (docs/spec.md, \"plinth calibrate\"; docs/calibrate.md)")->required();
+  add_spec_argument(*c, cmd.spec, "JSON spec (docs/spec.md, \"plinth calibrate\"; docs/calibrate.md)");
   c->add_option("--out", cmd.out, "Write the JSON result here instead of stdout");
   c->add_option("--report", cmd.report, "Write a self-contained HTML report (measured vs fitted plots) here");
-  c->add_flag("--progress", cmd.progress, "Progress on stderr even when it is not a terminal");
+  add_progress_flag(*c, cmd.progress);
   return c;
 }
 

@@ -28,12 +28,12 @@ struct RecommendCommand {
 // `plinth recommend` and its options, filling cmd when parsed.
 inline CLI::App* add_recommend_command(CLI::App& app, RecommendCommand& cmd) {
   CLI::App* c = app.add_subcommand("recommend", "Recommend the pad friction that keeps SPEC's object out of rocking");
-  c->add_option("spec", cmd.spec, "JSON spec (docs/spec.md, \"plinth recommend\")")->required();
+  add_spec_argument(*c, cmd.spec, "JSON spec (docs/spec.md, \"plinth recommend\")");
   c->add_option("--out", cmd.out, "Write the JSON result here instead of stdout");
   c->add_option("--out-csv", cmd.out_csv, "Write the per-motion table as CSV here (no JSON on stdout then)");
   c->add_option("--report", cmd.report, "Write a self-contained HTML report here");
   add_threads_option(*c, cmd.threads, "Threads over motions");
-  c->add_flag("--progress", cmd.progress, "Progress on stderr even when it is not a terminal");
+  add_progress_flag(*c, cmd.progress);
   c->add_flag("--strict", cmd.strict, "Exit with code 2 when the result has any warning");
   return c;
 }

@@ -22,7 +22,7 @@ struct SimulateCommand {
 // `plinth simulate` and its options, filling cmd when parsed.
 inline CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& cmd) {
   CLI::App* c = app.add_subcommand("simulate", "Simulate the object of SPEC under its motion(s); JSON summary");
-  c->add_option("spec", cmd.spec, "JSON spec (docs/spec.md)")->required();
+  add_spec_argument(*c, cmd.spec, "JSON spec (docs/spec.md)");
   c->add_option("--out", cmd.out, "Write the JSON summary here instead of stdout");
   c->add_option("--histories", cmd.histories, "Write the requested time histories as CSV here");
   add_threads_option(*c, cmd.threads, "Threads over motions");

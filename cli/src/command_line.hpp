@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <filesystem>
 #include <string>
 
 namespace plinth::cli {
@@ -29,6 +30,15 @@ inline CLI::Validator threads_validator() {
 
 inline void add_threads_option(CLI::App& command, int& threads, const std::string& about) {
   command.add_option("--threads", threads, about + " (0 = all cores; at most the core count)")->check(threads_validator());
+}
+
+// The positional SPEC of every command that runs one.
+inline void add_spec_argument(CLI::App& command, std::filesystem::path& spec, const std::string& about) {
+  command.add_option("spec", spec, about)->required();
+}
+
+inline void add_progress_flag(CLI::App& command, bool& progress) {
+  command.add_flag("--progress", progress, "Progress on stderr even when it is not a terminal");
 }
 
 }  // namespace plinth::cli

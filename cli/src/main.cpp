@@ -99,7 +99,8 @@ int main(int argc, char** argv) {
     if (motion_info->parsed()) return run_motion_info(info);
     if (motion_spectrum->parsed()) return run_motion_spectrum(spectrum);
 #ifdef PLINTH_FRONT
-    return exec_full(argv);
+    for (const CLI::App* in_full : {rec, cal, swp, mrg, frg, sch})
+      if (in_full->parsed()) return exec_full(argv);
 #else
     if (rec->parsed()) return run_recommend(recommend);
     if (cal->parsed()) return run_calibrate(calibrate);
@@ -107,8 +108,8 @@ int main(int argc, char** argv) {
     if (mrg->parsed()) return run_merge_command(merge);
     if (frg->parsed()) return run_fragility_command(fragility);
     if (sch->parsed()) return run_schema(schema);
-    return fail(2, "no command given (see plinth --help)");
 #endif
+    return fail(2, "no command given (see plinth --help)");
   } catch (const plinth::SpecError& e) {
     return fail(2, e.what());
   } catch (const plinth::MotionReadError& e) {

@@ -60,14 +60,16 @@ SweepTable run_table_on_ranks(const RowJob& job, const SweepRunOptions& options)
   return {};
 }
 
+void add_resumable_csv(std::vector<OutputFile>& outputs, const std::string& option, const std::filesystem::path& csv) {
+  outputs.push_back({option, csv});
+  if (writes_sidecar(csv)) outputs.push_back({option, meta_path(csv)});
+}
+
 int run_sweep_command(const SweepCommand& cmd) {
   MpiContext mpi;
   // Everything is validated before any simulation: spec, grid points, outputs, shard.
   std::vector<OutputFile> outputs;
-  if (cmd.out_csv) {
-    outputs.push_back({"--out-csv", *cmd.out_csv});
-    if (writes_sidecar(*cmd.out_csv)) outputs.push_back({"--out-csv", meta_path(*cmd.out_csv)});
-  }
+  if (cmd.out_csv) add_resumable_csv(outputs, "--out-csv", *cmd.out_csv);
   if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
   check_outputs(outputs, spec_inputs(cmd.spec));
   if (cmd.plots) check_output_folder("--plots", *cmd.plots);

@@ -15,6 +15,7 @@
 #include "plinth/spec/spec_options.hpp"
 #include "sweep_run.hpp"
 #include "command_line.hpp"
+#include "run_files.hpp"
 
 namespace plinth::cli {
 
@@ -53,12 +54,12 @@ int run_fragility_command(const FragilityCommand& cmd);
 // `plinth sweep`, `plinth merge` and `plinth fragility` and their options, filling cmd when parsed.
 inline CLI::App* add_sweep_command(CLI::App& app, SweepCommand& cmd) {
   CLI::App* c = app.add_subcommand("sweep", "Grid over any spec field x the motion set: one CSV row per point x motion");
-  c->add_option("spec", cmd.spec, "JSON spec with a \"sweep\" section (docs/sweep.md)")->required();
+  add_spec_argument(*c, cmd.spec, "JSON spec with a \"sweep\" section (docs/sweep.md)");
   c->add_option("--out-csv", cmd.out_csv, "CSV of the rows, flushed as they finish (resumable)");
   c->add_option("--out-json", cmd.out_json, "JSON of the rows (stdout when neither output is given)");
   c->add_option("--plots", cmd.plots, "Folder for the spec's SVG maps and plots");
   c->add_flag("--resume", cmd.resume, "Keep the rows already in --out-csv and run only the missing ones");
-  c->add_flag("--progress", cmd.progress, "Progress on stderr even when it is not a terminal");
+  add_progress_flag(*c, cmd.progress);
   add_threads_option(*c, cmd.threads, "Threads");
   c->add_option("--shard", cmd.shard, "Run shard i of N (points with index % N == i), e.g. 0/4");
   return c;
@@ -74,17 +75,21 @@ inline CLI::App* add_merge_command(CLI::App& app, MergeCommand& cmd) {
 
 inline CLI::App* add_fragility_command(CLI::App& app, FragilityCommand& cmd) {
   CLI::App* c = app.add_subcommand("fragility", "Fragility curves: records scaled to intensity levels, lognormal MLE fits");
-  c->add_option("spec", cmd.spec, "JSON spec with a \"fragility\" section (docs/sweep.md)")->required();
+  add_spec_argument(*c, cmd.spec, "JSON spec with a \"fragility\" section (docs/sweep.md)");
   c->add_option("--out-csv", cmd.out_csv, "CSV: exceedance count and fraction per level and limit state");
   c->add_option("--out-json", cmd.out_json, "JSON result (stdout when absent)");
   c->add_option("--plots", cmd.plots, "Folder for fragility.svg");
   add_threads_option(*c, cmd.threads, "Threads");
   c->add_option("--runs-csv", cmd.runs_csv, "CSV of every record x level run, flushed as they finish (resumable)");
   c->add_flag("--resume", cmd.resume, "Keep the runs already in --runs-csv and simulate only the missing ones");
-  c->add_flag("--progress", cmd.progress, "Progress on stderr even when it is not a terminal");
+  add_progress_flag(*c, cmd.progress);
   c->add_option("--shard", cmd.shard, "Run shard i of N (records with index % N == i), e.g. 0/4; needs --runs-csv");
   return c;
 }
+
+// A resumable CSV (--out-csv of sweep, --runs-csv of fragility) and its sidecar where it has one:
+// the outputs check_outputs() must clear before a run.
+void add_resumable_csv(std::vector<OutputFile>& outputs, const std::string& option, const std::filesystem::path& csv);
 
 // "i/N" -> Shard (SpecError-free: std::invalid_argument with the fix).
 Shard parse_shard(const std::string& text);

@@ -170,10 +170,7 @@ FragilityResult fragility_from_table(const FragilitySpec& spec, const std::vecto
 int run_fragility_command(const FragilityCommand& cmd) {
   MpiContext mpi;
   std::vector<OutputFile> outputs;
-  if (cmd.runs_csv) {
-    outputs.push_back({"--runs-csv", *cmd.runs_csv});
-    if (writes_sidecar(*cmd.runs_csv)) outputs.push_back({"--runs-csv", meta_path(*cmd.runs_csv)});
-  }
+  if (cmd.runs_csv) add_resumable_csv(outputs, "--runs-csv", *cmd.runs_csv);
   if (cmd.out_csv) outputs.push_back({"--out-csv", *cmd.out_csv});
   if (cmd.out_json) outputs.push_back({"--out-json", *cmd.out_json});
   check_outputs(outputs, spec_inputs(cmd.spec));

@@ -53,18 +53,16 @@ std::vector<GroundMotion> default_seismic_set(double pga_g, double gravity_mps2)
   set.push_back(scaled_to_pga(kanai_tajimi(5.0, 0.2, 3, 30.0, 3.0, 15.0, 0.2), pga, "kt_soft_seed3"));
   set.push_back(scaled_to_pga(kanai_tajimi(5.0, 0.2, 4, 30.0, 3.0, 15.0, 0.2), pga, "kt_soft_seed4"));
   // Near-fault pulses: a 1 s one-sine (Zhang & Makris 2001) and a 1.5 Hz Ricker wavelet.
-  PulseSpec sine;
-  sine.shape = PulseShape::OneSine;
-  sine.amplitude_mps2 = pga;
-  sine.frequency_hz = 1.0;
-  sine.start_s = 1.0;
-  set.push_back(scaled_to_pga(make_pulse(sine), pga, "pulse_one_sine_1hz"));
-  PulseSpec ricker;
-  ricker.shape = PulseShape::Ricker;
-  ricker.amplitude_mps2 = pga;
-  ricker.frequency_hz = 1.5;
-  ricker.start_s = 1.0;
-  set.push_back(scaled_to_pga(make_pulse(ricker), pga, "pulse_ricker_1p5hz"));
+  const auto pulse = [pga](PulseShape shape, double frequency_hz) {
+    PulseSpec spec;
+    spec.shape = shape;
+    spec.amplitude_mps2 = pga;
+    spec.frequency_hz = frequency_hz;
+    spec.start_s = 1.0;
+    return make_pulse(spec);
+  };
+  set.push_back(scaled_to_pga(pulse(PulseShape::OneSine, 1.0), pga, "pulse_one_sine_1hz"));
+  set.push_back(scaled_to_pga(pulse(PulseShape::Ricker, 1.5), pga, "pulse_ricker_1p5hz"));
   // Shaking-table harmonics as in the seed's experiments, 10 s with 1 s ramps.
   for (double f : {2.0, 5.0}) {
     HarmonicSpec hs;
