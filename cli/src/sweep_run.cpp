@@ -292,7 +292,10 @@ class SweepRows {
       if (!c.motion) continue;
       if (!im) {
         im = intensity_measures(m);
-        if (m.is_pair()) im->pga_mps2 = rotd100_pga(m);  // a pair's: the peak over every direction
+        if (m.is_pair()) {  // a pair's: the peaks over every direction
+          im->pga_mps2 = rotd100_pga(m);
+          im->pgv_mps = rotd100_pgv(m);
+        }
       }
       p.cells.push_back(motion_cell(*im, c.key, gravity_mps2));
     }

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "plinth/objects/spectra.hpp"
 
@@ -16,6 +17,77 @@ const std::vector<double>& second_of(const GroundMotion& m, std::vector<double>&
   if (m.is_pair()) return m.accel_h2_mps2;
   zeros.assign(m.size(), 0.0);
   return zeros;
+}
+
+// The largest |v(tau)| for tau inside one sample interval of length h, v = v0 + a0 tau + s tau^2/2
+// per component (s the slope of the linear acceleration), endpoints excluded (the caller takes
+// them). Interior maxima of |v|^2 are roots of g(tau) = v . a = c0 + c1 tau + c2 tau^2 + c3 tau^3.
+double segment_peak_speed(const double v0[2], const double a0[2], const double a1[2], double h) {
+  const double s[2] = {(a1[0] - a0[0]) / h, (a1[1] - a0[1]) / h};
+  const auto speed = [&](double tau) {
+    return std::hypot(v0[0] + tau * (a0[0] + tau * s[0] / 2.0), v0[1] + tau * (a0[1] + tau * s[1] / 2.0));
+  };
+  if (a0[1] == 0.0 && a1[1] == 0.0 && v0[1] == 0.0) {
+    // One component here: g = v a, whose root with |v| > 0 is where the linear a changes sign,
+    // and v there is v0 + a0 tau / 2 (intensity_measures' expression, so that the two agree).
+    if ((a0[0] < 0.0 && a1[0] > 0.0) || (a0[0] > 0.0 && a1[0] < 0.0)) {
+      const double tau = h * a0[0] / (a0[0] - a1[0]);
+      return std::abs(v0[0] + a0[0] * tau / 2.0);
+    }
+    return 0.0;
+  }
+  double c0 = 0.0, c1 = 0.0, c2 = 0.0, c3 = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    c0 += v0[i] * a0[i];
+    c1 += v0[i] * s[i] + a0[i] * a0[i];
+    c2 += 1.5 * a0[i] * s[i];
+    c3 += 0.5 * s[i] * s[i];
+  }
+  const auto g = [&](double tau) { return c0 + tau * (c1 + tau * (c2 + tau * c3)); };
+  // g is monotone between the roots of g' = c1 + 2 c2 tau + 3 c3 tau^2: at most one root of g
+  // in each such piece, bracketed by a sign change.
+  double cuts[4] = {0.0, h, h, h};
+  int n = 1;
+  const auto cut = [&](double tau) {
+    if (tau > 0.0 && tau < h) cuts[n++] = tau;
+  };
+  if (c3 != 0.0) {
+    const double disc = 4.0 * c2 * c2 - 12.0 * c1 * c3;
+    if (disc >= 0.0) {
+      const double q = -0.5 * (2.0 * c2 + std::copysign(std::sqrt(disc), c2));  // no cancellation
+      if (q != 0.0) {
+        cut(q / (3.0 * c3));
+        cut(c1 / q);
+      }
+    }
+  } else if (c2 != 0.0) {
+    cut(-c1 / (2.0 * c2));
+  }
+  if (n == 3 && cuts[2] < cuts[1]) std::swap(cuts[1], cuts[2]);  // (std::sort: a false -Warray-bounds)
+  cuts[n] = h;
+  double peak = 0.0;
+  for (int k = 0; k < n; ++k) {
+    double lo = cuts[k], hi = cuts[k + 1];
+    if (k > 0) peak = std::max(peak, speed(lo));
+    double g_lo = g(lo);
+    const double g_hi = g(hi);
+    if (!((g_lo < 0.0 && g_hi > 0.0) || (g_lo > 0.0 && g_hi < 0.0))) continue;
+    // Bisection to adjacent doubles: |v| is stationary at the root, so its value there is
+    // accurate to round-off whatever the last bits of tau.
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (!(mid > lo && mid < hi)) break;
+      const double g_mid = g(mid);
+      if ((g_mid < 0.0) == (g_lo < 0.0)) {
+        lo = mid;
+        g_lo = g_mid;
+      } else {
+        hi = mid;
+      }
+    }
+    peak = std::max({peak, speed(lo), speed(hi)});
+  }
+  return peak;
 }
 
 }  // namespace
@@ -72,6 +144,25 @@ double rotd100_pga(const GroundMotion& motion) {
   const auto& a2 = second_of(motion, zeros);
   double peak = 0.0;
   for (std::size_t k = 0; k < motion.size(); ++k) peak = std::max(peak, std::hypot(motion.accel_h_mps2[k], a2[k]));
+  return peak;
+}
+
+double rotd100_pgv(const GroundMotion& motion) {
+  validate(motion);
+  std::vector<double> zeros;
+  const auto& a2 = second_of(motion, zeros);
+  const std::vector<double>& t = motion.time_s;
+  const std::vector<double>& a1 = motion.accel_h_mps2;
+  double v[2] = {0.0, 0.0}, peak = 0.0;
+  for (std::size_t k = 0; k + 1 < motion.size(); ++k) {
+    const double h = t[k + 1] - t[k];
+    const double a_start[2] = {a1[k], a2[k]}, a_end[2] = {a1[k + 1], a2[k + 1]};
+    peak = std::max(peak, segment_peak_speed(v, a_start, a_end, h));
+    // The trapezoid of linear a, as intensity_measures integrates it.
+    v[0] += h * (a1[k] + a1[k + 1]) / 2.0;
+    v[1] += h * (a2[k] + a2[k + 1]) / 2.0;
+    peak = std::max(peak, std::hypot(v[0], v[1]));
+  }
   return peak;
 }
 

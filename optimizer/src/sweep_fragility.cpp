@@ -242,10 +242,10 @@ std::string intensity_name(const IntensityMeasureSpec& im) {
 
 double intensity_of(const GroundMotion& motion, const IntensityMeasureSpec& im) {
   switch (im.kind) {
-    // A pair's PGA and Sa are its RotD100 values, the peak over every direction (the demand the
-    // worst orientation feels); its PGV is the first component's.
+    // A pair's PGA, PGV and Sa are its RotD100 values, the peak over every direction (the demand
+    // the worst orientation feels).
     case IntensityKind::Pga: return motion.is_pair() ? rotd100_pga(motion) : intensity_measures(motion).pga_mps2;
-    case IntensityKind::Pgv: return intensity_measures(motion).pgv_mps;
+    case IntensityKind::Pgv: return motion.is_pair() ? rotd100_pgv(motion) : intensity_measures(motion).pgv_mps;
     case IntensityKind::Sa:
       return motion.is_pair() ? rotd100_spectrum(motion, {im.period_s}, im.damping).front()
                               : spectral_acceleration(motion, im.period_s, im.damping);

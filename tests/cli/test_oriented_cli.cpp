@@ -249,7 +249,7 @@ TEST(OrientedCli, APairsMeasureAndScaleToAreDirectionIndependent) {
   const std::string motions = R"("motions": [)" + pair("xy", "x.txt", "y.txt") + ", " + pair("turned", "xr.txt", "yr.txt") +
                               ", " + pair("x0", "x.txt", "z.txt") + ", " + rec("x.txt") + "]";
   const auto spec = dir.write("m.json", "{" + kObject + ", " + motions + R"(, "orientations": {"step": 45},
-      "options": {"after_motion": 0.5}, "sweep": {"grid": {"surface.mu_s": [0.6]}, "outputs": ["motion.pga_g"]}})");
+      "options": {"after_motion": 0.5}, "sweep": {"grid": {"surface.mu_s": [0.6]}, "outputs": ["motion.pga_g", "motion.pgv"]}})");
   const fs::path csv = dir.path / "m.csv";
   const RunResult r = run_plinth("sweep " + quote(spec.string()) + " --out-csv " + quote(csv.string()), dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -270,6 +270,14 @@ TEST(OrientedCli, APairsMeasureAndScaleToAreDirectionIndependent) {
   EXPECT_NEAR(pga[1], pga[0], 1e-12);
   EXPECT_EQ(pga[2], pga[3]);
   EXPECT_NEAR(pga[3], 0.3, 1e-12);
+  // The PGV too is the peak over every direction (rotd100_pgv): the same for the turned pair (to
+  // round-off of the turned samples), and the one-component value when the second is zero.
+  ASSERT_NE(field(lines[0], col + 1).find("pgv"), std::string::npos) << lines[0];
+  std::vector<double> pgv;
+  for (std::size_t i = 1; i < lines.size(); ++i) pgv.push_back(std::stod(field(lines[i], col + 1)));
+  EXPECT_GE(pgv[0], pgv[2] * (1 - 1e-12));  // never below a component's
+  EXPECT_NEAR(pgv[1], pgv[0], 1e-12 * pgv[0]);
+  EXPECT_EQ(pgv[2], pgv[3]);
 
   const auto rspec = dir.write("r.json", R"({"object": {"shape": "block", "width": 0.4, "height": 1.0, "mass": 50},
       "clearance": 0.1, )" + motions + R"(, "scale_to": {"pga": 0.2, "units": "g"}, "orientations": {"step": 45},

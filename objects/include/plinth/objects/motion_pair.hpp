@@ -38,6 +38,13 @@ GroundMotion project(const GroundMotion& motion, double psi_rad);
 // max_psi max_t |a_psi(t)| = max_t |(a_1, a_2)(t)|, attained at the samples (the norm of a
 // linear vector function is convex on each segment). Exact; no angle grid.
 double rotd100_pga(const GroundMotion& motion);
+// Peak over all directions of the horizontal ground velocity, the PGV analogue of rotd100_pga:
+// max_t |(v_1, v_2)(t)|, each v_i integrated exactly from rest at the first sample (as
+// intensity_measures). With a_i linear on a sample interval, v_i is quadratic there, |v|^2
+// quartic, and its interior stationary points are the roots of the cubic v . a, found on each
+// interval by bisection between the cubic's own turning points (no sampling). One component, or
+// an interval where the second is zero: the closed form of intensity_measures, to the bit.
+double rotd100_pgv(const GroundMotion& motion);
 // The direction-independent demand ratio max_t |(a_1, a_2)(t)| / (g + a_v(t)) (+inf when
 // g + a_v <= 0 at a sample); one component: peak_demand_ratio of criteria.hpp.
 double rotd100_demand_ratio(const GroundMotion& motion, double gravity_mps2 = kStandardGravity);
