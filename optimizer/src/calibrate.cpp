@@ -88,15 +88,19 @@ double halton(int index, int base) {
 }  // namespace
 
 void validate(const CalibrationOptions& o) {
-  require(o.multi_starts >= 1, "calibration options: multi_starts must be >= 1, got " + std::to_string(o.multi_starts));
-  require(o.prescan_points >= 0 && o.prescan_points <= 100000, "calibration options: prescan_points must be in [0, 100000]");
-  require(o.max_iterations >= 1, "calibration options: max_iterations must be >= 1");
-  require(std::isfinite(o.tolerance) && o.tolerance > 0, "calibration options: tolerance must be > 0");
-  require(std::isfinite(o.fd_relative_step) && o.fd_relative_step >= 0 && o.fd_relative_step < 0.1,
-          "calibration options: fd_relative_step must be in [0, 0.1), got " + num(o.fd_relative_step));
-  require(o.oversample >= 1 && o.oversample <= 64, "calibration options: oversample must be in [1, 64]");
-  require(std::isfinite(o.identifiability_tol) && o.identifiability_tol >= 0,
-          "calibration options: identifiability_tol must be >= 0");
+  namespace r = calibration_ranges;
+  // "options.<key>: ..." as the spec names the key (the calibrate spec rethrows it under that path).
+  const auto in_range = [](double x, const Range& range, const std::string& key, const std::string& zero = "") {
+    if (!zero.empty() && x == 0.0) return;
+    require(range.contains(x), "options." + key + ": must be in " + range.text() + zero + ", got " + num(x));
+  };
+  in_range(o.multi_starts, r::kMultiStarts, "multi_starts");
+  in_range(o.prescan_points, r::kPrescanPoints, "prescan_points");
+  in_range(o.max_iterations, r::kMaxIterations, "max_iterations");
+  in_range(o.tolerance, r::kTolerance, "tolerance");
+  in_range(o.fd_relative_step, r::kFdRelativeStep, "fd_relative_step", " or 0 (cbrt(rtol))");
+  in_range(o.oversample, r::kOversample, "oversample");
+  in_range(o.identifiability_tol, r::kIdentifiabilityTol, "identifiability_tol");
 }
 
 void validate(const CalibrationProblem& pr) {
@@ -134,7 +138,8 @@ void validate(const CalibrationProblem& pr) {
   }
   require(!pr.measured.empty(), "measured: no measured channel");
   require(!(pr.window_end_s <= pr.window_start_s), "window: end " + num(pr.window_end_s) + " must be after start " + num(pr.window_start_s));
-  require(std::isfinite(pr.lowpass_hz) && pr.lowpass_hz >= 0, "filter.lowpass_hz: must be >= 0");
+  require(pr.lowpass_hz == 0.0 || calibration_ranges::kLowpassHz.contains(pr.lowpass_hz),
+          "filter.lowpass_hz: must be > 0 (or 0: no filter), got " + num(pr.lowpass_hz));
   const double sim_end = pr.motion.end_time() + pr.simulation.after_motion_s;
   std::size_t total = 0;
   for (std::size_t c = 0; c < pr.measured.size(); ++c) {
@@ -154,7 +159,7 @@ void validate(const CalibrationProblem& pr) {
                                     num(m.time_s[i - 1]) + " then " + num(m.time_s[i]) + ")");
       }
     }
-    require(std::isfinite(m.weight) && m.weight > 0, p + ".weight: must be > 0, got " + num(m.weight));
+    require(calibration_ranges::kChannelWeight.contains(m.weight), p + ".weight: must be > 0, got " + num(m.weight));
     require(std::isfinite(m.point.x_m) && std::isfinite(m.point.y_m), p + ".point: must be finite");
     std::size_t in_window = 0, in_span = 0;
     for (double t : m.time_s) {

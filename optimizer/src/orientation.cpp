@@ -12,11 +12,13 @@ namespace plinth {
 
 std::vector<double> orientation_angles(const OrientationSweep& sweep) {
   if (sweep.fixed_deg) {
-    if (!std::isfinite(*sweep.fixed_deg)) throw std::invalid_argument("orientation: must be a finite angle in degrees");
+    if (!orientation_ranges::kOrientation.contains(*sweep.fixed_deg)) {
+      throw std::invalid_argument("orientation: must be in " + orientation_ranges::kOrientation.text() + " degrees");
+    }
     return {*sweep.fixed_deg};
   }
-  if (!(sweep.step_deg > 0 && sweep.step_deg <= 90)) {
-    throw std::invalid_argument("orientations.step: must be in (0, 90] degrees");
+  if (!orientation_ranges::kStep.contains(sweep.step_deg)) {
+    throw std::invalid_argument("orientations.step: must be in " + orientation_ranges::kStep.text() + " degrees");
   }
   std::vector<double> psi;
   for (int k = 0; k * sweep.step_deg < 180.0 - 1e-9; ++k) psi.push_back(k * sweep.step_deg);

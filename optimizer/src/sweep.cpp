@@ -9,7 +9,9 @@
 namespace plinth {
 
 std::vector<double> grid_values(double from, double to, int steps, Spacing spacing) {
-  if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));
+  if (!sweep_ranges::kGridSteps.contains(steps)) {
+    throw std::invalid_argument("steps must be in " + sweep_ranges::kGridSteps.text() + ", got " + std::to_string(steps));
+  }
   if (!std::isfinite(from) || !std::isfinite(to)) throw std::invalid_argument("from and to must be finite");
   if (spacing == Spacing::Log && (from <= 0.0 || to <= 0.0)) {
     throw std::invalid_argument("log spacing needs from > 0 and to > 0");

@@ -313,23 +313,36 @@ FragilityRun fragility_run(const RigidBody& width, const RigidBody& depth, const
   return run;
 }
 
-namespace {
-
-void check_options(const FragilityOptions& options) {
-  if (options.levels.empty()) throw std::invalid_argument("fragility: no intensity levels");
-  for (double l : options.levels) {
-    if (!(l > 0.0) || !std::isfinite(l)) throw std::invalid_argument("fragility: level " + num(l) + " must be positive");
+void validate(const FragilityOptions& o) {
+  namespace r = fragility_ranges;
+  const auto in_range = [](double x, const Range& range, const std::string& field) {
+    if (!range.contains(x)) throw std::invalid_argument(field + ": must be in " + range.text() + ", got " + num(x));
+  };
+  if (o.levels.empty()) throw std::invalid_argument("fragility.levels: no intensity levels");
+  for (std::size_t i = 0; i < o.levels.size(); ++i) in_range(o.levels[i], r::kLevel, "fragility.levels[" + std::to_string(i) + "]");
+  if (o.measure.kind == IntensityKind::Sa) {
+    in_range(o.measure.period_s, r::kSaPeriod, "fragility.period");
+    in_range(o.measure.damping, r::kSaDamping, "fragility.damping");
   }
-  if (options.limit_states.empty()) throw std::invalid_argument("fragility: no limit states");
-  if (options.bootstrap_samples < 0) throw std::invalid_argument("fragility: bootstrap samples must be >= 0");
+  if (o.limit_states.empty()) throw std::invalid_argument("fragility.limit_states: no limit states");
+  for (std::size_t i = 0; i < o.limit_states.size(); ++i) {
+    const LimitState& ls = o.limit_states[i];
+    const std::string at = "fragility.limit_states[" + std::to_string(i) + "]";
+    if (ls.kind == LimitKind::ThetaOverAlpha) in_range(ls.threshold, r::kThreshold, at + ".threshold");
+    if (ls.kind == LimitKind::Slide) {
+      in_range(ls.threshold, r::kClearance, at + ".clearance");
+      if (!std::isnan(ls.threshold_left)) in_range(ls.threshold_left, r::kClearance, at + ".clearance.left");
+    }
+  }
+  in_range(o.fit.confidence, r::kConfidence, "fragility.confidence");
+  if (o.bootstrap_samples != 0) in_range(o.bootstrap_samples, r::kBootstrapSamples, "fragility.bootstrap.samples");
+  in_range(static_cast<double>(o.bootstrap_seed), r::kBootstrapSeed, "fragility.bootstrap.seed");
 }
-
-}  // namespace
 
 FragilityResult fragility_analysis(const RigidBody& body, const Surface& surface, const std::vector<GroundMotion>& records,
                                    const SimulationOptions& sim, const FragilityOptions& options) {
   if (records.empty()) throw std::invalid_argument("fragility: no records");
-  check_options(options);
+  validate(options);
   const std::vector<double> intensity = record_intensities(records, options.measure);
   const std::size_t L = options.levels.size(), R = records.size();
   std::vector<std::vector<FragilityRun>> runs(L, std::vector<FragilityRun>(R));
@@ -349,7 +362,7 @@ FragilityResult fragility_analysis(const RigidBody& body, const Surface& surface
 
 FragilityResult fragility_from_runs(const FragilityOptions& options, std::vector<double> record_intensity,
                                     std::vector<std::vector<FragilityRun>> runs) {
-  check_options(options);
+  validate(options);
   const std::size_t L = options.levels.size(), R = record_intensity.size(), S = options.limit_states.size();
   if (R == 0) throw std::invalid_argument("fragility: no records");
   if (runs.size() != L) throw std::invalid_argument("fragility: runs are not one list per level");

@@ -35,6 +35,7 @@
 #include "rock_rhs.hpp"
 #include "transitions.hpp"
 #include "plinth/solver/simulate.hpp"
+#include "plinth/solver/simulation_ranges.hpp"
 
 namespace plinth {
 
@@ -98,24 +99,31 @@ void validate(const SimulationOptions& o) {
       throw std::invalid_argument(message);
     }
   };
-  require(std::isfinite(o.rtol) && o.rtol > 0 && o.rtol < 1,
-          [&] { return "rtol must be in (0, 1), got " + shortest(o.rtol); });
-  require(!o.atol || (std::isfinite(*o.atol) && *o.atol > 0),
-          [&] { return "atol must be positive, got " + shortest(*o.atol); });
-  require(!o.event_tol_s || (std::isfinite(*o.event_tol_s) && *o.event_tol_s > 0), "event_tol must be positive");
-  require(o.max_events > 0, "max_events must be positive");
-  require(std::isfinite(o.gravity_mps2) && o.gravity_mps2 > 0, "gravity must be positive");
-  require(std::isfinite(o.overturn_angle_rad) && o.overturn_angle_rad > 0 &&
-              o.overturn_angle_rad <= std::numbers::pi / 2,
-          "overturn_angle must be in (0, pi/2]");
-  require(std::isfinite(o.after_motion_s) && o.after_motion_s >= 0, "after_motion must be >= 0");
-  require(std::isfinite(o.zeno_tail_s) && o.zeno_tail_s >= 0, "zeno_tail must be >= 0");
-  require(std::isfinite(o.history_dt_s) && o.history_dt_s >= 0, "history_dt must be >= 0");
+  namespace ranges = simulation_ranges;
+  // "<name> must be in <range>, got <x>" (with its unit), for the options whose message had none.
+  const auto in_range = [&](double x, const Range& range, const char* name, const char* unit) {
+    require(range.contains(x), [&] {
+      return std::string(name) + " must be in " + range.text() + (*unit ? " " : "") + unit + ", got " + shortest(x);
+    });
+  };
+  require(ranges::kRtol.contains(o.rtol), [&] { return "rtol must be in (0, 1), got " + shortest(o.rtol); });
+  require(!o.atol || ranges::kAtol.contains(*o.atol), [&] { return "atol must be positive, got " + shortest(*o.atol); });
+  require(!o.event_tol_s || ranges::kEventTol.contains(*o.event_tol_s), "event_tol must be positive");
+  require(ranges::kMaxEvents.contains(o.max_events), "max_events must be positive");
+  in_range(o.gravity_mps2, ranges::kGravity, "gravity", "m/s^2");
+  require(ranges::kOverturnAngle.contains(o.overturn_angle_rad), "overturn_angle must be in (0, pi/2]");
+  require(ranges::kAfterMotion.contains(o.after_motion_s), "after_motion must be >= 0");
+  require(ranges::kZenoTail.contains(o.zeno_tail_s), "zeno_tail must be >= 0");
+  require(ranges::kHistoryDt.contains(o.history_dt_s), "history_dt must be >= 0");
   const InitialState& i = o.initial;
-  require(std::isfinite(i.theta) && std::abs(i.theta) < std::numbers::pi / 2,
-          "initial.theta must be finite with |theta| < pi/2");
-  require(std::isfinite(i.theta_dot) && std::isfinite(i.x) && std::isfinite(i.x_dot),
-          "initial state must be finite");
+  // A start tilt at or beyond the point of no return is not a run (the spec says so too).
+  require(std::abs(i.theta) < o.overturn_angle_rad, [&] {
+    return "initial.theta must be finite with |theta| < overturn_angle " + shortest(o.overturn_angle_rad) + " rad, got " +
+           shortest(i.theta);
+  });
+  in_range(i.theta_dot, ranges::kInitialThetaDot, "initial.theta_dot", "rad/s");
+  in_range(i.x, ranges::kInitialX, "initial.x", "m");
+  in_range(i.x_dot, ranges::kInitialXDot, "initial.x_dot", "m/s");
   for (const HistoryRequest& r : o.histories)
     require(r.channel != Channel::PointAcceleration ||
                 (r.point >= 0 && r.point < static_cast<int>(o.points.size())),

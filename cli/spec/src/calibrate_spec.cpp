@@ -19,19 +19,20 @@ namespace plinth::cli {
 using nlohmann::json;
 using namespace plinth::json_fields;
 using namespace plinth::spec_keys;
+namespace ranges = plinth::calibration_ranges;
 
 namespace {
 
 // The calibration's own options; the others go to the simulate parser.
 const Keys& calibration_own_options() {
   static const Keys keys{
-      {.name = "multi_starts", .type = kInteger, .min = 1, .max = 1000},
-      {.name = "prescan_points", .type = kInteger, .min = 0, .max = 100000},
-      {.name = "max_iterations", .type = kInteger, .min = 1, .max = 100000},
-      {.name = "tolerance", .type = kNumber, .min = 0, .min_exclusive = true, .about = "Ipopt's tol"},
-      {.name = "fd_relative_step", .type = kNumber, .min = 0, .min_exclusive = true},
-      {.name = "oversample", .type = kInteger, .min = 1, .max = 64},
-      {.name = "identifiability_tol", .type = kNumber},
+      with_range({.name = "multi_starts", .type = kInteger}, ranges::kMultiStarts),
+      with_range({.name = "prescan_points", .type = kInteger}, ranges::kPrescanPoints),
+      with_range({.name = "max_iterations", .type = kInteger}, ranges::kMaxIterations),
+      with_range({.name = "tolerance", .type = kNumber, .about = "Ipopt's tol"}, ranges::kTolerance),
+      with_range({.name = "fd_relative_step", .type = kNumber}, ranges::kFdRelativeStep),
+      with_range({.name = "oversample", .type = kInteger}, ranges::kOversample),
+      with_range({.name = "identifiability_tol", .type = kNumber}, ranges::kIdentifiabilityTol),
   };
   return keys;
 }
@@ -82,7 +83,7 @@ const Keys& measured_keys() {
       {.name = "time", .type = kArray},
       {.name = "values", .type = kArray},
       {.name = "units", .type = kString},
-      {.name = "weight", .type = kNumber, .min = 0, .min_exclusive = true},
+      with_range({.name = "weight", .type = kNumber}, ranges::kChannelWeight),
       {.name = "sampling", .type = kString, .values = {"average", "point"}},
   };
   return keys;
@@ -119,7 +120,7 @@ const Keys& window_keys() {
 }
 
 const Keys& filter_keys() {
-  static const Keys keys{{.name = "lowpass_hz", .type = kNumber, .required = true, .min = 0, .min_exclusive = true, .unit = "Hz"}};
+  static const Keys keys{with_range({.name = "lowpass_hz", .type = kNumber, .required = true, .unit = "Hz"}, ranges::kLowpassHz)};
   return keys;
 }
 
@@ -127,11 +128,13 @@ const Keys& filter_keys() {
 
 namespace {
 
-int whole_or(const json& j, const std::string& key, const std::string& path, int fallback, int lo, int hi) {
+// A whole number in the closed range r (integers may be written 2e3).
+int whole_or(const json& j, const std::string& key, const std::string& path, int fallback, const Range& r) {
   if (!j.contains(key)) return fallback;
   const double x = get_number(j, key, path);
-  if (x != std::floor(x) || x < lo || x > hi) {
-    throw SpecError(join(path, key), "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + num(x));
+  if (x != std::floor(x) || !r.contains(x)) {
+    throw SpecError(join(path, key), "must be a whole number in [" + std::to_string(static_cast<int>(r.min)) + ", " +
+                                         std::to_string(static_cast<int>(r.max)) + "], got " + num(x));
   }
   return static_cast<int>(x);
 }
@@ -214,7 +217,7 @@ MeasuredChannel parse_measured(const json& j, const std::string& path, const Rig
     RecordReadOptions ro;
     ro.format = RecordFormat::TwoColumn;
     ro.units = AccelUnits::MetresPerSecond2;  // factor 1: the channel's own units apply below
-    if (j.contains("column")) ro.column = whole_or(j, "column", path, 1, 1, 1000);
+    if (j.contains("column")) ro.column = whole_or(j, "column", path, 1, Range{1, 1000});
     try {
       const GroundMotion g = read_two_column(file, ro);
       m.time_s = g.time_s;
@@ -316,13 +319,23 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
       throw;
     }
     CalibrationOptions& co = out.options;
-    co.multi_starts = whole_or(o, "multi_starts", "options", co.multi_starts, 1, 1000);
-    co.prescan_points = whole_or(o, "prescan_points", "options", co.prescan_points, 0, 100000);
-    co.max_iterations = whole_or(o, "max_iterations", "options", co.max_iterations, 1, 100000);
-    co.oversample = whole_or(o, "oversample", "options", co.oversample, 1, 64);
+    co.multi_starts = whole_or(o, "multi_starts", "options", co.multi_starts, ranges::kMultiStarts);
+    co.prescan_points = whole_or(o, "prescan_points", "options", co.prescan_points, ranges::kPrescanPoints);
+    co.max_iterations = whole_or(o, "max_iterations", "options", co.max_iterations, ranges::kMaxIterations);
+    co.oversample = whole_or(o, "oversample", "options", co.oversample, ranges::kOversample);
+    // JSON has no infinity: "positive" is the whole of (0, inf) here.
     if (o.contains("tolerance")) co.tolerance = get_positive(o, "tolerance", "options");
-    if (o.contains("fd_relative_step")) co.fd_relative_step = get_positive(o, "fd_relative_step", "options");
+    if (o.contains("fd_relative_step")) {
+      co.fd_relative_step = get_positive(o, "fd_relative_step", "options");
+      if (!ranges::kFdRelativeStep.contains(co.fd_relative_step)) {
+        throw SpecError("options.fd_relative_step",
+                        "must be in " + ranges::kFdRelativeStep.text() + ", got " + num(co.fd_relative_step));
+      }
+    }
     co.identifiability_tol = get_number_or(o, "identifiability_tol", "options", co.identifiability_tol);
+    if (!ranges::kIdentifiabilityTol.contains(co.identifiability_tol)) {
+      throw SpecError("options.identifiability_tol", "must be zero or positive, got " + num(co.identifiability_tol));
+    }
   }
 
   const json& measured = spec.at("measured");

@@ -16,18 +16,19 @@ namespace plinth::cli {
 using nlohmann::json;
 using namespace plinth::json_fields;
 using namespace plinth::spec_keys;
+namespace ranges = plinth::fragility_ranges;
 
 namespace spec_tables {
 
 const Keys& fragility_keys() {
   static const Keys keys{
       {.name = "measure", .type = kString, .values = {"pga", "pgv", "sa", "ag"}, .about = "intensity measure; default pga"},
-      {.name = "period", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s", .about = "for sa"},
-      {.name = "damping", .type = kNumber, .min = 0, .max = 1, .max_exclusive = true, .about = "for sa; default 0.05"},
+      with_range({.name = "period", .type = kNumber, .unit = "s", .about = "for sa"}, ranges::kSaPeriod),
+      with_range({.name = "damping", .type = kNumber, .about = "for sa; default 0.05"}, ranges::kSaDamping),
       {.name = "levels", .type = kArray | kObject, .required = true, .about = "intensity levels, a list or {\"from\", \"to\", \"steps\"}"},
       {.name = "units", .type = kString, .required = true, .values = {"g", "m/s2", "cm/s2", "m/s", "cm/s"}},
       {.name = "limit_states", .type = kArray},
-      {.name = "confidence", .type = kNumber, .min = 0, .max = 1, .min_exclusive = true, .max_exclusive = true},
+      with_range({.name = "confidence", .type = kNumber}, ranges::kConfidence),
       {.name = "bootstrap", .type = kObject},
   };
   return keys;
@@ -37,16 +38,17 @@ const Keys& limit_state_keys() {
   static const Keys keys{
       {.name = "name", .type = kString},
       {.name = "kind", .type = kString, .required = true, .values = {"uplift", "theta_over_alpha", "overturn", "slide"}},
-      {.name = "threshold", .type = kNumber, .min = 0, .min_exclusive = true, .about = "theta/alpha, for theta_over_alpha"},
-      {.name = "clearance", .type = kNumber | kObject, .min = 0, .min_exclusive = true, .unit = "m", .about = "for slide; or {\"left\", \"right\"}"},
+      with_range({.name = "threshold", .type = kNumber, .about = "theta/alpha, for theta_over_alpha"}, ranges::kThreshold),
+      with_range({.name = "clearance", .type = kNumber | kObject, .unit = "m", .about = "for slide; or {\"left\", \"right\"}"},
+                 ranges::kClearance),
   };
   return keys;
 }
 
 const Keys& bootstrap_keys() {
   static const Keys keys{
-      {.name = "samples", .type = kInteger, .required = true, .min = 1, .max = 1e6},
-      {.name = "seed", .type = kInteger, .min = 0, .max = 9.007199254740992e15},
+      with_range({.name = "samples", .type = kInteger, .required = true}, ranges::kBootstrapSamples),
+      with_range({.name = "seed", .type = kInteger}, ranges::kBootstrapSeed),
   };
   return keys;
 }
@@ -84,13 +86,13 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
   if (o.measure.kind == IntensityKind::Sa) {
     o.measure.period_s = get_positive(f, "period", path);
     o.measure.damping = get_number_or(f, "damping", path, 0.05);
-    if (!(o.measure.damping >= 0 && o.measure.damping < 1)) throw SpecError(join(path, "damping"), "must be in [0, 1)");
+    if (!ranges::kSaDamping.contains(o.measure.damping)) throw SpecError(join(path, "damping"), "must be in [0, 1)");
   } else if (f.contains("period") || f.contains("damping")) {
     throw SpecError(join(path, f.contains("period") ? "period" : "damping"), "only applies to \"measure\": \"sa\"");
   }
   if (!f.contains("levels")) throw SpecError(join(path, "levels"), "is required: a list or {\"from\", \"to\", \"steps\"}");
   for (std::size_t i = 0; const json& v : parse_range(f.at("levels"), join(path, "levels"))) {
-    if (!v.is_number() || !(v.get<double>() > 0)) {
+    if (!v.is_number() || !ranges::kLevel.contains(v.get<double>())) {
       throw SpecError(join(path, "levels") + "[" + std::to_string(i) + "]", "must be a positive number");
     }
     out.levels.push_back(v.get<double>());
@@ -153,15 +155,15 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
   }
   if (f.contains("confidence")) {
     o.fit.confidence = get_number(f, "confidence", path);
-    if (!(o.fit.confidence > 0 && o.fit.confidence < 1)) throw SpecError(join(path, "confidence"), "must be in (0, 1), e.g. 0.95");
+    if (!ranges::kConfidence.contains(o.fit.confidence)) throw SpecError(join(path, "confidence"), "must be in (0, 1), e.g. 0.95");
   }
   if (f.contains("bootstrap")) {
     const std::string bp = join(path, "bootstrap");
     const json& b = require_object(f.at("bootstrap"), bp);
     reject_unknown_keys(b, bp, spec_tables::bootstrap_keys());
     const double n = get_number(b, "samples", bp), seed = get_number_or(b, "seed", bp, 1);
-    if (n != std::floor(n) || n < 1 || n > 1e6) throw SpecError(join(bp, "samples"), "must be a whole number in [1, 1e6]");
-    if (seed != std::floor(seed) || seed < 0 || seed > 9.007199254740992e15) throw SpecError(join(bp, "seed"), "must be a whole number >= 0");
+    if (n != std::floor(n) || !ranges::kBootstrapSamples.contains(n)) throw SpecError(join(bp, "samples"), "must be a whole number in [1, 1e6]");
+    if (seed != std::floor(seed) || !ranges::kBootstrapSeed.contains(seed)) throw SpecError(join(bp, "seed"), "must be a whole number >= 0");
     o.bootstrap_samples = static_cast<int>(n);
     o.bootstrap_seed = static_cast<std::uint64_t>(seed);
   }

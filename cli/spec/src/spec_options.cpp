@@ -15,12 +15,14 @@
 #include "plinth/spec/spec_tables.hpp"
 #include "plinth/spec/spec_version.hpp"
 #include "plinth/spec/input_checks.hpp"
+#include "plinth/solver/simulation_ranges.hpp"
 
 namespace plinth::cli {
 
 using nlohmann::json;
 using namespace plinth::json_fields;
 using namespace plinth::spec_keys;
+namespace ranges = plinth::simulation_ranges;
 
 namespace spec_tables {
 
@@ -33,8 +35,9 @@ const Keys& simulate_keys() {
       {.name = "motions", .type = kArray | kString | kObject, .about = "several motions, \"default\", or {\"site\" | \"list\", \"floor\"}"},
       {.name = "options", .type = kObject, .about = "simulation options"},
       {.name = "initial", .type = kObject, .about = "initial state"},
-      {.name = "orientation", .type = kNumber, .min = -360, .max = 360, .unit = "degrees",
-       .about = "the object's known angle to a motion pair's first component"},
+      with_range({.name = "orientation", .type = kNumber, .unit = "degrees",
+                  .about = "the object's known angle to a motion pair's first component"},
+                 orientation_ranges::kOrientation),
       {.name = "orientations", .type = kObject, .about = "the sweep over [0, 180) degrees: both footprint axes at each"},
       spec_meta_keys()[0], spec_meta_keys()[1],  // "$schema", "plinth_version"
   };
@@ -43,39 +46,44 @@ const Keys& simulate_keys() {
 
 const Keys& simulate_orientations_keys() {
   static const Keys keys{
-      {.name = "step", .type = kNumber, .min = 0.5, .max = 90, .unit = "degrees"},
+      with_range({.name = "step", .type = kNumber, .unit = "degrees"}, orientation_ranges::kStep),
   };
   return keys;
 }
 
 const Keys& options_keys() {
   static const Keys keys{
-      {.name = "rtol", .type = kNumber, .min = 0, .max = 1, .min_exclusive = true, .max_exclusive = true, .about = "integrator relative tolerance"},
-      {.name = "atol", .type = kNumber, .min = 0, .min_exclusive = true, .about = "absolute tolerance (rad, m and their rates)"},
-      {.name = "event_tol", .type = kNumber, .min = 0, .min_exclusive = true, .unit = "s", .about = "event times located to within this"},
-      {.name = "max_events", .type = kInteger, .min = 1, .max = 2147483647, .about = "the run stops with event_cap_reached after this many events"},
+      with_range({.name = "rtol", .type = kNumber, .about = "integrator relative tolerance"}, ranges::kRtol),
+      with_range({.name = "atol", .type = kNumber, .about = "absolute tolerance (rad, m and their rates)"}, ranges::kAtol),
+      with_range({.name = "event_tol", .type = kNumber, .unit = "s", .about = "event times located to within this"}, ranges::kEventTol),
+      with_range({.name = "max_events", .type = kInteger, .about = "the run stops with event_cap_reached after this many events"},
+                 ranges::kMaxEvents),
       {.name = "rocking", .type = kString, .values = {"nonlinear", "linearized"}, .about = "rocking equations"},
-      {.name = "gravity", .type = kNumber, .min = 0.1, .max = 100, .unit = "m/s^2", .about = "g for the whole run (every value given in g)"},
-      {.name = "overturn_angle", .type = kNumber, .min = 0, .max = std::numbers::pi / 2, .min_exclusive = true, .unit = "rad", .about = "|theta| at which the body counts as overturned"},
+      with_range({.name = "gravity", .type = kNumber, .unit = "m/s^2", .about = "g for the whole run (every value given in g)"},
+                 ranges::kGravity),
+      with_range({.name = "overturn_angle", .type = kNumber, .unit = "rad", .about = "|theta| at which the body counts as overturned"},
+                 ranges::kOverturnAngle),
       {.name = "stop_on_overturn", .type = kBoolean},
       {.name = "stop_at_first_uplift", .type = kBoolean},
-      {.name = "after_motion", .type = kNumber, .min = 0, .unit = "s", .about = "zero base motion after the record until rest, at most this long"},
-      {.name = "zeno_tail", .type = kNumber, .min = 0, .unit = "s"},
+      with_range({.name = "after_motion", .type = kNumber, .unit = "s", .about = "zero base motion after the record until rest, at most this long"},
+                 ranges::kAfterMotion),
+      with_range({.name = "zeno_tail", .type = kNumber, .unit = "s"}, ranges::kZenoTail),
       {.name = "events", .type = kBoolean, .about = "report the events list"},
       {.name = "points", .type = kArray, .about = "body points {\"name\", \"x\", \"y\"} whose acceleration is tracked"},
       {.name = "histories", .type = kArray, .about = "time-history channel names"},
-      {.name = "history_dt", .type = kNumber, .min = 0, .unit = "s", .about = "output grid step; 0 = the motion's first sample step"},
+      with_range({.name = "history_dt", .type = kNumber, .unit = "s", .about = "output grid step; 0 = the motion's first sample step"},
+                 ranges::kHistoryDt),
   };
   return keys;
 }
 
-// Physical ranges (docs/spec.md, Ranges): theta_dot 1e300 reported theta/alpha = 4e286.
+// Physical ranges (docs/spec.md, Ranges), simulation_ranges beside SimulationOptions.
 const Keys& initial_keys() {
   static const Keys keys{
       {.name = "theta", .type = kNumber, .unit = "rad", .about = "|theta| below overturn_angle"},
-      {.name = "theta_dot", .type = kNumber, .min = -1e3, .max = 1e3, .unit = "rad/s"},
-      {.name = "x", .type = kNumber, .min = -1e3, .max = 1e3, .unit = "m"},
-      {.name = "x_dot", .type = kNumber, .min = -1e2, .max = 1e2, .unit = "m/s", .about = "relative to the base"},
+      with_range({.name = "theta_dot", .type = kNumber, .unit = "rad/s"}, ranges::kInitialThetaDot),
+      with_range({.name = "x", .type = kNumber, .unit = "m"}, ranges::kInitialX),
+      with_range({.name = "x_dot", .type = kNumber, .unit = "m/s", .about = "relative to the base"}, ranges::kInitialXDot),
   };
   return keys;
 }
@@ -93,9 +101,10 @@ const Keys& point_keys() {
 
 namespace {
 
-double non_negative_or(const json& j, const std::string& key, const std::string& path, double fallback) {
+// A number in [0, inf) (range); JSON has no infinity, so only the lower end can be crossed.
+double non_negative_or(const json& j, const std::string& key, const std::string& path, double fallback, const Range& range) {
   const double x = get_number_or(j, key, path, fallback);
-  if (x < 0.0) throw SpecError(join(path, key), "must be zero or positive, got " + num(x));
+  if (!range.contains(x)) throw SpecError(join(path, key), "must be zero or positive, got " + num(x));
   return x;
 }
 
@@ -103,25 +112,23 @@ double positive_or(const json& j, const std::string& key, const std::string& pat
   return j.contains(key) ? get_positive(j, key, path) : fallback;
 }
 
-// Physical range (docs/spec.md, Ranges): from a small moon's to well beyond Jupiter's (24.8).
-constexpr double kMinGravity = 0.1, kMaxGravity = 100.0;  // m/s^2
-
 double gravity_or(const json& j, const std::string& path, double fallback) {
   if (!j.contains("gravity")) return fallback;
   const double g = get_positive(j, "gravity", path);
-  if (!(g >= kMinGravity && g <= kMaxGravity)) {
-    throw SpecError(join(path, "gravity"), num(g) + " m/s^2 is outside the accepted range [" + num(kMinGravity) + ", " +
-                                               num(kMaxGravity) + "] m/s^2 (docs/spec.md, Ranges); it is g in m/s^2, "
+  const Range& r = ranges::kGravity;
+  if (!r.contains(g)) {
+    throw SpecError(join(path, "gravity"), num(g) + " m/s^2 is outside the accepted range [" + num(r.min) + ", " +
+                                               num(r.max) + "] m/s^2 (docs/spec.md, Ranges); it is g in m/s^2, "
                                                "not in g");
   }
   return g;
 }
 
 // Integers may be written 200000 or 2e5; anything with a fraction is an error.
-int positive_int_or(const json& j, const std::string& key, const std::string& path, int fallback) {
+int positive_int_or(const json& j, const std::string& key, const std::string& path, int fallback, const Range& range) {
   if (!j.contains(key)) return fallback;
   const double x = get_number(j, key, path);
-  if (x != std::floor(x) || x < 1 || x > std::numeric_limits<int>::max()) {
+  if (x != std::floor(x) || !range.contains(x)) {
     throw SpecError(join(path, key), "must be a positive whole number, got " + num(x));
   }
   return static_cast<int>(x);
@@ -217,10 +224,10 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
   SimulationOptions o;
   o.rtol = positive_or(j, "rtol", path, o.rtol);
   // The ranges of docs/spec.md, checked here so that the message names the key.
-  if (!(o.rtol < 1)) throw SpecError(join(path, "rtol"), "must be in (0, 1), got " + num(o.rtol));
+  if (!ranges::kRtol.contains(o.rtol)) throw SpecError(join(path, "rtol"), "must be in (0, 1), got " + num(o.rtol));
   if (j.contains("atol")) o.atol = positive_or(j, "atol", path, 0.0);
   if (j.contains("event_tol")) o.event_tol_s = positive_or(j, "event_tol", path, 0.0);
-  o.max_events = positive_int_or(j, "max_events", path, o.max_events);
+  o.max_events = positive_int_or(j, "max_events", path, o.max_events, ranges::kMaxEvents);
   if (j.contains("rocking")) {
     const std::string r = get_string(j, "rocking", path);
     if (r == "nonlinear") o.rocking = RockingModel::Nonlinear;
@@ -229,16 +236,16 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
   }
   o.gravity_mps2 = gravity_or(j, path, o.gravity_mps2);
   o.overturn_angle_rad = positive_or(j, "overturn_angle", path, o.overturn_angle_rad);
-  if (!(o.overturn_angle_rad <= std::numbers::pi / 2)) {
+  if (!ranges::kOverturnAngle.contains(o.overturn_angle_rad)) {
     throw SpecError(join(path, "overturn_angle"), "must be in (0, pi/2] rad, got " + num(o.overturn_angle_rad));
   }
   o.stop_on_overturn = get_bool_or(j, "stop_on_overturn", path, o.stop_on_overturn);
   o.stop_at_first_uplift = get_bool_or(j, "stop_at_first_uplift", path, o.stop_at_first_uplift);
-  o.after_motion_s = non_negative_or(j, "after_motion", path, o.after_motion_s);
-  o.zeno_tail_s = non_negative_or(j, "zeno_tail", path, o.zeno_tail_s);
+  o.after_motion_s = non_negative_or(j, "after_motion", path, o.after_motion_s, ranges::kAfterMotion);
+  o.zeno_tail_s = non_negative_or(j, "zeno_tail", path, o.zeno_tail_s, ranges::kZenoTail);
   o.record_events = get_bool_or(j, "events", path, o.record_events);
   if (j.contains("points")) o.points = parse_points(j.at("points"), join(path, "points"));
-  o.history_dt_s = non_negative_or(j, "history_dt", path, o.history_dt_s);
+  o.history_dt_s = non_negative_or(j, "history_dt", path, o.history_dt_s, ranges::kHistoryDt);
 
   if (j.contains("histories")) {
     const std::string hp = join(path, "histories");
@@ -322,7 +329,7 @@ bool parse_placement(const json& spec, OrientationSweep& sweep, const spec_keys:
   }
   if (spec.contains("orientation")) {
     const double psi = get_number(spec, "orientation", "");
-    if (!(std::abs(psi) <= 360.0)) throw SpecError("orientation", num(psi) + " is outside [-360, 360] degrees");
+    if (!orientation_ranges::kOrientation.contains(psi)) throw SpecError("orientation", num(psi) + " is outside [-360, 360] degrees");
     sweep.fixed_deg = psi;
   }
   if (spec.contains("orientations")) {
@@ -331,7 +338,7 @@ bool parse_placement(const json& spec, OrientationSweep& sweep, const spec_keys:
     require_object(j, path);
     reject_unknown_keys(j, path, orientations_keys);
     const double step = get_number_or(j, "step", path, sweep.step_deg);
-    if (!(step >= 0.5 && step <= 90.0)) throw SpecError(join(path, "step"), num(step) + " is outside [0.5, 90] degrees");
+    if (!orientation_ranges::kStep.contains(step)) throw SpecError(join(path, "step"), num(step) + " is outside [0.5, 90] degrees");
     sweep.step_deg = step;
   }
   return spec.contains("orientation") || spec.contains("orientations");

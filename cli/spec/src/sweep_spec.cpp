@@ -57,7 +57,8 @@ const Keys& value_steps_keys() {
   static const Keys keys{
       {.name = "from", .type = kNumber, .required = true},
       {.name = "to", .type = kNumber, .required = true},
-      {.name = "steps", .type = kInteger, .required = true, .min = 1, .max = 1e7, .about = "number of values, ends included"},
+      with_range({.name = "steps", .type = kInteger, .required = true, .about = "number of values, ends included"},
+                 sweep_ranges::kGridSteps),
       {.name = "spacing", .type = kString, .values = {"linear", "log"}},
   };
   return keys;
@@ -304,7 +305,7 @@ std::vector<json> parse_range(const json& j, const std::string& path) {
     reject_unknown_keys(j, path, spec_tables::value_steps_keys());
     const double from = get_number(j, "from", path), to = get_number(j, "to", path);
     const double steps = get_number(j, "steps", path);
-    if (steps != std::floor(steps) || steps < 1 || steps > 1e7) {
+    if (steps != std::floor(steps) || !sweep_ranges::kGridSteps.contains(steps)) {
       throw SpecError(join(path, "steps"), "must be a whole number >= 1 (the number of values, ends included), got " +
                                                value_text(j.at("steps")) + "; the range would be empty");
     }

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "plinth/objects/range.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -102,6 +103,25 @@ struct CalibrationOptions {
   // Jacobian at the optimum).
   std::function<void(const std::string& stage, double fraction)> progress;
 };
+
+// The accepted ranges of the numeric options and of the problem's per-channel and filter
+// numbers, stated once: validate() checks them and the calibrate spec's key tables (plinth/spec,
+// docs/calibrate.md) are written from them. An open infinite end refuses infinity too.
+namespace calibration_ranges {
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr Range kMultiStarts{1, 1000};
+inline constexpr Range kPrescanPoints{0, 100000};
+inline constexpr Range kMaxIterations{1, 100000};
+inline constexpr Range kTolerance{0, kInf, true, true};
+// 0 (the default) is outside: it stands for cbrt(simulation.rtol), which validate() accepts.
+inline constexpr Range kFdRelativeStep{0, 0.1, true, true};
+inline constexpr Range kOversample{1, 64};
+inline constexpr Range kIdentifiabilityTol{0, kInf, false, true};
+inline constexpr Range kChannelWeight{0, kInf, true, true};  // measured[i].weight
+// 0 (the default: no filter) is outside, as for fd_relative_step; the Nyquist frequency of each
+// channel bounds it too.
+inline constexpr Range kLowpassHz{0, kInf, true, true};  // filter.lowpass_hz
+}  // namespace calibration_ranges
 
 struct ParameterEstimate {
   CalibrationParameter parameter = CalibrationParameter::MuK;

@@ -11,6 +11,7 @@
 
 #include "plinth/objects/body.hpp"
 #include "plinth/objects/ground_motion.hpp"
+#include "plinth/objects/range.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -28,8 +29,15 @@ struct OrientationSweep {
   bool operator==(const OrientationSweep&) const = default;
 };
 
+// The accepted placement angles (degrees), stated once for orientation_angles() and the spec's
+// "orientation" and "orientations" keys (plinth/spec, docs/spec.md).
+namespace orientation_ranges {
+inline constexpr Range kOrientation{-360, 360};
+inline constexpr Range kStep{0.5, 90};  // at most 360 orientations
+}  // namespace orientation_ranges
+
 // The orientations psi (degrees) of a placement: {fixed_deg}, or k step for k step < 180.
-// Throws std::invalid_argument for a non-finite fixed angle or a step outside (0, 90].
+// Throws std::invalid_argument for a fixed angle or a step outside orientation_ranges.
 std::vector<double> orientation_angles(const OrientationSweep& sweep);
 
 enum class FootprintAxis { Width, Depth };

@@ -7,9 +7,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "plinth/objects/range.hpp"
 #include "plinth/objects/spectra.hpp"
 #include "plinth/optimizer/orientation.hpp"
 #include "plinth/runs/parallel.hpp"
@@ -20,11 +22,17 @@ namespace plinth {
 
 // ---- grids ---------------------------------------------------------------------------------
 
+// The accepted number of values of a {"from", "to", "steps"} range (a sweep's grid axis, the
+// fragility levels), stated once for grid_values() and the spec (plinth/spec parse_range).
+namespace sweep_ranges {
+inline constexpr Range kGridSteps{1, 1e7};
+}  // namespace sweep_ranges
+
 enum class Spacing { Linear, Log };
 
 // `steps` values from `from` to `to` inclusive (both ends exact; steps == 1 gives {from}).
-// Log spacing is uniform in ln(value). Throws std::invalid_argument for steps < 1, non-finite
-// ends, or log spacing with an end <= 0.
+// Log spacing is uniform in ln(value). Throws std::invalid_argument for steps outside
+// sweep_ranges::kGridSteps, non-finite ends, or log spacing with an end <= 0.
 std::vector<double> grid_values(double from, double to, int steps, Spacing spacing = Spacing::Linear);
 
 // Number of points of a full grid (product of the axis sizes; 1 for no axes). Throws
@@ -139,6 +147,27 @@ struct FragilityOptions {
   // Called serialised after each simulation with (finished, total).
   std::function<void(std::size_t, std::size_t)> progress;
 };
+
+// The accepted ranges of the fragility options, stated once: validate() checks them and the
+// fragility spec's key tables (plinth/spec, docs/sweep.md) are written from them. An open
+// infinite end refuses infinity too.
+namespace fragility_ranges {
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr Range kLevel{0, kInf, true, true};      // each level, in the measure's unit
+inline constexpr Range kSaPeriod{0, kInf, true, true};   // s, measure sa
+inline constexpr Range kSaDamping{0, 1, false, true};    // measure sa
+inline constexpr Range kConfidence{0, 1, true, true};    // fit.confidence
+inline constexpr Range kThreshold{0, kInf, true, true};  // theta/alpha of a theta_over_alpha limit
+inline constexpr Range kClearance{0, kInf, true, true};  // m, both sides of a slide limit
+// 0 (the default: no bootstrap) is outside; validate() accepts it.
+inline constexpr Range kBootstrapSamples{1, 1e6};
+// 2^53: the seed stays exact in JSON and in the CSV's metadata (doubles).
+inline constexpr Range kBootstrapSeed{0, 9007199254740992.0};
+}  // namespace fragility_ranges
+
+// Throws std::invalid_argument naming the field ("fragility.levels[2]: ...") for options out of
+// range: no levels or limit states, or a number outside fragility_ranges.
+void validate(const FragilityOptions& options);
 
 struct FragilityResult {
   std::vector<double> record_intensity;                // IM of each unscaled record (SI)
