@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "plinth/report/recommend_text.hpp"
 #include "plinth/spec/result_json.hpp"
 #include "plinth/spec/spec.hpp"
 #include "report_recommend.hpp"
@@ -45,7 +46,7 @@ RunRecord recommend_run_record(std::string spec_file, ordered_json typed, const 
 }
 
 ordered_json recommend_result_json(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run) {
-  ordered_json result = recommendation_json(spec, r);
+  ordered_json result = recommendation_json(spec, r, report::recommendation_text(spec.problem, r));
   result["site_checks"] = site_checks_json(r, run);
   result["conservation_record"] = conservation_record_json(spec, r, run);
   return result;

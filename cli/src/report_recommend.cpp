@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "plinth/report/recommend_text.hpp"
 #include "plinth/report/svg_plot.hpp"
 
 namespace plinth::cli {
@@ -40,7 +41,8 @@ std::string motion_name(const RecommendSpec& spec, int i) {
 }
 
 // A limit in the words of someone who has never heard of theta/alpha.
-std::string plain_limit(const std::string& limit) {
+std::string plain_limit(Limit closing) {
+  const std::string limit = to_string(closing);
   if (limit == "uplift") return "would make it start to tip (rock)";
   if (limit == "theta_over_alpha") return "would make it tip further than the limit allows";
   if (limit == "acceleration") return "would shake it (and its contents) harder than the acceleration limit";
@@ -127,7 +129,7 @@ struct GoverningCase {
 std::vector<GoverningCase> governing_cases(const RecommendSpec& spec, const Recommendation& r) {
   const PadUncertainty& pad = spec.problem.pad;
   std::vector<GoverningCase> out;
-  const bool by_demand = r.upper.limit == "safeguard" || r.upper.limit == "enlarged_slide_rock";
+  const bool by_demand = closed_by_geometry(r.upper.limit);
   if (r.feasible()) {
     if (r.upper.motion >= 0 && !by_demand) {
       const double mu = (r.upper.confirmed ? r.upper.outside_mu_s : r.upper.mu_s) * (1 + pad.mu_s_scatter);
@@ -261,6 +263,7 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
   const RecommendProblem& p = spec.problem;
   const BuyWindow w = buy_window(r);
   const double cl = std::min(p.clearance_left_m, p.clearance_right_m);
+  const RecommendationText text = report::recommendation_text(p, r);
   std::ostringstream h;
   h << "<p><strong>What to put under it.</strong> ";
   if (r.feasible()) {
@@ -281,8 +284,8 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
     }
     h << "; or fix it to its support with a restraint or mount; or stand it on a base isolator. ";
   } else {
-    h << "No pad alone works: " << esc(r.reason) << ". What would: ";
-    for (std::size_t i = 0; i < r.remedies.size(); ++i) h << (i ? "; or " : "") << esc(r.remedies[i]);
+    h << "No pad alone works: " << esc(text.reason) << ". What would: ";
+    for (std::size_t i = 0; i < text.remedies.size(); ++i) h << (i ? "; or " : "") << esc(text.remedies[i]);
     h << ". ";
   }
   if (w.exists) {
@@ -322,7 +325,7 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
          "cannot help; a wider base can: on the plate it withstands "
       << fmt(sp.demand_margin, 3) << " times that record's push. ";
   } else {
-    h << esc(r.reason) << ". ";
+    h << esc(text.reason) << ". ";
   }
   h << "</p>\n<p><strong>How sure.</strong> ";
   if (r.feasible()) {
@@ -437,6 +440,7 @@ ordered_json site_checks_json(const Recommendation& r, const RunRecord& run) {
 
 std::string recommend_report_html(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run) {
   const RecommendProblem& p = spec.problem;
+  const RecommendationText text = report::recommendation_text(p, r);
   const std::string footer = provenance_line(run.spec_file);
   const std::string description =
       run.typed.is_object() && run.typed.contains("description") && run.typed["description"].is_string()
@@ -468,7 +472,7 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
     for (const auto& w : r.warnings) h << "<li><code>" << esc(w.code) << "</code>: " << esc(w.message) << "</li>\n";
     h << "</ul></div>\n";
   }
-  h << "<p class=\"answer\">In the model's words: " << esc(r.message) << "</p>\n";
+  h << "<p class=\"answer\">In the model's words: " << esc(text.message) << "</p>\n";
 
   // Pads to buy and the acceptance test.
   h << "<h2 id=\"pads\">Pads to buy, and how to check one</h2>\n";
@@ -531,8 +535,8 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
   }
 
   if (!r.feasible()) {
-    h << "<h2>Why no friction works, and what would</h2>\n<p>" << esc(r.reason) << ".</p>\n<ul>\n";
-    for (const auto& rem : r.remedies) h << "<li>" << esc(rem) << "</li>\n";
+    h << "<h2>Why no friction works, and what would</h2>\n<p>" << esc(text.reason) << ".</p>\n<ul>\n";
+    for (const auto& rem : text.remedies) h << "<li>" << esc(rem) << "</li>\n";
     h << "</ul>\n";
   }
 
@@ -559,7 +563,7 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
        "<th>max |theta|/alpha</th><th>peak accel. (g)</th><th>demand ratio (g)</th><th>above safeguard limit</th></tr>\n";
   for (const auto& m : r.per_motion) {
     h << "<tr><td>" << esc(m.name) << "</td><td>" << fmt(m.pga_mps2 / run.gravity_mps2) << "</td><td>"
-      << fmt(m.rock_bound) << "</td><td>" << esc(m.rock_limit) << "</td><td>" << fmt(m.slide_bound) << "</td>";
+      << fmt(m.rock_bound) << "</td><td>" << esc(to_string(m.rock_limit)) << "</td><td>" << fmt(m.slide_bound) << "</td>";
     h << "<td>" << esc(reached_text(m.at_reference)) << "</td><td>" << fmt(m.at_reference.max_slide_m) << "</td><td>"
       << fmt(m.at_reference.max_theta_over_alpha) << "</td><td>"
       << fmt(m.at_reference.peak_abs_acceleration_mps2 / run.gravity_mps2) << "</td>";

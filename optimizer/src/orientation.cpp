@@ -27,12 +27,16 @@ std::vector<double> orientation_angles(const OrientationSweep& sweep) {
 
 const char* axis_name(FootprintAxis axis) { return axis == FootprintAxis::Width ? "width" : "depth"; }
 
+std::string case_name(const std::string& motion, double psi_deg, FootprintAxis axis) {
+  std::ostringstream name;
+  name << motion << "@" << psi_deg << "deg_" << axis_name(axis);
+  return name.str();
+}
+
 GroundMotion axis_motion(const GroundMotion& motion, double psi_deg, FootprintAxis axis) {
   const double dir_deg = psi_deg + (axis == FootprintAxis::Depth ? 90.0 : 0.0);
   GroundMotion planar = project(motion, dir_deg * std::numbers::pi / 180.0);
-  std::ostringstream name;
-  name << motion.name << "@" << psi_deg << "deg_" << axis_name(axis);
-  planar.name = name.str();
+  planar.name = case_name(motion.name, psi_deg, axis);
   return planar;
 }
 

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "recommend_bounds.hpp"
@@ -124,57 +123,21 @@ std::vector<MotionCheck> checks_at(const RecommendProblem& problem, const Recomm
 
 namespace {
 
-using detail::Limit;
 using detail::MotionBounds;
 using detail::Window;
 
-// The curator's sentence of a feasible recommendation.
-std::string feasible_message(const RecommendProblem& problem, const RecommendOptions& options, const Window& w,
-                             const Recommendation& out) {
-  const std::size_t n = problem.motions.size();
-  const bool safeguard = problem.criterion == UpliftCriterion::Safeguard;
-  auto name_of = [&](int i) { return i >= 0 ? problem.motions[static_cast<std::size_t>(i)].name : std::string("-"); };
-  std::ostringstream msg;
-  // A plate no wider than the object's narrower half-width changes nothing: none is needed.
-  const bool plate_widens =
-      out.base_plate &&
-      out.base_plate->half_width_m > std::min(problem.body.half_width_left_m, problem.body.half_width_right_m);
-  if (out.base_plate && !plate_widens) {
-    msg << "No base plate is needed (the object's own footprint gives the best margin net of plate cost): use";
-  } else if (out.base_plate) {
-    msg << "Mount it on a base plate of half-width " << fmt(out.base_plate->half_width_m) << " m (total width "
-        << fmt(2 * out.base_plate->half_width_m) << " m; margin " << fmt(out.base_plate->margin, 2) << " - plate cost "
-        << fmt(out.base_plate->cost, 2) << ") and use";
-  } else {
-    msg << "Use";
-  }
-  std::string above;
-  if (w.hi_motion >= 0) {
-    above = "motion " + name_of(w.hi_motion) + " makes it " +
-            (w.hi_limit == Limit::Acceleration ? "exceed the acceleration limit" : "rock");
-  } else if (safeguard) {
-    above = "the search range ends; no motion reaches the safeguard limit D = " + fmt(out.safeguard_limit_ratio) +
-            ", so nothing lifts it at any friction";
-  } else {
-    above = "the search range ends";
-  }
-  msg << " a pad with static friction mu_s = " << fmt(out.recommended_mu_s, 2) << " (acceptable " << fmt(w.lo, 2)
-      << " to " << fmt(w.hi, 2) << "): above " << fmt(w.hi, 2) << " " << above << ", below " << fmt(w.lo, 2) << " "
-      << (w.lo_motion >= 0 ? "motion " + name_of(w.lo_motion) + " slides past the clearance"
-                           : std::string("the search range ends"))
-      << " (" << out.required_motions << " of " << n << " motions required; pad scatter +-"
-      << fmt(100 * problem.pad.mu_s_scatter, 2) << " % included).";
-  if (!out.sensitivity.empty()) {
-    if (out.robust) {
-      msg << " It lies inside the window of every sensitivity row (+-" << fmt(100 * options.sensitivity_step, 2)
-          << " %).";
-    } else {
-      msg << " Not robust: it lies outside the window of the sensitivity row(s)";
-      for (std::size_t r = 0; r < out.failing_rows.size(); ++r) msg << (r ? ", " : " ") << out.failing_rows[r];
-      msg << ".";
-    }
-  }
-  return msg.str();
+// What the sentence of a feasible recommendation says that the rest of the result does not.
+void diagnose_window(const RecommendProblem& problem, const RecommendOptions& options, const Window& w,
+                     Recommendation& out) {
+  RecommendDiagnosis& d = out.diagnosis;
+  d.closure = Closure::Window;
+  d.upper = MotionRef{w.hi_motion};
+  d.upper_limit = w.hi_limit;
+  d.lower = MotionRef{w.lo_motion};
+  d.motions = static_cast<int>(problem.motions.size());
+  d.required_motions = out.required_motions;
+  d.safeguard_limit_ratio = out.safeguard_limit_ratio;
+  d.sensitivity_step = options.sensitivity ? options.sensitivity_step : 0.0;
 }
 
 // The nominal per-motion outcomes (demand ratios, bounds, eq. 3.2) before the re-simulation at the
@@ -198,7 +161,7 @@ bool motion_outcomes(const detail::Recommender& rc, const RecommendProblem& prob
     mo.rock_bound = bs[i].rock_ok;
     mo.rigid_rock_bound = bs[i].rigid_rock_ok;
     mo.slide_bound = bs[i].slide_ok;
-    mo.rock_limit = detail::to_string(bs[i].rock_limit);
+    mo.rock_limit = bs[i].rock_limit;
     mo.harmonic = rc.is_harmonic(i);
     if (mo.harmonic) {
       mo.enlarged_uplift = rc.enlarged_uplift(scene, i);
@@ -298,7 +261,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   if (options.sensitivity) out.sensitivity = detail::sensitivity_rows(rc, problem, options, scene, bs, w, out.base_plate);
   if (out.feasible()) {
     detail::place_robustly(problem, options, w, out);
-    out.message = feasible_message(problem, options, w, out);
+    diagnose_window(problem, options, w, out);
   }
 
   out.reference_mu_s = reference_friction(problem, options, out);
@@ -333,10 +296,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
 
   out.simulations = rc.simulations();
   out.numerical_failures = rc.numerical_failures();
-  if (out.numerical_failures > 0) {
-    out.message += " " + std::to_string(out.numerical_failures) +
-                   " simulations ended in a numerical failure and were counted as breaking the limit.";
-  }
+  out.diagnosis.numerical_failures = out.numerical_failures;
   out.warnings = recommend_warnings(problem, options, out);
   out.tolerances.rtol = options.simulation.rtol;
   out.tolerances.atol = effective_atol(options.simulation);

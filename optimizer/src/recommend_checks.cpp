@@ -26,7 +26,7 @@ WindowBound Recommender::confirm(const Scene& sc, double mu, int motion, Limit l
   WindowBound wb;
   wb.mu_s = mu;
   wb.motion = motion;
-  wb.limit = to_string(limit);
+  wb.limit = limit;
   if (motion < 0) {
     wb.confirmed = true;  // the search range closes it: nothing to confirm
     wb.inside_mu_s = wb.outside_mu_s = mu;

@@ -1,7 +1,7 @@
 #pragma once
 // Internal: why no friction works, and what would (an infeasible recommendation): the bound that
 // closes it (Recommendation::upper / lower), the clearance or the base plate that would open it,
-// and the curator's sentences (reason, remedies, message).
+// as data in Recommendation::diagnosis (the sentences are the reporting layer's).
 
 #include <vector>
 

@@ -1,18 +1,17 @@
 #include "recommend_orient.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <numbers>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/solver/simulate.hpp"
 #include "recommend_bounds.hpp"  // kMaxKineticRatio, kInf, place_in
-#include "recommend_format.hpp"
 #include "recommend_search.hpp"
 #include "recommend_sensitivity.hpp"
 
@@ -202,11 +201,7 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
   const int gov = !w.feasible() ? 0 : !d.feasible() ? 1 : (w.mu_hi <= d.mu_hi ? 0 : 1);
   Recommendation out = gov == 0 ? w : d;
   gov_lower = gov;
-  auto window_text = [](const Recommendation& r) {
-    return r.feasible() ? fmt(r.mu_lo) + " to " + fmt(r.mu_hi) : std::string("nothing (") + r.reason + ")";
-  };
-  const std::string axes_text =
-      "the width axis allows mu_s " + window_text(w) + " and the depth axis " + window_text(d);
+  const std::array axis_windows{std::pair{w.mu_lo, w.mu_hi}, std::pair{d.mu_lo, d.mu_hi}};
   if (both.feasible) {
     gov_lower = w.mu_lo >= d.mu_lo ? 0 : 1;
     out.mu_lo = both.lo;
@@ -243,9 +238,11 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
     // What to buy and how to check it, against the combined window (as recommend.cpp does).
     out.pads_ranked = rank_pads(p.catalogue, both.lo, both.hi, out.recommended_mu_s);
     out.acceptance_test = acceptance_test(both.lo, both.hi, p.pad.mu_s_scatter);
-    out.message = "Use a pad with static friction mu_s = " + fmt(out.recommended_mu_s, 2) + " (acceptable " +
-                  fmt(both.lo, 2) + " to " + fmt(both.hi, 2) + ": " + axes_text + ", over every orientation swept)." +
-                  (out.robust ? std::string() : std::string(" Not robust over the sensitivity rows."));
+    // The sentence quotes both axes' windows (and, as before, no numerical-failure count).
+    out.diagnosis.closure = Closure::Window;
+    out.diagnosis.lower = (gov_lower == 0 ? w : d).diagnosis.lower;
+    out.diagnosis.axis_windows = axis_windows;
+    out.diagnosis.numerical_failures = 0;
   } else {
     out.termination = RecommendTermination::Infeasible;
     out.recommended_mu_s = out.mu_lo = out.mu_hi = NAN;
@@ -254,9 +251,10 @@ Recommendation combine(const RecommendProblem& p, const RecommendOptions& o, con
     if (w.feasible() && d.feasible()) {
       out.pads_ranked = rank_pads(p.catalogue, NAN, NAN, out.reference_mu_s);
       out.acceptance_test.reset();
-      out.reason = axes_text + ": no friction serves both axes";
-      out.remedies = {"a wider footprint along the axis that rocks first (a base plate), a restraint or an isolator"};
-      out.message = "No pad friction works: " + out.reason + ".";
+      out.diagnosis.closure = Closure::AxesApart;
+      out.diagnosis.axis_windows = axis_windows;
+      out.diagnosis.remedies = {Remedy(RemedyKind::WiderAxis)};
+      out.diagnosis.numerical_failures = 0;
     }
   }
   const Range rigid = intersect({w.rigid_window.feasible, w.rigid_window.mu_lo, w.rigid_window.mu_hi},
@@ -432,6 +430,18 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
   const std::function<int(int, int)> motion_of = [&](int s, int k) {
     return k < 0 ? -1 : static_cast<int>(cases[subs[static_cast<std::size_t>(s)].index[static_cast<std::size_t>(k)]].motion);
   };
+  // Each axis's diagnosis names its sub-problem's motions: as the cases of the problem's motions.
+  for (auto& sub : subs) {
+    const auto case_of = [&](MotionRef& m) {
+      if (m.motion < 0) return;
+      const Case& c = cases[sub.index[static_cast<std::size_t>(m.motion)]];
+      m = MotionRef{static_cast<int>(c.motion), c.psi_deg, axis_of(c.axis)};
+    };
+    RecommendDiagnosis& dg = sub.result.diagnosis;
+    case_of(dg.upper);
+    case_of(dg.lower);
+    for (Remedy& rem : dg.remedies) case_of(rem.motion);
+  }
   Recommendation out;
   if (subs.size() == 2 && !subs[1].problem.motions.empty()) {
     out = combine(p, o, subs[0].result, subs[1].result, motion_of);
@@ -454,8 +464,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     out = subs[0].result;
     if (two_profiles) {  // the depth axis carried whole: its profile's safeguard limit still counts
       out.safeguard_limit_ratio = std::min(out.safeguard_limit_ratio, safeguard_limit_ratio(*p.depth_body, p.safeguard));
-      out.message += " The depth axis needs no search of its own: at every orientation it feels a motion the width "
-                     "axis feels at psi +- 90 degrees, under which neither profile can lift, so both slide alike.";
+      out.diagnosis.depth_axis_carried = true;
     }
     out.upper.motion = motion_of(0, out.upper.motion);
     out.lower.motion = motion_of(0, out.lower.motion);
@@ -468,8 +477,6 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     }
   }
   out.simulations += probe_simulations;
-  out.message += " (Each motion named above is one orientation case <motion>@<psi>deg_<axis> of the " +
-                 std::to_string(p.motions.size()) + " motion(s); the worst orientation of each governs.)";
 
   // Per motion: the worst orientation and axis.
   out.per_motion.assign(p.motions.size(), MotionOutcome{});

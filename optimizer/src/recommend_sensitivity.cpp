@@ -84,7 +84,7 @@ std::vector<SensitivityRow> sensitivity_rows(Recommender& rc, const RecommendPro
   for (const auto& [input, d] : variants) {
     const std::vector<MotionBounds> vb = rc.all_bounds(variant(input, d), &bs, &near, "sensitivity");
     const Window vw = rc.window(vb);
-    SensitivityRow row{input, d, vw.lo, vw.hi, vw.feasible, to_string(vw.hi_limit), false};
+    SensitivityRow row{input, d, vw.lo, vw.hi, vw.feasible, vw.hi_limit, false};
     rows.push_back(row);
   }
   std::stable_sort(rows.begin(), rows.end(),
@@ -107,7 +107,7 @@ void place_robustly(const RecommendProblem& problem, const RecommendOptions& opt
         continue;
       }
       lo = std::max(lo, row.mu_lo);
-      if (row.upper_limit != "search_bound") hi = std::min(hi, row.mu_hi);
+      if (row.upper_limit != Limit::SearchBound) hi = std::min(hi, row.mu_hi);
     }
     const bool capped = std::isfinite(hi);
     if (!capped) hi = std::min(w.hi, problem.mu_s_max);

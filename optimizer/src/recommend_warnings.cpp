@@ -95,7 +95,7 @@ std::vector<RecommendWarning> recommend_warnings(const RecommendProblem& p, cons
         "nothing caps the friction from above and the rule's point lies beyond pad.mu_s.max = " + fmt(p.mu_s_max) +
             ": the recommendation depends on the search range; widen it",
         -1, "pad.mu_s");
-  } else if (r.feasible() && r.lower.limit == "search_bound" && r.upper.limit == "search_bound") {
+  } else if (r.feasible() && r.lower.limit == Limit::SearchBound && r.upper.limit == Limit::SearchBound) {
     add("recommendation_set_by_search_bound",
         "no limit bounds the friction inside the search range (any pad in " + fmt(p.mu_s_min) + " to " + fmt(p.mu_s_max) +
             " works): the value given is the rule applied to pad.mu_s.min",

@@ -97,8 +97,8 @@ FrictionWindow friction_window(const Window& w) {
   f.mu_hi = w.hi;
   f.lower_motion = w.lo_motion;
   f.upper_motion = w.hi_motion;
-  f.lower_limit = to_string(w.lo_limit);
-  f.upper_limit = to_string(w.hi_limit);
+  f.lower_limit = w.lo_limit;
+  f.upper_limit = w.hi_limit;
   return f;
 }
 

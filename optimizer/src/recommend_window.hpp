@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "plinth/optimizer/recommend.hpp"
-#include "recommend_limit.hpp"
+#include "plinth/optimizer/limit.hpp"
 
 namespace plinth::detail {
 

@@ -110,7 +110,7 @@ TEST(Orientations, WorstOrientationOfAHarmonicPairIsTheClosedFormRotD100) {
   const RecommendOptions o = fast_options();
   const Recommendation r = recommend(problem_of(body, {pair}, 0.05, UpliftCriterion::Safeguard), o);
   EXPECT_FALSE(r.feasible());
-  EXPECT_EQ(r.upper.limit, "safeguard");
+  EXPECT_EQ(r.upper.limit, Limit::Safeguard);
   EXPECT_EQ(r.upper.motion, 0);
   const MotionOutcome& mo = r.per_motion[0];
   ASSERT_TRUE(mo.orientation_deg);

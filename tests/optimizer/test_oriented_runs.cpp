@@ -196,7 +196,7 @@ TEST(OrientedRecommend, TwoProfilesCheckEveryMotionAtTheCombinedReference) {
   o.simulation.after_motion_s = 1.0;
   o.uncapped_lower_margin = 0.0;  // the reference at the window's lower end, where A still slides
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   EXPECT_EQ(r.reference_mu_s, r.recommended_mu_s);
   ASSERT_EQ(r.per_motion.size(), 2u);
   EXPECT_EQ(r.per_motion[0].axis, "depth");

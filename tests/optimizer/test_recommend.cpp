@@ -75,12 +75,12 @@ TEST(Recommend, RockingBoundUnderHarmonicInputIsShentonsThreshold) {
   RecommendProblem p = problem_of(block(0.2, 0.6), {harmonic(0.6, 2.0, 4.0)}, 1.0);
   p.pad.mu_s_scatter = s;
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   // Bracketed to mu_tol = 1e-3 (the reported bound is the passing end).
   EXPECT_NEAR(r.mu_hi, gamma / (1 + s), 1.5e-3);
   EXPECT_LE(r.mu_hi, gamma / (1 + s) + 1e-9);
   EXPECT_EQ(r.upper.motion, 0);
-  EXPECT_EQ(r.upper.limit, "uplift");
+  EXPECT_EQ(r.upper.limit, Limit::Uplift);
   EXPECT_TRUE(r.upper.confirmed);
   EXPECT_EQ(r.criterion, "rigid");
 }
@@ -96,13 +96,13 @@ TEST(Recommend, SlidingBoundFollowsNewmarksRectangularPulse) {
   const double expected = newmark_mu_lo(a, td, c, s, r_min);
   ASSERT_LT(expected * (1 - s), a) << "the low corner must slide at the bound for the test to mean anything";
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   EXPECT_NEAR(r.mu_lo, expected, 1.5e-3);
   EXPECT_GE(r.mu_lo, expected - 1e-6);  // the reported bound passes
-  EXPECT_EQ(r.lower.limit, "clearance");
+  EXPECT_EQ(r.lower.limit, Limit::Clearance);
   EXPECT_TRUE(r.lower.confirmed);
   // b/h = 1 and A = 0.3 g: it never lifts; the search range closes the window above.
-  EXPECT_EQ(r.upper.limit, "search_bound");
+  EXPECT_EQ(r.upper.limit, Limit::SearchBound);
   EXPECT_DOUBLE_EQ(r.mu_hi, p.mu_s_max);
   // Nothing caps it above: the lowest friction with the uncapped margin (20 %) above mu_lo, not
   // the geometric mean with the search bound.
@@ -114,7 +114,7 @@ TEST(Recommend, RecommendedValuePassesEveryLimitWhenResimulated) {
   RecommendProblem p = problem_of(block(0.2, 0.5), {harmonic(0.5, 2.0, 4.0), rectangle(0.35, 0.4)}, 0.15);
   p.limits.max_abs_acceleration_mps2 = 0.5 * kG;
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   ASSERT_EQ(r.per_motion.size(), 2u);
   for (const auto& m : r.per_motion) {
     EXPECT_TRUE(m.at_reference.passes) << m.name;
@@ -135,7 +135,7 @@ TEST(Recommend, WindowShrinksAsThePadScatterGrows) {
     RecommendProblem p = problem_of(block(0.2, 0.5), {harmonic(0.5, 2.0, 4.0)}, 0.1);
     p.pad.mu_s_scatter = s;
     const Recommendation r = recommend(p, fast_options());
-    ASSERT_TRUE(r.feasible()) << "scatter " << s << ": " << r.message;
+    ASSERT_TRUE(r.feasible()) << "scatter " << s << ": ";
     // The rocking bound is exactly (b/h) / (1 + s); the slide bound rises with 1 / (1 - s).
     EXPECT_NEAR(r.mu_hi, 0.4 / (1 + s), 1.5e-3) << s;
     EXPECT_LT(r.mu_hi, prev_hi) << s;
@@ -154,8 +154,11 @@ TEST(Recommend, InfeasibleWhenTheSlideAtTheRockingBoundExceedsTheClearance) {
   const Recommendation r = recommend(p, fast_options());
   ASSERT_FALSE(r.feasible());
   EXPECT_EQ(r.termination, RecommendTermination::Infeasible);
-  EXPECT_NE(r.reason.find("clearance"), std::string::npos) << r.reason;
-  EXPECT_NE(r.reason.find("harmonic"), std::string::npos) << r.reason;
+  // The diagnosis names the limits: the harmonic slides past the clearance at the best friction.
+  EXPECT_EQ(r.diagnosis.closure, Closure::Clearance);
+  EXPECT_EQ(r.diagnosis.lower.motion, 0);
+  EXPECT_GT(r.diagnosis.slide_m, r.diagnosis.clearance_m);
+  EXPECT_EQ(r.diagnosis.mu_s, *r.best_mu_s);
   ASSERT_TRUE(r.clearance_needed_m.has_value());
   ASSERT_TRUE(r.best_mu_s.has_value());
   EXPECT_NEAR(*r.best_mu_s, 0.2 / 1.1, 1.5e-3);
@@ -188,7 +191,8 @@ TEST(Recommend, EnlargedCriterionClosesTheWindowAndNeedsAPlateOfHalfWidthAh) {
   const Recommendation r = recommend(p, fast_options());
   ASSERT_FALSE(r.feasible());
   EXPECT_EQ(r.criterion, "enlarged_slide_rock");
-  EXPECT_NE(r.reason.find("enlarged_slide_rock"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.diagnosis.upper.motion, 0);
+  EXPECT_EQ(r.diagnosis.upper_limit, Limit::EnlargedSlideRock);
   ASSERT_TRUE(r.base_plate_half_width_m.has_value());
   // The pga of the sampled harmonic is within 0.1 % of 0.5 g; the search tolerance is 1 mm.
   EXPECT_NEAR(*r.base_plate_half_width_m, 0.5 * 0.25, 1.5e-3);
@@ -197,10 +201,10 @@ TEST(Recommend, EnlargedCriterionClosesTheWindowAndNeedsAPlateOfHalfWidthAh) {
   // wider ones the same (b/h > A: it cannot lift, mu_hi = mu_s_max), and ties go to the narrower.
   p.base_plate = BasePlate{0.1, 0.4, 0.0};
   const Recommendation plated = recommend(p, fast_options());
-  ASSERT_TRUE(plated.feasible()) << plated.message;
+  ASSERT_TRUE(plated.feasible());
   ASSERT_TRUE(plated.base_plate.has_value());
   EXPECT_NEAR(plated.base_plate->half_width_m, 0.5 * 0.25, 2e-3);
-  EXPECT_NE(plated.message.find("base plate of half-width"), std::string::npos) << plated.message;
+  EXPECT_GT(plated.base_plate->half_width_m, std::min(p.body.half_width_left_m, p.body.half_width_right_m));
   EXPECT_FALSE(*plated.per_motion[0].enlarged_uplift);  // on the plate b/h > A
   EXPECT_TRUE(plated.base_plate->set_by_enlarged_criterion);
   EXPECT_EQ(plated.criterion, "enlarged_slide_rock");  // the plate width rests on eq. 3.2
@@ -221,12 +225,12 @@ TEST(Recommend, OneSidedPulseIsCheckedAgainstTheClearanceOnItsOwnSide) {
     const double expected = newmark_mu_lo(a, td, p.clearance_left_m, s, r_min);
     ASSERT_LT(expected * (1 - s), a) << "the low corner must slide at the bound";
     const Recommendation r = recommend(p, fast_options());
-    ASSERT_TRUE(r.feasible()) << r.message;
+    ASSERT_TRUE(r.feasible());
     (left_small ? mu_lo_left_near : mu_lo_left_far) = r.mu_lo;
     // Bracketed to mu_tol = 1e-3, the passing end reported.
     EXPECT_NEAR(r.mu_lo, expected, 1.5e-3) << left_small;
     EXPECT_GE(r.mu_lo, expected - 1e-6) << left_small;
-    EXPECT_EQ(r.lower.limit, "clearance");
+    EXPECT_EQ(r.lower.limit, Limit::Clearance);
     EXPECT_TRUE(r.lower.confirmed);
     // At the low corner of mu_lo it slides (just under) the left clearance and never to the right:
     // d slide / d mu_k = -A^2 td^2 / (2 mu_k^2 g) ~ -0.75 m, times the bracket 0.8 mu_tol: 1.5 mm.
@@ -269,7 +273,7 @@ TEST(RecommendBasePlate, WithoutCostTheWidestUsefulPlateIsChosen) {
                                         fast_options());
   ASSERT_FALSE(bare.feasible()) << "mu_hi = 0.2 / (0.95 x 1.1) < mu_lo = " << pc.mu_lo();
   const Recommendation r = recommend(pc.problem(0.0), fast_options());
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   ASSERT_TRUE(r.base_plate.has_value());
   const PlateDesign& d = *r.base_plate;
   // The margin jumps at b_p = A h and is flat beyond: the narrowest plate on the plateau, to
@@ -278,7 +282,7 @@ TEST(RecommendBasePlate, WithoutCostTheWidestUsefulPlateIsChosen) {
   EXPECT_GT(d.half_width_m, d.narrowest_feasible_half_width_m + 0.03);
   // b_f to base_plate_tol (1 mm) plus h r_max (1 + s) x 2 mu_tol from the two bracketed bounds.
   EXPECT_NEAR(d.narrowest_feasible_half_width_m, pc.narrowest(), 2e-3);
-  EXPECT_EQ(r.upper.limit, "search_bound");
+  EXPECT_EQ(r.upper.limit, Limit::SearchBound);
   EXPECT_NEAR(r.mu_lo, pc.mu_lo(), 1.5e-3);
   EXPECT_NEAR(d.margin, 1 - std::sqrt(r.mu_lo / r.mu_hi), 1e-12);
   EXPECT_DOUBLE_EQ(d.cost, 0.0);
@@ -290,7 +294,7 @@ TEST(RecommendBasePlate, WithoutCostTheWidestUsefulPlateIsChosen) {
 TEST(RecommendBasePlate, CostlyPlateIsTheNarrowestThatOpensTheWindow) {
   const PlateCase pc;
   const Recommendation r = recommend(pc.problem(10.0), fast_options());
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   ASSERT_TRUE(r.base_plate.has_value());
   const PlateDesign& d = *r.base_plate;
   // b_f to base_plate_tol (1 mm) plus h r_max (1 + s) x 2 mu_tol from the two bracketed bounds.
@@ -298,7 +302,7 @@ TEST(RecommendBasePlate, CostlyPlateIsTheNarrowestThatOpensTheWindow) {
   EXPECT_NEAR(d.half_width_m, d.narrowest_feasible_half_width_m, 1e-12);
   EXPECT_NEAR(d.normalised_width, (d.half_width_m - 0.1) / 0.2, 1e-12);
   EXPECT_NEAR(d.objective, d.margin - 10.0 * d.normalised_width, 1e-12);
-  EXPECT_EQ(r.upper.limit, "uplift");
+  EXPECT_EQ(r.upper.limit, Limit::Uplift);
 
   // Re-simulated on the chosen plate at the recommended mu_s, both corners, no early exit:
   // no uplift at the high one, the slide within the clearance at the low one.
@@ -328,7 +332,7 @@ TEST(RecommendBasePlate, SensitivityVariesTheObjectNotThePlate) {
   RecommendProblem p = pc.problem(10.0);
   p.body = block(0.16, 2 * pc.h);
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   ASSERT_TRUE(r.base_plate.has_value());
   ASSERT_LT(0.08 * 1.1, r.base_plate->half_width_m) << "the widened object must stay inside the plate";
   int checked = 0;
@@ -361,11 +365,11 @@ TEST(RecommendBasePlate, AModerateCostStillBuysTheJumpInMargin) {
   const Recommendation jump = recommend(pc.problem(2.0), fast_options());
   ASSERT_TRUE(jump.base_plate.has_value());
   EXPECT_NEAR(jump.base_plate->half_width_m, pc.a * pc.h, 2.5e-3);
-  EXPECT_EQ(jump.upper.limit, "search_bound");
+  EXPECT_EQ(jump.upper.limit, Limit::SearchBound);
   const Recommendation edge = recommend(pc.problem(2.7), fast_options());
   ASSERT_TRUE(edge.base_plate.has_value());
   EXPECT_NEAR(edge.base_plate->half_width_m, pc.narrowest(), 2e-3);
-  EXPECT_EQ(edge.upper.limit, "uplift");
+  EXPECT_EQ(edge.upper.limit, Limit::Uplift);
 }
 
 TEST(RecommendBasePlate, NoPlateInRangeStaysInfeasibleAndSaysSo) {
@@ -376,8 +380,9 @@ TEST(RecommendBasePlate, NoPlateInRangeStaysInfeasibleAndSaysSo) {
   EXPECT_FALSE(r.feasible());
   EXPECT_FALSE(r.base_plate.has_value());
   EXPECT_FALSE(r.base_plate_half_width_m.has_value());
-  ASSERT_FALSE(r.remedies.empty());
-  EXPECT_NE(r.remedies.back().find("no base plate up to half-width 0.101"), std::string::npos) << r.remedies.back();
+  ASSERT_FALSE(r.diagnosis.remedies.empty());
+  EXPECT_EQ(r.diagnosis.remedies.back().kind, RemedyKind::NoBasePlate);
+  EXPECT_EQ(r.diagnosis.remedies.back().half_width_m, 0.101);  // the spec's bound, as given
 }
 
 TEST(EnlargedCriterion, DownwardVerticalMotionLowersTheHorizontalThreshold) {
@@ -420,7 +425,7 @@ TEST(EnlargedCriterion, DownwardVerticalMotionLowersTheHorizontalThreshold) {
   const Recommendation r = recommend(p, fast_options());
   EXPECT_FALSE(r.feasible());
   EXPECT_EQ(r.criterion, "enlarged_slide_rock");
-  EXPECT_EQ(r.upper.limit, "enlarged_slide_rock");
+  EXPECT_EQ(r.upper.limit, Limit::EnlargedSlideRock);
 }
 
 TEST(Recommend, ClearanceNeededWithAFractionRequiredCountsWholeMotions) {
@@ -434,7 +439,7 @@ TEST(Recommend, ClearanceNeededWithAFractionRequiredCountsWholeMotions) {
   RecommendProblem p = problem_of(block(0.1, 0.5), {rectangle(0.3, 0.3), minus}, 0.05);
   p.required_fraction = 0.5;
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_FALSE(r.feasible()) << r.message;
+  ASSERT_FALSE(r.feasible());
   ASSERT_TRUE(r.best_mu_s.has_value());
   ASSERT_TRUE(r.clearance_needed_m.has_value());
   // Newmark at the low corner of best_mu_s: mu_k = 0.8 x 0.9 x best.
@@ -467,7 +472,7 @@ TEST(Recommend, CataloguePadsInsideTheWindowAreListed) {
   RecommendProblem p = problem_of(block(0.2, 0.5), {harmonic(0.5, 2.0, 4.0)}, 0.1);
   p.catalogue = {{"inside", 0.30, 0.33, "test"}, {"straddles", 0.2, 0.5, "test"}, {"too_high", 0.6, 0.7, "test"}};
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   ASSERT_LT(r.mu_lo, 0.30);
   ASSERT_EQ(r.pads.size(), 1u);
   EXPECT_EQ(r.pads[0].name, "inside");

@@ -71,11 +71,11 @@ TEST(SafeguardCriterion, HarmonicsBelowTheLimitPassAndAboveItCloseEveryFriction)
   // search bound and the motion passes at the recommendation.
   {
     const Recommendation r = recommend(problem_of({harmonic(0.30)}), fast_options());
-    ASSERT_TRUE(r.feasible()) << r.message;
+    ASSERT_TRUE(r.feasible());
     EXPECT_EQ(r.criterion, "safeguard");
     EXPECT_FALSE(r.per_motion[0].above_safeguard_limit);
     EXPECT_EQ(r.per_motion[0].rock_bound, INFINITY);
-    EXPECT_EQ(r.upper.limit, "search_bound");
+    EXPECT_EQ(r.upper.limit, Limit::SearchBound);
     EXPECT_TRUE(r.per_motion[0].at_reference.passes);
     EXPECT_FALSE(has_warning(r, "above_safeguard_limit"));
   }
@@ -86,17 +86,21 @@ TEST(SafeguardCriterion, HarmonicsBelowTheLimitPassAndAboveItCloseEveryFriction)
     EXPECT_FALSE(r.feasible());
     EXPECT_TRUE(r.per_motion[0].above_safeguard_limit);
     EXPECT_EQ(r.per_motion[0].rock_bound, -INFINITY);
-    EXPECT_EQ(r.per_motion[0].rock_limit, "safeguard");
-    EXPECT_EQ(r.upper.limit, "safeguard");
+    EXPECT_EQ(r.per_motion[0].rock_limit, Limit::Safeguard);
+    EXPECT_EQ(r.upper.limit, Limit::Safeguard);
     EXPECT_FALSE(r.per_motion[0].at_reference.passes);
     // The rigid window is the best case and is still reported: below mu_s (1 + s) = b/h the rigid
     // block cannot lift (Shenton), and the slide of a 3 s, 0.4 g harmonic fits in 0.5 m.
     EXPECT_TRUE(r.rigid_window.feasible);
     EXPECT_GE(r.rigid_window.mu_hi, 0.4 / 1.1 - 1e-3);
     EXPECT_TRUE(has_warning(r, "above_safeguard_limit"));
-    ASSERT_EQ(r.remedies.size(), 3u);
-    EXPECT_NE(r.remedies[1].find("restraint"), std::string::npos);
-    EXPECT_NE(r.remedies[2].find("isolator"), std::string::npos);
+    ASSERT_TRUE(r.safeguard_plate.has_value());
+    ASSERT_EQ(r.diagnosis.remedies.size(), 3u);
+    EXPECT_EQ(r.diagnosis.remedies[0].kind, RemedyKind::SafeguardPlate);
+    EXPECT_EQ(r.diagnosis.remedies[0].half_width_m, r.safeguard_plate->half_width_m);
+    EXPECT_EQ(r.diagnosis.remedies[1].kind, RemedyKind::Restraint);
+    EXPECT_EQ(r.diagnosis.remedies[2].kind, RemedyKind::Isolator);
+    EXPECT_EQ(r.diagnosis.remedies[2].demand_ratio_limit, r.safeguard_limit_ratio);
   }
 }
 
@@ -126,9 +130,9 @@ TEST(SafeguardCriterion, PlateIsFsDhPlusTheLossToBasePlateTol) {
     RecommendProblem on_plate = p;
     on_plate.body = on_base_plate(p.body, r.safeguard_plate->half_width_m);
     const Recommendation direct = recommend(on_plate, o);
-    ASSERT_TRUE(direct.feasible()) << direct.message;
+    ASSERT_TRUE(direct.feasible());
     EXPECT_NEAR(direct.mu_lo, r.safeguard_plate->window.mu_lo, o.mu_tol);
-    EXPECT_EQ(direct.lower.limit, "clearance");
+    EXPECT_EQ(direct.lower.limit, Limit::Clearance);
     EXPECT_DOUBLE_EQ(direct.mu_hi, r.safeguard_plate->window.mu_hi);
   }
   // With the sensitivity table, the plate takes the same +10 % on D h (intensity and size rows).
@@ -152,12 +156,12 @@ TEST(SafeguardCriterion, ChosenBasePlateTakesTheSameMarginAsTheRows) {
   RecommendOptions o = fast_options();
   o.sensitivity = true;
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   ASSERT_TRUE(r.base_plate.has_value());
   const double need = 1.3 * 1.1 * r.per_motion[0].demand_ratio * 0.25;
   EXPECT_GE(r.base_plate->half_width_m, need - 1e-12);
   EXPECT_LE(r.base_plate->half_width_m, need + o.base_plate_tol_m);
-  EXPECT_TRUE(r.robust) << r.message;
+  EXPECT_TRUE(r.robust);
 }
 
 TEST(SafeguardCriterion, NoiseJustAboveAndJustBelowTheLimitSwitchesTheAnswer) {
@@ -169,7 +173,7 @@ TEST(SafeguardCriterion, NoiseJustAboveAndJustBelowTheLimitSwitchesTheAnswer) {
   const GroundMotion noise = make_kanai_tajimi(k);
   for (const double f : {0.99, 1.01}) {
     const Recommendation r = recommend(problem_of({with_demand(noise, f * kLimit)}), fast_options());
-    EXPECT_EQ(r.feasible(), f < 1) << f << ": " << r.message;
+    EXPECT_EQ(r.feasible(), f < 1) << f << ": ";
     EXPECT_EQ(r.per_motion[0].above_safeguard_limit, f > 1) << f;
   }
 }
@@ -181,7 +185,7 @@ TEST(SafeguardCriterion, RecordJustAboveAndJustBelowTheLimitSwitchesTheAnswer) {
   const GroundMotion at2 = read_peer_at2(*dir / "at2/RSN763_LOMAP_GIL067.AT2", ro);
   for (const double f : {0.99, 1.01}) {
     const Recommendation r = recommend(problem_of({with_demand(at2, f * kLimit)}), fast_options());
-    EXPECT_EQ(r.feasible(), f < 1) << f << ": " << r.message;
+    EXPECT_EQ(r.feasible(), f < 1) << f << ": ";
     EXPECT_EQ(r.per_motion[0].above_safeguard_limit, f > 1) << f;
   }
 }
@@ -200,7 +204,7 @@ TEST(SafeguardCriterion, VerticalChannelLowersTheThresholdAsGPlusAvPredicts) {
     const Recommendation r = recommend(problem_of({flat, down}), fast_options());
     EXPECT_FALSE(r.per_motion[0].above_safeguard_limit) << f;
     EXPECT_EQ(r.per_motion[1].above_safeguard_limit, f > 1) << f;
-    EXPECT_EQ(r.feasible(), f < 1) << f << ": " << r.message;
+    EXPECT_EQ(r.feasible(), f < 1) << f << ": ";
   }
 }
 
@@ -212,11 +216,13 @@ TEST(SafeguardCriterion, BaseFallingFasterThanGLeavesOnlyRestraintOrIsolator) {
   EXPECT_EQ(peak_demand_ratio(m), INFINITY);
   const Recommendation r = recommend(problem_of({m}), fast_options());
   EXPECT_FALSE(r.feasible());
-  EXPECT_EQ(r.upper.limit, "safeguard");
+  EXPECT_EQ(r.upper.limit, Limit::Safeguard);
   EXPECT_FALSE(r.safeguard_plate.has_value());
   EXPECT_FALSE(r.base_plate_half_width_m.has_value());
-  ASSERT_EQ(r.remedies.size(), 2u);
-  EXPECT_NE(r.remedies[0].find("restraint"), std::string::npos);
+  EXPECT_EQ(r.diagnosis.demand_ratio, INFINITY);
+  ASSERT_EQ(r.diagnosis.remedies.size(), 2u);
+  EXPECT_EQ(r.diagnosis.remedies[0].kind, RemedyKind::Restraint);
+  EXPECT_EQ(r.diagnosis.remedies[1].kind, RemedyKind::Isolator);
 }
 
 TEST(SafeguardCriterion, NoUpliftBelowBOverHIsProvedAndTheSimulatorAgrees) {
@@ -266,7 +272,7 @@ TEST(SafeguardCriterion, RigidCriterionIsAvailableAndWarns) {
   RecommendProblem p = problem_of({harmonic(0.40)});
   p.criterion = UpliftCriterion::Rigid;
   const Recommendation r = recommend(p, fast_options());
-  EXPECT_TRUE(r.feasible()) << r.message;  // D = 0.40 <= b/h: the rigid model never lifts it
+  EXPECT_TRUE(r.feasible());  // D = 0.40 <= b/h: the rigid model never lifts it
   EXPECT_EQ(r.criterion, "rigid");
   EXPECT_TRUE(has_warning(r, "rigid_criterion"));
   EXPECT_TRUE(has_warning(r, "above_safeguard_limit"));  // the two criteria disagree
@@ -284,8 +290,8 @@ TEST(RecommendPlacement, UncappedWindowGivesAnAnswerIndependentOfTheSearchRange)
     p.mu_s_max = top;
     const RecommendOptions o = fast_options();
     const Recommendation r = recommend(p, o);
-    ASSERT_TRUE(r.feasible()) << r.message;
-    EXPECT_EQ(r.upper.limit, "search_bound");
+    ASSERT_TRUE(r.feasible());
+    EXPECT_EQ(r.upper.limit, Limit::SearchBound);
     EXPECT_EQ(r.placement, "lowest_with_margin");
     EXPECT_NEAR(r.recommended_mu_s, r.mu_lo / 0.8, 1e-12);
     answers.push_back(r.recommended_mu_s);
@@ -295,7 +301,7 @@ TEST(RecommendPlacement, UncappedWindowGivesAnAnswerIndependentOfTheSearchRange)
   RecommendProblem p = problem_of({harmonic(0.25)}, 0.03);
   p.mu_s_max = 1.1 * answers[0] * 0.8;  // above mu_lo, below mu_lo / 0.8
   const Recommendation r = recommend(p, fast_options());
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   EXPECT_EQ(r.placement, "search_bound_mean");
   EXPECT_TRUE(has_warning(r, "recommendation_set_by_search_bound"));
   EXPECT_FALSE(has_warning(recommend(problem_of({harmonic(0.25)}, 0.03), fast_options()),
@@ -310,7 +316,7 @@ TEST(RecommendRobustness, RowsThatMoveDAcrossTheLimitAreNamedExactly) {
   RecommendOptions o = fast_options();
   o.sensitivity = true;
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   EXPECT_FALSE(r.robust);
   std::vector<std::string> failing = r.failing_rows;
   std::sort(failing.begin(), failing.end());
@@ -318,7 +324,6 @@ TEST(RecommendRobustness, RowsThatMoveDAcrossTheLimitAreNamedExactly) {
   int outside = 0;
   for (const auto& w : r.warnings) outside += w.code == "outside_sensitivity_window" ? 1 : 0;
   EXPECT_EQ(outside, 2);
-  EXPECT_NE(r.message.find("Not robust"), std::string::npos) << r.message;
   for (const auto& row : r.sensitivity) {
     const bool fails = (row.input == "intensity" && row.change > 0) || (row.input == "aspect_ratio" && row.change < 0);
     EXPECT_EQ(row.feasible, !fails) << row.input << row.change;
@@ -333,7 +338,7 @@ TEST(RecommendRobustness, TheRecommendationIsPlacedInsideEveryRowsWindow) {
   RecommendOptions o = fast_options();
   o.sensitivity = true;
   const Recommendation r = recommend(p, o);
-  ASSERT_TRUE(r.feasible()) << r.message;
+  ASSERT_TRUE(r.feasible());
   EXPECT_TRUE(r.robust);
   EXPECT_TRUE(r.failing_rows.empty());
   EXPECT_FALSE(has_warning(r, "outside_sensitivity_window"));
@@ -382,8 +387,8 @@ TEST(RecommendWarnings, EachCodeHasASpecThatGivesItAndOneThatDoesNot) {
     RecommendProblem p = problem_of({harmonic(0.25)}, c);
     p.limits.max_abs_acceleration_mps2 = 0.2 * kG;
     const Recommendation r = recommend(p, o);
-    ASSERT_TRUE(r.feasible()) << r.message;
-    EXPECT_EQ(r.upper.limit, "acceleration");
+    ASSERT_TRUE(r.feasible());
+    EXPECT_EQ(r.upper.limit, Limit::Acceleration);
     const bool narrow = r.mu_hi - r.mu_lo < 2 * 0.1 * r.recommended_mu_s;
     EXPECT_EQ(narrow, c < 0.025) << c;
     EXPECT_EQ(has_warning(r, "narrow_window"), narrow) << c;

@@ -29,7 +29,7 @@ ordered_json window_bound_json(const RecommendSpec& spec, const WindowBound& b, 
   j["mu_s"] = number_or_null(b.mu_s);
   j["motion"] = b.motion >= 0 ? ordered_json(spec.problem.motions[static_cast<std::size_t>(b.motion)].name)
                               : ordered_json(nullptr);
-  j["limit"] = b.limit.empty() ? ordered_json(nullptr) : ordered_json(b.limit);
+  j["limit"] = b.limit == Limit::None ? ordered_json(nullptr) : ordered_json(to_string(b.limit));
   if (feasible) {
     j["confirmed"] = b.confirmed;
     j["inside_mu_s"] = b.inside_mu_s;
@@ -44,13 +44,13 @@ ordered_json friction_window_json(const RecommendSpec& spec, const FrictionWindo
   };
   return {{"feasible", w.feasible},
           {"mu_s_window", w.feasible ? ordered_json::array({w.mu_lo, w.mu_hi}) : ordered_json(nullptr)},
-          {"lower", {{"motion", motion(w.lower_motion)}, {"limit", w.feasible ? ordered_json(w.lower_limit) : nullptr}}},
-          {"upper", {{"motion", motion(w.upper_motion)}, {"limit", w.feasible ? ordered_json(w.upper_limit) : nullptr}}}};
+          {"lower", {{"motion", motion(w.lower_motion)}, {"limit", w.feasible ? ordered_json(to_string(w.lower_limit)) : nullptr}}},
+          {"upper", {{"motion", motion(w.upper_motion)}, {"limit", w.feasible ? ordered_json(to_string(w.upper_limit)) : nullptr}}}};
 }
 
 }  // namespace
 
-ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r) {
+ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation& r, const RecommendationText& text) {
   const RecommendProblem& p = spec.problem;
   ordered_json j;
   j["feasible"] = r.feasible();
@@ -58,7 +58,7 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
   j["reference_mu_s"] = number_or_null(r.reference_mu_s);
   j["mu_s_window"] = r.feasible() ? ordered_json::array({r.mu_lo, r.mu_hi}) : ordered_json(nullptr);
   j["margins"] = {{"upper", number_or_null(r.margin_upper)}, {"lower", number_or_null(r.margin_lower)}};
-  j["message"] = r.message;
+  j["message"] = text.message;
   j["criterion"] = r.criterion;
   j["warnings"] = ordered_json::array();
   for (const auto& w : r.warnings) {
@@ -81,8 +81,8 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
   j["failing_rows"] = r.failing_rows;
   j["governing"] = {{"lower", window_bound_json(spec, r.lower, r.feasible())},
                     {"upper", window_bound_json(spec, r.upper, r.feasible())}};
-  j["reason"] = r.feasible() ? ordered_json(nullptr) : ordered_json(r.reason);
-  j["remedies"] = r.remedies;
+  j["reason"] = r.feasible() ? ordered_json(nullptr) : ordered_json(text.reason);
+  j["remedies"] = text.remedies;
   j["clearance_needed"] = optional_json(r.clearance_needed_m);
   j["clearance_needed_sides"] = r.clearance_needed_m ? ordered_json{{"left", *r.clearance_needed_left_m},
                                                                     {"right", *r.clearance_needed_right_m}}
@@ -153,7 +153,7 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
     e["pga_g"] = m.pga_mps2 / spec.options.simulation.gravity_mps2;  // in the run's g
     e["demand_ratio"] = number_or_null(m.demand_ratio);
     e["rock_bound"] = bound_json(m.rock_bound);
-    e["rock_limit"] = m.rock_limit.empty() ? ordered_json(nullptr) : ordered_json(m.rock_limit);
+    e["rock_limit"] = m.rock_limit == Limit::None ? ordered_json(nullptr) : ordered_json(to_string(m.rock_limit));
     e["rigid_rock_bound"] = bound_json(m.rigid_rock_bound);
     e["above_safeguard_limit"] = m.above_safeguard_limit;
     e["slide_bound"] = bound_json(m.slide_bound);
@@ -193,7 +193,7 @@ ordered_json recommendation_json(const RecommendSpec& spec, const Recommendation
                                 {"feasible", s.feasible},
                                 {"mu_lo", number_or_null(s.mu_lo)},
                                 {"mu_hi", number_or_null(s.mu_hi)},
-                                {"upper_limit", s.feasible ? ordered_json(s.upper_limit) : ordered_json(nullptr)},
+                                {"upper_limit", s.feasible ? ordered_json(to_string(s.upper_limit)) : ordered_json(nullptr)},
                                 {"contains_recommendation", s.contains_recommendation}});
   }
   j["problem"] = {{"clearance", {{"left", p.clearance_left_m}, {"right", p.clearance_right_m}}},
@@ -238,7 +238,7 @@ std::string per_motion_csv(const Recommendation& r, double gravity_mps2) {
   for (const MotionOutcome& m : r.per_motion) {
     const MotionCheck& c = m.at_reference;
     out += csv_field(m.name) + ',' + json_fields::num(m.pga_mps2 / g) + ',' + json_fields::num(m.demand_ratio) + ',' +
-           (m.above_safeguard_limit ? "true" : "false") + ',' + json_fields::num(m.rock_bound) + ',' + csv_field(m.rock_limit) +
+           (m.above_safeguard_limit ? "true" : "false") + ',' + json_fields::num(m.rock_bound) + ',' + csv_field(to_string(m.rock_limit)) +
            ',' + json_fields::num(m.rigid_rock_bound) + ',' + json_fields::num(m.slide_bound) + ',' + (m.harmonic ? "true" : "false") +
            ',' + json_fields::num(r.reference_mu_s) + ',' + csv_field(reached_text(c)) + ',' + json_fields::num(c.max_slide_m) + ',' +
            json_fields::num(c.max_slide_left_m) + ',' + json_fields::num(c.max_slide_right_m) + ',' +

@@ -42,6 +42,8 @@ std::vector<double> orientation_angles(const OrientationSweep& sweep);
 
 enum class FootprintAxis { Width, Depth };
 const char* axis_name(FootprintAxis axis);  // "width", "depth"
+// The name of one orientation case of a motion: "<motion>@<psi>deg_<axis>" (psi as a stream prints it).
+std::string case_name(const std::string& motion, double psi_deg, FootprintAxis axis);
 
 // What the footprint axis `axis` of an object placed at psi feels: the pair projected on the
 // direction psi (width) or psi + 90 degrees (depth), named "<motion>@<psi>deg_<axis>".

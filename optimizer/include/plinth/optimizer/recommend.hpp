@@ -5,7 +5,7 @@
 //
 //   RecommendProblem problem{...};
 //   Recommendation r = recommend(problem, RecommendOptions{});
-//   r.feasible(), r.recommended_mu_s, r.mu_lo, r.mu_hi, r.upper.motion, r.reason ...
+//   r.feasible(), r.recommended_mu_s, r.mu_lo, r.mu_hi, r.upper.motion, r.diagnosis ...
 //
 // Method in brief: for every motion, the rocking bound (lowest nominal mu_s at which the
 // rocking limit is broken at the worst corner of the uncertainty box: high mu_s, high mu_k)
@@ -25,7 +25,9 @@
 #include "plinth/objects/body.hpp"
 #include "plinth/objects/criteria.hpp"
 #include "plinth/objects/ground_motion.hpp"
+#include "plinth/optimizer/limit.hpp"
 #include "plinth/optimizer/orientation.hpp"
+#include "plinth/optimizer/recommend_diagnosis.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth {
@@ -209,8 +211,7 @@ void validate(const RecommendProblem& problem, const RecommendOptions& options);
 struct WindowBound {
   double mu_s = 0.0;
   int motion = -1;          // index into the problem's motions; -1 = the search bound closes it
-  std::string limit;        // "uplift", "theta_over_alpha", "acceleration", "enlarged_slide_rock",
-                            // "safeguard", "clearance", "numerical_failure" or "search_bound"
+  Limit limit = Limit::None;  // what closes it (SearchBound: nothing does)
   bool confirmed = false;   // direct simulation passed just inside and failed just outside
   double inside_mu_s = 0.0, outside_mu_s = 0.0;  // where the confirmation simulated
 };
@@ -239,7 +240,7 @@ struct MotionOutcome {
   // This motion's own bounds (nominal mu_s): it breaks the upper limit at rock_bound and above
   // (+inf: not in the search range) and the clearance at slide_bound and below (-inf: never).
   double rock_bound = 0.0, slide_bound = 0.0;
-  std::string rock_limit;   // which upper limit it breaks at rock_bound
+  Limit rock_limit = Limit::None;  // which upper limit it breaks at rock_bound
   bool harmonic = false;
   std::optional<bool> enlarged_uplift;  // eq. 3.2's prediction (harmonic motions only)
   // At Recommendation::reference_mu_s (the recommended value, or the best friction when infeasible):
@@ -262,7 +263,7 @@ struct SensitivityRow {
   double change = 0.0;  // relative, e.g. -0.1
   double mu_lo = 0.0, mu_hi = 0.0;
   bool feasible = false;
-  std::string upper_limit;  // what closes this row's window above ("search_bound": nothing)
+  Limit upper_limit = Limit::None;  // what closes this row's window above (SearchBound: nothing)
   bool contains_recommendation = false;  // recommended_mu_s lies in [mu_lo, mu_hi]
 };
 
@@ -271,7 +272,7 @@ struct FrictionWindow {
   bool feasible = false;
   double mu_lo = NAN, mu_hi = NAN;
   int lower_motion = -1, upper_motion = -1;
-  std::string lower_limit, upper_limit;
+  Limit lower_limit = Limit::None, upper_limit = Limit::None;
 };
 
 // One thing the user should know about the answer (docs/recommend.md "Warnings").
@@ -354,12 +355,11 @@ struct PlateDesign {
 
 enum class RecommendTermination {
   Feasible,    // a window exists; recommended_mu_s inside it
-  Infeasible,  // no friction in the search range meets every limit; see reason / remedies
+  Infeasible,  // no friction in the search range meets every limit; see diagnosis
 };
 
 struct Recommendation {
   RecommendTermination termination = RecommendTermination::Infeasible;
-  std::string message;  // one sentence for a curator
   bool feasible() const { return termination == RecommendTermination::Feasible; }
   double recommended_mu_s = NAN;
   double reference_mu_s = NAN;  // where per_motion[i].at_reference was simulated
@@ -401,9 +401,9 @@ struct Recommendation {
   std::optional<FrictionCurve> curves;
   std::optional<OrientationSummary> orientations;  // when the orientation runs were used
 
-  // When infeasible: why (which motion, which limit) and what would open the window.
-  std::string reason;
-  std::vector<std::string> remedies;
+  // What the curator's sentences say (plinth/report/recommend_text.hpp writes them): what closes
+  // the window, or when infeasible why (which motion, which limit) and what would open it.
+  RecommendDiagnosis diagnosis;
   std::optional<double> clearance_needed_m;        // at the best friction (just below mu_hi), both sides
   std::optional<double> clearance_needed_left_m, clearance_needed_right_m;
   std::optional<double> best_mu_s;                 // the friction used for clearance_needed_m
