@@ -8,6 +8,7 @@
 #include "plinth/spec/result_json.hpp"
 #include "plinth/objects/intensity.hpp"
 #include "plinth/objects/motion_pair.hpp"
+#include "plinth/objects/number_text.hpp"
 #include "plinth/spec/spec.hpp"
 #include "plinth/objects/spectra.hpp"
 #include "plinth/report/svg_plot.hpp"
@@ -46,12 +47,8 @@ MotionSet read_motions(const MotionInfoCommand& cmd, bool& from_spec_list, doubl
   return set;
 }
 
-std::string number(double x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
+// The spectrum CSV's cells: 10 significant digits, as it has always printed them.
+std::string number(double x) { return number_text(x, Significant{10}); }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

@@ -1,24 +1,18 @@
 #include "plinth/objects/body.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "plinth/objects/number_text.hpp"
 
 namespace plinth {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 // A positive, finite length/mass/inertia; `accepted` tells the user what to give instead.
 void require_positive(double v, const char* field, const char* accepted) {
   if (!std::isfinite(v) || v <= 0.0)
-    throw std::invalid_argument(std::string(field) + " " + num(v) + " is not accepted: " + accepted);
+    throw std::invalid_argument(std::string(field) + " " + number_text(v, Significant{10}) + " is not accepted: " + accepted);
 }
 
 }  // namespace
@@ -54,9 +48,9 @@ void validate(const RigidBody& body) {
   require_positive(body.inertia_cg_kgm2, "inertia_cg_kgm2", "give a finite moment of inertia > 0 in kg m^2");
   // The CG of a solid lies inside its convex hull, so it cannot be above the top face.
   if (!std::isfinite(body.top_height_m) || body.top_height_m < body.cg_height_m)
-    throw std::invalid_argument("top_height_m " + num(body.top_height_m) +
+    throw std::invalid_argument("top_height_m " + number_text(body.top_height_m, Significant{10}) +
                                 " is not accepted: give a finite height >= cg_height_m " +
-                                num(body.cg_height_m) + " m");
+                                number_text(body.cg_height_m, Significant{10}) + " m");
   for (Corner c : {Corner::Left, Corner::Right}) {
     if (!std::isfinite(inertia_about_corner(body, c)))
       throw std::invalid_argument("body dimensions overflow: I_O is not finite; give sizes in m and mass in kg");
@@ -101,19 +95,19 @@ double restitution(const Surface& s, const RigidBody& body, Corner from) {
 
 void validate(const Surface& s) {
   if (!std::isfinite(s.mu_s) || s.mu_s < 0.0)
-    throw std::invalid_argument("mu_s " + num(s.mu_s) + " is not accepted: give a finite friction coefficient >= 0");
+    throw std::invalid_argument("mu_s " + number_text(s.mu_s, Significant{10}) + " is not accepted: give a finite friction coefficient >= 0");
   if (s.mu_k) {
     const double mk = *s.mu_k;
     if (!std::isfinite(mk) || mk < 0.0)
-      throw std::invalid_argument("mu_k " + num(mk) + " is not accepted: give a finite friction coefficient >= 0");
+      throw std::invalid_argument("mu_k " + number_text(mk, Significant{10}) + " is not accepted: give a finite friction coefficient >= 0");
     if (mk > s.mu_s)
-      throw std::invalid_argument("mu_k " + num(mk) + " is larger than mu_s " + num(s.mu_s) +
+      throw std::invalid_argument("mu_k " + number_text(mk, Significant{10}) + " is larger than mu_s " + number_text(s.mu_s, Significant{10}) +
                                   ": kinetic friction must not exceed static friction");
   }
   if (s.restitution) {
     const double e = *s.restitution;
     if (!std::isfinite(e) || e < 0.0 || e > 1.0)
-      throw std::invalid_argument("restitution " + num(e) + " is not accepted: give e in [0, 1], or leave it unset "
+      throw std::invalid_argument("restitution " + number_text(e, Significant{10}) + " is not accepted: give e in [0, 1], or leave it unset "
                                   "for Housner's value");
   }
 }

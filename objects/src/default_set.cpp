@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "plinth/objects/generators.hpp"
+#include "plinth/objects/number_text.hpp"
 
 namespace plinth {
 namespace {
@@ -39,9 +39,8 @@ GroundMotion kanai_tajimi(double omega, double zeta, std::uint64_t seed, double 
 
 std::vector<GroundMotion> default_seismic_set(double pga_g, double gravity_mps2) {
   if (!std::isfinite(pga_g) || pga_g <= 0.0 || pga_g > 10.0) {
-    std::ostringstream os;
-    os << "pga_g " << pga_g << " is not accepted: give a peak ground acceleration in (0, 10] g";
-    throw std::invalid_argument(os.str());
+    throw std::invalid_argument("pga_g " + number_text(pga_g, Significant{6}) +
+                                " is not accepted: give a peak ground acceleration in (0, 10] g");
   }
   const double pga = pga_g * gravity_mps2;
   std::vector<GroundMotion> set;
@@ -70,9 +69,7 @@ std::vector<GroundMotion> default_seismic_set(double pga_g, double gravity_mps2)
     hs.acceleration_amplitude_mps2 = pga;
     hs.duration_s = 10.0;
     hs.ramp_s = 1.0;
-    std::ostringstream name;
-    name << "harmonic_" << f << "hz";
-    set.push_back(scaled_to_pga(make_harmonic(hs), pga, name.str()));
+    set.push_back(scaled_to_pga(make_harmonic(hs), pga, "harmonic_" + number_text(f, Significant{6}) + "hz"));
   }
   return set;
 }

@@ -2,20 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "plinth/objects/body.hpp"
+#include "plinth/objects/number_text.hpp"
 
 namespace plinth {
 
 namespace {
-
-std::string str(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
@@ -45,8 +39,8 @@ std::string TargetSpectrum::label() const {
   switch (code) {
     case DesignCode::EC8:
       return "EN 1998-1 type " + std::to_string(ec8.type) + ", ground " + std::string(1, ec8.ground_type) + ", a_g " +
-             str(ec8.importance_factor * ec8.agr_mps2 / kStandardGravity) + " g";
-    case DesignCode::ASCE7: return "ASCE 7, S_DS " + str(asce7.sds_g) + " g, S_D1 " + str(asce7.sd1_g) + " g";
+             number_text(ec8.importance_factor * ec8.agr_mps2 / kStandardGravity, Significant{6}) + " g";
+    case DesignCode::ASCE7: return "ASCE 7, S_DS " + number_text(asce7.sds_g, Significant{6}) + " g, S_D1 " + number_text(asce7.sd1_g, Significant{6}) + " g";
     case DesignCode::Table: return "user table (" + std::to_string(table.points.size()) + " points)";
   }
   return "";
@@ -65,7 +59,7 @@ void validate(const TargetSpectrum& s) {
       require(std::isfinite(s.asce7.sd1_g) && s.asce7.sd1_g > 0.0, "S_D1 must be positive (in g)");
       require(std::isfinite(s.asce7.tl_s) && s.asce7.tl_s > 0.0, "T_L must be positive (in s)");
       require(s.asce7.sd1_g / s.asce7.sds_g < s.asce7.tl_s,
-              "T_S = S_D1/S_DS must be below T_L; S_D1 " + str(s.asce7.sd1_g) + " g is too large for S_DS " + str(s.asce7.sds_g) + " g");
+              "T_S = S_D1/S_DS must be below T_L; S_D1 " + number_text(s.asce7.sd1_g, Significant{6}) + " g is too large for S_DS " + number_text(s.asce7.sds_g, Significant{6}) + " g");
       return;
     case DesignCode::Table: {
       const auto& p = s.table.points;
@@ -82,7 +76,7 @@ void validate(const TargetSpectrum& s) {
 }
 
 double target_sa(const TargetSpectrum& s, double T) {
-  require(std::isfinite(T) && T >= 0.0, "spectral period must be >= 0, got " + str(T));
+  require(std::isfinite(T) && T >= 0.0, "spectral period must be >= 0, got " + number_text(T, Significant{6}));
   switch (s.code) {
     case DesignCode::EC8: {
       // EN 1998-1 eqs. 3.2-3.5.
@@ -105,7 +99,7 @@ double target_sa(const TargetSpectrum& s, double T) {
     case DesignCode::Table: {
       const auto& p = s.table.points;
       require(T >= p.front().first && T <= p.back().first,
-              "period " + str(T) + " s is outside the spectrum table [" + str(p.front().first) + ", " + str(p.back().first) + "] s");
+              "period " + number_text(T, Significant{6}) + " s is outside the spectrum table [" + number_text(p.front().first, Significant{6}) + ", " + number_text(p.back().first, Significant{6}) + "] s");
       const auto hi = std::lower_bound(p.begin(), p.end(), T, [](const auto& q, double x) { return q.first < x; });
       if (hi->first == T) return hi->second;
       const auto lo = hi - 1;

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "plinth/objects/number_text.hpp"
 
 namespace plinth {
 namespace {
@@ -16,15 +17,8 @@ constexpr double kPi = std::numbers::pi;
 // More samples than this is a mistaken dt or duration, not a ground motion (8 GB of doubles).
 constexpr double kMaxSamples = 1e8;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 [[noreturn]] void reject(const std::string& field, double v, const std::string& accepted) {
-  throw std::invalid_argument(field + " " + num(v) + " is not accepted: " + accepted);
+  throw std::invalid_argument(field + " " + number_text(v, Significant{10}) + " is not accepted: " + accepted);
 }
 
 void require_positive(double v, const char* field, const char* unit) {
@@ -39,8 +33,8 @@ void require_nonnegative(double v, const char* field, const char* unit) {
 std::size_t steps_for(double length, double dt, const char* what) {
   const double n = std::ceil(length / dt * (1.0 - 1e-12));
   if (!(n <= kMaxSamples))
-    throw std::invalid_argument(std::string(what) + ": " + num(length) + " s at dt " + num(dt) + " s needs more than " +
-                                num(kMaxSamples) + " samples; increase dt_s or shorten the motion");
+    throw std::invalid_argument(std::string(what) + ": " + number_text(length, Significant{10}) + " s at dt " + number_text(dt, Significant{10}) + " s needs more than " +
+                                number_text(kMaxSamples, Significant{10}) + " samples; increase dt_s or shorten the motion");
   return std::max<std::size_t>(1, static_cast<std::size_t>(n));
 }
 
@@ -119,7 +113,7 @@ GroundMotion make_harmonic(const HarmonicSpec& spec) {
   require_nonnegative(spec.ramp_s, "ramp_s", "s (0 = no ramp)");
   if (!std::isfinite(spec.phase_rad)) reject("phase_rad", spec.phase_rad, "give a finite phase in rad");
   if (spec.ramp_s > 0.5 * spec.duration_s)
-    reject("ramp_s", spec.ramp_s, "the start and end ramps must fit in duration_s " + num(spec.duration_s) + " (ramp_s <= duration_s / 2)");
+    reject("ramp_s", spec.ramp_s, "the start and end ramps must fit in duration_s " + number_text(spec.duration_s, Significant{10}) + " (ramp_s <= duration_s / 2)");
   if (spec.displacement_amplitude_m.has_value() == spec.acceleration_amplitude_mps2.has_value())
     throw std::invalid_argument(
         "displacement_amplitude_m / acceleration_amplitude_mps2: give exactly one of the two amplitudes");
@@ -153,9 +147,7 @@ GroundMotion make_harmonic(const HarmonicSpec& spec) {
     }
     s.add(t0 + tau, a);
   }
-  std::ostringstream name;
-  name << "harmonic_" << spec.frequency_hz << "hz";
-  return to_motion(name.str(), std::move(s));
+  return to_motion("harmonic_" + number_text(spec.frequency_hz, Significant{6}) + "hz", std::move(s));
 }
 
 GroundMotion make_pulse(const PulseSpec& spec) {
@@ -181,7 +173,7 @@ GroundMotion make_pulse(const PulseSpec& spec) {
   const double total = spec.total_s ? *spec.total_s : t_end + 2.0;
   if (spec.total_s) {
     require_positive(*spec.total_s, "total_s", "s");
-    if (*spec.total_s < t_end) reject("total_s", *spec.total_s, "the record must hold the whole pulse: give total_s >= " + num(t_end));
+    if (*spec.total_s < t_end) reject("total_s", *spec.total_s, "the record must hold the whole pulse: give total_s >= " + number_text(t_end, Significant{10}));
   }
   const double dt = spec.dt_s > 0.0 ? spec.dt_s : std::min(0.002, length / 200.0);
 
@@ -226,9 +218,8 @@ GroundMotion make_pulse(const PulseSpec& spec) {
   if (total > s.t.back()) s.add_zeros_until(0.0, total, dt);
 
   static constexpr const char* kNames[] = {"one_sine", "one_cosine", "half_sine", "rectangular", "ricker"};
-  std::ostringstream name;
-  name << "pulse_" << kNames[static_cast<int>(spec.shape)] << "_" << fp << "hz";
-  return to_motion(name.str(), std::move(s));
+  return to_motion(std::string("pulse_") + kNames[static_cast<int>(spec.shape)] + "_" + number_text(fp, Significant{6}) + "hz",
+                   std::move(s));
 }
 
 GroundMotion make_kanai_tajimi(const KanaiTajimiSpec& spec) {
@@ -244,7 +235,7 @@ GroundMotion make_kanai_tajimi(const KanaiTajimiSpec& spec) {
     require_nonnegative(spec.rise_s, "rise_s", "s");
     require_nonnegative(spec.decay_per_s, "decay_per_s", "1/s");
     if (!std::isfinite(spec.plateau_end_s) || spec.plateau_end_s < spec.rise_s)
-      reject("plateau_end_s", spec.plateau_end_s, "give a finite time >= rise_s " + num(spec.rise_s));
+      reject("plateau_end_s", spec.plateau_end_s, "give a finite time >= rise_s " + number_text(spec.rise_s, Significant{10}));
   }
   const double w = spec.omega_g_rad_s, z = spec.zeta_g;
   const std::size_t n = steps_for(spec.duration_s, spec.dt_s, "Kanai-Tajimi motion");
@@ -300,9 +291,7 @@ GroundMotion make_kanai_tajimi(const KanaiTajimiSpec& spec) {
     if (!(peak > 0.0)) throw std::invalid_argument("target_pga_mps2: the generated motion is identically zero, cannot scale it");
     for (double& a : s.a) a *= *spec.target_pga_mps2 / peak;
   }
-  std::ostringstream name;
-  name << "kanai_tajimi_seed" << spec.seed;
-  return to_motion(name.str(), std::move(s));
+  return to_motion("kanai_tajimi_seed" + std::to_string(spec.seed), std::move(s));
 }
 
 }  // namespace plinth

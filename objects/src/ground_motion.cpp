@@ -1,28 +1,22 @@
 #include "plinth/objects/ground_motion.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "plinth/objects/number_text.hpp"
+
 namespace plinth {
 namespace {
-
-// Shortest text that reads back as v, so near-duplicate times are told apart in messages.
-std::string num(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 std::string prefix(const GroundMotion& m) { return m.name.empty() ? "ground motion: " : "ground motion '" + m.name + "': "; }
 
 void check_finite(const GroundMotion& m, const std::vector<double>& v, const char* field) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i]))
-      throw std::invalid_argument(prefix(m) + field + "[" + std::to_string(i) + "] = " + num(v[i]) +
+      throw std::invalid_argument(prefix(m) + field + "[" + std::to_string(i) + "] = " + number_text(v[i]) +
                                   " is not finite; every sample must be a finite number");
   }
 }
@@ -84,9 +78,9 @@ void validate(const GroundMotion& m) {
   check_finite(m, m.accel_v_mps2, "accel_v_mps2");
   for (std::size_t i = 1; i < n; ++i) {
     if (!(m.time_s[i] > m.time_s[i - 1]))
-      throw std::invalid_argument(prefix(m) + "time_s[" + std::to_string(i) + "] = " + num(m.time_s[i]) +
+      throw std::invalid_argument(prefix(m) + "time_s[" + std::to_string(i) + "] = " + number_text(m.time_s[i]) +
                                   (m.time_s[i] == m.time_s[i - 1] ? " duplicates" : " is before") + " time_s[" +
-                                  std::to_string(i - 1) + "] = " + num(m.time_s[i - 1]) +
+                                  std::to_string(i - 1) + "] = " + number_text(m.time_s[i - 1]) +
                                   "; times must be strictly increasing");
   }
 }
@@ -94,9 +88,9 @@ void validate(const GroundMotion& m) {
 GroundMotion make_uniform_motion(std::string name, double dt_s, std::vector<double> accel_h_mps2,
                                  std::vector<double> accel_v_mps2, double t0_s) {
   if (!std::isfinite(dt_s) || dt_s <= 0.0)
-    throw std::invalid_argument("dt_s " + num(dt_s) + " is not accepted: give a finite time step > 0 in s");
+    throw std::invalid_argument("dt_s " + number_text(dt_s) + " is not accepted: give a finite time step > 0 in s");
   if (!std::isfinite(t0_s))
-    throw std::invalid_argument("t0_s " + num(t0_s) + " is not accepted: give a finite start time in s");
+    throw std::invalid_argument("t0_s " + number_text(t0_s) + " is not accepted: give a finite start time in s");
   GroundMotion m;
   m.name = std::move(name);
   m.time_s.resize(accel_h_mps2.size());

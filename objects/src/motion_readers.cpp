@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "plinth/objects/body.hpp"  // kStandardGravity
+#include "plinth/objects/number_text.hpp"
 
 namespace plinth {
 namespace {
@@ -24,15 +25,6 @@ constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
 [[noreturn]] void fail(const std::string& origin, std::size_t line, const std::string& what) {
   throw MotionReadError(line == 0 ? origin + ": " + what : origin + ":" + std::to_string(line) + ": " + what);
 }
-
-// Shortest round-trip text, as everywhere in plinth's messages.
-std::string num(double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : std::string("?");
-}
-
 
 // Shown in messages: bounded, and with control bytes replaced, whatever the input holds.
 std::string quoted(std::string_view s) {
@@ -260,7 +252,7 @@ double checked_units(const StatedUnits& stated, const RecordReadOptions& options
 }
 
 void check_common_options(const RecordReadOptions& options, const std::string& origin, bool multi_component) {
-  if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + num(options.scale) + " must be a finite number");
+  if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + number_text(options.scale, NanSign::Hidden) + " must be a finite number");
   if (options.column)
     fail(origin, 0, "column applies to two-column text files only" +
                         std::string(multi_component ? "; choose a component of this file with component" : ""));
@@ -271,20 +263,20 @@ void check_common_options(const RecordReadOptions& options, const std::string& o
 // A sample count or a step from a header, bounded before any cast.
 std::size_t checked_npts(double npts, const std::string& origin, std::size_t line) {
   if (!(npts >= 0.0 && npts <= 1e9) || npts != std::floor(npts))
-    fail(origin, line, "number of points " + num(npts) + " is not a sample count");
-  if (npts < 2) fail(origin, line, "number of points " + num(npts) + ": a record needs at least 2 samples");
+    fail(origin, line, "number of points " + number_text(npts, NanSign::Hidden) + " is not a sample count");
+  if (npts < 2) fail(origin, line, "number of points " + number_text(npts, NanSign::Hidden) + ": a record needs at least 2 samples");
   return static_cast<std::size_t>(npts);
 }
 
 void check_dt(double dt, const std::string& origin, std::size_t line) {
-  if (!(dt > 0.0) || !std::isfinite(dt)) fail(origin, line, "time step " + num(dt) + " s: must be > 0");
+  if (!(dt > 0.0) || !std::isfinite(dt)) fail(origin, line, "time step " + number_text(dt, NanSign::Hidden) + " s: must be > 0");
 }
 
 // A finite step can still overflow the times it generates (DT = 1e308 with 8 points).
 void check_duration(std::size_t npts, double dt, const std::string& origin, std::size_t line) {
   const double duration = static_cast<double>(npts - 1) * dt;
   if (!std::isfinite(duration))
-    fail(origin, line, "time step " + num(dt) + " s over " + std::to_string(npts) + " points: the duration is not a finite number");
+    fail(origin, line, "time step " + number_text(dt, NanSign::Hidden) + " s over " + std::to_string(npts) + " points: the duration is not a finite number");
 }
 
 // The first number in s (after optional text such as "AT"), or false.
@@ -439,7 +431,7 @@ double to_mps2(AccelUnits units, double gravity_mps2) {
 GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, const RecordReadOptions& options) {
   if (options.component)
     fail(origin, 0, "component applies to files with several components (CSMIP V2, GeoNet V2A) only");
-  if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + num(options.scale) + " must be a finite number");
+  if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + number_text(options.scale, NanSign::Hidden) + " must be a finite number");
   if (trim(text).empty()) fail(origin, 0, "empty file: expected a PEER AT2 record (4 header lines, then values)");
   LineReader lines(text);
   std::string_view header[4];
@@ -465,10 +457,10 @@ GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, 
   parse_at2_counts(origin, header[3], npts_d, dt);
   // Bounded before the cast so a lying header cannot overflow the conversion.
   if (!(npts_d >= 0.0 && npts_d <= 1e9) || npts_d != std::floor(npts_d))
-    fail(origin, 4, "NPTS = " + num(npts_d) + " is not a sample count");
+    fail(origin, 4, "NPTS = " + number_text(npts_d, NanSign::Hidden) + " is not a sample count");
   const auto npts = static_cast<std::size_t>(npts_d);
   if (npts < 2) fail(origin, 4, "NPTS = " + std::to_string(npts) + ": a record needs at least 2 samples");
-  if (!(dt > 0.0) || !std::isfinite(dt)) fail(origin, 4, "DT = " + num(dt) + " s: the time step must be > 0");
+  if (!(dt > 0.0) || !std::isfinite(dt)) fail(origin, 4, "DT = " + number_text(dt, NanSign::Hidden) + " s: the time step must be > 0");
   check_duration(npts, dt, origin, 4);
 
   const double factor = to_mps2(units, options.gravity_mps2) * options.scale;
@@ -503,7 +495,7 @@ GroundMotion parse_two_column(const std::string& text, const std::string& origin
                     "file chooses its value column with column");
   if (!options.units)
     fail(origin, 0, "two-column files carry no units: set units to g, m/s2 or cm/s2");
-  if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + num(options.scale) + " must be a finite number");
+  if (!std::isfinite(options.scale)) fail(origin, 0, "scale " + number_text(options.scale, NanSign::Hidden) + " must be a finite number");
   if (options.column && *options.column < 1)
     fail(origin, 0, "column " + std::to_string(*options.column) + " is not accepted: 1 is the first value column after time");
   if (trim(text).empty()) fail(origin, 0, "empty file: expected rows 'time acceleration'");
@@ -565,7 +557,7 @@ GroundMotion parse_two_column(const std::string& text, const std::string& origin
       if (i == value_index) a = v;
     }
     if (!m.time_s.empty() && !(t > m.time_s.back()))
-      fail(origin, lines.number(), "time " + num(t) + " is not after the previous time " + num(m.time_s.back()) +
+      fail(origin, lines.number(), "time " + number_text(t, NanSign::Hidden) + " is not after the previous time " + number_text(m.time_s.back(), NanSign::Hidden) +
                                        " (line " + std::to_string(prev_line) + "); times must be strictly increasing");
     const double scaled_a = a * factor;
     if (!std::isfinite(scaled_a)) fail(origin, lines.number(), "value overflows after unit conversion");

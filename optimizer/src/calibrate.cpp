@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
 #include "calibrate_internal.hpp"
+#include "plinth/objects/number_text.hpp"
 
 namespace plinth {
 
@@ -32,12 +32,6 @@ const char* to_string(CalibrationTermination t) {
 }
 
 namespace {
-
-std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
@@ -92,7 +86,7 @@ void validate(const CalibrationOptions& o) {
   // "options.<key>: ..." as the spec names the key (the calibrate spec rethrows it under that path).
   const auto in_range = [](double x, const Range& range, const std::string& key, const std::string& zero = "") {
     if (!zero.empty() && x == 0.0) return;
-    require(range.contains(x), "options." + key + ": must be in " + range.text() + zero + ", got " + num(x));
+    require(range.contains(x), "options." + key + ": must be in " + range.text() + zero + ", got " + number_text(x, Significant{6}));
   };
   in_range(o.multi_starts, r::kMultiStarts, "multi_starts");
   in_range(o.prescan_points, r::kPrescanPoints, "prescan_points");
@@ -114,16 +108,16 @@ void validate(const CalibrationProblem& pr) {
     const std::string name = std::string("free.") + to_string(f.parameter);
     for (std::size_t k = 0; k < j; ++k) require(pr.free[k].parameter != f.parameter, name + ": given twice");
     require(std::isfinite(f.lower) && std::isfinite(f.upper) && std::isfinite(f.start), name + ": bounds and start must be finite");
-    require(f.lower < f.upper, name + ": min " + num(f.lower) + " must be below max " + num(f.upper));
+    require(f.lower < f.upper, name + ": min " + number_text(f.lower, Significant{6}) + " must be below max " + number_text(f.upper, Significant{6}));
     require(f.start >= f.lower && f.start <= f.upper,
-            name + ".start: " + num(f.start) + " is outside the bounds [" + num(f.lower) + ", " + num(f.upper) + "]");
+            name + ".start: " + number_text(f.start, Significant{6}) + " is outside the bounds [" + number_text(f.lower, Significant{6}) + ", " + number_text(f.upper, Significant{6}) + "]");
     switch (f.parameter) {
       case CalibrationParameter::MuK:
       case CalibrationParameter::MuS:
-        require(f.lower >= 0, name + ".min: friction must be >= 0, got " + num(f.lower));
+        require(f.lower >= 0, name + ".min: friction must be >= 0, got " + number_text(f.lower, Significant{6}));
         break;
       case CalibrationParameter::Restitution:
-        require(f.lower >= 0 && f.upper <= 1, name + ": e must stay within [0, 1], got [" + num(f.lower) + ", " + num(f.upper) + "]");
+        require(f.lower >= 0 && f.upper <= 1, name + ": e must stay within [0, 1], got [" + number_text(f.lower, Significant{6}) + ", " + number_text(f.upper, Significant{6}) + "]");
         break;
       case CalibrationParameter::TimeShift: break;
     }
@@ -133,13 +127,13 @@ void validate(const CalibrationProblem& pr) {
   };
   if (find(CalibrationParameter::MuK) != pr.free.end() && find(CalibrationParameter::MuS) == pr.free.end()) {
     const FreeParameter& f = *find(CalibrationParameter::MuK);
-    require(f.upper <= pr.surface.mu_s, "free.mu_k.max: " + num(f.upper) + " exceeds the known mu_s " + num(pr.surface.mu_s) +
+    require(f.upper <= pr.surface.mu_s, "free.mu_k.max: " + number_text(f.upper, Significant{6}) + " exceeds the known mu_s " + number_text(pr.surface.mu_s, Significant{6}) +
                                             "; kinetic friction cannot exceed static friction");
   }
   require(!pr.measured.empty(), "measured: no measured channel");
-  require(!(pr.window_end_s <= pr.window_start_s), "window: end " + num(pr.window_end_s) + " must be after start " + num(pr.window_start_s));
+  require(!(pr.window_end_s <= pr.window_start_s), "window: end " + number_text(pr.window_end_s, Significant{6}) + " must be after start " + number_text(pr.window_start_s, Significant{6}));
   require(pr.lowpass_hz == 0.0 || calibration_ranges::kLowpassHz.contains(pr.lowpass_hz),
-          "filter.lowpass_hz: must be > 0 (or 0: no filter), got " + num(pr.lowpass_hz));
+          "filter.lowpass_hz: must be > 0 (or 0: no filter), got " + number_text(pr.lowpass_hz, Significant{6}));
   const double sim_end = pr.motion.end_time() + pr.simulation.after_motion_s;
   std::size_t total = 0;
   for (std::size_t c = 0; c < pr.measured.size(); ++c) {
@@ -156,10 +150,10 @@ void validate(const CalibrationProblem& pr) {
       // (not through require(): its message would read time_s[i - 1] even for i == 0)
       if (i > 0 && !(m.time_s[i] > m.time_s[i - 1])) {
         throw std::invalid_argument(p + ".time[" + std::to_string(i) + "]: times must be strictly increasing (" +
-                                    num(m.time_s[i - 1]) + " then " + num(m.time_s[i]) + ")");
+                                    number_text(m.time_s[i - 1], Significant{6}) + " then " + number_text(m.time_s[i], Significant{6}) + ")");
       }
     }
-    require(calibration_ranges::kChannelWeight.contains(m.weight), p + ".weight: must be > 0, got " + num(m.weight));
+    require(calibration_ranges::kChannelWeight.contains(m.weight), p + ".weight: must be > 0, got " + number_text(m.weight, Significant{6}));
     require(std::isfinite(m.point.x_m) && std::isfinite(m.point.y_m), p + ".point: must be finite");
     std::size_t in_window = 0, in_span = 0;
     for (double t : m.time_s) {
@@ -169,14 +163,14 @@ void validate(const CalibrationProblem& pr) {
       }
     }
     require(in_window >= 2, p + ": fewer than 2 samples inside the window");
-    require(in_span >= 2, p + ": its samples in the window lie outside the simulated span [" + num(pr.motion.start_time()) +
-                              ", " + num(sim_end) + "] s; measured and base-motion time bases do not overlap");
+    require(in_span >= 2, p + ": its samples in the window lie outside the simulated span [" + number_text(pr.motion.start_time(), Significant{6}) +
+                              ", " + number_text(sim_end, Significant{6}) + "] s; measured and base-motion time bases do not overlap");
     total += in_window;
     if (pr.lowpass_hz > 0) {
       double dt = 0;
       require(uniform_step(m.time_s, dt), p + ".time: a low-pass filter needs uniformly spaced samples");
-      require(pr.lowpass_hz < 0.5 / dt, "filter.lowpass_hz: " + num(pr.lowpass_hz) + " Hz is not below the Nyquist frequency " +
-                                            num(0.5 / dt) + " Hz of " + p);
+      require(pr.lowpass_hz < 0.5 / dt, "filter.lowpass_hz: " + number_text(pr.lowpass_hz, Significant{6}) + " Hz is not below the Nyquist frequency " +
+                                            number_text(0.5 / dt, Significant{6}) + " Hz of " + p);
     }
   }
   require(total > pr.free.size(), "measured: " + std::to_string(total) + " samples in the window cannot determine " +
@@ -185,7 +179,7 @@ void validate(const CalibrationProblem& pr) {
 
 std::vector<double> butterworth_lowpass(const std::vector<double>& x, double dt_s, double cutoff_hz) {
   require(dt_s > 0 && cutoff_hz > 0, "butterworth_lowpass: dt and cutoff must be > 0");
-  require(cutoff_hz < 0.5 / dt_s, "butterworth_lowpass: cutoff " + num(cutoff_hz) + " Hz is not below Nyquist " + num(0.5 / dt_s));
+  require(cutoff_hz < 0.5 / dt_s, "butterworth_lowpass: cutoff " + number_text(cutoff_hz, Significant{6}) + " Hz is not below Nyquist " + number_text(0.5 / dt_s, Significant{6}));
   if (x.empty()) return {};
   // Bilinear transform of H(s) = 1 / (s^2 + sqrt2 s + 1) with the cutoff prewarped.
   const double k = std::tan(std::numbers::pi * cutoff_hz * dt_s);
@@ -501,8 +495,8 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
     for (double v : (*jac)[j]) cn += v * v;
     e.sensitivity = std::sqrt(cn) * (f.upper - f.lower) / std::max(model.scaled_data_norm(), 1e-300);
     if (e.sensitivity <= options.identifiability_tol) {
-      e.note = "the measured channels do not depend on it (sensitivity " + num(e.sensitivity) + " <= " +
-               num(options.identifiability_tol) + ")";
+      e.note = "the measured channels do not depend on it (sensitivity " + number_text(e.sensitivity, Significant{6}) + " <= " +
+               number_text(options.identifiability_tol, Significant{6}) + ")";
       if (f.parameter == CalibrationParameter::Restitution) e.note += "; e only acts at rocking impacts and this test has none";
     } else {
       active.push_back(j);
@@ -542,7 +536,7 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
       // Step 2: an error bar wider than the whole bound range says nothing about the value.
       if (!(e.standard_error <= e.upper - e.lower)) {
         e.note = degenerate[a] ? "J^T J is singular in its direction (correlated with another parameter)"
-                               : "its standard error " + num(e.standard_error) + " exceeds the bound range " + num(e.upper - e.lower);
+                               : "its standard error " + number_text(e.standard_error, Significant{6}) + " exceeds the bound range " + number_text(e.upper - e.lower, Significant{6});
       } else {
         e.identifiable = true;
         e.estimate = e.value_used;
@@ -568,10 +562,10 @@ CalibrationResult calibrate(const CalibrationProblem& problem, const Calibration
   }
 
   out.termination = best->converged ? CalibrationTermination::Converged : CalibrationTermination::NotConverged;
-  std::ostringstream msg;
-  msg << "best of " << starts.size() << " start(s): " << best->status << ", " << best->iterations
-      << " iterations, residual RMS " << out.residual_rms << ", normalised misfit " << out.normalised_misfit;
-  out.message = msg.str();
+  out.message = "best of " + std::to_string(starts.size()) + " start(s): " + best->status + ", " +
+                std::to_string(best->iterations) + " iterations, residual RMS " +
+                number_text(out.residual_rms, Significant{6}) + ", normalised misfit " +
+                number_text(out.normalised_misfit, Significant{6});
   out.simulations = model.simulations();
   return out;
 }

@@ -3,10 +3,10 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "plinth/objects/motion_pair.hpp"
+#include "plinth/objects/number_text.hpp"
 
 namespace plinth {
 
@@ -28,9 +28,7 @@ std::vector<double> orientation_angles(const OrientationSweep& sweep) {
 const char* axis_name(FootprintAxis axis) { return axis == FootprintAxis::Width ? "width" : "depth"; }
 
 std::string case_name(const std::string& motion, double psi_deg, FootprintAxis axis) {
-  std::ostringstream name;
-  name << motion << "@" << psi_deg << "deg_" << axis_name(axis);
-  return name.str();
+  return motion + "@" + number_text(psi_deg, Significant{6}) + "deg_" + axis_name(axis);
 }
 
 GroundMotion axis_motion(const GroundMotion& motion, double psi_deg, FootprintAxis axis) {

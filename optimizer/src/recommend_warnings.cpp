@@ -4,16 +4,12 @@
 #include <sstream>
 
 #include "plinth/optimizer/recommend.hpp"
+#include "recommend_format.hpp"
 
 namespace plinth {
 namespace {
 
-std::string fmt(double x, int digits = 3) {
-  std::ostringstream os;
-  os.precision(digits);
-  os << x;
-  return os.str();
-}
+using detail::fmt;
 
 // Above these an input more likely carries a unit slip than describes a freestanding object on a
 // pad: 10 m (a statue of 170 m is 170 cm typed as m), 2 g (the strongest recorded floor and

@@ -9,6 +9,7 @@
 
 #include "plinth/objects/intensity.hpp"
 #include "plinth/objects/motion_pair.hpp"
+#include "plinth/objects/number_text.hpp"
 #include "plinth/optimizer/sweep.hpp"
 
 namespace plinth {
@@ -49,18 +50,12 @@ double log_likelihood(const std::vector<Binomial>& data, double a, double b) {
   return ll;
 }
 
-std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
 }  // namespace
 
 double standard_normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
 
 double standard_normal_quantile(double p) {
-  if (!(p > 0.0 && p < 1.0)) throw std::invalid_argument("normal quantile needs 0 < p < 1, got " + num(p));
+  if (!(p > 0.0 && p < 1.0)) throw std::invalid_argument("normal quantile needs 0 < p < 1, got " + number_text(p, Significant{6}));
   // Bisection then Newton polish: robust, and only called a few times per fit.
   double lo = -40.0, hi = 40.0;
   for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
@@ -103,10 +98,10 @@ FragilityFit fit_lognormal_fragility(const std::vector<double>& levels, const st
   std::vector<Binomial> data;
   for (std::size_t i = 0; i < levels.size(); ++i) {
     if (!(levels[i] > 0.0) || !std::isfinite(levels[i])) {
-      throw std::invalid_argument("fragility fit: level " + num(levels[i]) + " must be positive and finite");
+      throw std::invalid_argument("fragility fit: level " + number_text(levels[i], Significant{6}) + " must be positive and finite");
     }
     if (trials[i] < 0 || exceed[i] < 0 || exceed[i] > trials[i]) {
-      throw std::invalid_argument("fragility fit: need 0 <= exceedances <= trials at level " + num(levels[i]));
+      throw std::invalid_argument("fragility fit: need 0 <= exceedances <= trials at level " + number_text(levels[i], Significant{6}));
     }
     if (trials[i] > 0) data.push_back({std::log(levels[i]), double(trials[i]), double(exceed[i])});
   }
@@ -136,7 +131,7 @@ FragilityFit fit_lognormal_fragility(const std::vector<double>& levels, const st
     fit.status = FitStatus::Separated;
     fit.median = std::exp(0.5 * (min_success + max_failure));
     fit.beta = 0.0;
-    fit.message = "a clean step between " + num(std::exp(max_failure)) + " and " + num(std::exp(min_success)) +
+    fit.message = "a clean step between " + number_text(std::exp(max_failure), Significant{6}) + " and " + number_text(std::exp(min_success), Significant{6}) +
                   ": no finite maximum-likelihood estimate (beta -> 0); add levels in between";
     return fit;
   }
@@ -234,7 +229,8 @@ std::string intensity_name(const IntensityMeasureSpec& im) {
   switch (im.kind) {
     case IntensityKind::Pga: return "pga";
     case IntensityKind::Pgv: return "pgv";
-    case IntensityKind::Sa: return "sa(" + num(im.period_s) + "s," + num(100 * im.damping) + "%)";
+    case IntensityKind::Sa:
+      return "sa(" + number_text(im.period_s, Significant{6}) + "s," + number_text(100 * im.damping, Significant{6}) + "%)";
     case IntensityKind::SiteAg: return "ag";
   }
   return "unknown";
@@ -288,7 +284,7 @@ std::vector<double> record_intensities(const std::vector<GroundMotion>& records,
     const double im = intensity_of(m, measure);
     if (!(im > 0.0) || !std::isfinite(im)) {
       throw std::invalid_argument("fragility: record \"" + m.name + "\" has " + intensity_name(measure) + " = " +
-                                  num(im) + "; it cannot be scaled to a level");
+                                  number_text(im, Significant{6}) + "; it cannot be scaled to a level");
     }
     out.push_back(im);
   }
@@ -316,7 +312,7 @@ FragilityRun fragility_run(const RigidBody& width, const RigidBody& depth, const
 void validate(const FragilityOptions& o) {
   namespace r = fragility_ranges;
   const auto in_range = [](double x, const Range& range, const std::string& field) {
-    if (!range.contains(x)) throw std::invalid_argument(field + ": must be in " + range.text() + ", got " + num(x));
+    if (!range.contains(x)) throw std::invalid_argument(field + ": must be in " + range.text() + ", got " + number_text(x, Significant{6}));
   };
   if (o.levels.empty()) throw std::invalid_argument("fragility.levels: no intensity levels");
   for (std::size_t i = 0; i < o.levels.size(); ++i) in_range(o.levels[i], r::kLevel, "fragility.levels[" + std::to_string(i) + "]");

@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -34,6 +33,7 @@
 #include "impact_maps.hpp"
 #include "rock_rhs.hpp"
 #include "transitions.hpp"
+#include "plinth/objects/number_text.hpp"
 #include "plinth/solver/simulate.hpp"
 #include "plinth/solver/simulation_ranges.hpp"
 
@@ -79,16 +79,6 @@ const char* to_string(Termination t) {
   return "?";
 }
 
-namespace {
-// A number in messages: the shortest decimal that reads back as the same double (std::to_string
-// printed 1e300 with 300 digits, and 1.7e9 s with six decimals that mean nothing).
-std::string shortest(double v) {
-  std::array<char, 32> buffer{};
-  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v).ptr;
-  return std::string(buffer.data(), end);
-}
-}  // namespace
-
 void validate(const SimulationOptions& o) {
   // The message is built only on failure: simulate() validates on every call.
   auto require = [](bool ok, auto&& message) {
@@ -103,11 +93,11 @@ void validate(const SimulationOptions& o) {
   // "<name> must be in <range>, got <x>" (with its unit), for the options whose message had none.
   const auto in_range = [&](double x, const Range& range, const char* name, const char* unit) {
     require(range.contains(x), [&] {
-      return std::string(name) + " must be in " + range.text() + (*unit ? " " : "") + unit + ", got " + shortest(x);
+      return std::string(name) + " must be in " + range.text() + (*unit ? " " : "") + unit + ", got " + number_text(x);
     });
   };
-  require(ranges::kRtol.contains(o.rtol), [&] { return "rtol must be in (0, 1), got " + shortest(o.rtol); });
-  require(!o.atol || ranges::kAtol.contains(*o.atol), [&] { return "atol must be positive, got " + shortest(*o.atol); });
+  require(ranges::kRtol.contains(o.rtol), [&] { return "rtol must be in (0, 1), got " + number_text(o.rtol); });
+  require(!o.atol || ranges::kAtol.contains(*o.atol), [&] { return "atol must be positive, got " + number_text(*o.atol); });
   require(!o.event_tol_s || ranges::kEventTol.contains(*o.event_tol_s), "event_tol must be positive");
   require(ranges::kMaxEvents.contains(o.max_events), "max_events must be positive");
   in_range(o.gravity_mps2, ranges::kGravity, "gravity", "m/s^2");
@@ -118,8 +108,8 @@ void validate(const SimulationOptions& o) {
   const InitialState& i = o.initial;
   // A start tilt at or beyond the point of no return is not a run (the spec says so too).
   require(std::abs(i.theta) < o.overturn_angle_rad, [&] {
-    return "initial.theta must be finite with |theta| < overturn_angle " + shortest(o.overturn_angle_rad) + " rad, got " +
-           shortest(i.theta);
+    return "initial.theta must be finite with |theta| < overturn_angle " + number_text(o.overturn_angle_rad) + " rad, got " +
+           number_text(i.theta);
   });
   in_range(i.theta_dot, ranges::kInitialThetaDot, "initial.theta_dot", "rad/s");
   in_range(i.x, ranges::kInitialX, "initial.x", "m");
@@ -212,7 +202,7 @@ class Simulation {
   }
   void fail(const std::string& why) {
     res_.termination = Termination::NumericalFailure;
-    res_.message = why + " at t = " + shortest(clock_origin_s_ + t_) + " s";
+    res_.message = why + " at t = " + number_text(clock_origin_s_ + t_) + " s";
     done_ = true;
   }
   State current_state() const;
@@ -480,7 +470,7 @@ void Simulation::record_event(EventKind kind, Mode before, Corner pivot_before) 
   if (events_ >= opt_.max_events && !done_) {
     res_.termination = Termination::EventCapReached;
     res_.message = "stopped after max_events = " + std::to_string(opt_.max_events) + " events at t = " +
-                   shortest(clock_origin_s_ + t_) + " s; the result covers the motion up to then";
+                   number_text(clock_origin_s_ + t_) + " s; the result covers the motion up to then";
     done_ = true;
   }
   if (stalled_events_ > 1000 && !done_) fail("no progress: more than 1000 mode changes at one instant");
@@ -948,7 +938,7 @@ Simulation::AfterEvent Simulation::handle_event(Guard event, const Forcing& f) {
       overturn_guard_angle_ = kInf;
       if (opt_.stop_on_overturn || opt_.overturn_angle_rad >= std::numbers::pi / 2 - 1e-12) {
         res_.termination = Termination::Overturned;
-        res_.message = "overturned: |theta| reached " + shortest(opt_.overturn_angle_rad) + " rad";
+        res_.message = "overturned: |theta| reached " + number_text(opt_.overturn_angle_rad) + " rad";
         done_ = true;
       }
       break;

@@ -4,16 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "plinth/objects/number_text.hpp"
+
 namespace plinth::report {
 namespace {
-
-// The numbers in the sentences: C++ stream formatting at `digits` significant digits.
-std::string num(double x, int digits = 3) {
-  std::ostringstream os;
-  os.precision(digits);
-  os << x;
-  return os.str();
-}
 
 std::string motion_text(const RecommendProblem& p, const MotionRef& m) {
   if (m.motion < 0) return "-";
@@ -29,8 +23,8 @@ std::string alternatives(const std::vector<std::string>& remedies) {
 }
 
 std::string axes_text(const std::array<std::pair<double, double>, 2>& w) {
-  return "the width axis allows mu_s " + num(w[0].first) + " to " + num(w[0].second) + " and the depth axis " +
-         num(w[1].first) + " to " + num(w[1].second);
+  return "the width axis allows mu_s " + number_text(w[0].first, Significant{3}) + " to " + number_text(w[0].second, Significant{3}) + " and the depth axis " +
+         number_text(w[1].first, Significant{3}) + " to " + number_text(w[1].second, Significant{3});
 }
 
 // The sentence of a feasible answer over one planar problem.
@@ -43,9 +37,9 @@ std::string window_message(const RecommendProblem& p, const Recommendation& r) {
   if (r.base_plate && !plate_widens) {
     msg << "No base plate is needed (the object's own footprint gives the best margin net of plate cost): use";
   } else if (r.base_plate) {
-    msg << "Mount it on a base plate of half-width " << num(r.base_plate->half_width_m) << " m (total width "
-        << num(2 * r.base_plate->half_width_m) << " m; margin " << num(r.base_plate->margin, 2) << " - plate cost "
-        << num(r.base_plate->cost, 2) << ") and use";
+    msg << "Mount it on a base plate of half-width " << number_text(r.base_plate->half_width_m, Significant{3}) << " m (total width "
+        << number_text(2 * r.base_plate->half_width_m, Significant{3}) << " m; margin " << number_text(r.base_plate->margin, Significant{2}) << " - plate cost "
+        << number_text(r.base_plate->cost, Significant{2}) << ") and use";
   } else {
     msg << "Use";
   }
@@ -54,21 +48,21 @@ std::string window_message(const RecommendProblem& p, const Recommendation& r) {
     above = "motion " + motion_text(p, d.upper) + " makes it " +
             (d.upper_limit == Limit::Acceleration ? "exceed the acceleration limit" : "rock");
   } else if (p.criterion == UpliftCriterion::Safeguard) {
-    above = "the search range ends; no motion reaches the safeguard limit D = " + num(d.safeguard_limit_ratio) +
+    above = "the search range ends; no motion reaches the safeguard limit D = " + number_text(d.safeguard_limit_ratio, Significant{3}) +
             ", so nothing lifts it at any friction";
   } else {
     above = "the search range ends";
   }
-  msg << " a pad with static friction mu_s = " << num(r.recommended_mu_s, 2) << " (acceptable " << num(r.mu_lo, 2)
-      << " to " << num(r.mu_hi, 2) << "): above " << num(r.mu_hi, 2) << " " << above << ", below " << num(r.mu_lo, 2)
+  msg << " a pad with static friction mu_s = " << number_text(r.recommended_mu_s, Significant{2}) << " (acceptable " << number_text(r.mu_lo, Significant{2})
+      << " to " << number_text(r.mu_hi, Significant{2}) << "): above " << number_text(r.mu_hi, Significant{2}) << " " << above << ", below " << number_text(r.mu_lo, Significant{2})
       << " "
       << (d.lower.motion >= 0 ? "motion " + motion_text(p, d.lower) + " slides past the clearance"
                               : std::string("the search range ends"))
       << " (" << d.required_motions << " of " << d.motions << " motions required; pad scatter +-"
-      << num(100 * p.pad.mu_s_scatter, 2) << " % included).";
+      << number_text(100 * p.pad.mu_s_scatter, Significant{2}) << " % included).";
   if (!r.sensitivity.empty()) {
     if (r.robust) {
-      msg << " It lies inside the window of every sensitivity row (+-" << num(100 * d.sensitivity_step, 2) << " %).";
+      msg << " It lies inside the window of every sensitivity row (+-" << number_text(100 * d.sensitivity_step, Significant{2}) << " %).";
     } else {
       msg << " Not robust: it lies outside the window of the sensitivity row(s)";
       for (std::size_t k = 0; k < r.failing_rows.size(); ++k) msg << (k ? ", " : " ") << r.failing_rows[k];
@@ -86,30 +80,30 @@ std::string reason_text(const RecommendProblem& p, const RecommendDiagnosis& d) 
     case Closure::Safeguard:
       why << d.motions_above_safeguard << " of " << d.motions << " motions exceed the safeguard limit: motion "
           << motion_text(p, d.upper) << " has demand ratio D = max |a_h| / (g + a_v) = "
-          << (std::isfinite(d.demand_ratio) ? num(d.demand_ratio)
+          << (std::isfinite(d.demand_ratio) ? number_text(d.demand_ratio, Significant{3})
                                             : std::string("inf (g + a_v <= 0: the base falls away)"))
-          << ", above b_eff / (FS h) = " << num(d.safeguard_limit_ratio) << " (b_eff = " << num(d.effective_half_width_m)
-          << " m, FS = " << num(d.safety_factor) << ", h = " << num(d.cg_height_m)
+          << ", above b_eff / (FS h) = " << number_text(d.safeguard_limit_ratio, Significant{3}) << " (b_eff = " << number_text(d.effective_half_width_m, Significant{3})
+          << " m, FS = " << number_text(d.safety_factor, Significant{3}) << ", h = " << number_text(d.cg_height_m, Significant{3})
           << " m), so friction alone cannot keep the object from rocking";
       if (d.rigid_window) {
         why << " (the rigid model's best case, a perfectly flat rigid contact, would allow mu_s "
-            << num(d.rigid_window->first) << " to " << num(d.rigid_window->second) << ")";
+            << number_text(d.rigid_window->first, Significant{3}) << " to " << number_text(d.rigid_window->second, Significant{3}) << ")";
       }
       break;
     case Closure::UpperAtMinimum:
-      why << "no friction in [" << num(p.mu_s_min) << ", " << num(p.mu_s_max) << "] keeps it from "
+      why << "no friction in [" << number_text(p.mu_s_min, Significant{3}) << ", " << number_text(p.mu_s_max, Significant{3}) << "] keeps it from "
           << (d.upper_limit == Limit::Acceleration ? "exceeding the acceleration limit" : "rocking") << ": motion "
           << motion_text(p, d.upper) << " breaks the limit \"" << to_string(d.upper_limit)
-          << "\" even at mu_s = " << num(d.mu_s);
+          << "\" even at mu_s = " << number_text(d.mu_s, Significant{3});
       break;
     case Closure::Clearance:
-      why << "the window is empty: above mu_s = " << num(d.mu_s) << " "
+      why << "the window is empty: above mu_s = " << number_text(d.mu_s, Significant{3}) << " "
           << (d.upper.motion >= 0
                   ? "motion " + motion_text(p, d.upper) + " breaks \"" + to_string(d.upper_limit) + "\""
                   : std::string("the search range ends"))
-          << ", and at that friction motion " << motion_text(p, d.lower) << " slides " << num(d.slide_m) << " m"
+          << ", and at that friction motion " << motion_text(p, d.lower) << " slides " << number_text(d.slide_m, Significant{3}) << " m"
           << (d.side == SlideSide::Both ? "" : d.side == SlideSide::Right ? " to the right" : " to the left")
-          << ", more than the clearance " << num(d.clearance_m) << " m";
+          << ", more than the clearance " << number_text(d.clearance_m, Significant{3}) << " m";
       break;
     case Closure::AxesApart:
       if (d.axis_windows) why << axes_text(*d.axis_windows);
@@ -125,19 +119,19 @@ std::string remedy_text(const RecommendProblem& p, const Remedy& r) {
   switch (r.kind) {
     case RemedyKind::SafeguardPlate: {
       std::ostringstream plate;
-      plate << "a base plate of half-width at least " << num(r.half_width_m) << " m (total width "
-            << num(2 * r.half_width_m) << " m"
+      plate << "a base plate of half-width at least " << number_text(r.half_width_m, Significant{3}) << " m (total width "
+            << number_text(2 * r.half_width_m, Significant{3}) << " m"
             << (std::isnan(r.beyond_max_half_width_m)
                     ? std::string()
-                    : ", wider than base_plate.max_half_width " + num(r.beyond_max_half_width_m) + " m")
-            << ") under the object: on it the object lifts only at a demand ratio of " << num(r.demand_margin, 3)
-            << " times motion " << motion_text(p, r.motion) << "'s (safety factor " << num(r.safety_factor)
-            << (r.sizing_step > 0 ? " with the +" + num(100 * r.sizing_step, 2) + " % intensity and size rows"
+                    : ", wider than base_plate.max_half_width " + number_text(r.beyond_max_half_width_m, Significant{3}) + " m")
+            << ") under the object: on it the object lifts only at a demand ratio of " << number_text(r.demand_margin, Significant{3})
+            << " times motion " << motion_text(p, r.motion) << "'s (safety factor " << number_text(r.safety_factor, Significant{3})
+            << (r.sizing_step > 0 ? " with the +" + number_text(100 * r.sizing_step, Significant{2}) + " % intensity and size rows"
                                   : std::string())
             << ")";
       if (!std::isnan(r.mu_lo)) {
-        plate << ", and a pad with mu_s = " << num(r.mu_s, 2) << " (acceptable " << num(r.mu_lo, 2) << " to "
-              << num(r.mu_hi, 2) << ") under the plate";
+        plate << ", and a pad with mu_s = " << number_text(r.mu_s, Significant{2}) << " (acceptable " << number_text(r.mu_lo, Significant{2}) << " to "
+              << number_text(r.mu_hi, Significant{2}) << ") under the plate";
       } else {
         plate << "; on it no friction in the search range keeps the slide within the clearance, so more clearance "
                  "is needed as well";
@@ -147,19 +141,19 @@ std::string remedy_text(const RecommendProblem& p, const Remedy& r) {
     case RemedyKind::Restraint:
       return "a restraint or mount that holds the object to its support";
     case RemedyKind::Isolator:
-      return "a base isolator that keeps the demand ratio the object feels below " + num(r.demand_ratio_limit);
+      return "a base isolator that keeps the demand ratio the object feels below " + number_text(r.demand_ratio_limit, Significant{3});
     case RemedyKind::WiderBase:
       return "a wider base (base plate) or a restraint / base isolator: friction alone cannot prevent it";
     case RemedyKind::Clearance:
       return p.clearance_left_m == p.clearance_right_m
-                 ? "a clearance of at least " + num(r.clearance_m) + " m at mu_s = " + num(r.mu_s)
-                 : "clearances of at least " + num(r.clearance_left_m) + " m to the left and " +
-                       num(r.clearance_right_m) + " m to the right at mu_s = " + num(r.mu_s);
+                 ? "a clearance of at least " + number_text(r.clearance_m, Significant{3}) + " m at mu_s = " + number_text(r.mu_s, Significant{3})
+                 : "clearances of at least " + number_text(r.clearance_left_m, Significant{3}) + " m to the left and " +
+                       number_text(r.clearance_right_m, Significant{3}) + " m to the right at mu_s = " + number_text(r.mu_s, Significant{3});
     case RemedyKind::BasePlate:
-      return "a base plate of half-width " + num(r.half_width_m) + " m (total width " + num(2 * r.half_width_m) +
+      return "a base plate of half-width " + number_text(r.half_width_m, Significant{3}) + " m (total width " + number_text(2 * r.half_width_m, Significant{3}) +
              " m) under the object";
     case RemedyKind::NoBasePlate:
-      return "no base plate up to half-width " + num(r.half_width_m) +
+      return "no base plate up to half-width " + number_text(r.half_width_m, Significant{3}) +
              " m opens the window: restrain the object or put it on a base isolator";
     case RemedyKind::WiderAxis:
       return "a wider footprint along the axis that rocks first (a base plate), a restraint or an isolator";
@@ -172,8 +166,8 @@ cli::RecommendationText recommendation_text(const RecommendProblem& p, const Rec
   cli::RecommendationText t;
   if (d.closure == Closure::Window) {
     if (d.axis_windows) {  // two profiles: the intersection of both axes' windows
-      t.message = "Use a pad with static friction mu_s = " + num(r.recommended_mu_s, 2) + " (acceptable " +
-                  num(r.mu_lo, 2) + " to " + num(r.mu_hi, 2) + ": " + axes_text(*d.axis_windows) +
+      t.message = "Use a pad with static friction mu_s = " + number_text(r.recommended_mu_s, Significant{2}) + " (acceptable " +
+                  number_text(r.mu_lo, Significant{2}) + " to " + number_text(r.mu_hi, Significant{2}) + ": " + axes_text(*d.axis_windows) +
                   ", over every orientation swept)." +
                   (r.robust ? std::string() : std::string(" Not robust over the sensitivity rows."));
     } else {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "plinth/objects/number_text.hpp"
 #include "plinth/spec/result_json.hpp"
 
 namespace plinth::cli {
@@ -30,10 +30,8 @@ std::string separated_message(const FragilitySpec& spec, const std::vector<int>&
     if (exceed[l] < n) below = std::max(below, spec.levels[l]);
     if (exceed[l] > 0) above = std::min(above, spec.levels[l]);
   }
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "a clean step between %g and %g %s: no finite maximum-likelihood estimate (beta -> 0); "
-                "add levels in between", below, above, spec.units.c_str());
-  return buf;
+  return "a clean step between " + number_text(below, Significant{6}) + " and " + number_text(above, Significant{6}) +
+         " " + spec.units + ": no finite maximum-likelihood estimate (beta -> 0); add levels in between";
 }
 
 }  // namespace

@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <system_error>
 #include <thread>
 
+#include "plinth/objects/number_text.hpp"
 #include "plinth/optimizer/memory.hpp"
 #include "plinth/spec/spec.hpp"
 
@@ -63,10 +63,8 @@ std::uintmax_t memory_budget_bytes() {
 }
 
 std::string bytes_text(double bytes) {
-  char buf[32];
-  if (bytes >= 1e9) std::snprintf(buf, sizeof buf, "%.1f GB", bytes / 1e9);
-  else std::snprintf(buf, sizeof buf, "%.0f MB", std::ceil(bytes / 1e6));
-  return buf;
+  if (bytes >= 1e9) return number_text(bytes / 1e9, Decimals{1}) + " GB";
+  return number_text(std::ceil(bytes / 1e6), Decimals{0}) + " MB";
 }
 
 void check_memory_estimate(const MemoryEstimate& estimate, const std::string& what) {

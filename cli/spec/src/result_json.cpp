@@ -1,7 +1,6 @@
 #include "plinth/spec/result_json.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 namespace plinth::cli {
@@ -20,11 +19,8 @@ std::string corner_name(Corner c) { return c == Corner::Left ? "left" : "right";
 
 std::string rocking_name(RockingModel r) { return r == RockingModel::Linearized ? "linearized" : "nonlinear"; }
 
-std::string format_value(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+// Histories print 17 significant digits (printf's "%.17g"), as they always have.
+std::string format_value(double x) { return number_text(x, Significant{17}); }
 
 void append_rows(std::string& out, const History& h, const std::string& prefix) {
   const std::size_t rows = h.columns.empty() ? 0 : h.columns.front().size();

@@ -17,6 +17,7 @@
 #include "plinth/objects/generators.hpp"
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/objects/motion_readers.hpp"
+#include "plinth/objects/number_text.hpp"
 #include "plinth/spec/spec_keys.hpp"
 
 namespace plinth {
@@ -27,14 +28,9 @@ namespace json_fields {
 
 std::string index_path(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-std::string num(double x) {
-  // The shortest text that reads back to the same double: "0.30000000000000004" rather than
-  // a misleading "0.3", and "1e+300" rather than 301 digits.
-  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  return ec == std::errc() ? std::string(buf, end) : std::string("?");
-}
+// The shortest text that reads back to the same double: "0.30000000000000004" rather than
+// a misleading "0.3", and "1e+300" rather than 301 digits.
+std::string num(double x) { return number_text(x, NanSign::Hidden); }
 
 std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
@@ -101,11 +97,7 @@ double get_number_or(const json& j, const std::string& key, const std::string& p
 
 double get_positive(const json& j, const std::string& key, const std::string& path) {
   const double x = get_number(j, key, path);
-  if (!(x > 0.0)) {
-    std::ostringstream os;
-    os << "must be positive, got " << x;
-    throw SpecError(join(path, key), os.str());
-  }
+  if (!(x > 0.0)) throw SpecError(join(path, key), "must be positive, got " + number_text(x, Significant{6}));
   return x;
 }
 

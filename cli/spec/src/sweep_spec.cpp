@@ -16,6 +16,7 @@
 #include "plinth/spec/result_json.hpp"
 #include "plinth/spec/input_checks.hpp"
 #include "plinth/objects/body.hpp"
+#include "plinth/objects/number_text.hpp"
 #include "plinth/spec/spec.hpp"
 #include "plinth/optimizer/sweep.hpp"
 #include "plinth/spec/spec_tables.hpp"
@@ -69,11 +70,7 @@ const Keys& value_steps_keys() {
 namespace {
 
 std::string value_text(const json& v) {
-  if (v.is_number_float()) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
-    return buf;
-  }
+  if (v.is_number_float()) return number_text(v.get<double>(), Significant{17});
   return v.is_string() ? v.get<std::string>() : v.dump();
 }
 

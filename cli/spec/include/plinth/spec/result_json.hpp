@@ -2,7 +2,6 @@
 // Formatting of simulation results: the JSON summary (SI units, radians; docs/spec.md
 // "Output") and time histories as CSV.
 
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "plinth/objects/intensity.hpp"
+#include "plinth/objects/number_text.hpp"
 #include "plinth/solver/simulate.hpp"
 
 namespace plinth::cli {
@@ -28,15 +28,12 @@ inline nlohmann::ordered_json number_or_null(double x) {
 // A CSV field, quoted (RFC 4180) when it contains a separator, quote or line break.
 std::string csv_field(const std::string& s);
 
-// Appends the shortest text that reads back to the same double (std::to_chars): exact round
-// trip, and several times faster than printf("%.17g"), which matters for microsecond
-// simulations. NaN and infinities append nothing (an empty cell). Inline: the sweep's rows
-// call it per cell.
+// A number's CSV cell: the shortest text that reads back to the same double (number_text:
+// exact round trip, and several times faster than printf("%.17g"), which matters for
+// microsecond simulations). NaN and infinities append nothing (an empty cell). Inline: the
+// sweep's rows call it per cell.
 inline void append_number(std::string& out, double x) {
-  if (!std::isfinite(x)) return;
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  if (ec == std::errc()) out.append(buf, end);
+  if (std::isfinite(x)) append_number_text(out, x);
 }
 // The shortest text that reads back to the same double ("" for NaN and infinities).
 std::string number_cell(double x);
