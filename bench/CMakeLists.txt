@@ -2,7 +2,7 @@
 # Each bench/*.cpp with a main is one executable; rk4_baseline.cpp is the fixed-step reference
 # integrator they share. All take the results folder as their first argument.
 
-# The SVG plots come from plinth::report (cli/report), which needs nothing else of the cli.
+# The SVG plots come from plinth::report (cli/report), a library: bench/ links no cli sources.
 add_library(plinth_bench_support STATIC rk4_baseline.cpp)
 target_include_directories(plinth_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plinth_bench_support PUBLIC plinth::report plinth::solver plinth::objects PRIVATE plinth_warnings)
@@ -42,5 +42,6 @@ add_dependencies(bench_startup plinth)
 # plinth recommend over 50 records: simulations needed and wall time.
 plinth_bench(bench_recommend bench_recommend.cpp plinth::optimizer)
 
-# plinth sweep: points per second at 1 and 2 threads, machinery overhead.
-plinth_bench(bench_sweep bench_sweep.cpp plinth::cli)
+# plinth sweep: points per second at 1 and 2 threads, machinery overhead (the cli's own sweep
+# engine, plinth::spec's sweep_run.hpp).
+plinth_bench(bench_sweep bench_sweep.cpp plinth::spec)

@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sweep_run.hpp"
+#include "plinth/spec/sweep_run.hpp"
 #include "plinth/spec/sweep_spec.hpp"
 
 using namespace plinth;

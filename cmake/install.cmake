@@ -1,17 +1,18 @@
 # Install and export: libraries, public headers, the executable, a CMake package
 # (find_package(plinth) -> plinth::objects, plinth::solver, plinth::runs, plinth::optimizer,
-# plinth::spec, plinth::plinth)
+# plinth::spec, plinth::report, plinth::plinth)
 # and plinth.pc. Included from the top-level CMakeLists.txt after the targets exist.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # The library targets a consumer links to, by their exported names (plinth::<name>).
-set(plinth_exported_libraries plinth_objects plinth_solver plinth_runs plinth_optimizer plinth_spec)
+set(plinth_exported_libraries plinth_objects plinth_solver plinth_runs plinth_optimizer plinth_spec plinth_report)
 set_target_properties(plinth_objects PROPERTIES EXPORT_NAME objects)
 set_target_properties(plinth_solver PROPERTIES EXPORT_NAME solver)
 set_target_properties(plinth_runs PROPERTIES EXPORT_NAME runs)
 set_target_properties(plinth_optimizer PROPERTIES EXPORT_NAME optimizer)
 set_target_properties(plinth_spec PROPERTIES EXPORT_NAME spec)
+set_target_properties(plinth_report PROPERTIES EXPORT_NAME report)
 
 # Shared builds: while the major version is 0, every minor release may break the ABI
 # (CHANGELOG.md), so the soname carries MAJOR.MINOR until 1.0 and MAJOR from then on.
@@ -20,7 +21,7 @@ if(PROJECT_VERSION_MAJOR EQUAL 0)
 else()
   set(plinth_soversion ${PROJECT_VERSION_MAJOR})
 endif()
-foreach(lib IN LISTS plinth_exported_libraries ITEMS plinth_cli plinth_report)
+foreach(lib IN LISTS plinth_exported_libraries ITEMS plinth_cli)
   set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${plinth_soversion})
 endforeach()
 # The installed executables find the installed shared libraries, and those find each other
@@ -31,7 +32,7 @@ get_target_property(plinth_front_link_options plinth LINK_OPTIONS)
 if(NOT "-static" IN_LIST plinth_front_link_options)  # a static front has no libraries to find
   set_target_properties(plinth PROPERTIES INSTALL_RPATH "$ORIGIN/${plinth_bin_to_lib}")
 endif()
-set_target_properties(${plinth_exported_libraries} plinth_cli plinth_report PROPERTIES INSTALL_RPATH "$ORIGIN")
+set_target_properties(${plinth_exported_libraries} plinth_cli PROPERTIES INSTALL_RPATH "$ORIGIN")
 
 install(TARGETS ${plinth_exported_libraries} plinth
   EXPORT plinthTargets
@@ -41,13 +42,13 @@ install(TARGETS ${plinth_exported_libraries} plinth
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The front `plinth` execs plinth-full from its own folder for the optimisation commands.
 install(TARGETS plinth-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The executable's own libraries (CLI11 subcommands, the plots) are not an API: installed only
-# when they are shared libraries the executable needs at run time, and never exported.
+# The executable's own library (the CLI11 subcommands) is not an API: installed only when it is
+# a shared library the executable needs at run time, and never exported.
 get_target_property(plinth_cli_type plinth_cli TYPE)
 if(plinth_cli_type STREQUAL "SHARED_LIBRARY")
-  install(TARGETS plinth_cli plinth_report LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS plinth_cli LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
-foreach(folder objects solver optimizer optimizer/runs cli/spec)
+foreach(folder objects solver optimizer optimizer/runs cli/spec cli/report)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/include/plinth DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CHANGELOG.md ${PROJECT_SOURCE_DIR}/README.md

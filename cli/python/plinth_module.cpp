@@ -15,10 +15,10 @@
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/spec/spec.hpp"
 #include "plinth/optimizer/batch.hpp"
-#include "provenance.hpp"
+#include "plinth/spec/provenance.hpp"
 #include "plinth/spec/schema.hpp"
 #include "plinth/spec/spec_options.hpp"
-#include "sweep_run.hpp"
+#include "plinth/spec/sweep_run.hpp"
 #include "plinth/spec/sweep_spec.hpp"
 
 namespace py = pybind11;

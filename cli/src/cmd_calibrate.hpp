@@ -35,9 +35,6 @@ inline CLI::App* add_calibrate_command(CLI::App& app, CalibrateCommand& cmd) {
 // simulations, for the one progress reporter (progress.hpp).
 std::vector<ProgressStage> calibrate_progress_plan(const CalibrateSpec& spec);
 
-// The HTML report: tables and one measured-vs-fitted SVG plot per channel, no external files.
-std::string calibration_report_html(const CalibrateSpec& spec, const CalibrationResult& r);
-
 // Runs the calibration and writes its outputs (all or none). Returns 0 when a fit was made
 // (also when not converged: see "termination"), 1 when every start failed; bad input throws
 // SpecError (main maps it to 2).

@@ -12,8 +12,8 @@
 #include "plinth/spec/spec.hpp"
 #include "plinth/objects/spectra.hpp"
 #include "plinth/report/svg_plot.hpp"
-#include "provenance.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/provenance.hpp"
+#include "plinth/spec/run_files.hpp"
 #include "plinth/spec/spec_options.hpp"
 
 namespace plinth::cli {

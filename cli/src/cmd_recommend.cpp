@@ -9,9 +9,9 @@
 #include "plinth/report/recommend_text.hpp"
 #include "plinth/spec/result_json.hpp"
 #include "plinth/spec/spec.hpp"
-#include "report_recommend.hpp"
-#include "run_files.hpp"
-#include "provenance.hpp"
+#include "plinth/report/report_recommend.hpp"
+#include "plinth/spec/run_files.hpp"
+#include "plinth/spec/provenance.hpp"
 
 namespace plinth::cli {
 
@@ -76,7 +76,7 @@ int run_recommend(const RecommendCommand& cmd) {
 
   const std::string text = with_provenance(recommend_result_json(spec, r, run)).dump(2) + "\n";
   std::vector<std::pair<std::filesystem::path, std::string>> files;
-  if (cmd.report) files.emplace_back(*cmd.report, recommend_report_html(spec, r, run));
+  if (cmd.report) files.emplace_back(*cmd.report, report::recommend_report_html(spec, r, run));
   if (cmd.out) files.emplace_back(*cmd.out, text);
   if (cmd.out_csv) files.emplace_back(*cmd.out_csv, per_motion_csv(r, spec.options.simulation.gravity_mps2));
   write_files_atomically(files);

@@ -10,7 +10,7 @@
 #include "plinth/runs/progress.hpp"
 #include "plinth/spec/recommend_json.hpp"
 #include "plinth/spec/recommend_spec.hpp"
-#include "report_recommend.hpp"
+#include "plinth/spec/recommend_record.hpp"
 #include "command_line.hpp"
 
 namespace plinth::cli {

@@ -15,9 +15,9 @@
 #include "plinth/optimizer/batch.hpp"
 #include "plinth/optimizer/orientation.hpp"
 #include "plinth/optimizer/sweep.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 #include "plinth/spec/spec_options.hpp"
-#include "provenance.hpp"
+#include "plinth/spec/provenance.hpp"
 
 namespace plinth::cli {
 

@@ -20,7 +20,7 @@
 #include "cmd_recommend.hpp"
 #include "cmd_simulate.hpp"
 #include "cmd_schema.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 #include "sweep_commands.hpp"
 #include "plinth/objects/motion_readers.hpp"
 #include "plinth/spec/spec.hpp"

@@ -8,12 +8,13 @@
 
 #include "plinth/spec/result_json.hpp"
 #include "plinth/spec/spec.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 #include "sweep_mpi.hpp"
-#include "sweep_plots.hpp"
-#include "sweep_run.hpp"
+#include "plinth/report/provenance_line.hpp"
+#include "plinth/report/sweep_plots.hpp"
+#include "plinth/spec/sweep_run.hpp"
 #include "plinth/spec/sweep_spec.hpp"
-#include "provenance.hpp"
+#include "plinth/spec/provenance.hpp"
 
 namespace plinth::cli {
 
@@ -89,7 +90,7 @@ int run_sweep_command(const SweepCommand& cmd) {
     if (anchor) plots = anchor->parent_path().empty() ? std::filesystem::path(".") : anchor->parent_path();
     else std::cerr << "plinth: note: the spec asks for plots; give --plots DIR to write them" << std::endl;
   }
-  if (plots) write_sweep_plots(sweep, table, *plots, provenance_line(cmd.spec.string()));
+  if (plots) report::write_sweep_plots(sweep, table, *plots, report::provenance_line(cmd.spec.string()));
   if (!cmd.out_json && !cmd.out_csv) std::cout << json_text << std::flush;
   return 0;
 }

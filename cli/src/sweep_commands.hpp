@@ -13,7 +13,7 @@
 #include "plinth/spec/fragility_json.hpp"
 #include "plinth/spec/fragility_spec.hpp"
 #include "plinth/spec/spec_options.hpp"
-#include "sweep_run.hpp"
+#include "plinth/spec/sweep_run.hpp"
 #include "command_line.hpp"
 #include "run_files.hpp"
 

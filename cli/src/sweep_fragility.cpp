@@ -1,4 +1,4 @@
-// `plinth fragility`: spec parsing, outputs and the fragility-curve plot.
+// `plinth fragility`: its rows, the curves fitted from them, and the outputs.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -9,14 +9,15 @@
 
 #include "plinth/spec/result_json.hpp"
 #include "plinth/optimizer/memory.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 #include "plinth/spec/spec.hpp"
-#include "plinth/report/svg_plot.hpp"
+#include "plinth/report/provenance_line.hpp"
+#include "plinth/report/sweep_plots.hpp"
 #include "sweep_commands.hpp"
 #include "sweep_mpi.hpp"
 #include "plinth/spec/spec_tables.hpp"
 #include "plinth/spec/sweep_spec.hpp"
-#include "provenance.hpp"
+#include "plinth/spec/provenance.hpp"
 
 namespace plinth::cli {
 
@@ -25,77 +26,6 @@ using nlohmann::ordered_json;
 using namespace plinth::json_fields;
 using namespace plinth::spec_keys;
 
-
-namespace {
-
-plot::Figure fragility_figure(const FragilitySpec& spec, const FragilityResult& r) {
-  plot::Figure fig;
-  fig.axes.title = "Fragility: P(exceed) vs " + intensity_name(spec.options.measure);
-  fig.axes.x_label = intensity_name(spec.options.measure) + " (" + spec.units + ")";
-  fig.axes.y_label = "probability of exceedance";
-  fig.axes.y_min = 0.0;
-  fig.axes.y_max = 1.0;
-  const double factor = spec.options.levels.front() / spec.levels.front();
-  const double n = static_cast<double>(spec.sim.motions.size());
-  const std::vector<std::string> palette{"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
-  double lo = spec.levels.front(), hi = spec.levels.front();
-  for (double l : spec.levels) {
-    lo = std::min(lo, l);
-    hi = std::max(hi, l);
-  }
-  for (std::size_t s = 0; s < spec.options.limit_states.size(); ++s) {
-    const std::string color = palette[s % palette.size()];
-    plot::Series obs;
-    // The observed fraction at each level is k of n records: n says how much a point weighs.
-    obs.label = spec.options.limit_states[s].name + " (observed, " + std::to_string(spec.sim.motions.size()) +
-                " records per level)";
-    obs.color = color;
-    obs.line = false;
-    obs.markers = true;
-    for (std::size_t l = 0; l < spec.levels.size(); ++l) {
-      obs.x.push_back(spec.levels[l]);
-      obs.y.push_back(r.exceed_count[s][l] / n);
-    }
-    fig.series.push_back(obs);
-    const FragilityFit& fit = r.fits[s];
-    const std::string& name = spec.options.limit_states[s].name;
-    char label[160];
-    if (fit.status == FitStatus::Converged) {
-      plot::Series curve;
-      std::snprintf(label, sizeof label, "%s: median %.3g %s, beta %.2f", name.c_str(), fit.median / factor,
-                    spec.units.c_str(), fit.beta);
-      curve.label = label;
-      curve.color = color;
-      for (int i = 0; i <= 200; ++i) {
-        const double x = lo + (hi - lo) * i / 200.0;
-        curve.x.push_back(x);
-        curve.y.push_back(lognormal_fragility(x, fit.median / factor, fit.beta));
-      }
-      fig.series.push_back(curve);
-      // Where a bootstrap gave the median's interval, shade it.
-      if (fit.interval_method == "bootstrap" && std::isfinite(fit.median_lo) && std::isfinite(fit.median_hi)) {
-        std::snprintf(label, sizeof label, "%s: median, %.0f %% bootstrap interval", name.c_str(),
-                      100 * spec.options.fit.confidence);
-        fig.bands.push_back(plot::Band{fit.median_lo / factor, fit.median_hi / factor, color, label, 0.12});
-      }
-    } else if (fit.status == FitStatus::Separated) {
-      // No level has both outcomes: the data fix no beta, so this is a step at the separating
-      // level, not a fit (a lognormal with beta 0 would look like a measured curve).
-      plot::Series step;
-      std::snprintf(label, sizeof label, "%s: separated at %.3g %s (a step, not a fit)", name.c_str(),
-                    fit.median / factor, spec.units.c_str());
-      step.label = label;
-      step.color = color;
-      step.dashed = true;
-      step.x = {lo, fit.median / factor, fit.median / factor, hi};
-      step.y = {0.0, 0.0, 1.0, 1.0};
-      fig.series.push_back(step);
-    }
-  }
-  return fig;
-}
-
-}  // namespace
 
 RowJob fragility_job(const FragilitySpec& spec, const std::vector<double>& record_intensity) {
   const std::size_t L = spec.levels.size(), R = spec.sim.motions.size();
@@ -193,8 +123,8 @@ int run_fragility_command(const FragilityCommand& cmd) {
   if (cmd.out_json) files.emplace_back(*cmd.out_json, text);
   if (cmd.plots) {
     std::filesystem::create_directories(*cmd.plots);
-    plot::Figure fig = fragility_figure(spec, result);
-    fig.footer = provenance_line(cmd.spec.string());
+    plot::Figure fig = report::fragility_figure(spec, result);
+    fig.footer = report::provenance_line(cmd.spec.string());
     files.emplace_back(*cmd.plots / "fragility.svg", plot::render_svg(fig));
   }
   write_files_atomically(files);

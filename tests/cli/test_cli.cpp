@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "plinth/spec/result_json.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 #include "plinth/spec/spec.hpp"
 #include "cli_helpers.hpp"
 #include "plinth/spec/spec_options.hpp"

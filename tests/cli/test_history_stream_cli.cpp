@@ -10,7 +10,7 @@
 
 #include "cli_helpers.hpp"
 #include "plinth/spec/result_json.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 #include "plinth/solver/simulate.hpp"
 #include "plinth/spec/spec_options.hpp"
 

@@ -18,7 +18,7 @@
 
 #include "cli_helpers.hpp"
 #include "test_support.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 
 namespace plinth::testing {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "cli_helpers.hpp"
 #include "plinth/optimizer/memory.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 
 namespace plinth {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "cli_helpers.hpp"
 #include "plinth/spec/spec.hpp"
-#include "provenance.hpp"
+#include "plinth/spec/provenance.hpp"
 #include "plinth/spec/recommend_spec.hpp"
 
 namespace plinth {

@@ -14,8 +14,8 @@
 #include "plinth/spec/result_json.hpp"
 #include "plinth/spec/spec.hpp"
 #include "sweep_commands.hpp"
-#include "sweep_plots.hpp"
-#include "sweep_run.hpp"
+#include "plinth/report/sweep_plots.hpp"
+#include "plinth/spec/sweep_run.hpp"
 #include "plinth/spec/sweep_spec.hpp"
 
 namespace plinth::cli {
@@ -60,7 +60,7 @@ TEST(SweepMap, ReproducesShentonsRegionsUnderUniformAcceleration) {
     const double edge = std::min({std::abs(A - mu), std::abs(A - gamma), std::abs(mu - gamma),
                                   std::abs(A - shenton_slide_rock_boundary(gamma, mu))});
     if (edge < 1e-3) continue;
-    const std::string expected = mode_name(shenton_mode(gamma, mu, A));
+    const std::string expected = mode_name(report::shenton_mode(gamma, mu, A));
     ASSERT_EQ(f[mode_c], expected) << "gamma=" << gamma << " mu=" << mu << " A=" << A;
     modes.insert(expected);
     ++checked;
@@ -69,7 +69,7 @@ TEST(SweepMap, ReproducesShentonsRegionsUnderUniformAcceleration) {
   EXPECT_EQ(modes, (std::set<std::string>{"rest", "slide", "rock", "slide_rock"}));  // all four regions covered
 
   TempDir dir;
-  const auto files = write_sweep_plots(sweep, table, dir.path);
+  const auto files = report::write_sweep_plots(sweep, table, dir.path);
   ASSERT_EQ(files.size(), 3u);  // one Shenton plane per aspect ratio
   const std::string svg = read_file(files.front());
   EXPECT_THAT(svg, HasSubstr("<svg"));
@@ -344,7 +344,7 @@ TEST(SweepSpectrum, RatioAxesReachTheOneSineOverturningThreshold) {
   EXPECT_FALSE(below[5] == "true" && below[6] == "0") << table.rows[0];
   EXPECT_EQ(above[5], "true") << table.rows[1];
   EXPECT_EQ(above[6], "0") << table.rows[1];
-  const auto figures = sweep_figures(sweep, table);
+  const auto figures = report::sweep_figures(sweep, table);
   ASSERT_EQ(figures.size(), 1u);
   EXPECT_THAT(figures[0].second.axes.x_label, HasSubstr("omega_p / p"));
   // A plain field of the same motion cannot vary as well.

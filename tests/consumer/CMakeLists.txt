@@ -8,4 +8,4 @@ project(plinth_consumer LANGUAGES CXX)
 find_package(plinth 0.1 REQUIRED)
 
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE plinth::spec)  # brings plinth::optimizer, plinth::solver and plinth::objects
+target_link_libraries(consumer PRIVATE plinth::report)  # brings plinth::spec, plinth::optimizer, plinth::solver, plinth::objects

@@ -3,8 +3,9 @@
 // checked against Newmark's rigid-plastic closed form; the README's example must rock, as
 // Shenton's initiation regions say. Then the optimizer library
 // (plinth::optimizer, Ipopt behind it) recovers the kinetic friction that produced a slide
-// history, which proves that the installed package's private dependencies link too. Last, the
-// JSON layer (plinth::spec, nlohmann-json behind it) reads the README's spec object.
+// history, which proves that the installed package's private dependencies link too. Then the
+// JSON layer (plinth::spec, nlohmann-json behind it) reads the README's spec object, and the
+// report layer (plinth::report) writes the calibration's HTML page.
 // Exit 0 = pass.
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "plinth/objects/generators.hpp"
 #include "plinth/objects/ground_motion.hpp"
 #include "plinth/optimizer/calibrate.hpp"
+#include "plinth/report/report_calibrate.hpp"
 #include "plinth/solver/simulate.hpp"
 #include "plinth/spec/spec.hpp"
 
@@ -91,6 +93,15 @@ int main() {
   std::printf("plinth consumer: parsed block b %g m, h %g m\n", parsed.half_width_right_m, parsed.cg_height_m);
   if (!(parsed == figure)) {  // the same arithmetic on the same decimals: equal to the bit
     std::puts("plinth consumer: FAIL (plinth::spec)");
+    return 1;
+  }
+  // The installed SVG/HTML layer (plinth::report): the calibration's report page, with its one
+  // measured-vs-fitted plot per channel and the fit's estimate in it.
+  const std::string page = plinth::report::calibration_report_html({problem, {}, {"m"}}, fit);
+  const bool one_plot = page.find("<svg") != std::string::npos && page.find("<svg") == page.rfind("<svg");
+  std::printf("plinth consumer: calibration report of %zu bytes\n", page.size());
+  if (!page.starts_with("<!DOCTYPE html>") || !one_plot || page.find("<td class=\"l\">mu_k</td>") == std::string::npos) {
+    std::puts("plinth consumer: FAIL (plinth::report)");
     return 1;
   }
   std::puts("plinth consumer: OK");

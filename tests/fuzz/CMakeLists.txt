@@ -16,9 +16,9 @@ foreach(target fuzz_records fuzz_spec)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The resume and merge readers of streamed sweep CSVs (cli/src/sweep_run.cpp); links the cli
-# library, whose sweep engine they belong to.
+# The resume and merge readers of streamed sweep CSVs (cli/spec/src/sweep_run.cpp); links the
+# JSON layer, whose sweep table they belong to.
 add_executable(fuzz_resume fuzz_resume.cpp)
-target_link_libraries(fuzz_resume PRIVATE plinth::cli plinth_warnings)
+target_link_libraries(fuzz_resume PRIVATE plinth::spec plinth_warnings)
 target_compile_options(fuzz_resume PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_resume PRIVATE -fsanitize=fuzzer)

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "plinth/spec/spec.hpp"
-#include "sweep_run.hpp"
+#include "plinth/spec/sweep_run.hpp"
 
 namespace {
 

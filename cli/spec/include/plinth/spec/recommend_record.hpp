@@ -1,20 +1,20 @@
 #pragma once
-// The curator's HTML report of `plinth recommend`: one self-contained page (inline SVG and CSS,
-// no scripts, no network) that opens with "What to do" in plain words (what to put under the
-// object, why, how sure), then the pads to buy ranked against the window with the tilting-plane
-// acceptance test, the plots (peak rocking and slide against friction with the window shaded,
-// the governing motions at the friction where they set the window's edges), the motion and
-// sensitivity tables, and the conservation-file record (inputs as typed, plinth version and
-// commit, date, spec and record files with their SHA-256, criterion). Prints on A4.
+// What a `plinth recommend` run records beside its answer: the conservation-file record (inputs
+// as typed, plinth version, commit and date, the spec and record files with their SHA-256, the
+// criterion) and the checks of the motions against the site hazard and the floor, as JSON for
+// the result and as text for the report (plinth/report/report_recommend.hpp).
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "plinth/spec/spec.hpp"
+#include "plinth/objects/floor.hpp"
 #include "plinth/optimizer/recommend.hpp"
-#include "provenance.hpp"
+#include "plinth/spec/provenance.hpp"
 #include "plinth/spec/recommend_spec.hpp"
+#include "plinth/spec/spec.hpp"
 
 namespace plinth::cli {
 
@@ -29,6 +29,9 @@ struct RunRecord {
   double gravity_mps2 = kStandardGravity;  // the run's g: the accelerations "in g" are in it
 };
 
+// The largest demand ratio of the three code formulas for the floor (ASCE 7-16, 7-22, EN 1998-1).
+double code_demand_ratio(const FloorCheck& f);
+
 // {"site": {method, target, mean_over_target_min/_max, passes_90_percent_rule,
 //  mean_pga_at_least_design} or null, "floors": [{motion, ground_pga_g, floor_pfa_g, amplification,
 //  demand_ratio, code_demand_ratio, code_above_safeguard_limit}]}: whether the motions the answer
@@ -41,11 +44,16 @@ nlohmann::ordered_json site_checks_json(const Recommendation& r, const RunRecord
 nlohmann::ordered_json conservation_record_json(const RecommendSpec& spec, const Recommendation& r,
                                                 const RunRecord& run);
 
-// The plain-words "What to do" block (HTML, no headings): exposed for tests.
-std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r);
-
-// r.curves should be present (RecommendOptions::curve_points > 0) for the friction plots;
-// without them the page says so. Runs a few extra simulations for the governing motions.
-std::string recommend_report_html(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run = {});
+// The conservation record as the report prints it: the values of conservation_record_json, those
+// "as typed" as their JSON text.
+struct ConservationRecordText {
+  std::string description;  // the spec's "description" when it is a string, else ""
+  std::vector<std::pair<std::string, std::string>> object;  // each key of "object" as typed, its value's JSON
+  std::string clearance;  // "clearance" as typed, as JSON; "" when absent
+  std::string criterion;  // the "criterion" object, as JSON
+  Provenance provenance;
+};
+ConservationRecordText conservation_record_text(const RecommendSpec& spec, const Recommendation& r,
+                                                const RunRecord& run);
 
 }  // namespace plinth::cli

@@ -1,4 +1,4 @@
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "sweep_run.hpp"
+#include "plinth/spec/sweep_run.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -16,8 +16,8 @@
 
 #include "plinth/spec/result_json.hpp"
 #include "plinth/spec/spec.hpp"
-#include "provenance.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/provenance.hpp"
+#include "plinth/spec/run_files.hpp"
 #include "plinth/objects/intensity.hpp"
 #include "plinth/objects/motion_pair.hpp"
 #include "plinth/runs/row_stream.hpp"

@@ -13,18 +13,22 @@
 
 namespace plinth::cli {
 
-// {"plinth_version": "0.1.0", "plinth_commit": "2b8e181c2a9d", "date": "2026-12-17"}.
-// The commit is the source tree's at configure time ("unknown" outside git). The date is the
-// run's UTC day, or that of $SOURCE_DATE_EPOCH (seconds) when set, so that two runs of a test
-// compare byte for byte even across midnight (reproducible-builds convention).
+// Which plinth made a result: the commit is the source tree's at configure time ("unknown"
+// outside git); the date is the run's UTC day, or that of $SOURCE_DATE_EPOCH (seconds) when
+// set, so that two runs of a test compare byte for byte even across midnight
+// (reproducible-builds convention).
+struct Provenance {
+  std::string plinth_version;  // "0.1.0"
+  std::string plinth_commit;   // "2b8e181c2a9d"
+  std::string date;            // "2026-12-17"
+};
+Provenance run_provenance();
+
+// {"plinth_version": "0.1.0", "plinth_commit": "2b8e181c2a9d", "date": "2026-12-17"}: run_provenance().
 nlohmann::ordered_json provenance();
 
 // The result with the provenance keys appended (an object stays an object).
 nlohmann::ordered_json with_provenance(nlohmann::ordered_json result);
-
-// "plinth 0.1.0 (commit 2b8e181c2a9d), 2026-12-17" and, when given, "; spec NAME": the footer
-// line of every plot and report.
-std::string provenance_line(const std::string& spec_file = "");
 
 // SHA-256 (FIPS 180-4) of bytes, as 64 lowercase hex digits.
 std::string sha256_hex(std::string_view bytes);

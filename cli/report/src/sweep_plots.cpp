@@ -1,4 +1,4 @@
-#include "sweep_plots.hpp"
+#include "plinth/report/sweep_plots.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,16 @@
 
 #include "plinth/spec/result_json.hpp"
 #include "plinth/spec/sweep_units.hpp"
+#include "plinth/objects/number_text.hpp"
 
-namespace plinth::cli {
+namespace plinth::report {
+
+using cli::SweepSpec;
+using cli::SweepTable;
+using cli::FragilitySpec;
+using cli::SweepPlot;
+using cli::output_column;
+using cli::split_csv_line;
 
 namespace {
 
@@ -37,11 +45,7 @@ double number(const std::string& s) {
   return (!s.empty() && end == s.c_str() + s.size()) ? x : NAN;
 }
 
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
-}
+std::string fmt(double x) { return number_text(x, Significant{4}); }
 
 // Axis labels in the terms of the closed forms for the dimensionless axes and common outputs.
 std::string label_of(const std::string& key) {
@@ -95,9 +99,7 @@ std::vector<std::pair<double, plot::Figure>> shenton_figures(const SweepSpec& sw
     const std::size_t p = std::stoull(f[0]);
     const RigidBody& body = sweep.point_specs[p].body;
     const double gamma = body.half_width_right_m / body.cg_height_m;
-    char key[32];
-    std::snprintf(key, sizeof key, "%.6g", gamma);
-    auto& entry = by_gamma[key];
+    auto& entry = by_gamma[number_text(gamma, Significant{6})];
     entry.first = gamma;
     entry.second.push_back({number(f[mu_col]), number(f[a_col]), f[mode_col]});
   }
@@ -237,8 +239,7 @@ std::vector<std::filesystem::path> write_sweep_plots(const SweepSpec& sweep, con
   if (sweep.shenton_map) {
     for (auto& [gamma, fig] : shenton_figures(sweep, table)) {
       fig.footer = footer;
-      char name[64];
-      std::snprintf(name, sizeof name, "shenton_gamma_%.4g.svg", gamma);
+      const std::string name = "shenton_gamma_" + number_text(gamma, Significant{4}) + ".svg";
       plot::write_svg(dir / name, fig);
       written.push_back(dir / name);
     }
@@ -251,4 +252,71 @@ std::vector<std::filesystem::path> write_sweep_plots(const SweepSpec& sweep, con
   return written;
 }
 
-}  // namespace plinth::cli
+plot::Figure fragility_figure(const FragilitySpec& spec, const FragilityResult& r) {
+  plot::Figure fig;
+  fig.axes.title = "Fragility: P(exceed) vs " + intensity_name(spec.options.measure);
+  fig.axes.x_label = intensity_name(spec.options.measure) + " (" + spec.units + ")";
+  fig.axes.y_label = "probability of exceedance";
+  fig.axes.y_min = 0.0;
+  fig.axes.y_max = 1.0;
+  const double factor = spec.options.levels.front() / spec.levels.front();
+  const double n = static_cast<double>(spec.sim.motions.size());
+  const std::vector<std::string> palette{"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
+  double lo = spec.levels.front(), hi = spec.levels.front();
+  for (double l : spec.levels) {
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  for (std::size_t s = 0; s < spec.options.limit_states.size(); ++s) {
+    const std::string color = palette[s % palette.size()];
+    plot::Series obs;
+    // The observed fraction at each level is k of n records: n says how much a point weighs.
+    obs.label = spec.options.limit_states[s].name + " (observed, " + std::to_string(spec.sim.motions.size()) +
+                " records per level)";
+    obs.color = color;
+    obs.line = false;
+    obs.markers = true;
+    for (std::size_t l = 0; l < spec.levels.size(); ++l) {
+      obs.x.push_back(spec.levels[l]);
+      obs.y.push_back(r.exceed_count[s][l] / n);
+    }
+    fig.series.push_back(obs);
+    const FragilityFit& fit = r.fits[s];
+    const std::string& name = spec.options.limit_states[s].name;
+    char label[160];
+    if (fit.status == FitStatus::Converged) {
+      plot::Series curve;
+      std::snprintf(label, sizeof label, "%s: median %.3g %s, beta %.2f", name.c_str(), fit.median / factor,
+                    spec.units.c_str(), fit.beta);
+      curve.label = label;
+      curve.color = color;
+      for (int i = 0; i <= 200; ++i) {
+        const double x = lo + (hi - lo) * i / 200.0;
+        curve.x.push_back(x);
+        curve.y.push_back(lognormal_fragility(x, fit.median / factor, fit.beta));
+      }
+      fig.series.push_back(curve);
+      // Where a bootstrap gave the median's interval, shade it.
+      if (fit.interval_method == "bootstrap" && std::isfinite(fit.median_lo) && std::isfinite(fit.median_hi)) {
+        std::snprintf(label, sizeof label, "%s: median, %.0f %% bootstrap interval", name.c_str(),
+                      100 * spec.options.fit.confidence);
+        fig.bands.push_back(plot::Band{fit.median_lo / factor, fit.median_hi / factor, color, label, 0.12});
+      }
+    } else if (fit.status == FitStatus::Separated) {
+      // No level has both outcomes: the data fix no beta, so this is a step at the separating
+      // level, not a fit (a lognormal with beta 0 would look like a measured curve).
+      plot::Series step;
+      std::snprintf(label, sizeof label, "%s: separated at %.3g %s (a step, not a fit)", name.c_str(),
+                    fit.median / factor, spec.units.c_str());
+      step.label = label;
+      step.color = color;
+      step.dashed = true;
+      step.x = {lo, fit.median / factor, fit.median / factor, hi};
+      step.y = {0.0, 0.0, 1.0, 1.0};
+      fig.series.push_back(step);
+    }
+  }
+  return fig;
+}
+
+}  // namespace plinth::report

@@ -1,16 +1,22 @@
-#include "report_recommend.hpp"
+#include "plinth/report/report_recommend.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "plinth/report/provenance_line.hpp"
 #include "plinth/report/recommend_text.hpp"
 #include "plinth/report/svg_plot.hpp"
+#include "plinth/objects/number_text.hpp"
 
-namespace plinth::cli {
+namespace plinth::report {
+
+using cli::ConservationRecordText;
+using cli::InputFileRecord;
+using cli::RecommendSpec;
+using cli::RunRecord;
+
 namespace {
-
-using nlohmann::ordered_json;
 
 const auto& esc = plot::escape;
 
@@ -18,20 +24,13 @@ std::string fmt(double x, int digits = 3) {
   if (x == INFINITY) return "above range";
   if (x == -INFINITY) return "below range";
   if (std::isnan(x)) return "&ndash;";
-  std::ostringstream os;
-  os.precision(digits);
-  os << x;
-  return os.str();
+  return number_text(x, Significant{digits});
 }
 
 // Fixed decimals, for friction values and angles a curator copies into an order.
 std::string fixed(double x, int decimals) {
   if (!std::isfinite(x)) return fmt(x);
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(decimals);
-  os << x;
-  return os.str();
+  return number_text(x, Decimals{decimals});
 }
 
 std::string percent(double fraction) { return fixed(100 * fraction, 0) + " %"; }
@@ -364,88 +363,12 @@ std::string what_to_do_html(const RecommendSpec& spec, const Recommendation& r) 
   return h.str();
 }
 
-ordered_json conservation_record_json(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run) {
-  const RecommendProblem& p = spec.problem;
-  ordered_json j;
-  auto typed = [&](const char* key) -> ordered_json {
-    return run.typed.is_object() && run.typed.contains(key) ? ordered_json(run.typed.at(key)) : ordered_json(nullptr);
-  };
-  j["description"] = typed("description");
-  j["object"] = typed("object");
-  j["clearance"] = typed("clearance");
-  j["spec_file"] = run.spec_file.empty() ? ordered_json(nullptr) : ordered_json(run.spec_file);
-  j["files"] = input_files_json(run.files);
-  ordered_json c;
-  c["name"] = r.uplift_criterion == UpliftCriterion::Safeguard ? "safeguard" : "rigid";
-  if (r.uplift_criterion == UpliftCriterion::Safeguard) {
-    c["safety_factor"] = r.safeguard.safety_factor;
-    c["footprint_loss"] = r.safeguard.footprint_loss_m;
-    c["footprint_loss_fraction"] = r.safeguard.footprint_loss_fraction;
-    c["limit_demand_ratio"] = std::isfinite(r.safeguard_limit_ratio) ? ordered_json(r.safeguard_limit_ratio) : nullptr;
-  }
-  c["rocking_limit"] = p.limits.max_theta_over_alpha ? ordered_json(*p.limits.max_theta_over_alpha) : "no_uplift";
-  c["max_acceleration"] = p.limits.max_abs_acceleration_mps2 ? ordered_json(*p.limits.max_abs_acceleration_mps2) : nullptr;
-  c["pad_scatter"] = p.pad.mu_s_scatter;
-  c["mu_k_ratio"] = {p.pad.mu_k_ratio_min, p.pad.mu_k_ratio_max};
-  c["required_fraction"] = p.required_fraction;
-  j["criterion"] = c;
-  const ordered_json prov = provenance();  // items() refers to it: keep it alive over the loop
-  for (const auto& [key, value] : prov.items()) j[key] = value;
-  return j;
-}
-
-namespace {
-
-// The largest demand ratio of the three code formulas for the floor (ASCE 7-16, 7-22, EN 1998-1).
-double code_demand(const FloorCheck& f) {
-  return std::max({f.asce7_16_demand_ratio, f.asce7_22_demand_ratio, f.ec8_demand_ratio});
-}
-
-}  // namespace
-
-ordered_json site_checks_json(const Recommendation& r, const RunRecord& run) {
-  ordered_json j;
-  if (run.site) {
-    const SpectrumCompliance& c = run.site->compliance;
-    j["site"] = {{"method", run.site->method},
-                 {"target", run.site->target.label()},
-                 {"mean_over_target_min", c.min_ratio},
-                 {"mean_over_target_max", c.max_ratio},
-                 {"passes_90_percent_rule", c.passes_90},
-                 {"mean_pga_at_least_design", c.mean_pga_mps2 >= c.design_pga_mps2}};
-    // A set of pairs: the figures above are the first components', these the second's.
-    if (run.site->second_compliance) {
-      const SpectrumCompliance& c2 = *run.site->second_compliance;
-      j["site"]["second_components"] = {{"mean_over_target_min", c2.min_ratio},
-                                        {"mean_over_target_max", c2.max_ratio},
-                                        {"passes_90_percent_rule", c2.passes_90},
-                                        {"mean_pga_at_least_design", c2.mean_pga_mps2 >= c2.design_pga_mps2}};
-    }
-  } else {
-    j["site"] = nullptr;
-  }
-  j["floors"] = ordered_json::array();
-  for (const FloorCheck& f : run.floors) {
-    j["floors"].push_back({{"motion", f.motion},
-                           {"ground_pga_g", f.ground_pga_mps2 / run.gravity_mps2},
-                           {"floor_pfa_g", f.floor_pfa_mps2 / run.gravity_mps2},
-                           {"amplification", f.amplification},
-                           {"demand_ratio", f.demand_ratio},
-                           {"code_demand_ratio", code_demand(f)},
-                           {"code_above_safeguard_limit",
-                            std::isfinite(r.safeguard_limit_ratio) && code_demand(f) > r.safeguard_limit_ratio}});
-  }
-  return j;
-}
-
 std::string recommend_report_html(const RecommendSpec& spec, const Recommendation& r, const RunRecord& run) {
   const RecommendProblem& p = spec.problem;
   const RecommendationText text = report::recommendation_text(p, r);
   const std::string footer = provenance_line(run.spec_file);
-  const std::string description =
-      run.typed.is_object() && run.typed.contains("description") && run.typed["description"].is_string()
-          ? run.typed["description"].get<std::string>()
-          : std::string();
+  const ConservationRecordText rec = cli::conservation_record_text(spec, r, run);
+  const std::string& description = rec.description;
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
     << "<title>plinth recommend" << (description.empty() ? "" : ": " + esc(description)) << "</title>\n<style>\n"
@@ -607,10 +530,10 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
            "<th>demand ratio (g)</th><th>largest code formula (g)</th><th>code above the safeguard limit "
         << fmt(r.safeguard_limit_ratio) << "</th></tr>\n";
       for (const FloorCheck& f : run.floors) {
-        const bool above = std::isfinite(r.safeguard_limit_ratio) && code_demand(f) > r.safeguard_limit_ratio;
+        const bool above = std::isfinite(r.safeguard_limit_ratio) && cli::code_demand_ratio(f) > r.safeguard_limit_ratio;
         h << "<tr><td>" << esc(f.motion) << "</td><td>" << fmt(f.ground_pga_mps2 / run.gravity_mps2) << "</td><td>"
           << fmt(f.floor_pfa_mps2 / run.gravity_mps2) << "</td><td>" << fmt(f.amplification) << "</td><td>"
-          << fmt(f.demand_ratio) << "</td><td>" << fmt(code_demand(f)) << "</td><td>" << (above ? "yes" : "no")
+          << fmt(f.demand_ratio) << "</td><td>" << fmt(cli::code_demand_ratio(f)) << "</td><td>" << (above ? "yes" : "no")
           << "</td></tr>\n";
       }
       h << "</table>\n<p class=\"small\">The answer rests on the floor's time histories; the code formulas "
@@ -620,20 +543,16 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
   }
 
   // The conservation-file record.
-  const ordered_json rec = conservation_record_json(spec, r, run);
   h << "<h2 id=\"record\">Record for the conservation file</h2>\n<table class=\"record\">\n";
   auto row = [&](const std::string& k, const std::string& v) { h << "<tr><th>" << k << "</th><td>" << v << "</td></tr>\n"; };
   row("object", description.empty() ? "(no description in the spec)" : esc(description));
-  if (rec["object"].is_object()) {
-    for (const auto& [k, v] : rec["object"].items()) row("object." + esc(k) + " (as typed)", esc(v.dump()));
-  }
-  if (!rec["clearance"].is_null()) row("clearance (as typed)", esc(rec["clearance"].dump()));
+  for (const auto& [k, v] : rec.object) row("object." + esc(k) + " (as typed)", esc(v));
+  if (!rec.clearance.empty()) row("clearance (as typed)", esc(rec.clearance));
   row("derived", "half-widths " + fmt(p.body.half_width_left_m) + " / " + fmt(p.body.half_width_right_m) +
                      " m, centre of mass " + fmt(p.body.cg_height_m) + " m up, " + fmt(p.body.mass_kg) + " kg");
-  row("criterion", esc(rec["criterion"].dump()));
-  row("plinth", esc(rec["plinth_version"].get<std::string>()) + ", commit <code>" +
-                    esc(rec["plinth_commit"].get<std::string>()) + "</code>");
-  row("date", esc(rec["date"].get<std::string>()));
+  row("criterion", esc(rec.criterion));
+  row("plinth", esc(rec.provenance.plinth_version) + ", commit <code>" + esc(rec.provenance.plinth_commit) + "</code>");
+  row("date", esc(rec.provenance.date));
   row("spec file", run.spec_file.empty() ? "&ndash;" : "<code>" + esc(run.spec_file) + "</code>");
   for (std::size_t i = 0; i < run.files.size(); ++i) {
     const InputFileRecord& f = run.files[i];
@@ -649,4 +568,4 @@ std::string recommend_report_html(const RecommendSpec& spec, const Recommendatio
   return h.str();
 }
 
-}  // namespace plinth::cli
+}  // namespace plinth::report
