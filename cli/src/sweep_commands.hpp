@@ -15,7 +15,7 @@
 #include "plinth/spec/spec_options.hpp"
 #include "plinth/spec/sweep_run.hpp"
 #include "command_line.hpp"
-#include "run_files.hpp"
+#include "plinth/spec/run_files.hpp"
 
 namespace plinth::cli {
 
