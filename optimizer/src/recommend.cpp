@@ -128,13 +128,13 @@ using detail::Window;
 
 // What the sentence of a feasible recommendation says that the rest of the result does not.
 void diagnose_window(const RecommendProblem& problem, const RecommendOptions& options, const Window& w,
-                     Recommendation& out) {
+                     Recommendation& out, int motions) {
   RecommendDiagnosis& d = out.diagnosis;
   d.closure = Closure::Window;
   d.upper = MotionRef{w.hi_motion};
   d.upper_limit = w.hi_limit;
   d.lower = MotionRef{w.lo_motion};
-  d.motions = static_cast<int>(problem.motions.size());
+  d.motions = motions;  // the motions the requirement counts (an oriented run's pairs)
   d.required_motions = out.required_motions;
   d.safeguard_limit_ratio = out.safeguard_limit_ratio;
   d.sensitivity_step = options.sensitivity ? options.sensitivity_step : 0.0;
@@ -150,14 +150,16 @@ bool motion_outcomes(const detail::Recommender& rc, const RecommendProblem& prob
   const bool safeguard = problem.criterion == UpliftCriterion::Safeguard;
   out.per_motion.resize(n);
   demand.assign(n, 0.0);
+  std::vector<bool> above(n, false);
   bool enlarged_changed = false;
   for (std::size_t i = 0; i < n; ++i) {
     MotionOutcome& mo = out.per_motion[i];
     mo.name = problem.motions[i].name;
     for (double a : problem.motions[i].accel_h_mps2) mo.pga_mps2 = std::max(mo.pga_mps2, std::abs(a));
     mo.demand_ratio = demand[i] = peak_demand_ratio(problem.motions[i], options.simulation.gravity_mps2);
-    mo.above_safeguard_limit = mo.demand_ratio > out.safeguard_limit_ratio;
-    if (safeguard && mo.above_safeguard_limit) ++*closed_by_safeguard;
+    // Each case against its own profile's limit (out's is the narrower profile's).
+    mo.above_safeguard_limit = mo.demand_ratio > safeguard_limit_ratio(scene.body_of(i), problem.safeguard);
+    above[i] = safeguard && mo.above_safeguard_limit;
     mo.rock_bound = bs[i].rock_ok;
     mo.rigid_rock_bound = bs[i].rigid_rock_ok;
     mo.slide_bound = bs[i].slide_ok;
@@ -168,6 +170,7 @@ bool motion_outcomes(const detail::Recommender& rc, const RecommendProblem& prob
       if (problem.limits.enlarged_slide_rock && *mo.enlarged_uplift) enlarged_changed = true;
     }
   }
+  *closed_by_safeguard = rc.failing_motions(above);  // a group's cases count once
   return enlarged_changed;
 }
 
@@ -189,15 +192,20 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   validate(problem, options);
   // Two horizontal components or two footprint axes: planar problems per axis (recommend_orient.cpp).
   if (detail::needs_orientations(problem)) return detail::recommend_oriented(problem, options);
+  return detail::recommend_planar(problem, options, nullptr);
+}
+
+Recommendation detail::recommend_planar(const RecommendProblem& problem, const RecommendOptions& options,
+                                        const MotionGroups* groups) {
   const auto t0 = std::chrono::steady_clock::now();
-  detail::Recommender rc(problem, options);
-  detail::Scene scene = detail::scene_of(problem);
+  detail::Recommender rc(problem, options, groups);
+  detail::Scene scene = detail::scene_of(problem, groups);
   const std::size_t n = problem.motions.size();
   const bool safeguard = problem.criterion == UpliftCriterion::Safeguard;
 
   Recommendation out;
   out.mu_tol = options.mu_tol;
-  out.required_motions = static_cast<int>(n) - rc.allowed_failures();
+  out.required_motions = rc.motion_count() - rc.allowed_failures();
   out.uplift_criterion = problem.criterion;
   out.safeguard = problem.safeguard;
 
@@ -208,7 +216,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   int plate_windows = 0;
   if (problem.base_plate) {
     if (auto design = rc.design_plate(scene, &plate_windows)) {
-      scene.body = on_base_plate(problem.body, design->second.half_width_m);
+      scene = detail::on_base_plate(scene, design->second.half_width_m);
       bs = std::move(design->first.bounds);
       w = design->first.w;
       out.base_plate = design->second;
@@ -223,7 +231,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
     bs = rc.all_bounds(scene, nullptr, nullptr, "bounds", true);
     w = rc.window(bs);
   }
-  out.safeguard_limit_ratio = safeguard_limit_ratio(scene.body, problem.safeguard);
+  out.safeguard_limit_ratio = detail::safeguard_limit_ratio(scene, problem.safeguard);
   {
     std::vector<MotionBounds> rigid = bs;
     for (auto& b : rigid) {
@@ -261,7 +269,7 @@ Recommendation recommend(const RecommendProblem& problem, const RecommendOptions
   if (options.sensitivity) out.sensitivity = detail::sensitivity_rows(rc, problem, options, scene, bs, w, out.base_plate);
   if (out.feasible()) {
     detail::place_robustly(problem, options, w, out);
-    diagnose_window(problem, options, w, out);
+    diagnose_window(problem, options, w, out, rc.motion_count());
   }
 
   out.reference_mu_s = reference_friction(problem, options, out);

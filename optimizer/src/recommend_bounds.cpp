@@ -8,10 +8,33 @@
 
 namespace plinth::detail {
 
-Scene scene_of(const RecommendProblem& p) {
+Scene scene_of(const RecommendProblem& p, const MotionGroups* groups) {
   // The aliasing constructor with no owner: a view of p.motions.
-  return Scene{p.body, std::shared_ptr<const std::vector<GroundMotion>>(std::shared_ptr<void>(), &p.motions),
-               p.clearance_left_m, p.clearance_right_m, p.pad.mu_k_ratio_min, p.pad.mu_k_ratio_max};
+  Scene sc{p.body, std::shared_ptr<const std::vector<GroundMotion>>(std::shared_ptr<void>(), &p.motions),
+           p.clearance_left_m, p.clearance_right_m, p.pad.mu_k_ratio_min, p.pad.mu_k_ratio_max};
+  if (groups && !groups->on_depth.empty() && p.depth_body) {
+    sc.depth_body = p.depth_body;
+    sc.on_depth = std::make_shared<const std::vector<bool>>(groups->on_depth);
+  }
+  return sc;
+}
+
+Scene on_base_plate(const Scene& object, double half_width_m) {
+  Scene s = object;
+  s.body = on_base_plate(object.body, half_width_m);
+  if (object.depth_body) s.depth_body = on_base_plate(*object.depth_body, half_width_m);
+  return s;
+}
+
+double narrowest_half_width(const Scene& sc) {
+  double b = std::min(sc.body.half_width_left_m, sc.body.half_width_right_m);
+  if (sc.depth_body) b = std::min({b, sc.depth_body->half_width_left_m, sc.depth_body->half_width_right_m});
+  return b;
+}
+
+double safeguard_limit_ratio(const Scene& sc, const SafeguardCriterion& sg) {
+  const double r = plinth::safeguard_limit_ratio(sc.body, sg);
+  return sc.depth_body ? std::min(r, plinth::safeguard_limit_ratio(*sc.depth_body, sg)) : r;
 }
 
 SimulationOptions summary_options(const SimulationOptions& base, bool stop_at_first_uplift) {
@@ -21,6 +44,45 @@ SimulationOptions summary_options(const SimulationOptions& base, bool stop_at_fi
   so.stop_on_overturn = true;
   so.stop_at_first_uplift = stop_at_first_uplift;
   return so;
+}
+
+int Recommender::motion_count() const {
+  return groups_ ? groups_->motions : static_cast<int>(p_.motions.size());
+}
+
+int Recommender::allowed_failures() const {
+  return groups_ ? detail::allowed_failures(groups_->motions, p_.required_fraction) : detail::allowed_failures(p_);
+}
+
+std::vector<std::vector<std::size_t>> Recommender::cases_of_motions() const {
+  std::vector<std::vector<std::size_t>> out(static_cast<std::size_t>(motion_count()));
+  for (std::size_t c = 0; c < p_.motions.size(); ++c) {
+    out[groups_ ? static_cast<std::size_t>(groups_->motion_of_case[c]) : c].push_back(c);
+  }
+  return out;
+}
+
+int Recommender::failing_motions(const std::vector<bool>& case_fails) const {
+  int count = 0;
+  for (const auto& cases : cases_of_motions()) {
+    count += std::any_of(cases.begin(), cases.end(), [&](std::size_t c) { return case_fails[c]; }) ? 1 : 0;
+  }
+  return count;
+}
+
+// With groups, the window of the motions' folded bounds, its indices turned back into the cases
+// that set each side.
+Window Recommender::window(const std::vector<MotionBounds>& bs) const {
+  if (!groups_) return detail::window(bs, window_rule(p_, o_));
+  WindowRule rule = window_rule(p_, o_);
+  rule.allowed_failures = allowed_failures();
+  std::vector<int> rock_case, slide_case;
+  Window w = detail::window(fold_by_motion(bs, *groups_, &rock_case, &slide_case), rule);
+  auto to_case = [](const std::vector<int>& of, int i) { return i < 0 ? -1 : of[static_cast<std::size_t>(i)]; };
+  w.hi_motion = to_case(rock_case, w.hi_motion);
+  w.upper_only_motion = to_case(rock_case, w.upper_only_motion);
+  w.lo_motion = to_case(slide_case, w.lo_motion);
+  return w;
 }
 
 void Recommender::progress(const std::string& stage, double f) {
@@ -53,8 +115,8 @@ SimulationResult Recommender::run(const RigidBody& body, const Surface& s, const
 
 // The upper limits (rocking / theta, acceleration) at the high corner; None when they hold.
 // "No uplift at all" is answered at the first uplift; a theta limit needs the rocking.
-Limit Recommender::upper_violation(const Scene& sc, const GroundMotion& m, double mu) {
-  const SimulationResult r = run(sc.body, rock_surface(sc, mu), m,
+Limit Recommender::upper_violation(const Scene& sc, std::size_t i, double mu) {
+  const SimulationResult r = run(sc.body_of(i), rock_surface(sc, mu), sc.motions()[i],
                                  summary_options(o_.simulation, !p_.limits.max_theta_over_alpha.has_value()));
   return upper_violation(r);
 }
@@ -87,11 +149,11 @@ double Recommender::slide_excess(const Scene& sc, const SimulationResult& r) con
   }
   return std::max(r.max_slide_right - sc.clearance_right_m, r.max_slide_left - sc.clearance_left_m);
 }
-bool Recommender::slide_fails(const Scene& sc, const GroundMotion& m, double mu) {
-  return slide_excess(sc, run(sc.body, slide_surface(sc, mu), m, slide_options())) > 0.0;
+bool Recommender::slide_fails(const Scene& sc, std::size_t i, double mu) {
+  return slide_excess(sc, run(sc.body_of(i), slide_surface(sc, mu), sc.motions()[i], slide_options())) > 0.0;
 }
-std::pair<double, double> Recommender::worst_slide(const Scene& sc, const GroundMotion& m, double mu) {
-  const SimulationResult r = run(sc.body, slide_surface(sc, mu), m, slide_options());
+std::pair<double, double> Recommender::worst_slide(const Scene& sc, std::size_t i, double mu) {
+  const SimulationResult r = run(sc.body_of(i), slide_surface(sc, mu), sc.motions()[i], slide_options());
   return {r.max_slide_right, r.max_slide_left};
 }
 
@@ -110,7 +172,8 @@ Bracket Recommender::polish(const std::function<bool(double)>& fails, double ok,
 
 // The narrower side's b/h is the one that lifts first.
 bool Recommender::enlarged_uplift(const Scene& sc, std::size_t i) const {
-  const double gamma = std::min(sc.body.half_width_left_m, sc.body.half_width_right_m) / sc.body.cg_height_m;
+  const RigidBody& body = sc.body_of(i);
+  const double gamma = std::min(body.half_width_left_m, body.half_width_right_m) / body.cg_height_m;
   return enlarged_criterion_uplift(gamma, gamma, peak_demand_ratio(sc.motions()[i], o_.simulation.gravity_mps2));
 }
 
@@ -122,8 +185,9 @@ bool Recommender::enlarged_uplift(const Scene& sc, std::size_t i) const {
 // acceleration limit still needs the simulation.
 bool Recommender::cannot_lift(const Scene& sc, std::size_t i) const {
   if (p_.limits.max_abs_acceleration_mps2) return false;
-  const double b_min = std::min(sc.body.half_width_left_m, sc.body.half_width_right_m);
-  return peak_demand_ratio(sc.motions()[i], o_.simulation.gravity_mps2) < b_min / sc.body.cg_height_m;
+  const RigidBody& body = sc.body_of(i);
+  const double b_min = std::min(body.half_width_left_m, body.half_width_right_m);
+  return peak_demand_ratio(sc.motions()[i], o_.simulation.gravity_mps2) < b_min / body.cg_height_m;
 }
 
 // The limit that closes motion i at every friction by geometry alone: Safeguard (D above
@@ -132,7 +196,8 @@ bool Recommender::cannot_lift(const Scene& sc, std::size_t i) const {
 Limit Recommender::geometric_closure(const Scene& sc, std::size_t i) const {
   if (p_.criterion == UpliftCriterion::Safeguard) {
     const double d = peak_demand_ratio(sc.motions()[i], o_.simulation.gravity_mps2);
-    return sc.demand_factor * d > safeguard_limit_ratio(sc.body, p_.safeguard) ? Limit::Safeguard : Limit::None;
+    return sc.demand_factor * d > plinth::safeguard_limit_ratio(sc.body_of(i), p_.safeguard) ? Limit::Safeguard
+                                                                                              : Limit::None;
   }
   if (p_.limits.enlarged_slide_rock && is_harmonic(i) && enlarged_uplift(sc, i)) return Limit::EnlargedSlideRock;
   return Limit::None;
@@ -142,7 +207,6 @@ Limit Recommender::geometric_closure(const Scene& sc, std::size_t i) const {
 // scan over the whole range. need_rigid: also the rigid model's bounds of a motion that geometry
 // closes (for the rigid window); otherwise such a motion costs no simulation.
 MotionBounds Recommender::bounds(const Scene& sc, std::size_t i, const MotionBounds* hint, bool need_rigid) {
-  const GroundMotion& m = sc.motions()[i];
   MotionBounds b;
   const Limit closed = geometric_closure(sc, i);
   if (closed != Limit::None && !need_rigid) {
@@ -162,7 +226,7 @@ MotionBounds Recommender::bounds(const Scene& sc, std::size_t i, const MotionBou
   };
   Limit limit_seen = Limit::None;
   auto rock_fails = [&](double mu) {
-    const Limit v = upper_violation(sc, m, mu);
+    const Limit v = upper_violation(sc, i, mu);
     if (v != Limit::None) limit_seen = v;
     return v != Limit::None;
   };
@@ -171,7 +235,7 @@ MotionBounds Recommender::bounds(const Scene& sc, std::size_t i, const MotionBou
     b.rock_ok = br.ok;
     b.evaluations += br.evaluations;
     // The limit named is the one broken at the failing end of the final bracket.
-    b.rock_limit = upper_violation(sc, m, br.fail);
+    b.rock_limit = upper_violation(sc, i, br.fail);
   };
   const std::vector<double> g = grid();
   if (cannot_lift(sc, i)) {
@@ -237,7 +301,7 @@ MotionBounds Recommender::bounds(const Scene& sc, std::size_t i, const MotionBou
 
   // Sliding: the highest failing mu below the rock bound (clearance broken for mu below it).
   const double top = std::min(p_.mu_s_max, b.rock_ok);
-  auto slide_fail = [&](double mu) { return slide_fails(sc, m, mu); };
+  auto slide_fail = [&](double mu) { return slide_fails(sc, i, mu); };
   auto record_slide = [&](double ok, double fail) {
     const Bracket br = polish(slide_fail, ok, fail);
     b.slide_ok = br.ok;
@@ -304,10 +368,11 @@ std::vector<MotionBounds> Recommender::plate_bounds(const Scene& object, const s
                                                     const Scene& plated) {
   std::vector<MotionBounds> out(own.size());
   std::vector<bool> solve(own.size(), false);
-  const double b_min = std::min(object.body.half_width_left_m, object.body.half_width_right_m);
   for (std::size_t i = 0; i < own.size(); ++i) {
+    const RigidBody& body = object.body_of(i);
+    const double b_min = std::min(body.half_width_left_m, body.half_width_right_m);
     const double top = std::min(p_.mu_s_max, own[i].rigid_rock_ok);
-    const bool pure_sliding = std::isfinite(top) && top * (1 - p_.pad.mu_s_scatter) < b_min / object.body.cg_height_m;
+    const bool pure_sliding = std::isfinite(top) && top * (1 - p_.pad.mu_s_scatter) < b_min / body.cg_height_m;
     if (own[i].slide_ok != kInf && pure_sliding && cannot_lift(plated, i) && geometric_closure(plated, i) == Limit::None) {
       out[i].rock_ok = out[i].rigid_rock_ok = kInf;
       out[i].slide_ok = own[i].slide_ok;

@@ -35,9 +35,22 @@ struct Scene {
   // The safeguard criterion compares demand_factor x D with its limit: 1 for the object as it is,
   // 1 + sensitivity_step when a base plate is sized (the plate takes the rows' margin).
   double demand_factor = 1.0;
+  // Two footprint profiles in one problem (an oriented pair with a depth profile): the depth
+  // axis's body and, per motion, whether it runs along it (shared). Unset: every motion runs
+  // with `body`.
+  std::optional<RigidBody> depth_body{};
+  std::shared_ptr<const std::vector<bool>> on_depth{};
+  const RigidBody& body_of(std::size_t i) const { return depth_body && (*on_depth)[i] ? *depth_body : body; }
 };
 
-Scene scene_of(const RecommendProblem& p);
+// groups (may be null): with groups->on_depth, the depth cases run with problem.depth_body.
+Scene scene_of(const RecommendProblem& p, const MotionGroups* groups = nullptr);
+
+// The scene on a base plate of half-width b (a square plate: it widens both profiles alike).
+Scene on_base_plate(const Scene& object, double half_width_m);
+// The narrowest half-width of the scene's profiles, and b_eff / (FS h) of the narrower limit.
+double narrowest_half_width(const Scene& sc);
+double safeguard_limit_ratio(const Scene& sc, const SafeguardCriterion& sg);
 
 // The simulator's options for every question the recommender asks: a summary only (no
 // histories, no events), stopping at an overturn, and at the first uplift when that answers it.
@@ -53,14 +66,24 @@ struct PlateEval {
 
 class Recommender {
  public:
-  Recommender(const RecommendProblem& p, const RecommendOptions& o) : p_(p), o_(o) {}
+  // groups: the problem's motions are planar cases, several to a motion (an oriented pair); the
+  // requirement, the window and the counts of failing motions are then over the groups' motions,
+  // while every index the Recommender returns (Window, WindowBound) stays a case's.
+  Recommender(const RecommendProblem& p, const RecommendOptions& o, const MotionGroups* groups = nullptr)
+      : p_(p), o_(o), groups_(groups) {}
 
   long simulations() const { return sims_.load(); }
   long numerical_failures() const { return failures_.load(); }
   void progress(const std::string& stage, double f);
 
-  int allowed_failures() const { return detail::allowed_failures(p_); }
-  Window window(const std::vector<MotionBounds>& bs) const { return detail::window(bs, window_rule(p_, o_)); }
+  // The motions the requirement counts (the groups', or the problem's) and how many may fail.
+  int motion_count() const;
+  int allowed_failures() const;
+  // The cases of each counted motion (without groups, motion i is case i alone).
+  std::vector<std::vector<std::size_t>> cases_of_motions() const;
+  // How many counted motions have a failing case.
+  int failing_motions(const std::vector<bool>& case_fails) const;
+  Window window(const std::vector<MotionBounds>& bs) const;
   bool is_harmonic(std::size_t i) const { return i < p_.harmonic.size() && p_.harmonic[i]; }
 
   // --- bounds per motion (recommend_bounds.cpp) ---
@@ -74,7 +97,7 @@ class Recommender {
   // The object's bounds on a plate, reusing its clearance bounds where that is exact.
   std::vector<MotionBounds> plate_bounds(const Scene& object, const std::vector<MotionBounds>& own, const Scene& plated);
   // The largest excursions to the right (x > 0) and to the left at the low corner, m.
-  std::pair<double, double> worst_slide(const Scene& sc, const GroundMotion& m, double mu);
+  std::pair<double, double> worst_slide(const Scene& sc, std::size_t i, double mu);
 
   // --- direct checks (recommend_checks.cpp) ---
   WindowBound confirm(const Scene& sc, double mu, int motion, Limit limit, bool upper);
@@ -93,11 +116,11 @@ class Recommender {
   Surface slide_surface(const Scene& sc, double mu) const;
   Surface nominal_surface(const Scene& sc, double mu) const;
   SimulationResult run(const RigidBody& body, const Surface& s, const GroundMotion& m, const SimulationOptions& so);
-  Limit upper_violation(const Scene& sc, const GroundMotion& m, double mu);
+  Limit upper_violation(const Scene& sc, std::size_t i, double mu);
   Limit upper_violation(const SimulationResult& r) const;
   SimulationOptions slide_options() const;
   double slide_excess(const Scene& sc, const SimulationResult& r) const;
-  bool slide_fails(const Scene& sc, const GroundMotion& m, double mu);
+  bool slide_fails(const Scene& sc, std::size_t i, double mu);
   std::vector<double> grid() const;
   Bracket polish(const std::function<bool(double)>& fails, double ok, double fail);
   bool cannot_lift(const Scene& sc, std::size_t i) const;
@@ -106,6 +129,7 @@ class Recommender {
 
   const RecommendProblem& p_;
   const RecommendOptions& o_;
+  const MotionGroups* groups_ = nullptr;
   std::atomic<long> sims_{0};
   mutable std::atomic<long> failures_{0};
   std::mutex progress_mutex_;

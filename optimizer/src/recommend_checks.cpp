@@ -7,19 +7,19 @@
 
 namespace plinth::detail {
 
-// Counts motions breaking the upper (or the sliding) limit at mu, by direct simulation.
+// Counts motions (a group's cases: once) breaking the upper (or the sliding) limit at mu, by direct simulation.
 int Recommender::count_failures(const Scene& sc, double mu, bool upper) {
   std::vector<int> f(sc.motions().size(), 0);
   parallel_for(sc.motions().size(), o_.threads, [&](std::size_t i) {
     if (upper) {
-      f[i] = geometric_closure(sc, i) != Limit::None || upper_violation(sc, sc.motions()[i], mu) != Limit::None ? 1 : 0;
+      f[i] = geometric_closure(sc, i) != Limit::None || upper_violation(sc, i, mu) != Limit::None ? 1 : 0;
     } else {
-      f[i] = slide_fails(sc, sc.motions()[i], mu) ? 1 : 0;
+      f[i] = slide_fails(sc, i, mu) ? 1 : 0;
     }
   });
-  int c = 0;
-  for (int x : f) c += x;
-  return c;
+  std::vector<bool> fails(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) fails[i] = f[i] != 0;
+  return failing_motions(fails);
 }
 
 WindowBound Recommender::confirm(const Scene& sc, double mu, int motion, Limit limit, bool upper) {
@@ -41,8 +41,9 @@ WindowBound Recommender::confirm(const Scene& sc, double mu, int motion, Limit l
 }
 
 MotionCheck Recommender::check(const Scene& sc, std::size_t i, double mu, SimulationResult* rock_result) {
-  const SimulationResult hi = run(sc.body, rock_surface(sc, mu), sc.motions()[i], summary_options(o_.simulation, false));
-  const SimulationResult lo = run(sc.body, slide_surface(sc, mu), sc.motions()[i], slide_options());
+  const SimulationResult hi =
+      run(sc.body_of(i), rock_surface(sc, mu), sc.motions()[i], summary_options(o_.simulation, false));
+  const SimulationResult lo = run(sc.body_of(i), slide_surface(sc, mu), sc.motions()[i], slide_options());
   auto mode_reached = [](const SimulationResult& r) {
     const ModeTimes& t = r.time_in_mode;
     if (t.flight > 0) return Mode::Flight;
@@ -78,7 +79,7 @@ FrictionCurve Recommender::curves(const Scene& sc) {
   const std::size_t total = nm * fc.mu_s.size();
   parallel_for(total, o_.threads, [&](std::size_t t) {
     const std::size_t i = t / fc.mu_s.size(), k = t % fc.mu_s.size();
-    const SimulationResult r = run(sc.body, nominal_surface(sc, fc.mu_s[k]), sc.motions()[i], so);
+    const SimulationResult r = run(sc.body_of(i), nominal_surface(sc, fc.mu_s[k]), sc.motions()[i], so);
     fc.max_theta_over_alpha[i][k] = r.max_theta_over_alpha;
     fc.max_slide_m[i][k] = r.max_abs_slide;
     progress("curves", double(++done) / double(total));

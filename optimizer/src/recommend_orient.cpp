@@ -293,13 +293,15 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
   auto bad = [](const std::string& field, const std::string& what) { throw std::invalid_argument(field + ": " + what); };
   const OrientationSweep& os = p.orientations;
   if (os.simulated_per_axis < 0) bad("orientations.simulated_per_axis", "must be >= 0 (0 = all)");
-  if (p.required_fraction < 1) {
-    bad("pad.requirement", "a fraction below 1 is not supported with motion pairs or a depth axis yet (the "
-                           "orientations of one pair would have to pass or fail together); give 1");
-  }
   const bool two_profiles = p.depth_body && !(*p.depth_body == p.body);
   if (two_profiles) validate(*p.depth_body);
-  if (two_profiles && p.base_plate) bad("base_plate", "is not supported with a depth profile yet");
+  // The requirement counts motions (pairs), each failing where any of its orientation cases
+  // fails: the planar problem's cases are grouped by motion. Two profiles are two planar
+  // problems whose windows intersect when every pair must pass; when a pair may fail, or a base
+  // plate (square, widening both profiles alike) is sized, they are one problem whose cases run
+  // on their axis's profile ("joint"), so that one pair's cases on both axes fail together.
+  const int pair_failures = allowed_failures(static_cast<int>(p.motions.size()), p.required_fraction);
+  const bool joint = two_profiles && (pair_failures > 0 || p.base_plate);
 
   OrientationSummary summary;
   summary.swept = !os.fixed_deg;
@@ -346,16 +348,20 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
   }
   summary.cases = static_cast<int>(cases.size());
 
-  std::vector<Sub> subs(two_profiles ? 2 : 1);
+  const bool two_subs = two_profiles && !joint;
+  std::vector<Sub> subs(two_subs ? 2 : 1);
   for (std::size_t s = 0; s < subs.size(); ++s) {
     RecommendProblem& sp = subs[s].problem;
     sp = p;
     sp.body = s == 0 ? p.body : *p.depth_body;
-    sp.depth_body.reset();
+    if (!joint) sp.depth_body.reset();
     sp.orientations = OrientationSweep{};
+    // Every case must pass within its sub-problem; failures allowed are counted over the pairs.
+    if (pair_failures == 0) sp.required_fraction = 1.0;
     sp.motions.clear();
     sp.harmonic.clear();
   }
+  auto body_of_axis = [&](int axis) -> const RigidBody& { return two_profiles && axis == 1 ? *p.depth_body : p.body; };
   for (std::size_t i = 0; i < p.motions.size(); ++i) {
     for (int axis = 0; axis < (depth_runs ? 2 : 1); ++axis) {
       std::vector<std::size_t> group;
@@ -363,9 +369,9 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
         if (cases[c].motion == i && cases[c].axis == axis && !carried[c]) group.push_back(c);
       }
       if (group.empty()) continue;
-      Sub& sub = subs[two_profiles ? static_cast<std::size_t>(axis) : 0];
-      for (std::size_t c : screen(cases, group, p, o, sub.problem.body, &summary.screened_at_rest, &summary.screened_by_rank,
-                                  &sub.others)) {
+      Sub& sub = subs[two_subs ? static_cast<std::size_t>(axis) : 0];
+      for (std::size_t c : screen(cases, group, p, o, body_of_axis(axis), &summary.screened_at_rest,
+                                  &summary.screened_by_rank, &sub.others)) {
         sub.index.push_back(c);
         sub.problem.motions.push_back(planar(p, cases[c]));
         // A projected harmonic is a harmonic of the projected amplitude: eq. 3.2 still applies.
@@ -385,15 +391,46 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     if (sub.problem.motions.empty()) continue;  // every depth case carried by the width axis
     if (p.harmonic.empty()) sub.problem.harmonic.clear();
     for (int round = 0;; ++round) {
-      sub.result = recommend(sub.problem, o);
+      if (pair_failures > 0 || joint) {  // one planar problem: its cases grouped by pair
+        MotionGroups groups{{}, static_cast<int>(p.motions.size())};
+        for (std::size_t c : sub.index) {
+          groups.motion_of_case.push_back(static_cast<int>(cases[c].motion));
+          if (joint) groups.on_depth.push_back(cases[c].axis == 1);
+        }
+        sub.result = recommend_planar(sub.problem, o, &groups);
+      } else {
+        sub.result = recommend(sub.problem, o);
+      }
       if (!sub.result.feasible() || sub.others.empty()) break;
-      std::vector<double> excess(sub.others.size());
+      // With failures allowed, a pair that cannot close the window (it fails throughout it, or
+      // wherever the other pairs already use up the failures allowed: may_close) is one of the
+      // failures it allows: another case of it keeps every count in the window within the
+      // requirement, and adding failures cannot widen another run, so its ranked-out cases need
+      // no check this round.
+      std::vector<bool> skip(p.motions.size(), false);
+      if (pair_failures > 0) {
+        std::vector<MotionBounds> searched;
+        MotionGroups groups{{}, static_cast<int>(p.motions.size())};
+        for (std::size_t k = 0; k < sub.index.size(); ++k) {
+          MotionBounds b;
+          b.rock_ok = sub.result.per_motion[k].rock_bound;
+          b.slide_ok = sub.result.per_motion[k].slide_bound;
+          searched.push_back(b);
+          groups.motion_of_case.push_back(static_cast<int>(cases[sub.index[k]].motion));
+        }
+        const std::vector<bool> may = may_close(fold_by_motion(searched, groups), sub.result.mu_lo, sub.result.mu_hi,
+                                                pair_failures);
+        for (std::size_t i = 0; i < may.size(); ++i) skip[i] = !may[i];
+      }
+      std::vector<double> excess(sub.others.size(), -kInf);
       std::vector<int> runs(sub.others.size(), 0);
       detail::parallel_for(sub.others.size(), o.threads, [&](std::size_t k) {
-        excess[k] = probe_excess(p, o, sub.problem.body, cases[sub.others[k]], sub.result.mu_lo, sub.result.mu_hi, &runs[k]);
+        if (skip[cases[sub.others[k]].motion]) return;
+        const Case& ck = cases[sub.others[k]];
+        excess[k] = probe_excess(p, o, body_of_axis(ck.axis), ck, sub.result.mu_lo, sub.result.mu_hi, &runs[k]);
       });
       for (int n : runs) probe_simulations += n;
-      summary.probed += static_cast<int>(sub.others.size());
+      for (std::size_t c : sub.others) summary.probed += skip[cases[c].motion] ? 0 : 1;
       // The worst failing case of each motion and axis joins the search.
       std::vector<std::size_t> add;
       for (std::size_t k = 0; k < sub.others.size(); ++k) {
@@ -462,7 +499,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
     }
   } else {
     out = subs[0].result;
-    if (two_profiles) {  // the depth axis carried whole: its profile's safeguard limit still counts
+    if (two_subs) {  // the depth axis carried whole: its profile's safeguard limit still counts
       out.safeguard_limit_ratio = std::min(out.safeguard_limit_ratio, safeguard_limit_ratio(*p.depth_body, p.safeguard));
       out.diagnosis.depth_axis_carried = true;
     }
@@ -537,7 +574,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
                                         -1, "orientations"});
   }
   out.warnings = std::move(warnings);
-  out.required_motions = static_cast<int>(p.motions.size());  // every pair, at its worst orientation
+  out.required_motions = static_cast<int>(p.motions.size()) - pair_failures;  // pairs, each at its worst orientation
   out.orientations = std::move(summary);
   return out;
 }

@@ -5,6 +5,7 @@
 // orientation; the planar answers are then combined (the worst orientation governs).
 
 #include "plinth/optimizer/recommend.hpp"
+#include "recommend_window.hpp"
 
 namespace plinth::detail {
 
@@ -16,6 +17,11 @@ bool needs_orientations(const RecommendProblem& problem);
 // corner's run lifted. *simulations counts the runs.
 std::vector<MotionCheck> checks_at(const RecommendProblem& problem, const RecommendOptions& options, double mu_s,
                                    std::vector<bool>* rigid_uplift, long* simulations);
+
+// recommend() of a planar problem (no validation); groups: its motions are cases, several to a
+// motion, and the requirement counts the groups' motions (nullptr: each motion alone).
+Recommendation recommend_planar(const RecommendProblem& problem, const RecommendOptions& options,
+                                const MotionGroups* groups);
 
 // recommend() over the orientations; throws std::invalid_argument for what the expansion does
 // not support (a required fraction below 1, a base plate with two profiles).

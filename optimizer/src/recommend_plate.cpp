@@ -24,8 +24,7 @@ double narrowest_opening(double closed, double open, double tol, Opens&& opens) 
 // The smallest base-plate half-width in [lo, hi] that opens the window (nullopt: none does).
 std::optional<double> Recommender::plate_needed(const Scene& sc, double lo, double hi) {
   auto opens = [&](double bp) {
-    Scene s2 = sc;
-    s2.body = on_base_plate(sc.body, bp);
+    const Scene s2 = on_base_plate(sc, bp);
     return window(all_bounds(s2, nullptr, nullptr, "base_plate")).feasible;
   };
   if (!opens(hi)) return std::nullopt;
@@ -40,7 +39,7 @@ std::optional<double> Recommender::plate_needed(const Scene& sc, double lo, doub
 // Returns nullopt when no plate in range opens the window; *evaluated counts window solves.
 std::optional<std::pair<PlateEval, PlateDesign>> Recommender::design_plate(const Scene& sc, int* evaluated) {
   const BasePlate& bp = *p_.base_plate;
-  const double lower = std::max(bp.min_half_width_m, std::min(sc.body.half_width_left_m, sc.body.half_width_right_m));
+  const double lower = std::max(bp.min_half_width_m, narrowest_half_width(sc));
   const double upper = std::max(bp.max_half_width_m, lower);
   const double span = upper - lower;
   auto u_of = [&](double b) { return span > 0 ? (b - lower) / span : 0.0; };
@@ -56,8 +55,7 @@ std::optional<std::pair<PlateEval, PlateDesign>> Recommender::design_plate(const
     }
     PlateEval e;
     e.b = b;
-    Scene s2 = sc;
-    s2.body = on_base_plate(sc.body, b);
+    Scene s2 = on_base_plate(sc, b);
     if (p_.criterion == UpliftCriterion::Safeguard && o_.sensitivity) s2.demand_factor = 1 + o_.sensitivity_step;
     // Progress per window solve ("plate 7": the seventh plate width tried).
     e.bounds = all_bounds(s2, hint, nullptr, "plate " + std::to_string(*evaluated + 1));

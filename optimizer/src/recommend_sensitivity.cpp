@@ -52,6 +52,10 @@ std::vector<SensitivityRow> sensitivity_rows(Recommender& rc, const RecommendPro
     Scene s = scene;
     if (input == "size") s.body = on_chosen_plate(scaled_body(problem.body, 1 + d));
     if (input == "aspect_ratio") s.body = on_chosen_plate(widened_body(problem.body, 1 + d));
+    if (s.depth_body && input == "size") s.depth_body = on_chosen_plate(scaled_body(*problem.depth_body, 1 + d));
+    if (s.depth_body && input == "aspect_ratio") {
+      s.depth_body = on_chosen_plate(widened_body(*problem.depth_body, 1 + d));
+    }
     if (input == "clearance") {
       s.clearance_left_m *= 1 + d;
       s.clearance_right_m *= 1 + d;

@@ -4,10 +4,44 @@
 
 namespace plinth::detail {
 
-int allowed_failures(const RecommendProblem& problem) {
-  const int n = static_cast<int>(problem.motions.size());
-  const int required = static_cast<int>(std::ceil(problem.required_fraction * n - 1e-9));
+int allowed_failures(int n, double required_fraction) {
+  const int required = static_cast<int>(std::ceil(required_fraction * n - 1e-9));
   return n - std::clamp(required, 1, n);
+}
+
+int allowed_failures(const RecommendProblem& problem) {
+  return allowed_failures(static_cast<int>(problem.motions.size()), problem.required_fraction);
+}
+
+std::vector<MotionBounds> fold_by_motion(const std::vector<MotionBounds>& cases, const MotionGroups& groups,
+                                         std::vector<int>* rock_case, std::vector<int>* slide_case) {
+  const std::size_t n = static_cast<std::size_t>(groups.motions);
+  std::vector<MotionBounds> out(n);
+  std::vector<int> rock(n, -1), slide(n, -1), rigid(n, -1);
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const std::size_t i = static_cast<std::size_t>(groups.motion_of_case[c]);
+    const MotionBounds& b = cases[c];
+    MotionBounds& f = out[i];
+    if (rock[i] < 0 || b.rock_ok < f.rock_ok) {
+      f.rock_ok = b.rock_ok;
+      f.rock_limit = b.rock_limit;
+      rock[i] = static_cast<int>(c);
+    }
+    if (slide[i] < 0 || b.slide_ok > f.slide_ok) {
+      f.slide_ok = b.slide_ok;
+      slide[i] = static_cast<int>(c);
+    }
+    // NaN (not computed) only where no case of the motion has a rigid bound.
+    if (rigid[i] < 0 || b.rigid_rock_ok < f.rigid_rock_ok || std::isnan(f.rigid_rock_ok)) {
+      f.rigid_rock_ok = b.rigid_rock_ok;
+      f.rigid_rock_limit = b.rigid_rock_limit;
+      rigid[i] = static_cast<int>(c);
+    }
+    f.evaluations += b.evaluations;
+  }
+  if (rock_case) *rock_case = std::move(rock);
+  if (slide_case) *slide_case = std::move(slide);
+  return out;
 }
 
 WindowRule window_rule(const RecommendProblem& problem, const RecommendOptions& options) {
@@ -88,6 +122,30 @@ Window window(const std::vector<MotionBounds>& bs, const WindowRule& rule) {
   if (w.hi_motion < 0) w.hi_limit = Limit::SearchBound;
   if (w.lo_motion < 0) w.lo_limit = Limit::SearchBound;
   return w;
+}
+
+std::vector<bool> may_close(const std::vector<MotionBounds>& bs, double lo, double hi, int m) {
+  auto fails = [](const MotionBounds& b, double mu) { return mu > b.rock_ok || mu < b.slide_ok; };
+  // The failure counts are constant between breakpoints: the breakpoints in [lo, hi] and the
+  // (geometric) midpoints between them cover every piece.
+  std::vector<double> pts{lo, hi};
+  for (const auto& b : bs) {
+    for (double x : {b.rock_ok, b.slide_ok}) {
+      if (x > lo && x < hi) pts.push_back(x);
+    }
+  }
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  for (std::size_t k = pts.size(); k-- > 1;) pts.push_back(std::sqrt(pts[k] * pts[k - 1]));
+  std::vector<bool> out(bs.size(), false);
+  for (double mu : pts) {
+    int failing = 0;
+    for (const auto& b : bs) failing += fails(b, mu) ? 1 : 0;
+    for (std::size_t i = 0; i < bs.size(); ++i) {
+      if (!fails(bs[i], mu) && failing >= m) out[i] = true;  // the others' count is `failing`
+    }
+  }
+  return out;
 }
 
 FrictionWindow friction_window(const Window& w) {

@@ -48,11 +48,34 @@ struct WindowRule {
 
 // How many motions may fail: n - max(1, ceil(required_fraction n)).
 int allowed_failures(const RecommendProblem& problem);
+int allowed_failures(int motions, double required_fraction);
+
+// Several planar cases that make one motion (the orientations and axes of a pair): the motion
+// fails at mu where any of its cases fails, so the requirement counts motions, not cases.
+struct MotionGroups {
+  std::vector<int> motion_of_case;  // the motion each case belongs to, in [0, motions)
+  int motions = 0;
+  // Per case (or empty): it runs along the depth axis, with the problem's depth_body.
+  std::vector<bool> on_depth{};
+};
+
+// One motion's bounds from its cases': rock_ok (and rigid_rock_ok) the lowest, slide_ok the
+// highest, each with the limit of the case that sets it (the first on a tie). rock_case and
+// slide_case (when given) receive, per motion, the case that sets rock_ok and slide_ok (-1: none).
+std::vector<MotionBounds> fold_by_motion(const std::vector<MotionBounds>& cases, const MotionGroups& groups,
+                                         std::vector<int>* rock_case = nullptr, std::vector<int>* slide_case = nullptr);
 WindowRule window_rule(const RecommendProblem& problem, const RecommendOptions& options);
 
 // The widest (in log mu) friction range where at most allowed_failures motions break a limit,
 // and who closes it on either side.
 Window window(const std::vector<MotionBounds>& bounds, const WindowRule& rule);
+
+// Per motion: whether one more failing case of it (a failure set (rock_ok, inf) or (-inf, slide_ok)
+// of its own) could make more than allowed_failures motions fail somewhere in [lo, hi]; that is,
+// whether somewhere in [lo, hi] the motion passes while allowed_failures others fail. A motion
+// for which it is false (it fails throughout, or fails wherever the others already use up the
+// failures allowed) cannot close the window, whatever its other cases do.
+std::vector<bool> may_close(const std::vector<MotionBounds>& motions, double lo, double hi, int allowed_failures);
 
 // The public form of a window.
 FrictionWindow friction_window(const Window& w);

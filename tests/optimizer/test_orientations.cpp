@@ -129,16 +129,44 @@ TEST(Orientations, WorstOrientationOfAHarmonicPairIsTheClosedFormRotD100) {
   EXPECT_NEAR(rq.per_motion[0].axis_demand_ratio, A, A * (1 - std::cos(std::numbers::pi / 100)) + 1e-12);
 }
 
-TEST(Orientations, UnsupportedCombinationsAreRefused) {
-  const RigidBody body = make_body({0.2, 0.6, 10.0});
-  const GroundMotion a = harmonic(0.3, 2.0, 2.0);
-  RecommendProblem p = problem_of(body, {pair_of(a, a)}, 0.05);
-  p.required_fraction = 0.5;
-  EXPECT_THROW(recommend(p, fast_options()), std::invalid_argument);
-  p.required_fraction = 1.0;
-  p.depth_body = make_body({0.3, 0.6, 10.0});
-  p.base_plate = BasePlate{0.1, 0.3, 0.0};
-  EXPECT_THROW(recommend(p, fast_options()), std::invalid_argument);
+// A required fraction counts pairs: with two profiles, a pair's cases on both axes pass or fail
+// together. Three harmonic pairs under a 0.6 x 0.4 x 1.2 m block (safeguard limits 0.385 along the
+// width, 0.256 along the depth): A and B stay below both, C (0.4 g) is above the depth axis's limit
+// at most orientations. Every pair required: no window. Two of three: C is the failure allowed,
+// and the window is the one of A and B alone with every pair required (the same cases' bounds
+// from the same searches, here through the two axes' separate problems: equal to mu_tol, exactly
+// equal in practice).
+TEST(Orientations, ARequiredFractionCountsPairsOverBothProfiles) {
+  const RigidBody w = make_body({0.6, 1.2, 700.0}), d = make_body({0.4, 1.2, 700.0});
+  const GroundMotion a = pair_of(harmonic(0.15, 2.0, 3.0), harmonic(0.10, 3.0, 3.0));
+  const GroundMotion b = pair_of(harmonic(0.12, 1.5, 3.0), harmonic(0.17, 2.5, 3.0));
+  const GroundMotion c = pair_of(harmonic(0.40, 2.0, 3.0), harmonic(0.30, 2.0, 3.0));
+  const RecommendOptions o = fast_options();
+  RecommendProblem three = problem_of(w, {a, b, c}, 0.02, UpliftCriterion::Safeguard);
+  three.depth_body = d;
+  EXPECT_FALSE(recommend(three, o).feasible());
+  three.required_fraction = 0.66;
+  const Recommendation most = recommend(three, o);
+  RecommendProblem two = problem_of(w, {a, b}, 0.02, UpliftCriterion::Safeguard);
+  two.depth_body = d;
+  const Recommendation both = recommend(two, o);
+  ASSERT_TRUE(most.feasible()) << most.message;
+  ASSERT_TRUE(both.feasible()) << both.message;
+  EXPECT_NEAR(most.mu_lo, both.mu_lo, o.mu_tol);
+  EXPECT_NEAR(most.mu_hi, both.mu_hi, o.mu_tol);
+  std::printf("2 of 3 pairs: window %.4f..%.4f (%ld simulations); A and B: %.4f..%.4f (%ld)\n", most.mu_lo, most.mu_hi,
+              most.simulations, both.mu_lo, both.mu_hi, both.simulations);
+  EXPECT_EQ(most.required_motions, 2);
+  ASSERT_EQ(most.per_motion.size(), 3u);
+  EXPECT_FALSE(most.per_motion[2].at_reference.passes);
+  EXPECT_TRUE(most.per_motion[2].above_safeguard_limit);
+  EXPECT_EQ(most.per_motion[2].axis, "depth");
+  EXPECT_TRUE(most.per_motion[0].at_reference.passes);
+  EXPECT_TRUE(most.per_motion[1].at_reference.passes);
+  EXPECT_TRUE(most.orientations->two_profiles);
+  EXPECT_TRUE(most.lower.confirmed);
+  EXPECT_GE(most.lower.motion, 0);
+  EXPECT_LT(most.lower.motion, 2);  // a pair index (A or B), not a case's
 }
 
 // The screen (simulated_per_axis = 2: the most energetic and the largest-demand orientations,

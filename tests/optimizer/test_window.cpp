@@ -135,6 +135,76 @@ TEST(Window, AllowedFailuresFollowTheRequiredFraction) {
   EXPECT_EQ(allowed_failures(p), 6);
 }
 
+// Three pairs, each swept over orientations and both axes (cases 0-1: pair 0, 2-4: pair 1, 5:
+// pair 2). Pair 0 passes on [0.30, 0.60] along one axis and [0.10, 0.45] along the other, so it
+// passes on their intersection [0.30, 0.45]; pair 1 has one case that closes it above at 0.20 (it
+// fails on both axes beyond, but counts once); pair 2 passes on [0.15, 0.80].
+TEST(Window, AMotionFailingOnSeveralCasesCountsOnce) {
+  const std::vector<MotionBounds> cases{bounds(0.30, 0.60), bounds(0.10, 0.45, Limit::Uplift),  // pair 0
+                                        bounds(0.12, 0.20, Limit::Safeguard), bounds(0.05, 0.25),
+                                        bounds(-kInf, 0.9),                                      // pair 1
+                                        bounds(0.15, 0.80)};                                     // pair 2
+  const MotionGroups groups{{0, 0, 1, 1, 1, 2}, 3};
+  std::vector<int> rock_case, slide_case;
+  const std::vector<MotionBounds> folded = fold_by_motion(cases, groups, &rock_case, &slide_case);
+  ASSERT_EQ(folded.size(), 3u);
+  EXPECT_EQ(folded[0].slide_ok, 0.30);
+  EXPECT_EQ(folded[0].rock_ok, 0.45);
+  EXPECT_EQ(folded[0].rock_limit, Limit::Uplift);
+  EXPECT_EQ(folded[1].slide_ok, 0.12);
+  EXPECT_EQ(folded[1].rock_ok, 0.20);
+  EXPECT_EQ(folded[1].rock_limit, Limit::Safeguard);
+  EXPECT_EQ(rock_case, (std::vector<int>{1, 2, 5}));
+  EXPECT_EQ(slide_case, (std::vector<int>{0, 2, 5}));
+  // Every pair required: the intersection is empty (pair 1 closes at 0.20, pair 0 opens at 0.30).
+  EXPECT_FALSE(window(folded, rule(0)).feasible);
+  // One pair may fail: pair 1 is that one, and pairs 0 and 2 leave [0.30, 0.45] (on [0.15, 0.20],
+  // log-narrower, pair 0 fails instead).
+  const Window w = window(folded, rule(1));
+  EXPECT_TRUE(w.feasible);
+  EXPECT_EQ(w.lo, 0.30);
+  EXPECT_EQ(w.hi, 0.45);
+  EXPECT_EQ(rock_case[static_cast<std::size_t>(w.hi_motion)], 1);
+  EXPECT_EQ(slide_case[static_cast<std::size_t>(w.lo_motion)], 0);
+  // Counting cases instead: one failure allowed leaves only [0.15, 0.20] (above 0.25 cases 2 and 3
+  // of pair 1 both fail), and two give [0.12, 0.25], where two pairs fail (0 and 2 below 0.15, 0
+  // and 1 above 0.20).
+  const Window one_case = window(cases, rule(1));
+  EXPECT_EQ(one_case.lo, 0.15);
+  EXPECT_EQ(one_case.hi, 0.20);
+  const Window two_cases = window(cases, rule(2));
+  EXPECT_EQ(two_cases.lo, 0.12);
+  EXPECT_EQ(two_cases.hi, 0.25);
+  // One case per motion: the fold is the identity.
+  const std::vector<MotionBounds> one{bounds(0.1, 0.5), bounds(0.2, 0.4)};
+  const std::vector<MotionBounds> same = fold_by_motion(one, MotionGroups{{0, 1}, 2});
+  EXPECT_EQ(window(same, rule(0)).lo, window(one, rule(0)).lo);
+  EXPECT_EQ(window(same, rule(0)).hi, window(one, rule(0)).hi);
+}
+
+// Which motions one more failing case could let close a window: the pairs of the test above in
+// their window [0.30, 0.45] with one failure allowed. Pair 1 fails throughout it (it passes on
+// [0.12, 0.20] only), so it uses up the one failure everywhere: pairs 0 and 2, passing throughout,
+// would close the window with any further failing case, pair 1 never.
+TEST(Window, OnlyMotionsThatPassWhereTheFailuresAllowedAreUsedUpMayCloseTheWindow) {
+  const std::vector<MotionBounds> pairs{bounds(0.30, 0.45), bounds(0.12, 0.20), bounds(0.15, 0.80)};
+  EXPECT_EQ(may_close(pairs, 0.30, 0.45, 1), (std::vector<bool>{true, false, true}));
+  // Two failures allowed: nowhere in [0.30, 0.45] do two others fail, so no motion may close it.
+  EXPECT_EQ(may_close(pairs, 0.30, 0.45, 2), (std::vector<bool>{false, false, false}));
+  // A pair 3 passing on [0.25, 0.35] only: on (0.35, 0.45] it and pair 1 fail (the two allowed),
+  // and pairs 0 and 2 pass there, so they may close the window; where pair 3 passes, on
+  // [0.30, 0.35], only pair 1 fails, so a further case of pair 3 would still be allowed there.
+  const std::vector<MotionBounds> four{bounds(0.30, 0.45), bounds(0.12, 0.20), bounds(0.15, 0.80), bounds(0.25, 0.35)};
+  EXPECT_EQ(may_close(four, 0.30, 0.45, 2), (std::vector<bool>{true, false, true, false}));
+}
+
+TEST(Window, AllowedFailuresCountMotionsNotCases) {
+  EXPECT_EQ(allowed_failures(3, 0.66), 1);  // ceil(1.98) = 2 of 3 pairs
+  EXPECT_EQ(allowed_failures(6, 0.66), 2);  // the same fraction over 6 cases would allow 2
+  EXPECT_EQ(allowed_failures(3, 1.0), 0);
+  EXPECT_EQ(allowed_failures(1, 0.5), 0);   // at least one motion must pass
+}
+
 TEST(Window, PlacementIsTheGeometricMeanWhenCappedAndAMarginAboveTheBottomOtherwise) {
   const auto [capped, how_capped] = place_in(0.2, 0.8, true, 0.25);
   EXPECT_DOUBLE_EQ(capped, 0.4);  // sqrt(0.16), to round-off of the square root

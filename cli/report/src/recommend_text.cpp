@@ -31,9 +31,11 @@ std::string axes_text(const std::array<std::pair<double, double>, 2>& w) {
 std::string window_message(const RecommendProblem& p, const Recommendation& r) {
   const RecommendDiagnosis& d = r.diagnosis;
   std::ostringstream msg;
-  // A plate no wider than the object's narrower half-width changes nothing: none is needed.
-  const bool plate_widens =
-      r.base_plate && r.base_plate->half_width_m > std::min(p.body.half_width_left_m, p.body.half_width_right_m);
+  // A plate no wider than the object's narrower half-width (of either profile) changes nothing:
+  // none is needed.
+  double narrowest = std::min(p.body.half_width_left_m, p.body.half_width_right_m);
+  if (const auto& dp = p.depth_body) narrowest = std::min({narrowest, dp->half_width_left_m, dp->half_width_right_m});
+  const bool plate_widens = r.base_plate && r.base_plate->half_width_m > narrowest;
   if (r.base_plate && !plate_widens) {
     msg << "No base plate is needed (the object's own footprint gives the best margin net of plate cost): use";
   } else if (r.base_plate) {
