@@ -127,8 +127,7 @@ using detail::MotionBounds;
 using detail::Window;
 
 // What the sentence of a feasible recommendation says that the rest of the result does not.
-void diagnose_window(const RecommendProblem& problem, const RecommendOptions& options, const Window& w,
-                     Recommendation& out, int motions) {
+void diagnose_window(const RecommendOptions& options, const Window& w, Recommendation& out, int motions) {
   RecommendDiagnosis& d = out.diagnosis;
   d.closure = Closure::Window;
   d.upper = MotionRef{w.hi_motion};
@@ -269,7 +268,7 @@ Recommendation detail::recommend_planar(const RecommendProblem& problem, const R
   if (options.sensitivity) out.sensitivity = detail::sensitivity_rows(rc, problem, options, scene, bs, w, out.base_plate);
   if (out.feasible()) {
     detail::place_robustly(problem, options, w, out);
-    diagnose_window(problem, options, w, out, rc.motion_count());
+    diagnose_window(options, w, out, rc.motion_count());
   }
 
   out.reference_mu_s = reference_friction(problem, options, out);

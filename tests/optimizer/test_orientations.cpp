@@ -150,8 +150,8 @@ TEST(Orientations, ARequiredFractionCountsPairsOverBothProfiles) {
   RecommendProblem two = problem_of(w, {a, b}, 0.02, UpliftCriterion::Safeguard);
   two.depth_body = d;
   const Recommendation both = recommend(two, o);
-  ASSERT_TRUE(most.feasible()) << most.message;
-  ASSERT_TRUE(both.feasible()) << both.message;
+  ASSERT_TRUE(most.feasible());
+  ASSERT_TRUE(both.feasible());
   EXPECT_NEAR(most.mu_lo, both.mu_lo, o.mu_tol);
   EXPECT_NEAR(most.mu_hi, both.mu_hi, o.mu_tol);
   std::printf("2 of 3 pairs: window %.4f..%.4f (%ld simulations); A and B: %.4f..%.4f (%ld)\n", most.mu_lo, most.mu_hi,
