@@ -14,6 +14,7 @@ namespace plinth::report {
 using cli::ConservationRecordText;
 using cli::InputFileRecord;
 using cli::RecommendSpec;
+using cli::RecommendationText;
 using cli::RunRecord;
 
 namespace {
