@@ -247,7 +247,9 @@ class Simulation {
   void start();
   void advance_rest(const Segment& s);    // flat_modes.cpp
   void skip_resting_samples();            // flat_modes.cpp
-  void advance_slide(const Segment& s);   // flat_modes.cpp
+  // Inlined into run()'s sample loop as it always was: the compiler's own choice flips with the
+  // size of this file (out of line it cost +3.8 % of the slide scene's instructions).
+  [[gnu::always_inline]] inline void advance_slide(const Segment& s);  // flat_modes.cpp
   void advance_integrated(const Segment& s);
   // Integrates from t_ over `s` and the sample intervals after it until an event that changes the
   // mode (a rocking impact that keeps it rocking is handled inside), the end of the record or done_.
