@@ -217,9 +217,7 @@ GroundMotion make_pulse(const PulseSpec& spec) {
   }
   if (total > s.t.back()) s.add_zeros_until(0.0, total, dt);
 
-  static constexpr const char* kNames[] = {"one_sine", "one_cosine", "half_sine", "rectangular", "ricker"};
-  return to_motion(std::string("pulse_") + kNames[static_cast<int>(spec.shape)] + "_" + number_text(fp, Significant{6}) + "hz",
-                   std::move(s));
+  return to_motion(std::string("pulse_") + to_string(spec.shape) + "_" + number_text(fp, Significant{6}) + "hz", std::move(s));
 }
 
 GroundMotion make_kanai_tajimi(const KanaiTajimiSpec& spec) {

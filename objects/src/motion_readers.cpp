@@ -26,6 +26,7 @@ constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
   throw MotionReadError(line == 0 ? origin + ": " + what : origin + ":" + std::to_string(line) + ": " + what);
 }
 
+
 // Shown in messages: bounded, and with control bytes replaced, whatever the input holds.
 std::string quoted(std::string_view s) {
   constexpr std::size_t kMax = 60;
@@ -155,15 +156,6 @@ std::string read_text_file(const fs::path& path) {
   return text;
 }
 
-std::string units_name(AccelUnits u) {
-  switch (u) {
-    case AccelUnits::G: return "g";
-    case AccelUnits::MetresPerSecond2: return "m/s2";
-    case AccelUnits::CentimetresPerSecond2: return "cm/s2";
-  }
-  return "?";
-}
-
 // Units named after "UNITS OF" on AT2 line 3; nullopt when the line names none we know.
 std::optional<AccelUnits> at2_header_units(const std::string& up) {
   const std::size_t pos = up.find("UNITS OF");
@@ -246,7 +238,7 @@ std::optional<StatedUnits> stated_units(std::string_view word) {
 double checked_units(const StatedUnits& stated, const RecordReadOptions& options, const std::string& origin,
                      std::size_t line) {
   if (options.units && stated.units != options.units)
-    fail(origin, line, "the header says units of " + stated.name + " but units " + units_name(*options.units) +
+    fail(origin, line, "the header says units of " + stated.name + " but units " + to_string(*options.units) +
                            " were requested; leave units unset for this format");
   return stated.units == AccelUnits::G ? options.gravity_mps2 : stated.to_mps2;
 }
@@ -447,8 +439,8 @@ GroundMotion parse_peer_at2(const std::string& text, const std::string& origin, 
                         "); plinth needs the acceleration file (.AT2)");
   const std::optional<AccelUnits> header_units = at2_header_units(line3);
   if (header_units && options.units && *header_units != *options.units)
-    fail(origin, 3, "the header says units of " + units_name(*header_units) + " but units " +
-                        units_name(*options.units) + " were requested; leave units unset for AT2 files");
+    fail(origin, 3, "the header says units of " + std::string(to_string(*header_units)) + " but units " +
+                        to_string(*options.units) + " were requested; leave units unset for AT2 files");
   if (!header_units && !options.units)
     fail(origin, 3, "no known units after 'UNITS OF' in " + quoted(trim(header[2])) + "; give the units explicitly");
   const AccelUnits units = header_units ? *header_units : *options.units;
@@ -761,18 +753,6 @@ GroundMotion parse_itaca(const std::string& text, const std::string& origin, con
   m.time_s.resize(npts);
   for (std::size_t i = 0; i < npts; ++i) m.time_s[i] = static_cast<double>(i) * *dt;
   return m;
-}
-
-const char* to_string(RecordFormat format) {
-  switch (format) {
-    case RecordFormat::Auto: return "auto";
-    case RecordFormat::PeerAt2: return "at2";
-    case RecordFormat::TwoColumn: return "two_column";
-    case RecordFormat::CsmipV2: return "csmip_v2";
-    case RecordFormat::GeonetV2a: return "geonet_v2a";
-    case RecordFormat::Itaca: return "itaca";
-  }
-  return "?";
 }
 
 RecordFormat record_format_of(const std::string& text, const std::string& origin) {

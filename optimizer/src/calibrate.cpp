@@ -12,25 +12,6 @@
 
 namespace plinth {
 
-const char* to_string(CalibrationParameter p) {
-  switch (p) {
-    case CalibrationParameter::MuK: return "mu_k";
-    case CalibrationParameter::Restitution: return "e";
-    case CalibrationParameter::MuS: return "mu_s";
-    case CalibrationParameter::TimeShift: return "time_shift";
-  }
-  return "?";
-}
-
-const char* to_string(CalibrationTermination t) {
-  switch (t) {
-    case CalibrationTermination::Converged: return "converged";
-    case CalibrationTermination::NotConverged: return "not_converged";
-    case CalibrationTermination::Failed: return "failed";
-  }
-  return "?";
-}
-
 namespace {
 
 void require(bool ok, const std::string& what) {

@@ -25,10 +25,8 @@ std::vector<double> orientation_angles(const OrientationSweep& sweep) {
   return psi;
 }
 
-const char* axis_name(FootprintAxis axis) { return axis == FootprintAxis::Width ? "width" : "depth"; }
-
 std::string case_name(const std::string& motion, double psi_deg, FootprintAxis axis) {
-  return motion + "@" + number_text(psi_deg, Significant{6}) + "deg_" + axis_name(axis);
+  return motion + "@" + number_text(psi_deg, Significant{6}) + "deg_" + to_string(axis);
 }
 
 GroundMotion axis_motion(const GroundMotion& motion, double psi_deg, FootprintAxis axis) {

@@ -526,7 +526,7 @@ Recommendation recommend_oriented(const RecommendProblem& p, const RecommendOpti
       MotionOutcome mo = r.per_motion[k];
       if (seen[c.motion] && !worse(mo, out.per_motion[c.motion])) continue;
       mo.orientation_deg = c.psi_deg;
-      mo.axis = axis_name(axis_of(c.axis));
+      mo.axis = to_string(axis_of(c.axis));
       mo.axis_demand_ratio = mo.demand_ratio;
       out.per_motion[c.motion] = std::move(mo);
       seen[c.motion] = true;

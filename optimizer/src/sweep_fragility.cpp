@@ -76,17 +76,6 @@ double lognormal_fragility(double im, double median, double beta) {
   return standard_normal_cdf(std::log(im / median) / beta);
 }
 
-std::string fit_status_name(FitStatus s) {
-  switch (s) {
-    case FitStatus::Converged: return "converged";
-    case FitStatus::NoExceedance: return "no_exceedance";
-    case FitStatus::AllExceed: return "all_exceed";
-    case FitStatus::Separated: return "separated";
-    case FitStatus::NotConverged: return "not_converged";
-  }
-  return "unknown";
-}
-
 FragilityFit fit_lognormal_fragility(const std::vector<double>& levels, const std::vector<int>& trials,
                                      const std::vector<int>& exceed, const FragilityFitOptions& options) {
   if (levels.size() != trials.size() || levels.size() != exceed.size()) {
@@ -226,14 +215,9 @@ FragilityFit fit_lognormal_fragility(const std::vector<double>& levels, const st
 // ---- fragility analysis --------------------------------------------------------------------
 
 std::string intensity_name(const IntensityMeasureSpec& im) {
-  switch (im.kind) {
-    case IntensityKind::Pga: return "pga";
-    case IntensityKind::Pgv: return "pgv";
-    case IntensityKind::Sa:
-      return "sa(" + number_text(im.period_s, Significant{6}) + "s," + number_text(100 * im.damping, Significant{6}) + "%)";
-    case IntensityKind::SiteAg: return "ag";
-  }
-  return "unknown";
+  if (im.kind == IntensityKind::Sa)
+    return "sa(" + number_text(im.period_s, Significant{6}) + "s," + number_text(100 * im.damping, Significant{6}) + "%)";
+  return to_string(im.kind);
 }
 
 double intensity_of(const GroundMotion& motion, const IntensityMeasureSpec& im) {
@@ -304,7 +288,7 @@ FragilityRun fragility_run(const RigidBody& width, const RigidBody& depth, const
   const OrientedResult o = simulate_oriented(width, depth, surface, scaled(record, scale), sim, placement);
   FragilityRun run = run_of(o.governing(), scale);
   run.orientation_deg = o.orientation_deg;
-  run.axis = axis_name(o.axis);
+  run.axis = to_string(o.axis);
   for (const LimitState& ls : limit_states) run.exceeded.push_back(exceeds(run, ls) ? 1 : 0);
   return run;
 }

@@ -7,21 +7,10 @@ namespace plinth::detail {
 std::vector<std::string> history_names(const SimulationOptions& options) {
   std::vector<std::string> names{"t"};
   for (const HistoryRequest& r : options.histories) {
-    switch (r.channel) {
-      case Channel::Theta: names.push_back("theta"); break;
-      case Channel::ThetaDot: names.push_back("theta_dot"); break;
-      case Channel::X: names.push_back("x"); break;
-      case Channel::XDot: names.push_back("x_dot"); break;
-      case Channel::Y: names.push_back("y"); break;
-      case Channel::YDot: names.push_back("y_dot"); break;
-      case Channel::Mode: names.push_back("mode"); break;
-      case Channel::NormalForce: names.push_back("normal_force"); break;
-      case Channel::FrictionForce: names.push_back("friction_force"); break;
-      case Channel::CgAcceleration: names.push_back("cg_acceleration"); break;
-      case Channel::GroundAcceleration: names.push_back("ground_acceleration"); break;
-      case Channel::PointAcceleration:
-        names.push_back(options.points[static_cast<std::size_t>(r.point)].name + "_acceleration");
-        break;
+    if (r.channel == Channel::PointAcceleration) {
+      names.push_back(options.points[static_cast<std::size_t>(r.point)].name + "_acceleration");
+    } else {
+      names.push_back(to_string(r.channel));
     }
   }
   return names;

@@ -39,46 +39,6 @@
 
 namespace plinth {
 
-const char* to_string(Mode m) {
-  switch (m) {
-    case Mode::Rest: return "rest";
-    case Mode::Slide: return "slide";
-    case Mode::Rock: return "rock";
-    case Mode::SlideRock: return "slide_rock";
-    case Mode::Flight: return "flight";
-  }
-  return "?";
-}
-
-const char* to_string(EventKind k) {
-  switch (k) {
-    case EventKind::Slip: return "slip";
-    case EventKind::Stick: return "stick";
-    case EventKind::Reverse: return "reverse";
-    case EventKind::Uplift: return "uplift";
-    case EventKind::Impact: return "impact";
-    case EventKind::Landing: return "landing";
-    case EventKind::Liftoff: return "liftoff";
-    case EventKind::PivotSlip: return "pivot_slip";
-    case EventKind::PivotStick: return "pivot_stick";
-    case EventKind::Overturn: return "overturn";
-    case EventKind::ZenoRest: return "zeno_rest";
-    case EventKind::EndOfMotion: return "end_of_motion";
-  }
-  return "?";
-}
-
-const char* to_string(Termination t) {
-  switch (t) {
-    case Termination::EndOfMotion: return "end_of_motion";
-    case Termination::Overturned: return "overturned";
-    case Termination::FirstUplift: return "first_uplift";
-    case Termination::EventCapReached: return "event_cap_reached";
-    case Termination::NumericalFailure: return "numerical_failure";
-  }
-  return "?";
-}
-
 void validate(const SimulationOptions& o) {
   // The message is built only on failure: simulate() validates on every call.
   auto require = [](bool ok, auto&& message) {

@@ -60,7 +60,7 @@ TEST(SweepMap, ReproducesShentonsRegionsUnderUniformAcceleration) {
     const double edge = std::min({std::abs(A - mu), std::abs(A - gamma), std::abs(mu - gamma),
                                   std::abs(A - shenton_slide_rock_boundary(gamma, mu))});
     if (edge < 1e-3) continue;
-    const std::string expected = mode_name(report::shenton_mode(gamma, mu, A));
+    const std::string expected = to_string(report::shenton_mode(gamma, mu, A));
     ASSERT_EQ(f[mode_c], expected) << "gamma=" << gamma << " mu=" << mu << " A=" << A;
     modes.insert(expected);
     ++checked;

@@ -1,4 +1,4 @@
-// The one number formatter (number_text.hpp): each form against the printf / ostream text it replaced.
+// The one number formatter (number_text.hpp) and the enum name tables (enum_names.hpp).
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -8,11 +8,17 @@
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "plinth/objects/body.hpp"
+#include "plinth/objects/design_spectrum.hpp"
+#include "plinth/objects/generators.hpp"
+#include "plinth/objects/motion_readers.hpp"
 #include "plinth/objects/number_text.hpp"
+#include "plinth/objects/site.hpp"
 
 namespace plinth {
 namespace {
@@ -106,6 +112,38 @@ TEST(NumberText, DecimalsIsPrintfF) {
   // 1e300 has 301 digits before the point: the printf fallback.
   EXPECT_EQ(number_text(1e300, Decimals{2}), printf_text("%.*f", 2, 1e300));
   EXPECT_EQ(number_text(1e300, Decimals{2}).size(), 304u);
+}
+
+// One table drives both directions: every value's name reads back to it, and names are unique.
+template <class E>
+void expect_round_trip() {
+  std::set<std::string> names;
+  for (const auto& row : enum_names(E{})) {
+    EXPECT_STREQ(to_string(row.value), row.name);
+    EXPECT_EQ(from_string<E>(row.name), row.value) << row.name;
+    EXPECT_TRUE(names.insert(row.name).second) << "duplicate name " << row.name;
+  }
+  EXPECT_EQ(from_string<E>("no such name"), std::nullopt);
+  EXPECT_EQ(from_string<E>(""), std::nullopt);
+}
+
+TEST(EnumNames, ObjectsTablesRoundTrip) {
+  expect_round_trip<Corner>();
+  expect_round_trip<RecordFormat>();
+  expect_round_trip<AccelUnits>();
+  expect_round_trip<PulseShape>();
+  expect_round_trip<DesignCode>();
+  expect_round_trip<EnvelopeShape>();
+}
+
+TEST(EnumNames, NamesAreTheSpecVocabularyInTableOrder) {
+  EXPECT_EQ(quoted_names<AccelUnits>(), "\"g\", \"m/s2\", \"cm/s2\"");
+  EXPECT_EQ(quoted_names<RecordFormat>(), "\"auto\", \"at2\", \"two_column\", \"csmip_v2\", \"geonet_v2a\", \"itaca\"");
+  EXPECT_EQ(quoted_names<Corner>(" | "), "\"left\" | \"right\"");
+  EXPECT_STREQ(to_string(PulseShape::Ricker), "ricker");
+  EXPECT_STREQ(to_string(DesignCode::EC8), "EC8");
+  EXPECT_EQ(from_string<DesignCode>("ec8"), std::nullopt);  // case-sensitive, as the spec is
+  EXPECT_STREQ(to_string(static_cast<Corner>(7)), "?");
 }
 
 }  // namespace

@@ -349,14 +349,10 @@ CalibrateSpec parse_calibrate_spec(const json& spec, const std::filesystem::path
 
   const json& free = require_object(spec.at("free"), "free");
   reject_unknown_keys(free, "free", spec_tables::free_keys());
-  const std::vector<std::pair<std::string, CalibrationParameter>> kinds{{"mu_k", CalibrationParameter::MuK},
-                                                                        {"e", CalibrationParameter::Restitution},
-                                                                        {"mu_s", CalibrationParameter::MuS},
-                                                                        {"time_shift", CalibrationParameter::TimeShift}};
-  for (const auto& [key, kind] : kinds) {
+  for (const auto& [kind, key] : kCalibrationParameterNames) {
     if (free.contains(key)) pr.free.push_back(parse_free(free.at(key), join("free", key), kind));
   }
-  if (pr.free.empty()) throw SpecError("free", "no free parameter; give at least one of \"mu_k\", \"e\", \"mu_s\", \"time_shift\"");
+  if (pr.free.empty()) throw SpecError("free", "no free parameter; give at least one of " + quoted_names<CalibrationParameter>());
 
   if (spec.contains("window")) {
     const json& w = require_object(spec.at("window"), "window");

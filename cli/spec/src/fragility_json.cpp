@@ -12,16 +12,6 @@ using nlohmann::ordered_json;
 
 namespace {
 
-std::string kind_name(LimitKind k) {
-  switch (k) {
-    case LimitKind::Uplift: return "uplift";
-    case LimitKind::ThetaOverAlpha: return "theta_over_alpha";
-    case LimitKind::Overturn: return "overturn";
-    case LimitKind::Slide: return "slide";
-  }
-  return "unknown";
-}
-
 // The optimizer's message names SI levels; this one uses the spec's units.
 std::string separated_message(const FragilitySpec& spec, const std::vector<int>& exceed) {
   const int n = static_cast<int>(spec.sim.motions.size());
@@ -53,7 +43,7 @@ ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& r)
     const FragilityFit& fit = r.fits[s];
     ordered_json e;
     e["name"] = ls.name;
-    e["kind"] = kind_name(ls.kind);
+    e["kind"] = to_string(ls.kind);
     if (ls.kind == LimitKind::ThetaOverAlpha) e["threshold"] = ls.threshold;
     if (ls.kind == LimitKind::Slide && std::isnan(ls.threshold_left)) e["clearance"] = ls.threshold;
     if (ls.kind == LimitKind::Slide && !std::isnan(ls.threshold_left)) {
@@ -63,7 +53,7 @@ ordered_json fragility_json(const FragilitySpec& spec, const FragilityResult& r)
     std::vector<double> frac;
     for (int k : r.exceed_count[s]) frac.push_back(static_cast<double>(k) / static_cast<double>(spec.sim.motions.size()));
     e["fraction"] = frac;
-    e["fit"] = {{"status", fit_status_name(fit.status)},
+    e["fit"] = {{"status", to_string(fit.status)},
                 {"median", number_or_null(fit.median / factor)},
                 {"beta", number_or_null(fit.beta)},
                 {"ln_median_se", number_or_null(fit.ln_median_se)},

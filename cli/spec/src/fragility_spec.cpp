@@ -68,11 +68,9 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
   reject_unknown_keys(f, path, spec_tables::fragility_keys());
   FragilityOptions& o = out.options;
   const std::string measure = f.contains("measure") ? get_string(f, "measure", path) : "pga";
-  if (measure == "pga") o.measure.kind = IntensityKind::Pga;
-  else if (measure == "pgv") o.measure.kind = IntensityKind::Pgv;
-  else if (measure == "sa") o.measure.kind = IntensityKind::Sa;
-  else if (measure == "ag") o.measure.kind = IntensityKind::SiteAg;
-  else throw SpecError(join(path, "measure"), "unknown value \"" + measure + "\"; accepted: \"pga\", \"pgv\", \"sa\", \"ag\"");
+  const auto kind = from_string<IntensityKind>(measure);
+  if (!kind) throw SpecError(join(path, "measure"), "unknown value \"" + measure + "\"; accepted: " + quoted_names<IntensityKind>());
+  o.measure.kind = *kind;
   if (o.measure.kind == IntensityKind::SiteAg) {
     // The site's own a_g: every record of a site set (and its floor motion) is linear in it.
     const bool site = base.contains("motions") && base.at("motions").is_object() && base.at("motions").contains("site") &&
@@ -123,13 +121,14 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
       reject_unknown_keys(ls[i], p, spec_tables::limit_state_keys());
       LimitState s;
       const std::string kind = get_string(ls[i], "kind", p);
-      if (kind == "uplift") s.kind = LimitKind::Uplift;
-      else if (kind == "overturn") s.kind = LimitKind::Overturn;
-      else if (kind == "theta_over_alpha") {
-        s.kind = LimitKind::ThetaOverAlpha;
+      const auto limit = from_string<LimitKind>(kind);
+      if (!limit) {
+        throw SpecError(join(p, "kind"), "unknown value \"" + kind + "\"; accepted: " + quoted_names<LimitKind>());
+      }
+      s.kind = *limit;
+      if (s.kind == LimitKind::ThetaOverAlpha) {
         s.threshold = get_positive(ls[i], "threshold", p);
-      } else if (kind == "slide") {
-        s.kind = LimitKind::Slide;
+      } else if (s.kind == LimitKind::Slide) {
         // As recommend's clearance: one value, or {"left", "right"} for the signed slide
         // (x > 0 to the right), the motions' polarity taken as given.
         const json* c = ls[i].contains("clearance") ? &ls[i].at("clearance") : nullptr;
@@ -141,8 +140,6 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
         } else {
           s.threshold = get_positive(ls[i], "clearance", p);
         }
-      } else {
-        throw SpecError(join(p, "kind"), "unknown value \"" + kind + "\"; accepted: \"uplift\", \"theta_over_alpha\", \"overturn\", \"slide\"");
       }
       if (s.kind != LimitKind::ThetaOverAlpha && ls[i].contains("threshold")) throw SpecError(join(p, "threshold"), "only applies to \"theta_over_alpha\"");
       if (s.kind != LimitKind::Slide && ls[i].contains("clearance")) throw SpecError(join(p, "clearance"), "only applies to \"slide\"");

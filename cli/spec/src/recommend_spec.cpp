@@ -324,9 +324,9 @@ void parse_base_plate(const json& j, RecommendProblem& p) {
 void parse_criterion(const json& j, RecommendProblem& p) {
   const std::string path = "criterion";
   auto named = [&](const std::string& v, const std::string& at) {
-    if (v == "safeguard") return UpliftCriterion::Safeguard;
-    if (v == "rigid") return UpliftCriterion::Rigid;
-    throw SpecError(at, "unknown criterion \"" + v + "\"; accepted: \"safeguard\" (default), \"rigid\"");
+    if (const auto criterion = from_string<UpliftCriterion>(v)) return *criterion;
+    throw SpecError(at, "unknown criterion \"" + v + "\"; accepted: \"" + to_string(UpliftCriterion::Safeguard) +
+                            "\" (default), \"" + to_string(UpliftCriterion::Rigid) + "\"");
   };
   if (j.is_string()) {
     p.criterion = named(j.get<std::string>(), path);

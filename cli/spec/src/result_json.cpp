@@ -8,16 +8,7 @@ namespace plinth::cli {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-// The solver's own names (already snake_case) are the JSON vocabulary.
-std::string mode_name(Mode m) { return to_string(m); }
-std::string event_name(EventKind k) { return to_string(k); }
-std::string termination_name(Termination t) { return to_string(t); }
-
 namespace {
-
-std::string corner_name(Corner c) { return c == Corner::Left ? "left" : "right"; }
-
-std::string rocking_name(RockingModel r) { return r == RockingModel::Linearized ? "linearized" : "nonlinear"; }
 
 // Histories print 17 significant digits (printf's "%.17g"), as they always have.
 std::string format_value(double x) { return number_text(x, Significant{17}); }
@@ -108,7 +99,7 @@ ordered_json summary_json(const SimulationResult& r, const std::vector<BodyPoint
                        {"rock", r.time_in_mode.rock},
                        {"slide_rock", r.time_in_mode.slide_rock},
                        {"flight", r.time_in_mode.flight}};
-  j["first_mode"] = mode_name(r.first_mode);
+  j["first_mode"] = to_string(r.first_mode);
   j["first_slip_time"] = number_or_null(r.first_slip_time_s);
   j["first_uplift_time"] = number_or_null(r.first_uplift_time_s);
   j["peak_abs_acceleration"] = number_or_null(r.peak_abs_acceleration_mps2);
@@ -128,22 +119,22 @@ ordered_json summary_json(const SimulationResult& r, const std::vector<BodyPoint
                      {"atol", r.tolerances.atol},
                      {"event_tol", r.tolerances.event_tol_s},
                      {"zeno_tail", r.tolerances.zeno_tail_s},
-                     {"rocking", rocking_name(r.tolerances.rocking)},
+                     {"rocking", to_string(r.tolerances.rocking)},
                      {"steps", r.tolerances.steps},
                      {"rejected_steps", r.tolerances.rejected_steps},
                      {"rhs_evaluations", r.tolerances.rhs_evaluations}};
-  j["termination"] = termination_name(r.termination);
+  j["termination"] = to_string(r.termination);
   j["message"] = r.message;
   j["end_time"] = number_or_null(r.end_time_s);
   if (with_events) {
     ordered_json events = ordered_json::array();
     for (const Event& e : r.events) {
       events.push_back({{"time", number_or_null(e.time_s)},
-                        {"kind", event_name(e.kind)},
-                        {"mode_before", mode_name(e.before)},
-                        {"mode_after", mode_name(e.after)},
-                        {"pivot_before", corner_name(e.pivot_before)},
-                        {"pivot_after", corner_name(e.pivot_after)},
+                        {"kind", to_string(e.kind)},
+                        {"mode_before", to_string(e.before)},
+                        {"mode_after", to_string(e.after)},
+                        {"pivot_before", to_string(e.pivot_before)},
+                        {"pivot_after", to_string(e.pivot_after)},
                         {"state",
                          {{"x", e.state.x},
                           {"x_dot", e.state.x_dot},

@@ -11,7 +11,7 @@ namespace {
 nlohmann::ordered_json orientation_json(const OrientedResult& o, const SimulateSpec& spec) {
   nlohmann::ordered_json j;
   j["orientation_deg"] = o.orientation_deg;
-  j["axis"] = axis_name(o.axis);
+  j["axis"] = to_string(o.axis);
   j["swept"] = !spec.placement.fixed_deg.has_value();
   j["orientations"] = o.orientations;
   j["width"] = summary_json(o.width, spec.options.points, o.axis == FootprintAxis::Width && spec.options.record_events);

@@ -511,10 +511,8 @@ constexpr double kMaxSamples = 5.0e7;
 
 AccelUnits parse_units_value(const json& j, const std::string& path) {
   const std::string u = get_string(j, "units", path);
-  if (u == "g") return AccelUnits::G;
-  if (u == "m/s2") return AccelUnits::MetresPerSecond2;
-  if (u == "cm/s2") return AccelUnits::CentimetresPerSecond2;
-  throw SpecError(join(path, "units"), "unknown units \"" + u + "\"; accepted: \"g\", \"m/s2\", \"cm/s2\"");
+  if (const auto units = from_string<AccelUnits>(u)) return *units;
+  throw SpecError(join(path, "units"), "unknown units \"" + u + "\"; accepted: " + quoted_names<AccelUnits>());
 }
 
 // Units are never defaulted where the spec gives an acceleration: 0.3 in g and in m/s^2
@@ -750,17 +748,9 @@ GroundMotion parse_record(const json& j, const std::filesystem::path& base_dir, 
   opts.gravity_mps2 = gravity_mps2;
   if (j.contains("format")) {
     const std::string f = get_string(j, "format", path);
-    bool known = false;
-    std::string accepted;
-    for (RecordFormat r : {RecordFormat::Auto, RecordFormat::PeerAt2, RecordFormat::TwoColumn, RecordFormat::CsmipV2,
-                           RecordFormat::GeonetV2a, RecordFormat::Itaca}) {
-      accepted += std::string(accepted.empty() ? "" : ", ") + "\"" + to_string(r) + "\"";
-      if (f == to_string(r)) {
-        opts.format = r;
-        known = true;
-      }
-    }
-    if (!known) throw SpecError(join(path, "format"), "unknown format \"" + f + "\"; accepted: " + accepted);
+    const auto format = from_string<RecordFormat>(f);
+    if (!format) throw SpecError(join(path, "format"), "unknown format \"" + f + "\"; accepted: " + quoted_names<RecordFormat>());
+    opts.format = *format;
   }
   if (j.contains("units")) opts.units = parse_units_value(j, path);
   if (j.contains("column")) {
@@ -892,11 +882,7 @@ GroundMotion parse_pulse(const json& j, const std::string& type, const std::stri
                          double gravity_mps2) {
   PulseSpec p;
   const bool has_phase = type == "one_sine" || type == "one_cosine";  // the others have a fixed shape
-  if (type == "one_sine") p.shape = PulseShape::OneSine;
-  else if (type == "one_cosine") p.shape = PulseShape::OneCosine;
-  else if (type == "half_sine") p.shape = PulseShape::HalfSine;
-  else if (type == "rectangular") p.shape = PulseShape::Rectangular;
-  else p.shape = PulseShape::Ricker;
+  p.shape = from_string<PulseShape>(type).value_or(PulseShape::Ricker);  // the caller dispatched on a pulse type
   reject_unknown_keys(j, path, spec_keys::motion_keys(type, !allow_vertical));
   p.amplitude_mps2 = get_number(j, "amplitude", path) * required_units_factor(j, path, "amplitude", gravity_mps2);
   const bool has_f = j.contains("frequency"), has_d = j.contains("duration");

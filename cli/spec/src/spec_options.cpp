@@ -134,20 +134,6 @@ int positive_int_or(const json& j, const std::string& key, const std::string& pa
   return static_cast<int>(x);
 }
 
-const std::vector<std::pair<std::string, Channel>> kChannels{
-    {"theta", Channel::Theta},
-    {"theta_dot", Channel::ThetaDot},
-    {"x", Channel::X},
-    {"x_dot", Channel::XDot},
-    {"y", Channel::Y},
-    {"y_dot", Channel::YDot},
-    {"mode", Channel::Mode},
-    {"normal_force", Channel::NormalForce},
-    {"friction_force", Channel::FrictionForce},
-    {"cg_acceleration", Channel::CgAcceleration},
-    {"ground_acceleration", Channel::GroundAcceleration},
-};
-
 std::vector<BodyPoint> parse_points(const json& j, const std::string& path) {
   if (!j.is_array()) throw SpecError(path, "must be a list of {\"name\", \"x\", \"y\"} objects");
   std::vector<BodyPoint> points;
@@ -230,9 +216,9 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
   o.max_events = positive_int_or(j, "max_events", path, o.max_events, ranges::kMaxEvents);
   if (j.contains("rocking")) {
     const std::string r = get_string(j, "rocking", path);
-    if (r == "nonlinear") o.rocking = RockingModel::Nonlinear;
-    else if (r == "linearized") o.rocking = RockingModel::Linearized;
-    else throw SpecError(join(path, "rocking"), "unknown value \"" + r + "\"; accepted: \"nonlinear\", \"linearized\"");
+    const auto rocking = from_string<RockingModel>(r);
+    if (!rocking) throw SpecError(join(path, "rocking"), "unknown value \"" + r + "\"; accepted: " + quoted_names<RockingModel>());
+    o.rocking = *rocking;
   }
   o.gravity_mps2 = gravity_or(j, path, o.gravity_mps2);
   o.overturn_angle_rad = positive_or(j, "overturn_angle", path, o.overturn_angle_rad);
@@ -260,9 +246,8 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
         throw SpecError(p, "\"" + name + "\" is requested twice");
       }
       seen.push_back(name);
-      const auto builtin = std::find_if(kChannels.begin(), kChannels.end(), [&](const auto& c) { return c.first == name; });
-      if (builtin != kChannels.end()) {
-        o.histories.push_back({builtin->second, -1});
+      if (const auto builtin = from_string<Channel>(name)) {
+        o.histories.push_back({*builtin, -1});
         continue;
       }
       const std::string suffix = "_acceleration";
@@ -279,9 +264,7 @@ SimulationOptions parse_simulation_options(const json& j, const RigidBody& body,
           continue;
         }
       }
-      std::string accepted;
-      for (const auto& c : kChannels) accepted += "\"" + c.first + "\", ";
-      accepted += "\"top_acceleration\"";
+      std::string accepted = quoted_names<Channel>() + ", \"top_acceleration\"";
       for (const auto& q : o.points) {
         if (q.name != "top") accepted += ", \"" + q.name + "_acceleration\"";
       }

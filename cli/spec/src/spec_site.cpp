@@ -31,12 +31,16 @@ Envelope parse_envelope(const json& j, const std::string& path) {
   require_object(j, path);
   Envelope e;
   const std::string shape = j.contains("shape") ? get_string(j, "shape", path) : "trapezoidal";
-  if (shape == "trapezoidal") {
+  const auto named = from_string<EnvelopeShape>(shape);
+  if (!named) {
+    throw SpecError(join(path, "shape"), "unknown envelope \"" + shape + "\"; accepted: " + quoted_names<EnvelopeShape>());
+  }
+  if (*named == EnvelopeShape::Trapezoidal) {
     reject_unknown_keys(j, path, {"shape", "rise", "strong", "decay"});
     e.rise_s = get_non_negative_or(j, "rise", path, e.rise_s);
     e.strong_s = j.contains("strong") ? get_positive(j, "strong", path) : e.strong_s;
     e.decay_s = get_non_negative_or(j, "decay", path, e.decay_s);
-  } else if (shape == "saragoni_hart") {
+  } else {
     reject_unknown_keys(j, path, {"shape", "duration", "epsilon", "eta"});
     e.shape = EnvelopeShape::SaragoniHart;
     e.duration_s = j.contains("duration") ? get_positive(j, "duration", path) : e.duration_s;
@@ -44,8 +48,6 @@ Envelope parse_envelope(const json& j, const std::string& path) {
     e.eta = get_number_or(j, "eta", path, e.eta);
     if (!(e.epsilon > 0.0 && e.epsilon < 1.0)) throw SpecError(join(path, "epsilon"), "must be in (0, 1)");
     if (!(e.eta > 0.0 && e.eta < 1.0)) throw SpecError(join(path, "eta"), "must be in (0, 1)");
-  } else {
-    throw SpecError(join(path, "shape"), "unknown envelope \"" + shape + "\"; accepted: \"trapezoidal\", \"saragoni_hart\"");
   }
   return e;
 }
@@ -121,8 +123,10 @@ TargetSpectrum parse_target_spectrum(const json& j, const std::string& path) {
   require_object(j, path);
   TargetSpectrum t;
   const std::string code = get_string(j, "code", path);
-  if (code == "EC8") {
-    t.code = DesignCode::EC8;
+  const auto named = from_string<DesignCode>(code);
+  if (!named) throw SpecError(join(path, "code"), "unknown code \"" + code + "\"; accepted: " + quoted_names<DesignCode>());
+  t.code = *named;
+  if (t.code == DesignCode::EC8) {
     t.ec8.agr_mps2 = get_positive(j, "ag_g", path) * kStandardGravity;
     const std::string ground = get_string(j, "ground_type", path);
     if (ground.size() != 1 || ground[0] < 'A' || ground[0] > 'E') {
@@ -132,14 +136,12 @@ TargetSpectrum parse_target_spectrum(const json& j, const std::string& path) {
     t.ec8.type = whole_number(j, "spectrum_type", path, 1, 1, 2);
     t.ec8.importance_factor = j.contains("importance_factor") ? get_positive(j, "importance_factor", path) : 1.0;
     t.ec8.damping = damping_ratio(j, "damping", path, 0.05);
-  } else if (code == "ASCE7") {
-    t.code = DesignCode::ASCE7;
+  } else if (t.code == DesignCode::ASCE7) {
     t.asce7 = {get_positive(j, "S_DS", path), get_positive(j, "S_D1", path), get_positive(j, "T_L", path)};
     if (j.contains("damping") && get_number(j, "damping", path) != 0.05) {
       throw SpecError(join(path, "damping"), "the ASCE 7 spectrum is defined for 5 % damping only");
     }
-  } else if (code == "table") {
-    t.code = DesignCode::Table;
+  } else {
     const std::string tp = join(path, "table");
     const double factor = acceleration_units(j, path, "table");
     if (!j.contains("table") || !j.at("table").is_array()) throw SpecError(tp, "is required: a list of [T (s), Sa] pairs");
@@ -154,8 +156,6 @@ TargetSpectrum parse_target_spectrum(const json& j, const std::string& path) {
     if (j.contains("damping") && get_number(j, "damping", path) != 0.05) {
       throw SpecError(join(path, "damping"), "a table is taken as 5 %-damped; other damping is not supported");
     }
-  } else {
-    throw SpecError(join(path, "code"), "unknown code \"" + code + "\"; accepted: \"EC8\", \"ASCE7\", \"table\"");
   }
   try {
     validate(t);

@@ -135,12 +135,15 @@ std::string bad_output_cell(const std::string& column, const std::string& cell) 
     return std::isfinite(x) ? "" : "\"" + cell + "\" is not finite (plinth writes an empty cell)";
   }
   static const std::set<std::string> words = [] {
-    std::set<std::string> w{"left", "right", "nonlinear", "linearized", "width", "depth"};
-    for (Mode m : {Mode::Rest, Mode::Slide, Mode::Rock, Mode::SlideRock, Mode::Flight}) w.insert(mode_name(m));
-    for (Termination t : {Termination::EndOfMotion, Termination::Overturned, Termination::FirstUplift,
-                          Termination::EventCapReached, Termination::NumericalFailure}) {
-      w.insert(termination_name(t));
-    }
+    std::set<std::string> w;
+    const auto add = [&w](const auto& table) {
+      for (const auto& row : table) w.insert(row.name);
+    };
+    add(kCornerNames);
+    add(kRockingModelNames);
+    add(kFootprintAxisNames);
+    add(kModeNames);
+    add(kTerminationNames);
     return w;
   }();
   return words.count(cell) ? "" : "\"" + cell + "\" is not a number or a value plinth writes";
@@ -182,11 +185,11 @@ CellWriter fast_writer(const std::string& key) {
       {"residual_slide", [](const SimulationResult& r, std::string& o) { append_number(o, r.residual_slide); }},
       {"slide_path", [](const SimulationResult& r, std::string& o) { append_number(o, r.slide_path); }},
       {"impacts", [](const SimulationResult& r, std::string& o) { o += std::to_string(r.impacts); }},
-      {"first_mode", [](const SimulationResult& r, std::string& o) { o += mode_name(r.first_mode); }},
+      {"first_mode", [](const SimulationResult& r, std::string& o) { o += to_string(r.first_mode); }},
       {"first_slip_time", [](const SimulationResult& r, std::string& o) { append_number(o, r.first_slip_time_s); }},
       {"first_uplift_time", [](const SimulationResult& r, std::string& o) { append_number(o, r.first_uplift_time_s); }},
       {"peak_abs_acceleration", [](const SimulationResult& r, std::string& o) { append_number(o, r.peak_abs_acceleration_mps2); }},
-      {"termination", [](const SimulationResult& r, std::string& o) { o += termination_name(r.termination); }},
+      {"termination", [](const SimulationResult& r, std::string& o) { o += to_string(r.termination); }},
       {"end_time", [](const SimulationResult& r, std::string& o) { append_number(o, r.end_time_s); }},
       {"time_in_mode.rest", [](const SimulationResult& r, std::string& o) { append_number(o, r.time_in_mode.rest); }},
       {"time_in_mode.slide", [](const SimulationResult& r, std::string& o) { append_number(o, r.time_in_mode.slide); }},
@@ -268,7 +271,7 @@ class SweepRows {
       }
       row += ',';
       if (c.key == "orientation_deg") append_number(row, oriented->orientation_deg);
-      else if (c.key == "axis") row += axis_name(oriented->axis);
+      else if (c.key == "axis") row += to_string(oriented->axis);
       else if (c.fast) c.fast(r, row);
       else row += output_cell(c.key, r, ps.options.points);
     }

@@ -309,8 +309,9 @@ std::vector<json> parse_range(const json& j, const std::string& path) {
     Spacing spacing = Spacing::Linear;
     if (j.contains("spacing")) {
       const std::string s = get_string(j, "spacing", path);
-      if (s == "log") spacing = Spacing::Log;
-      else if (s != "linear") throw SpecError(join(path, "spacing"), "unknown value \"" + s + "\"; accepted: \"linear\", \"log\"");
+      const auto named = from_string<Spacing>(s);
+      if (!named) throw SpecError(join(path, "spacing"), "unknown value \"" + s + "\"; accepted: " + quoted_names<Spacing>());
+      spacing = *named;
     }
     if (spacing == Spacing::Log && (from <= 0 || to <= 0)) {
       throw SpecError(path, "log spacing needs from > 0 and to > 0");

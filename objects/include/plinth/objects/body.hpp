@@ -3,14 +3,20 @@
 // Conventions (docs/physics.md): SI units, x to the right, y up, theta clockwise positive,
 // so theta > 0 is rotation about the right base corner.
 
+#include <array>
 #include <optional>
 #include <string>
+
+#include "plinth/objects/enum_names.hpp"
 
 namespace plinth {
 
 inline constexpr double kStandardGravity = 9.80665;  // m/s^2, used to convert g to m/s^2
 
 enum class Corner { Left, Right };
+inline constexpr std::array<EnumName<Corner>, 2> kCornerNames{{{Corner::Left, "left"}, {Corner::Right, "right"}}};
+constexpr const auto& enum_names(Corner) { return kCornerNames; }
+inline const char* to_string(Corner c) { return name_in(kCornerNames, c); }
 
 // A uniform rectangular block, as in the seed paper: full width 2b, full height 2h.
 struct BlockGeometry {

@@ -3,13 +3,21 @@
 // feels on a floor. Accelerations in m/s^2, periods in s. Sources: EN 1998-1:2004 §3.2.2.2
 // (elastic spectrum, Tables 3.2 and 3.3) and §4.3.5.2 (nonstructural elements); ASCE 7-16
 // §11.4.6 (design spectrum) and §13.3.1 (height factor); ASCE 7-22 §13.3.1.1 (H_f).
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "plinth/objects/enum_names.hpp"
+
 namespace plinth {
 
 enum class DesignCode { EC8, ASCE7, Table };
+// The spec's "code" names.
+inline constexpr std::array<EnumName<DesignCode>, 3> kDesignCodeNames{
+    {{DesignCode::EC8, "EC8"}, {DesignCode::ASCE7, "ASCE7"}, {DesignCode::Table, "table"}}};
+constexpr const auto& enum_names(DesignCode) { return kDesignCodeNames; }
+inline const char* to_string(DesignCode c) { return name_in(kDesignCodeNames, c); }
 
 // EN 1998-1 elastic horizontal spectrum. Type 1 for high-seismicity (Ms > 5.5) regions, type 2
 // for moderate ones. a_g = importance_factor * agR.

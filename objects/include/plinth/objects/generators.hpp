@@ -3,9 +3,11 @@
 // linearly between samples, so choose dt small against the shortest period: >= 40 samples
 // a period is the default rule in the JSON layer).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
+#include "plinth/objects/enum_names.hpp"
 #include "plinth/objects/ground_motion.hpp"
 
 namespace plinth {
@@ -27,6 +29,14 @@ struct HarmonicSpec {
 GroundMotion make_harmonic(const HarmonicSpec& spec);
 
 enum class PulseShape { OneSine, OneCosine, HalfSine, Rectangular, Ricker };
+// The spec's motion "type" of each pulse, and its generated name "pulse_<name>_<f>hz".
+inline constexpr std::array<EnumName<PulseShape>, 5> kPulseShapeNames{{{PulseShape::OneSine, "one_sine"},
+                                                                      {PulseShape::OneCosine, "one_cosine"},
+                                                                      {PulseShape::HalfSine, "half_sine"},
+                                                                      {PulseShape::Rectangular, "rectangular"},
+                                                                      {PulseShape::Ricker, "ricker"}}};
+constexpr const auto& enum_names(PulseShape) { return kPulseShapeNames; }
+inline const char* to_string(PulseShape s) { return name_in(kPulseShapeNames, s); }
 
 // Acceleration pulses (Zhang & Makris 2001; Housner 1963): amplitude A_p (m/s^2) and
 // frequency f_p (Hz) or duration; start time t0; phase for sine-type pulses.

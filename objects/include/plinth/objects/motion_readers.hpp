@@ -2,12 +2,14 @@
 // Readers for recorded ground motions. Every reader throws MotionReadError with the file,
 // the line (when known) and what was wrong; none returns a partial record.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "plinth/objects/body.hpp"  // kStandardGravity
+#include "plinth/objects/enum_names.hpp"
 #include "plinth/objects/ground_motion.hpp"
 
 namespace plinth {
@@ -19,7 +21,21 @@ class MotionReadError : public std::runtime_error {
 
 // The formats read, their spec names ("format"): at2, csmip_v2, geonet_v2a, itaca, two_column.
 enum class RecordFormat { Auto, PeerAt2, TwoColumn, CsmipV2, GeonetV2a, Itaca };
+inline constexpr std::array<EnumName<RecordFormat>, 6> kRecordFormatNames{{{RecordFormat::Auto, "auto"},
+                                                                           {RecordFormat::PeerAt2, "at2"},
+                                                                           {RecordFormat::TwoColumn, "two_column"},
+                                                                           {RecordFormat::CsmipV2, "csmip_v2"},
+                                                                           {RecordFormat::GeonetV2a, "geonet_v2a"},
+                                                                           {RecordFormat::Itaca, "itaca"}}};
+constexpr const auto& enum_names(RecordFormat) { return kRecordFormatNames; }
+inline const char* to_string(RecordFormat format) { return name_in(kRecordFormatNames, format); }
+
 enum class AccelUnits { G, MetresPerSecond2, CentimetresPerSecond2 };
+// The spec's "units" of accelerations.
+inline constexpr std::array<EnumName<AccelUnits>, 3> kAccelUnitsNames{
+    {{AccelUnits::G, "g"}, {AccelUnits::MetresPerSecond2, "m/s2"}, {AccelUnits::CentimetresPerSecond2, "cm/s2"}}};
+constexpr const auto& enum_names(AccelUnits) { return kAccelUnitsNames; }
+inline const char* to_string(AccelUnits u) { return name_in(kAccelUnitsNames, u); }
 
 struct RecordReadOptions {
   // Auto: recognised from the extension and the first lines (record_format_of); a file that is
@@ -65,8 +81,6 @@ GroundMotion read_record(const std::filesystem::path& path, const RecordReadOpti
 // The format of a record from its file name and text; throws MotionReadError "unrecognised
 // record format" listing the formats read when it is none of them.
 RecordFormat record_format_of(const std::string& text, const std::string& origin);
-// "at2", "csmip_v2", "geonet_v2a", "itaca", "two_column" ("auto" for Auto).
-const char* to_string(RecordFormat format);
 
 // Same as the file readers, from text already in memory (used by the fuzzer); `origin` names
 // the source in error messages.

@@ -3,10 +3,11 @@
 // and read by both sides that check it: the struct's validate() and the spec's key table (whose
 // messages and JSON Schema follow from it), so that the library and the spec cannot disagree.
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include "plinth/objects/number_text.hpp"
 
 namespace plinth {
 
@@ -22,17 +23,11 @@ struct Range {
   }
   // "(0, 0.05]", "[2, 200]", "[1, inf)": the ends as the shortest text that reads back.
   std::string text() const {
-    const auto end = [](double x) {
-      if (std::isinf(x)) return std::string(x > 0 ? "inf" : "-inf");
-      char buf[32];
-      const auto [p, ec] = std::to_chars(buf, buf + sizeof buf, x);
-      return std::string(buf, p);
-    };
     // Appended piece by piece: gcc 12 warns falsely (-Wrestrict) on "(" + std::string.
     std::string s(1, min_exclusive || std::isinf(min) ? '(' : '[');
-    s += end(min);
+    append_number_text(s, min);
     s += ", ";
-    s += end(max);
+    append_number_text(s, max);
     s += max_exclusive || std::isinf(max) ? ')' : ']';
     return s;
   }

@@ -10,6 +10,7 @@
 // target to the record's 5 %-damped (or the target's damping) spectrum at control periods, and
 // the loop repeats until the ratio is within `tolerance` everywhere in the band or `iterations`
 // are spent. docs/motions.md ("Site hazard") has the details.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,6 +22,11 @@
 namespace plinth {
 
 enum class EnvelopeShape { Trapezoidal, SaragoniHart };
+// The spec's envelope "shape" names.
+inline constexpr std::array<EnumName<EnvelopeShape>, 2> kEnvelopeShapeNames{
+    {{EnvelopeShape::Trapezoidal, "trapezoidal"}, {EnvelopeShape::SaragoniHart, "saragoni_hart"}}};
+constexpr const auto& enum_names(EnvelopeShape) { return kEnvelopeShapeNames; }
+inline const char* to_string(EnvelopeShape s) { return name_in(kEnvelopeShapeNames, s); }
 
 // Trapezoidal: linear rise over rise_s, 1 for strong_s, linear decay to 0 over decay_s.
 // Saragoni & Hart (1974) in Boore's (2003) form: e(t) = a (t/t_eta)^b exp(-c t/t_eta),

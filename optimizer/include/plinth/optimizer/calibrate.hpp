@@ -11,6 +11,7 @@
 // std::invalid_argument naming the field; a fit that does not converge is a result
 // (CalibrationTermination), not an exception.
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -24,8 +25,14 @@
 namespace plinth {
 
 enum class CalibrationParameter { MuK, Restitution, MuS, TimeShift };
-// "mu_k", "e", "mu_s", "time_shift"
-const char* to_string(CalibrationParameter p);
+// The spec's keys of "free", in the order they are read.
+inline constexpr std::array<EnumName<CalibrationParameter>, 4> kCalibrationParameterNames{
+    {{CalibrationParameter::MuK, "mu_k"},
+     {CalibrationParameter::Restitution, "e"},
+     {CalibrationParameter::MuS, "mu_s"},
+     {CalibrationParameter::TimeShift, "time_shift"}}};
+constexpr const auto& enum_names(CalibrationParameter) { return kCalibrationParameterNames; }
+inline const char* to_string(CalibrationParameter p) { return name_in(kCalibrationParameterNames, p); }
 
 // One measured response history on its own recorder's clock.
 struct MeasuredChannel {
@@ -157,7 +164,12 @@ enum class CalibrationTermination {
   NotConverged,   // the best start stopped on max_iterations or a similar limit: usable, check
   Failed,         // no start produced a finite misfit (e.g. every simulation failed)
 };
-const char* to_string(CalibrationTermination t);
+inline constexpr std::array<EnumName<CalibrationTermination>, 3> kCalibrationTerminationNames{
+    {{CalibrationTermination::Converged, "converged"},
+     {CalibrationTermination::NotConverged, "not_converged"},
+     {CalibrationTermination::Failed, "failed"}}};
+constexpr const auto& enum_names(CalibrationTermination) { return kCalibrationTerminationNames; }
+inline const char* to_string(CalibrationTermination t) { return name_in(kCalibrationTerminationNames, t); }
 
 struct CalibrationResult {
   CalibrationTermination termination = CalibrationTermination::Failed;

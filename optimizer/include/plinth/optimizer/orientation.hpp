@@ -41,8 +41,11 @@ inline constexpr Range kStep{0.5, 90};  // at most 360 orientations
 std::vector<double> orientation_angles(const OrientationSweep& sweep);
 
 enum class FootprintAxis { Width, Depth };
-const char* axis_name(FootprintAxis axis);  // "width", "depth"
-// The name of one orientation case of a motion: "<motion>@<psi>deg_<axis>" (psi as a stream prints it).
+inline constexpr std::array<EnumName<FootprintAxis>, 2> kFootprintAxisNames{
+    {{FootprintAxis::Width, "width"}, {FootprintAxis::Depth, "depth"}}};
+constexpr const auto& enum_names(FootprintAxis) { return kFootprintAxisNames; }
+inline const char* to_string(FootprintAxis axis) { return name_in(kFootprintAxisNames, axis); }
+// The name of one orientation case of a motion: "<motion>@<psi>deg_<axis>" (psi at 6 significant digits).
 std::string case_name(const std::string& motion, double psi_deg, FootprintAxis axis);
 
 // What the footprint axis `axis` of an object placed at psi feels: the pair projected on the

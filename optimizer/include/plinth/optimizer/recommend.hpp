@@ -16,6 +16,7 @@
 // BasePlate the plate half-width is chosen first (a 1-D branch and bound on margin - cost), and
 // the window and everything after it are for the object on that plate.
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -82,6 +83,11 @@ enum class UpliftCriterion {
   // The rigid model alone (a perfectly flat, rigid contact): the best case, for research.
   Rigid,
 };
+// The spec's "criterion" names.
+inline constexpr std::array<EnumName<UpliftCriterion>, 2> kUpliftCriterionNames{
+    {{UpliftCriterion::Safeguard, "safeguard"}, {UpliftCriterion::Rigid, "rigid"}}};
+constexpr const auto& enum_names(UpliftCriterion) { return kUpliftCriterionNames; }
+inline const char* to_string(UpliftCriterion c) { return name_in(kUpliftCriterionNames, c); }
 
 // The safeguard criterion's parameters. b_eff = b_min (1 - footprint_loss_fraction) -
 // footprint_loss_m, with b_min the narrower half-width (chamfers, worn edges, an uneven base and

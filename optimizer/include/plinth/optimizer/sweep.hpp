@@ -4,6 +4,7 @@
 // fragility run.
 // The JSON-level sweep driver (`plinth sweep`) lives in cli/src/sweep_*.cpp.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -29,6 +30,9 @@ inline constexpr Range kGridSteps{1, 1e7};
 }  // namespace sweep_ranges
 
 enum class Spacing { Linear, Log };
+inline constexpr std::array<EnumName<Spacing>, 2> kSpacingNames{{{Spacing::Linear, "linear"}, {Spacing::Log, "log"}}};
+constexpr const auto& enum_names(Spacing) { return kSpacingNames; }
+inline const char* to_string(Spacing s) { return name_in(kSpacingNames, s); }
 
 // `steps` values from `from` to `to` inclusive (both ends exact; steps == 1 gives {from}).
 // Log spacing is uniform in ln(value). Throws std::invalid_argument for steps outside
@@ -58,7 +62,13 @@ enum class FitStatus {
   Separated,     // a clean step between two levels (beta -> 0): the MLE does not exist
   NotConverged,  // iteration cap reached
 };
-std::string fit_status_name(FitStatus s);
+inline constexpr std::array<EnumName<FitStatus>, 5> kFitStatusNames{{{FitStatus::Converged, "converged"},
+                                                                     {FitStatus::NoExceedance, "no_exceedance"},
+                                                                     {FitStatus::AllExceed, "all_exceed"},
+                                                                     {FitStatus::Separated, "separated"},
+                                                                     {FitStatus::NotConverged, "not_converged"}}};
+constexpr const auto& enum_names(FitStatus) { return kFitStatusNames; }
+inline const char* to_string(FitStatus s) { return name_in(kFitStatusNames, s); }
 
 struct FragilityFitOptions {
   int max_iterations = 200;
@@ -95,6 +105,11 @@ FragilityFit fit_lognormal_fragility(const std::vector<double>& levels, const st
 // SiteAg: the site parameter a_g of a hazard-defined set (EN 1998-1 a_gR, "ag_g" of the site),
 // the same for every record of the set, which scales exactly with it (docs/sweep.md).
 enum class IntensityKind { Pga, Pgv, Sa, SiteAg };
+// The spec's "measure" names.
+inline constexpr std::array<EnumName<IntensityKind>, 4> kIntensityKindNames{
+    {{IntensityKind::Pga, "pga"}, {IntensityKind::Pgv, "pgv"}, {IntensityKind::Sa, "sa"}, {IntensityKind::SiteAg, "ag"}}};
+constexpr const auto& enum_names(IntensityKind) { return kIntensityKindNames; }
+inline const char* to_string(IntensityKind k) { return name_in(kIntensityKindNames, k); }
 struct IntensityMeasureSpec {
   IntensityKind kind = IntensityKind::Pga;
   double period_s = 0.0;  // Sa only
@@ -111,6 +126,12 @@ enum class LimitKind {
   Overturn,        // overturned
   Slide,           // slid beyond the clearance: max_slide_right > threshold or max_slide_left > threshold_left
 };
+inline constexpr std::array<EnumName<LimitKind>, 4> kLimitKindNames{{{LimitKind::Uplift, "uplift"},
+                                                                     {LimitKind::ThetaOverAlpha, "theta_over_alpha"},
+                                                                     {LimitKind::Overturn, "overturn"},
+                                                                     {LimitKind::Slide, "slide"}}};
+constexpr const auto& enum_names(LimitKind) { return kLimitKindNames; }
+inline const char* to_string(LimitKind k) { return name_in(kLimitKindNames, k); }
 struct LimitState {
   std::string name;
   LimitKind kind = LimitKind::Overturn;

@@ -7,6 +7,7 @@
 //
 // A pure function: no globals, no I/O; thread-safe.
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -15,22 +16,46 @@
 #include <vector>
 
 #include "plinth/objects/body.hpp"
+#include "plinth/objects/enum_names.hpp"
 #include "plinth/objects/ground_motion.hpp"
 
 namespace plinth {
 
 enum class Mode { Rest, Slide, Rock, SlideRock, Flight };
-// Rock and SlideRock carry the pivot corner in State::pivot.
-const char* to_string(Mode m);
+// Rock and SlideRock carry the pivot corner in State::pivot. The names are the JSON vocabulary.
+inline constexpr std::array<EnumName<Mode>, 5> kModeNames{{{Mode::Rest, "rest"},
+                                                           {Mode::Slide, "slide"},
+                                                           {Mode::Rock, "rock"},
+                                                           {Mode::SlideRock, "slide_rock"},
+                                                           {Mode::Flight, "flight"}}};
+constexpr const auto& enum_names(Mode) { return kModeNames; }
+inline const char* to_string(Mode m) { return name_in(kModeNames, m); }
 
 enum class RockingModel {
   Nonlinear,   // full equations (seed eq. 2.5 generalised), the default
   Linearized,  // small-angle rocking, closed form between samples (slender bodies)
 };
+inline constexpr std::array<EnumName<RockingModel>, 2> kRockingModelNames{
+    {{RockingModel::Nonlinear, "nonlinear"}, {RockingModel::Linearized, "linearized"}}};
+constexpr const auto& enum_names(RockingModel) { return kRockingModelNames; }
+inline const char* to_string(RockingModel r) { return name_in(kRockingModelNames, r); }
 
 enum class EventKind { Slip, Stick, Reverse, Uplift, Impact, Landing, Liftoff, PivotSlip,
                        PivotStick, Overturn, ZenoRest, EndOfMotion };
-const char* to_string(EventKind k);
+inline constexpr std::array<EnumName<EventKind>, 12> kEventKindNames{{{EventKind::Slip, "slip"},
+                                                                      {EventKind::Stick, "stick"},
+                                                                      {EventKind::Reverse, "reverse"},
+                                                                      {EventKind::Uplift, "uplift"},
+                                                                      {EventKind::Impact, "impact"},
+                                                                      {EventKind::Landing, "landing"},
+                                                                      {EventKind::Liftoff, "liftoff"},
+                                                                      {EventKind::PivotSlip, "pivot_slip"},
+                                                                      {EventKind::PivotStick, "pivot_stick"},
+                                                                      {EventKind::Overturn, "overturn"},
+                                                                      {EventKind::ZenoRest, "zeno_rest"},
+                                                                      {EventKind::EndOfMotion, "end_of_motion"}}};
+constexpr const auto& enum_names(EventKind) { return kEventKindNames; }
+inline const char* to_string(EventKind k) { return name_in(kEventKindNames, k); }
 
 // The body's state relative to the base. x is the slide: the horizontal displacement of the
 // base corner the body stands (or would stand) on, from its position at t = 0; theta > 0 is
@@ -58,6 +83,21 @@ struct BodyPoint {
 
 enum class Channel { Theta, ThetaDot, X, XDot, Y, YDot, Mode, NormalForce, FrictionForce,
                      CgAcceleration, PointAcceleration, GroundAcceleration };
+// The built-in channels' names; a PointAcceleration is named "<point>_acceleration" after its
+// BodyPoint, so it has no row here (to_string gives "?").
+inline constexpr std::array<EnumName<Channel>, 11> kChannelNames{{{Channel::Theta, "theta"},
+                                                                  {Channel::ThetaDot, "theta_dot"},
+                                                                  {Channel::X, "x"},
+                                                                  {Channel::XDot, "x_dot"},
+                                                                  {Channel::Y, "y"},
+                                                                  {Channel::YDot, "y_dot"},
+                                                                  {Channel::Mode, "mode"},
+                                                                  {Channel::NormalForce, "normal_force"},
+                                                                  {Channel::FrictionForce, "friction_force"},
+                                                                  {Channel::CgAcceleration, "cg_acceleration"},
+                                                                  {Channel::GroundAcceleration, "ground_acceleration"}}};
+constexpr const auto& enum_names(Channel) { return kChannelNames; }
+inline const char* to_string(Channel c) { return name_in(kChannelNames, c); }
 struct HistoryRequest {
   Channel channel = Channel::Theta;
   int point = -1;  // index into SimulationOptions::points for PointAcceleration
@@ -103,7 +143,14 @@ enum class Termination {
   EventCapReached,   // max_events events: the result so far, with a diagnostic
   NumericalFailure,  // e.g. step size underflow or an inconsistent contact problem
 };
-const char* to_string(Termination t);
+inline constexpr std::array<EnumName<Termination>, 5> kTerminationNames{
+    {{Termination::EndOfMotion, "end_of_motion"},
+     {Termination::Overturned, "overturned"},
+     {Termination::FirstUplift, "first_uplift"},
+     {Termination::EventCapReached, "event_cap_reached"},
+     {Termination::NumericalFailure, "numerical_failure"}}};
+constexpr const auto& enum_names(Termination) { return kTerminationNames; }
+inline const char* to_string(Termination t) { return name_in(kTerminationNames, t); }
 
 struct Event {
   double time_s = 0.0;

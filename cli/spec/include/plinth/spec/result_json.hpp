@@ -14,11 +14,6 @@
 
 namespace plinth::cli {
 
-// Stable snake_case names used in every output (independent of the solver's to_string).
-std::string mode_name(Mode m);
-std::string event_name(EventKind k);
-std::string termination_name(Termination t);
-
 // JSON has no NaN / inf: "did not happen" (NaN) is null, and an infinite value is null too
 // rather than an invalid document.
 inline nlohmann::ordered_json number_or_null(double x) {
