@@ -68,9 +68,9 @@ FragilitySpec parse_fragility_spec(const json& spec, const std::filesystem::path
   reject_unknown_keys(f, path, spec_tables::fragility_keys());
   FragilityOptions& o = out.options;
   const std::string measure = f.contains("measure") ? get_string(f, "measure", path) : "pga";
-  const auto kind = from_string<IntensityKind>(measure);
-  if (!kind) throw SpecError(join(path, "measure"), "unknown value \"" + measure + "\"; accepted: " + quoted_names<IntensityKind>());
-  o.measure.kind = *kind;
+  const auto measure_kind = from_string<IntensityKind>(measure);
+  if (!measure_kind) throw SpecError(join(path, "measure"), "unknown value \"" + measure + "\"; accepted: " + quoted_names<IntensityKind>());
+  o.measure.kind = *measure_kind;
   if (o.measure.kind == IntensityKind::SiteAg) {
     // The site's own a_g: every record of a site set (and its floor motion) is linear in it.
     const bool site = base.contains("motions") && base.at("motions").is_object() && base.at("motions").contains("site") &&
